@@ -1,0 +1,14 @@
+#pragma once
+
+namespace CLI {
+class App;
+}
+
+namespace sightline::apps {
+
+// Each subcommand lives in its own .cpp and registers itself on the program.
+void register_demo(CLI::App& app);
+void register_curve(CLI::App& app);
+void register_plot(CLI::App& app);
+
+}  // namespace sightline::apps

@@ -1,0 +1,7 @@
+add_library(sightline_meshing STATIC
+  atomic_write.cpp)
+add_library(sightline::meshing ALIAS sightline_meshing)
+target_include_directories(sightline_meshing PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sightline_meshing
+  PUBLIC sightline::curves OpenMeshCore
+  PRIVATE sightline_warnings)

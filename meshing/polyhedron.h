@@ -1,0 +1,25 @@
+#pragma once
+
+#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <glm/glm.hpp>
+
+namespace sightline::meshing {
+
+// The one polyhedron type of sightline: OpenMesh with double-precision points
+// and normals. Faces are counter-clockwise seen from outside; normals point out.
+struct PolyhedronTraits : public OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+  VertexAttributes(OpenMesh::Attributes::Normal);
+  FaceAttributes(OpenMesh::Attributes::Normal);
+};
+
+using Polyhedron = OpenMesh::PolyMesh_ArrayKernelT<PolyhedronTraits>;
+using TriPolyhedron = OpenMesh::TriMesh_ArrayKernelT<PolyhedronTraits>;
+
+// The only conversions between GLM and OpenMesh vectors.
+inline OpenMesh::Vec3d to_openmesh(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+inline glm::dvec3 to_glm(const OpenMesh::Vec3d& v) { return {v[0], v[1], v[2]}; }
+
+}  // namespace sightline::meshing

@@ -1,0 +1,14 @@
+#pragma once
+
+#include <string>
+
+#include "visibility/figure.h"
+
+namespace sightline::visibility {
+
+// The figure as a standalone SVG 1.1 document whose user units are the
+// figure's pixels (viewBox 0 0 width height). Paths become <polyline> or
+// <polygon>, circles <circle>, labels <text> with a <tspan> subscript.
+std::string to_svg(const Figure& figure);
+
+}  // namespace sightline::visibility
