@@ -224,9 +224,10 @@ std::vector<CurveEntry> parse_curve_file(std::string_view text, std::string_view
   json document;
   try {
     document = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& error) {
+  } catch (const json::exception& error) {
     std::string message = error.what();
-    const auto colon = message.find("parse error");
+    auto colon = message.find("parse error");
+    if (colon == std::string::npos) colon = message.find("] ") == std::string::npos ? colon : message.find("] ") + 2;
     throw InputError(std::string(source) + ": malformed JSON: " +
                      (colon == std::string::npos ? message : message.substr(colon)));
   }
