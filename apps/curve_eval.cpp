@@ -51,8 +51,10 @@ std::string list_text(const std::vector<double>& values) {
 std::pair<double, double> domain_of(const AnyCurve& curve) {
   return std::visit(
       [](const auto& c) -> std::pair<double, double> {
-        if constexpr (requires { c.knots(); }) return c.domain();
-        else return {0.0, 1.0};
+        if constexpr (requires { c.knots(); })
+          return c.domain();
+        else
+          return {0.0, 1.0};
       },
       curve);
 }
@@ -70,10 +72,9 @@ std::string evaluate_entry(const CurveEntry& entry, const EvalOptions& options) 
     }
   } else {
     for (int i = 0; i < options.samples; ++i) {
-      us.push_back(options.samples == 1 ? start
-                   : i + 1 == options.samples
-                       ? end
-                       : start + (end - start) * i / (options.samples - 1));
+      us.push_back(options.samples == 1       ? start
+                   : i + 1 == options.samples ? end
+                                              : start + (end - start) * i / (options.samples - 1));
     }
   }
   std::string out = "{\"domain\": [" + number(start) + ", " + number(end) + "], \"samples\": [";
@@ -115,7 +116,8 @@ void register_curve(CLI::App& app) {
   curve->require_subcommand(1);
   auto options = std::make_shared<EvalOptions>();
   auto* eval = curve->add_subcommand(
-      "eval", "Evaluate the curves of a curve file and print JSON: domain, points, derivatives, basis");
+      "eval",
+      "Evaluate the curves of a curve file and print JSON: domain, points, derivatives, basis");
   eval->add_option("FILE", options->file, "Curve file (JSON)")->required();
   auto* at = eval->add_option("--at", options->at, "Parameters u1,u2,... (within the domain)")
                  ->delimiter(',');

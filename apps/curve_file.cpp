@@ -33,7 +33,8 @@ double number(const json& value, const std::string& field) {
     throw InputError(field + " is " + kind_of(value) + "; expected a number");
   }
   const double v = value.get<double>();
-  if (!std::isfinite(v)) throw InputError(field + " = " + curves::format_number(v) + " is not finite");
+  if (!std::isfinite(v))
+    throw InputError(field + " = " + curves::format_number(v) + " is not finite");
   return v;
 }
 
@@ -130,21 +131,27 @@ AnyCurve build(const json& curve, const std::string& type, std::vector<glm::dvec
     {
       if (knots.is_string()) {
         const auto kind = knots.get<std::string>();
-        if (kind == "open") return curves::BSplineCurve<N>(points, curves::KnotVector::open(count, order), weights);
+        if (kind == "open")
+          return curves::BSplineCurve<N>(points, curves::KnotVector::open(count, order), weights);
         if (kind == "periodic") {
-          return curves::BSplineCurve<N>(points, curves::KnotVector::periodic(count, order), weights);
+          return curves::BSplineCurve<N>(points, curves::KnotVector::periodic(count, order),
+                                         weights);
         }
-        throw InputError("knots = \"" + kind +
-                         "\" is not a knot kind; expected \"periodic\", \"open\" or a list of numbers");
+        throw InputError(
+            "knots = \"" + kind +
+            "\" is not a knot kind; expected \"periodic\", \"open\" or a list of numbers");
       }
       const json& k = list(knots, "knots");
       std::vector<double> values;
-      for (std::size_t i = 0; i < k.size(); ++i) values.push_back(number(k[i], "knots[" + std::to_string(i) + "]"));
-      return curves::BSplineCurve<N>(points, curves::KnotVector::nonuniform(values, count, order), weights);
+      for (std::size_t i = 0; i < k.size(); ++i)
+        values.push_back(number(k[i], "knots[" + std::to_string(i) + "]"));
+      return curves::BSplineCurve<N>(points, curves::KnotVector::nonuniform(values, count, order),
+                                     weights);
     }
   }
   if (curve.contains("order") || curve.contains("degree") || curve.contains("knots")) {
-    throw InputError("a " + type + " curve is cubic with its own knots; it takes no order, degree or knots");
+    throw InputError("a " + type +
+                     " curve is cubic with its own knots; it takes no order, degree or knots");
   }
   for (const auto& p : points) {
     glm::dvec3 q(0.0);
@@ -152,15 +159,18 @@ AnyCurve build(const json& curve, const std::string& type, std::vector<glm::dvec
     data.push_back(q);
   }
   if (type == "catmull-rom") {
-    if (curve.contains("parametrization")) throw InputError("parametrization: a catmull-rom curve is uniform");
+    if (curve.contains("parametrization"))
+      throw InputError("parametrization: a catmull-rom curve is uniform");
     return curves::catmull_rom<N>(points);
   }
   auto parametrization = curves::Parametrization::chord_length;
   if (curve.contains("parametrization")) {
     const json& p = curve["parametrization"];
     const std::string value = p.is_string() ? p.get<std::string>() : "";
-    if (value == "uniform") parametrization = curves::Parametrization::uniform;
-    else if (value == "centripetal") parametrization = curves::Parametrization::centripetal;
+    if (value == "uniform")
+      parametrization = curves::Parametrization::uniform;
+    else if (value == "centripetal")
+      parametrization = curves::Parametrization::centripetal;
     else if (value != "chord-length") {
       throw InputError("parametrization is " + (p.is_string() ? "\"" + value + "\"" : kind_of(p)) +
                        "; expected \"chord-length\", \"centripetal\" or \"uniform\"");
@@ -170,9 +180,10 @@ AnyCurve build(const json& curve, const std::string& type, std::vector<glm::dvec
 }
 
 CurveEntry parse_curve(const json& curve, std::size_t index) {
-  static const std::set<std::string> known{"type",  "points",          "weights", "order", "degree",
-                                           "knots", "parametrization", "name"};
-  if (!curve.is_object()) throw InputError("the curve is " + kind_of(curve) + "; expected an object");
+  static const std::set<std::string> known{"type",   "points", "weights",         "order",
+                                           "degree", "knots",  "parametrization", "name"};
+  if (!curve.is_object())
+    throw InputError("the curve is " + kind_of(curve) + "; expected an object");
   for (const auto& [key, value] : curve.items()) {
     if (!known.count(key)) {
       throw InputError("unknown field \"" + key +
@@ -183,7 +194,9 @@ CurveEntry parse_curve(const json& curve, std::size_t index) {
   struct {
     std::string name, type;
   } entry;
-  if (!curve.contains("type")) throw InputError("type is missing; expected \"bezier\", \"bspline\", \"catmull-rom\" or \"interpolating\"");
+  if (!curve.contains("type"))
+    throw InputError(
+        "type is missing; expected \"bezier\", \"bspline\", \"catmull-rom\" or \"interpolating\"");
   const json& type = curve["type"];
   entry.type = type.is_string() ? type.get<std::string>() : "";
   if (entry.type != "bezier" && entry.type != "bspline" && entry.type != "catmull-rom" &&
@@ -193,10 +206,12 @@ CurveEntry parse_curve(const json& curve, std::size_t index) {
   }
   entry.name = entry.type + " " + std::to_string(index + 1);
   if (curve.contains("name")) {
-    if (!curve["name"].is_string()) throw InputError("name is " + kind_of(curve["name"]) + "; expected a string");
+    if (!curve["name"].is_string())
+      throw InputError("name is " + kind_of(curve["name"]) + "; expected a string");
     entry.name = curve["name"].get<std::string>();
   }
-  if (!curve.contains("points")) throw InputError("points is missing; expected a list of [x, y] or [x, y, z]");
+  if (!curve.contains("points"))
+    throw InputError("points is missing; expected a list of [x, y] or [x, y, z]");
   const json& points = list(curve["points"], "points");
   if (points.empty()) throw InputError("points is empty; a curve needs control points");
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -214,7 +229,8 @@ CurveEntry parse_curve(const json& curve, std::size_t index) {
   }
   const int dimension = static_cast<int>(points[0].size());
   std::vector<glm::dvec3> data;
-  AnyCurve built = dimension == 2 ? build<2>(curve, entry.type, data) : build<3>(curve, entry.type, data);
+  AnyCurve built =
+      dimension == 2 ? build<2>(curve, entry.type, data) : build<3>(curve, entry.type, data);
   return CurveEntry{entry.name, entry.type, dimension, std::move(built), std::move(data)};
 }
 
@@ -227,16 +243,20 @@ std::vector<CurveEntry> parse_curve_file(std::string_view text, std::string_view
   } catch (const json::exception& error) {
     std::string message = error.what();
     auto colon = message.find("parse error");
-    if (colon == std::string::npos) colon = message.find("] ") == std::string::npos ? colon : message.find("] ") + 2;
+    if (colon == std::string::npos)
+      colon = message.find("] ") == std::string::npos ? colon : message.find("] ") + 2;
     throw InputError(std::string(source) + ": malformed JSON: " +
                      (colon == std::string::npos ? message : message.substr(colon)));
   }
   const json* list_of = nullptr;
   const std::string prefix = "curves";
   if (document.is_object() && document.contains("curves")) {
-    if (document.size() != 1) throw InputError(std::string(source) + ": a file with \"curves\" holds nothing else");
+    if (document.size() != 1)
+      throw InputError(std::string(source) + ": a file with \"curves\" holds nothing else");
     list_of = &document["curves"];
-    if (!list_of->is_array()) throw InputError(std::string(source) + ": curves is " + kind_of(*list_of) + "; expected a list");
+    if (!list_of->is_array())
+      throw InputError(std::string(source) + ": curves is " + kind_of(*list_of) +
+                       "; expected a list");
   } else if (document.is_array()) {
     list_of = &document;
   }

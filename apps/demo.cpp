@@ -40,7 +40,8 @@ const Example kExamples[] = {
    "knots": [0, 0, 0, 0, 0.5, 0.6, 2.5, 4, 4, 4, 4],
    "points": [[0, 0], [1, 2], [2.5, 2.4], [3.5, 0.2], [5, 0.4], [6, 2.4], [7, 1.6]]}
 ])json"},
-    {"periodic_basis", "Order 3, periodic knots {0, ..., 6}: every level of Cox-de Boor", true, true,
+    {"periodic_basis", "Order 3, periodic knots {0, ..., 6}: every level of Cox-de Boor", true,
+     true,
      R"json({
   "type": "bspline", "name": "periodic quadratic", "order": 3, "knots": "periodic",
   "points": [[0, 0], [1, 2], [3, 2], [4, 0]]
@@ -64,7 +65,7 @@ const Example kExamples[] = {
    "points": [[0, 0], [1, 1.6], [2.2, 1.9], [3, 0.4], [4.2, 0.1], [5, 1.5], [6.2, 2]]},
   {"type": "interpolating", "name": "C2 cubic interpolation",
    "points": [[0, 0], [1, 1.6], [2.2, 1.9], [3, 0.4], [4.2, 0.1], [5, 1.5], [6.2, 2]]},
-  {"type": "bspline", "name": "cubic B-spline (approximates)", "order": 4, "knots": "open",
+  {"type": "bspline", "name": "cubic B-spline", "order": 4, "knots": "open",
    "points": [[0, 0], [1, 1.6], [2.2, 1.9], [3, 0.4], [4.2, 0.1], [5, 1.5], [6.2, 2]]}
 ])json"},
 };

@@ -44,10 +44,12 @@ void register_plot(CLI::App& app) {
       "plot", "Plot curves with control polygons, convex hulls, knots and blending functions");
   plot->add_option("FILE", command->files, "Curve files (JSON)")->required();
   plot->add_option("-o,--output", command->output, "Output OUT.svg or OUT.png")->required();
-  plot->add_flag("--basis", command->options.basis, "Add a panel of each curve's blending functions");
+  plot->add_flag("--basis", command->options.basis,
+                 "Add a panel of each curve's blending functions");
   plot->add_flag("--levels", command->options.levels,
                  "With --basis: every level B_{k,1}..B_{k,d} of the Cox-de Boor recursion");
-  plot->add_flag("--no-hull", command->no_hull, "Do not draw the convex hull of the control points");
+  plot->add_flag("--no-hull", command->no_hull,
+                 "Do not draw the convex hull of the control points");
   plot->add_flag("--no-control", command->no_control, "Do not draw the control polygon");
   plot->add_flag("--no-knots", command->no_knots, "Do not mark the knots on the curve");
   plot->add_option("--title", command->title, "Title of the curve panel (default: the file names)");

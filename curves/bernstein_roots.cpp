@@ -91,7 +91,10 @@ double single_root(std::span<const double> c) {
   for (int iteration = 0; iteration < 100 && hi - lo > 1e-17; ++iteration) {
     const double f = de_casteljau<double>(c, t);
     if (f == 0.0) return t;
-    if ((f < 0.0) == rising) lo = t; else hi = t;
+    if ((f < 0.0) == rising)
+      lo = t;
+    else
+      hi = t;
     const double df = de_casteljau<double>(derivative, t);
     double next = df != 0.0 ? t - f / df : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);

@@ -70,7 +70,8 @@ std::vector<V> pyramid_derivatives(std::span<const V> points, double u, int k) {
   for (int j = 0; j <= std::min(k, n); ++j) {
     std::vector<V> diff = levels[n - j];
     for (int d = 0; d < j; ++d) {
-      for (int i = 0; i + 1 < static_cast<int>(diff.size()) - d; ++i) diff[i] = diff[i + 1] - diff[i];
+      for (int i = 0; i + 1 < static_cast<int>(diff.size()) - d; ++i)
+        diff[i] = diff[i + 1] - diff[i];
     }
     result[j] = falling * diff[0];
     falling *= n - j;

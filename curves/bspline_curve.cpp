@@ -82,8 +82,8 @@ namespace {
 
 template <glm::length_t N>
 glm::vec<N, double> evaluate_in_span(std::span<const glm::vec<N, double>> points,
-                                     std::span<const double> weights,
-                                     std::span<const double> knots, int span, int p, double u) {
+                                     std::span<const double> weights, std::span<const double> knots,
+                                     int span, int p, double u) {
   constexpr int kStack = 24;
   const int first = span - p;
   if (weights.empty()) {
@@ -129,14 +129,29 @@ template <glm::length_t N>
 auto BSplineCurve<N>::derivatives(double u, int k) const -> std::vector<Point> {
   assert(k >= 0);
   const int p = degree();
+  const int w = p + 1;
   const int span = knots_.find_span(u);
-  const auto basis = nonzero_basis_derivatives(knots_, span, u, k);
+  constexpr int kStack = 128;
+  double stack[kStack];
+  std::vector<double> heap;
+  std::span<double> basis(stack, (k + 1) * w);
+  if ((k + 1) * w > kStack) {
+    heap.resize((k + 1) * w);
+    basis = heap;
+  }
+  nonzero_basis_derivatives(knots_, span, u, k, basis);
+  if (!is_rational()) {
+    std::vector<Point> result(k + 1, Point(0.0));
+    for (int r = 0; r <= std::min(k, p); ++r) {
+      for (int i = 0; i <= p; ++i) result[r] += basis[r * w + i] * points_[span - p + i];
+    }
+    return result;
+  }
   std::vector<Homogeneous> h(k + 1, Homogeneous(0.0));
   for (int r = 0; r <= k; ++r) {
     for (int i = 0; i <= p; ++i) {
       const int index = span - p + i;
-      const double w = weights_.empty() ? 1.0 : weights_[index];
-      h[r] += basis[r][i] * to_homogeneous<N>(points_[index], w);
+      h[r] += basis[r * w + i] * to_homogeneous<N>(points_[index], weights_[index]);
     }
   }
   return rational_derivatives<N>(h);
@@ -150,15 +165,15 @@ BSplineCurve<N> BSplineCurve<N>::insert_knot(double u, int times) const {
                      format_number(start) + ", " + format_number(end) + "]");
   }
   if (knots_.multiplicity(u) + times > order()) {
-    throw InputError("knot insertion: inserting u = " + format_number(u) + " " +
-                     std::to_string(times) + " times would repeat it " +
-                     std::to_string(knots_.multiplicity(u) + times) +
-                     " times; a knot's multiplicity must not exceed the order d = " +
-                     std::to_string(order()));
+    throw InputError(
+        "knot insertion: inserting u = " + format_number(u) + " " + std::to_string(times) +
+        " times would repeat it " + std::to_string(knots_.multiplicity(u) + times) +
+        " times; a knot's multiplicity must not exceed the order d = " + std::to_string(order()));
   }
   auto h = homogeneous_points();
   std::vector<double> knots(knots_.knots().begin(), knots_.knots().end());
-  for (int t = 0; t < times; ++t) insert_once(h, knots, degree(), insertion_span(knots, degree(), u), u);
+  for (int t = 0; t < times; ++t)
+    insert_once(h, knots, degree(), insertion_span(knots, degree(), u), u);
   std::vector<Point> points(h.size());
   std::vector<double> weights;
   for (std::size_t i = 0; i < h.size(); ++i) points[i] = from_homogeneous<N + 1>(h[i]);
@@ -195,8 +210,8 @@ std::vector<BezierPiece<N>> BSplineCurve<N>::to_bezier() const {
   for (int j = p; j <= n; ++j) {
     if (!(knots[j] < knots[j + 1]) || knots[j] < start || knots[j + 1] > end) continue;
     const std::span<const Homogeneous> piece(h.data() + j - p, p + 1);
-    pieces.push_back({knots[j], knots[j + 1],
-                      BezierCurve<N>::from_homogeneous_points(piece, is_rational())});
+    pieces.push_back(
+        {knots[j], knots[j + 1], BezierCurve<N>::from_homogeneous_points(piece, is_rational())});
   }
   return pieces;
 }

@@ -102,7 +102,8 @@ template <glm::length_t N>
 ClosestPoint<N> closest_point(const BSplineCurve<N>& curve, const glm::vec<N, double>& q) {
   auto pieces = curve.to_bezier();  // Step 1
   std::vector<std::pair<double, std::size_t>> order;
-  for (std::size_t i = 0; i < pieces.size(); ++i) order.push_back({box_distance(pieces[i].curve, q), i});
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    order.push_back({box_distance(pieces[i].curve, q), i});
   std::stable_sort(order.begin(), order.end());
   ClosestPoint<N> best{curve.domain().first, curve.points().front(),
                        std::numeric_limits<double>::infinity()};

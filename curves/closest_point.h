@@ -9,9 +9,9 @@ namespace sightline::curves {
 
 template <glm::length_t N>
 struct ClosestPoint {
-  double u;                    // the curve parameter of the closest point
-  glm::vec<N, double> point;   // C(u)
-  double distance;             // |C(u) - q|
+  double u;                   // the curve parameter of the closest point
+  glm::vec<N, double> point;  // C(u)
+  double distance;            // |C(u) - q|
 };
 
 // The point of the curve (over its whole domain) nearest to q: the global

@@ -19,8 +19,7 @@ bool close(const glm::vec<N, double>& a, const glm::vec<N, double>& b, double to
 // The curvature vector (C'' - (C''.T) T) / |C'|^2 with T = C'/|C'|, which is
 // kappa times the principal normal in any dimension.
 template <glm::length_t N>
-glm::vec<N, double> curvature_vector(const glm::vec<N, double>& d1,
-                                     const glm::vec<N, double>& d2) {
+glm::vec<N, double> curvature_vector(const glm::vec<N, double>& d1, const glm::vec<N, double>& d2) {
   const double speed2 = glm::dot(d1, d1);
   const glm::vec<N, double> t = d1 / std::sqrt(speed2);
   return (d2 - glm::dot(d2, t) * t) / speed2;

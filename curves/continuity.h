@@ -24,8 +24,7 @@ struct JointContinuity {
 // Spans of at least 3 values; fewer limit the result to C^(size-1).
 template <glm::length_t N>
 JointContinuity classify_joint(std::span<const glm::vec<N, double>> left,
-                               std::span<const glm::vec<N, double>> right,
-                               double tolerance = 1e-9);
+                               std::span<const glm::vec<N, double>> right, double tolerance = 1e-9);
 
 // The continuity that a B-spline has at each distinct knot of its domain's
 // interior, from the knot's multiplicity m alone: C^(d-1-m) (-1: discontinuous).

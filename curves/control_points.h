@@ -19,8 +19,7 @@ void check_control_points(std::span<const glm::vec<N, double>> points,
                           std::span<const double> weights, std::size_t minimum) {
   if (points.size() < minimum) {
     throw InputError("points: " + std::to_string(points.size()) +
-                     " control points given; at least " + std::to_string(minimum) +
-                     " are needed");
+                     " control points given; at least " + std::to_string(minimum) + " are needed");
   }
   for (std::size_t i = 0; i < points.size(); ++i) {
     for (glm::length_t c = 0; c < N; ++c) {
@@ -33,8 +32,7 @@ void check_control_points(std::span<const glm::vec<N, double>> points,
   if (weights.empty()) return;
   if (weights.size() != points.size()) {
     throw InputError("weights: " + std::to_string(weights.size()) + " weights for " +
-                     std::to_string(points.size()) +
-                     " control points; give one weight per point");
+                     std::to_string(points.size()) + " control points; give one weight per point");
   }
   for (std::size_t i = 0; i < weights.size(); ++i) {
     if (!std::isfinite(weights[i]) || !(weights[i] > 0.0)) {

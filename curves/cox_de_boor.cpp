@@ -11,7 +11,9 @@ namespace sightline::curves {
 namespace {
 
 // a / b with 0/0 (and any division by a zero-length knot span) taken as 0.
-double ratio(double a, double b) { return b == 0.0 ? 0.0 : a / b; }
+double ratio(double a, double b) {
+  return b == 0.0 ? 0.0 : a / b;
+}
 
 }  // namespace
 
@@ -70,57 +72,82 @@ void nonzero_basis(const KnotVector& knots, int span, double u, std::span<double
   }
 }
 
-std::vector<std::vector<double>> nonzero_basis_derivatives(const KnotVector& knots, int span,
-                                                           double u, int k) {
+void nonzero_basis_derivatives(const KnotVector& knots, int span, double u, int k,
+                               std::span<double> out) {
   const int p = knots.degree();
-  std::vector<std::vector<double>> ndu(p + 1, std::vector<double>(p + 1, 0.0));
-  std::vector<double> left(p + 1), right(p + 1);
-  ndu[0][0] = 1.0;
+  const int w = p + 1;
+  assert(static_cast<int>(out.size()) == (k + 1) * w);
+  // Scratch: ndu (w x w), left, right (w each), a (2 x w); on the stack for
+  // the usual degrees.
+  constexpr int kStack = 16 * 16 + 4 * 16;
+  double stack[kStack];
+  std::vector<double> heap;
+  double* scratch = stack;
+  if (w * w + 4 * w > kStack) {
+    heap.resize(w * w + 4 * w);
+    scratch = heap.data();
+  }
+  double* ndu = scratch;  // ndu[i * w + j]
+  double* left = ndu + w * w;
+  double* right = left + w;
+  double* a = right + w;  // rows a[0..w), a[w..2w)
+  auto N = [&](int i, int j) -> double& { return ndu[i * w + j]; };
+  N(0, 0) = 1.0;
   for (int j = 1; j <= p; ++j) {
     left[j] = u - knots[span + 1 - j];
     right[j] = knots[span + j] - u;
     double saved = 0.0;
     for (int r = 0; r < j; ++r) {
-      ndu[j][r] = right[r + 1] + left[j - r];  // lower triangle: knot differences
-      const double temp = ndu[r][j - 1] / ndu[j][r];
-      ndu[r][j] = saved + right[r + 1] * temp;  // upper triangle: basis functions
+      N(j, r) = right[r + 1] + left[j - r];  // lower triangle: knot differences
+      const double temp = N(r, j - 1) / N(j, r);
+      N(r, j) = saved + right[r + 1] * temp;  // upper triangle: basis functions
       saved = left[j - r] * temp;
     }
-    ndu[j][j] = saved;
+    N(j, j) = saved;
   }
-  std::vector<std::vector<double>> ders(k + 1, std::vector<double>(p + 1, 0.0));
-  for (int j = 0; j <= p; ++j) ders[0][j] = ndu[j][p];
-  std::vector<std::vector<double>> a(2, std::vector<double>(p + 1, 0.0));
+  std::fill(out.begin(), out.end(), 0.0);
+  for (int j = 0; j <= p; ++j) out[j] = N(j, p);
+  const int top = std::min(k, p);
   for (int r = 0; r <= p; ++r) {
-    int s1 = 0, s2 = 1;
-    a[0][0] = 1.0;
-    for (int order = 1; order <= std::min(k, p); ++order) {
+    double* s1 = a;
+    double* s2 = a + w;
+    s1[0] = 1.0;
+    for (int order = 1; order <= top; ++order) {
       double d = 0.0;
       const int rk = r - order;
       const int pk = p - order;
       if (r >= order) {
-        a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
-        d = a[s2][0] * ndu[rk][pk];
+        s2[0] = s1[0] / N(pk + 1, rk);
+        d = s2[0] * N(rk, pk);
       }
       const int j1 = rk >= -1 ? 1 : -rk;
       const int j2 = (r - 1 <= pk) ? order - 1 : p - r;
       for (int j = j1; j <= j2; ++j) {
-        a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
-        d += a[s2][j] * ndu[rk + j][pk];
+        s2[j] = (s1[j] - s1[j - 1]) / N(pk + 1, rk + j);
+        d += s2[j] * N(rk + j, pk);
       }
       if (r <= pk) {
-        a[s2][order] = -a[s1][order - 1] / ndu[pk + 1][r];
-        d += a[s2][order] * ndu[r][pk];
+        s2[order] = -s1[order - 1] / N(pk + 1, r);
+        d += s2[order] * N(r, pk);
       }
-      ders[order][r] = d;
+      out[order * w + r] = d;
       std::swap(s1, s2);
     }
   }
   double factor = p;
-  for (int order = 1; order <= std::min(k, p); ++order) {
-    for (int j = 0; j <= p; ++j) ders[order][j] *= factor;
+  for (int order = 1; order <= top; ++order) {
+    for (int j = 0; j <= p; ++j) out[order * w + j] *= factor;
     factor *= p - order;
   }
+}
+
+std::vector<std::vector<double>> nonzero_basis_derivatives(const KnotVector& knots, int span,
+                                                           double u, int k) {
+  const int w = knots.order();
+  std::vector<double> flat((k + 1) * w);
+  nonzero_basis_derivatives(knots, span, u, k, flat);
+  std::vector<std::vector<double>> ders(k + 1);
+  for (int r = 0; r <= k; ++r) ders[r].assign(flat.begin() + r * w, flat.begin() + (r + 1) * w);
   return ders;
 }
 

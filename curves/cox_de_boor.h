@@ -26,6 +26,9 @@ void nonzero_basis(const KnotVector& knots, int span, double u, std::span<double
 // for r = 0..k (Piegl and Tiller, A2.3); derivatives above the degree are 0.
 std::vector<std::vector<double>> nonzero_basis_derivatives(const KnotVector& knots, int span,
                                                            double u, int k);
+// The same into a flat row-major buffer: out[r * d + i], out.size() == (k+1) d.
+void nonzero_basis_derivatives(const KnotVector& knots, int span, double u, int k,
+                               std::span<double> out);
 
 // All n+1 blending functions B_{0,d}(u) .. B_{n,d}(u) at a parameter u of the
 // domain (clamped into it), zeros included.

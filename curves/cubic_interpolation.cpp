@@ -33,7 +33,7 @@ BSplineCurve<N> interpolate_cubic(std::span<const glm::vec<N, double>> q,
     }
     const double step = parametrization == Parametrization::uniform       ? 1.0
                         : parametrization == Parametrization::centripetal ? std::sqrt(chord)
-                                                                           : chord;
+                                                                          : chord;
     t[k] = t[k - 1] + step;
   }
   for (double& value : t) value /= t[m];

@@ -43,8 +43,8 @@ std::vector<glm::vec<N, double>> rational_derivatives(
     glm::vec<N, double> value(0.0);
     for (glm::length_t c = 0; c < N; ++c) value[c] = homogeneous[k][c];
     for (std::size_t i = 1; i <= k; ++i) {
-      value -= binomial(static_cast<int>(k), static_cast<int>(i)) * homogeneous[i][N] *
-               result[k - i];
+      value -=
+          binomial(static_cast<int>(k), static_cast<int>(i)) * homogeneous[i][N] * result[k - i];
     }
     result[k] = value / w;
   }

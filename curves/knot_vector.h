@@ -35,9 +35,7 @@ class KnotVector {
   int size() const { return static_cast<int>(knots_.size()); }
 
   // The parametric domain [u_{d-1}, u_{n+1}] on which the curve is evaluated.
-  std::pair<double, double> domain() const {
-    return {knots_[order_ - 1], knots_[control_count()]};
-  }
+  std::pair<double, double> domain() const { return {knots_[order_ - 1], knots_[control_count()]}; }
 
   // The span index j, d-1 <= j <= n, with u_j <= u < u_{j+1} (right-continuous);
   // at and beyond the end of the domain the last non-empty span (the limit

@@ -54,7 +54,8 @@ std::vector<CurveSample<N>> sample_uniform(const BSplineCurve<N>& curve, int cou
   assert(count >= 2);
   const auto [start, end] = curve.domain();
   std::vector<double> us(count);
-  for (int i = 0; i < count; ++i) us[i] = i + 1 == count ? end : start + (end - start) * i / (count - 1);
+  for (int i = 0; i < count; ++i)
+    us[i] = i + 1 == count ? end : start + (end - start) * i / (count - 1);
   std::vector<glm::vec<N, double>> points(count);
   curve.evaluate(us, points);
   std::vector<CurveSample<N>> samples(count);
@@ -77,8 +78,10 @@ template <glm::length_t N>
 std::vector<CurveSample<N>> sample_adaptive(const BSplineCurve<N>& curve, double tolerance) {
   assert(tolerance > 0.0);
   const auto pieces = curve.to_bezier();  // Step 1
-  std::vector<CurveSample<N>> samples{{pieces.front().start, pieces.front().curve.points().front()}};
-  for (const auto& piece : pieces) flatten(piece.curve, piece.start, piece.end, tolerance, 0, samples);
+  std::vector<CurveSample<N>> samples{
+      {pieces.front().start, pieces.front().curve.points().front()}};
+  for (const auto& piece : pieces)
+    flatten(piece.curve, piece.start, piece.end, tolerance, 0, samples);
   return samples;
 }
 

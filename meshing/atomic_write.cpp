@@ -40,12 +40,11 @@ void atomic_write(const std::filesystem::path& path,
   }
   std::error_code error;
   // mkstemp makes the file private (0600); give it the usual permissions.
-  std::filesystem::permissions(temporary,
-                               std::filesystem::perms::owner_read |
-                                   std::filesystem::perms::owner_write |
-                                   std::filesystem::perms::group_read |
-                                   std::filesystem::perms::others_read,
-                               error);
+  std::filesystem::permissions(
+      temporary,
+      std::filesystem::perms::owner_read | std::filesystem::perms::owner_write |
+          std::filesystem::perms::group_read | std::filesystem::perms::others_read,
+      error);
   std::filesystem::rename(temporary, path, error);
   if (error) {
     std::error_code ignored;

@@ -19,7 +19,11 @@ using Polyhedron = OpenMesh::PolyMesh_ArrayKernelT<PolyhedronTraits>;
 using TriPolyhedron = OpenMesh::TriMesh_ArrayKernelT<PolyhedronTraits>;
 
 // The only conversions between GLM and OpenMesh vectors.
-inline OpenMesh::Vec3d to_openmesh(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
-inline glm::dvec3 to_glm(const OpenMesh::Vec3d& v) { return {v[0], v[1], v[2]}; }
+inline OpenMesh::Vec3d to_openmesh(const glm::dvec3& v) {
+  return {v.x, v.y, v.z};
+}
+inline glm::dvec3 to_glm(const OpenMesh::Vec3d& v) {
+  return {v[0], v[1], v[2]};
+}
 
 }  // namespace sightline::meshing

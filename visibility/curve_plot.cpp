@@ -26,9 +26,13 @@ const Color kInk{0.15, 0.15, 0.15};
 const Color kGrid{0.90, 0.90, 0.90};
 const Color kMuted{0.45, 0.45, 0.45};
 
-Stroke solid(Color color, double width) { return Stroke{color, width, {}, 1.0}; }
+Stroke solid(Color color, double width) {
+  return Stroke{color, width, {}, 1.0};
+}
 
-Color palette(std::size_t i) { return kPalette[i % std::size(kPalette)]; }
+Color palette(std::size_t i) {
+  return kPalette[i % std::size(kPalette)];
+}
 
 constexpr double kLeft = 70.0;
 constexpr double kInner = 600.0;
@@ -41,8 +45,10 @@ double nice_number(double x, bool round) {
   const double exponent = std::floor(std::log10(x));
   const double f = x / std::pow(10.0, exponent);
   double nice;
-  if (round) nice = f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10;
-  else nice = f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10;
+  if (round)
+    nice = f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10;
+  else
+    nice = f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10;
   return nice * std::pow(10.0, exponent);
 }
 
@@ -84,8 +90,8 @@ Path line(std::vector<glm::dvec2> points, Color color, double width,
   return path;
 }
 
-Label text(glm::dvec2 at, std::string value, double size, Anchor anchor,
-           Color color = kInk, std::string subscript = {}, bool italic = false) {
+Label text(glm::dvec2 at, std::string value, double size, Anchor anchor, Color color = kInk,
+           std::string subscript = {}, bool italic = false) {
   Label label;
   label.position = at;
   label.text = std::move(value);
@@ -116,12 +122,13 @@ void draw_axes(Figure& figure, const Frame& frame, const std::string& x_label,
     figure.items.push_back(
         text({frame.left - 8, py + 4}, tick_text(y, yt.decimals), 12, Anchor::end));
   }
-  Path box = line({{frame.left, frame.top}, {right, frame.top}, {right, bottom}, {frame.left, bottom}},
-                  kInk, 1.2);
+  Path box =
+      line({{frame.left, frame.top}, {right, frame.top}, {right, bottom}, {frame.left, bottom}},
+           kInk, 1.2);
   box.closed = true;
   figure.items.push_back(box);
-  figure.items.push_back(
-      text({frame.left + frame.width / 2, bottom + 40}, x_label, 14, Anchor::middle, kInk, {}, true));
+  figure.items.push_back(text({frame.left + frame.width / 2, bottom + 40}, x_label, 14,
+                              Anchor::middle, kInk, {}, true));
   Label y = text({frame.left - 48, frame.top + frame.height / 2}, y_label, 14, Anchor::middle, kInk,
                  {}, true);
   y.rotation = 90.0;
@@ -203,8 +210,14 @@ double draw_curve_panel(Figure& figure, std::span<const PlotCurve> curves,
   const double height = std::clamp(kInner * size.y / size.x, 0.45 * kInner, kInner);
   const double scale = std::min(kInner / (margin * size.x), height / (margin * size.y));
   const glm::dvec2 half(0.5 * kInner / scale, 0.5 * height / scale);
-  Frame frame{kLeft, top, kInner, height, centre.x - half.x, centre.x + half.x,
-              centre.y - half.y, centre.y + half.y};
+  Frame frame{kLeft,
+              top,
+              kInner,
+              height,
+              centre.x - half.x,
+              centre.x + half.x,
+              centre.y - half.y,
+              centre.y + half.y};
   draw_axes(figure, frame, "x", "y", options.title);
 
   std::vector<LegendEntry> legend;
@@ -213,7 +226,11 @@ double draw_curve_panel(Figure& figure, std::span<const PlotCurve> curves,
     const Color color = palette(i);
     std::vector<glm::dvec2> mapped;
     for (const auto& p : c.points) mapped.push_back(frame.map(p));
-    if (options.convex_hull && mapped.size() >= 3) {
+    // Curves that share their control points share one hull and one polygon.
+    const bool repeated =
+        std::any_of(curves.begin(), curves.begin() + i,
+                    [&](const PlotCurve& other) { return other.points == c.points; });
+    if (options.convex_hull && mapped.size() >= 3 && !repeated) {
       Path hull = line(curves::convex_hull(c.points), color, 0.8, {3, 3});
       for (auto& p : hull.points) p = frame.map(p);
       hull.closed = true;
@@ -221,7 +238,7 @@ double draw_curve_panel(Figure& figure, std::span<const PlotCurve> curves,
       hull.fill_opacity = 0.07;
       figure.items.push_back(hull);
     }
-    if (options.control_polygon && !c.interpolates) {
+    if (options.control_polygon && !c.interpolates && !repeated) {
       figure.items.push_back(line(mapped, kMuted, 1.1, {6, 4}));
     }
     std::vector<glm::dvec2> polyline;
@@ -239,8 +256,7 @@ double draw_curve_panel(Figure& figure, std::span<const PlotCurve> curves,
         figure.items.push_back(Circle{mapped[k], 3.8, solid(kInk, 1.3), Color{1, 1, 1}});
       }
     }
-    if (curves.size() == 1 && mapped.size() <= 16 &&
-        (options.control_polygon || c.interpolates)) {
+    if (curves.size() == 1 && mapped.size() <= 16 && (options.control_polygon || c.interpolates)) {
       for (std::size_t k = 0; k < mapped.size(); ++k) {
         figure.items.push_back(text(mapped[k] + glm::dvec2(7, -7), c.interpolates ? "q" : "p", 13,
                                     Anchor::start, kInk, std::to_string(k), true));
@@ -248,16 +264,17 @@ double draw_curve_panel(Figure& figure, std::span<const PlotCurve> curves,
     }
     legend.push_back({c.name, {}, color, LegendEntry::Kind::line});
   }
-  const bool any_control = std::any_of(curves.begin(), curves.end(),
-                                       [](const PlotCurve& c) { return !c.interpolates; });
-  const bool any_data = std::any_of(curves.begin(), curves.end(),
-                                    [](const PlotCurve& c) { return c.interpolates; });
+  const bool any_control =
+      std::any_of(curves.begin(), curves.end(), [](const PlotCurve& c) { return !c.interpolates; });
+  const bool any_data =
+      std::any_of(curves.begin(), curves.end(), [](const PlotCurve& c) { return c.interpolates; });
   if (options.control_polygon && any_control) {
     legend.push_back({"control polygon", {}, kMuted, LegendEntry::Kind::dashed});
     legend.push_back({"control points", {}, kInk, LegendEntry::Kind::point});
   }
   if (any_data) legend.push_back({"data points", {}, kInk, LegendEntry::Kind::knot});
-  if (options.convex_hull) legend.push_back({"convex hull", {}, palette(0), LegendEntry::Kind::area});
+  if (options.convex_hull)
+    legend.push_back({"convex hull", {}, palette(0), LegendEntry::Kind::area});
   const bool any_knots = std::any_of(curves.begin(), curves.end(),
                                      [](const PlotCurve& c) { return !c.knot_points.empty(); });
   if (options.knots && any_knots) {
@@ -341,8 +358,8 @@ void draw_basis_panel(Figure& figure, const PlotCurve& c, int r, double top) {
     const auto& kv = *c.knots;
     for (int j = 0; j < kv.size(); ++j) {
       const glm::dvec2 p = frame.map({kv[j], 0.0});
-      figure.items.push_back(line({{p.x, frame.top + frame.height - 9}, {p.x, frame.top + frame.height}},
-                                  kInk, 2.0));
+      figure.items.push_back(
+          line({{p.x, frame.top + frame.height - 9}, {p.x, frame.top + frame.height}}, kInk, 2.0));
     }
   }
   for (std::size_t k = 0; k < functions.size(); ++k) {
@@ -364,7 +381,8 @@ PlotCurve plot_curve(const curves::BezierCurve<N>& curve, std::string name, doub
   PlotCurve plot;
   plot.name = std::move(name);
   if (tolerance <= 0.0) tolerance = default_tolerance<N>(curve.points());
-  for (const auto& s : curves::sample_adaptive(curve, tolerance)) plot.polyline.push_back(xy<N>(s.point));
+  for (const auto& s : curves::sample_adaptive(curve, tolerance))
+    plot.polyline.push_back(xy<N>(s.point));
   for (const auto& p : curve.points()) plot.points.push_back(xy<N>(p));
   plot.bezier_degree = curve.degree();
   return plot;
@@ -375,7 +393,8 @@ PlotCurve plot_curve(const curves::BSplineCurve<N>& curve, std::string name, dou
   PlotCurve plot;
   plot.name = std::move(name);
   if (tolerance <= 0.0) tolerance = default_tolerance<N>(curve.points());
-  for (const auto& s : curves::sample_adaptive(curve, tolerance)) plot.polyline.push_back(xy<N>(s.point));
+  for (const auto& s : curves::sample_adaptive(curve, tolerance))
+    plot.polyline.push_back(xy<N>(s.point));
   for (const auto& p : curve.points()) plot.points.push_back(xy<N>(p));
   const auto [start, end] = curve.domain();
   const auto& kv = curve.knots();

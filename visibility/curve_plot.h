@@ -18,9 +18,9 @@ namespace sightline::visibility {
 // 3D curve is drawn by its x, y).
 struct PlotCurve {
   std::string name;
-  std::vector<glm::dvec2> polyline;   // the curve, adaptively sampled
-  std::vector<glm::dvec2> points;     // control points, or the data points it interpolates
-  bool interpolates = false;          // `points` are data points on the curve
+  std::vector<glm::dvec2> polyline;     // the curve, adaptively sampled
+  std::vector<glm::dvec2> points;       // control points, or the data points it interpolates
+  bool interpolates = false;            // `points` are data points on the curve
   std::vector<glm::dvec2> knot_points;  // C(u) at each distinct knot of the domain
   // The blending functions: a B-spline's knot vector, or none for a Bezier
   // curve of degree `bezier_degree`.
@@ -31,8 +31,7 @@ struct PlotCurve {
 // A PlotCurve of a curve, sampled to `tolerance` (in the curve's units; 0
 // chooses 1e-4 of its control points' extent).
 template <glm::length_t N>
-PlotCurve plot_curve(const curves::BezierCurve<N>& curve, std::string name,
-                     double tolerance = 0.0);
+PlotCurve plot_curve(const curves::BezierCurve<N>& curve, std::string name, double tolerance = 0.0);
 template <glm::length_t N>
 PlotCurve plot_curve(const curves::BSplineCurve<N>& curve, std::string name,
                      double tolerance = 0.0);
@@ -42,9 +41,9 @@ struct PlotOptions {
   bool control_polygon = true;
   bool convex_hull = true;
   bool knots = true;
-  bool basis = false;   // add a panel of each curve's blending functions
-  bool levels = false;  // with basis: every level B_{k,1} .. B_{k,d} of the recursion
-  double width = 860.0; // pixels
+  bool basis = false;    // add a panel of each curve's blending functions
+  bool levels = false;   // with basis: every level B_{k,1} .. B_{k,d} of the recursion
+  double width = 860.0;  // pixels
 };
 
 // The plot as a figure: a panel with the curves (equal scales on both axes,

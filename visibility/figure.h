@@ -16,8 +16,8 @@ struct Color {
 
 struct Stroke {
   Color color;
-  double width = 1.0;           // pixels
-  std::vector<double> dash;     // dash and gap lengths in pixels; empty: solid
+  double width = 1.0;        // pixels
+  std::vector<double> dash;  // dash and gap lengths in pixels; empty: solid
   double opacity = 1.0;
 };
 

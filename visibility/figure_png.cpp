@@ -66,9 +66,9 @@ void draw(cairo_t* cr, const Label& label) {
   cairo_set_font_size(cr, 0.72 * label.size);
   const double sub = label.subscript.empty() ? 0.0 : text_advance(cr, label.subscript);
   const double total = main + sub;
-  const double x = label.anchor == Anchor::start ? 0.0
+  const double x = label.anchor == Anchor::start    ? 0.0
                    : label.anchor == Anchor::middle ? -0.5 * total
-                                                   : -total;
+                                                    : -total;
   set_color(cr, label.color, 1.0);
   cairo_select_font_face(cr, "DejaVu Sans", slant, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, label.size);

@@ -31,11 +31,20 @@ std::string escape(const std::string& text) {
   std::string out;
   for (char ch : text) {
     switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += ch;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += ch;
     }
   }
   return out;
@@ -80,8 +89,8 @@ void write(std::string& out, const Label& label) {
          anchors[static_cast<int>(label.anchor)] + "\" fill=\"" + color(label.color) + "\"";
   if (label.italic) out += " font-style=\"italic\"";
   if (label.rotation != 0.0) {
-    out += " transform=\"rotate(" + number(-label.rotation) + " " + number(label.position.x) +
-           " " + number(label.position.y) + ")\"";
+    out += " transform=\"rotate(" + number(-label.rotation) + " " + number(label.position.x) + " " +
+           number(label.position.y) + ")\"";
   }
   out += ">" + escape(label.text);
   if (!label.subscript.empty()) {

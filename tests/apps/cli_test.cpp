@@ -32,8 +32,8 @@ fs::path scratch() {
 
 Run run(const std::string& arguments) {
   const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  const std::string command = std::string(SIGHTLINE_BINARY) + " " + arguments + " >" +
-                              out.string() + " 2>" + err.string();
+  const std::string command =
+      std::string(SIGHTLINE_BINARY) + " " + arguments + " >" + out.string() + " 2>" + err.string();
   const int raw = std::system(command.c_str());
   auto slurp = [](const fs::path& p) {
     std::ifstream in(p);
@@ -86,7 +86,8 @@ TEST(CurveEval, AListOfCurvesGivesAListOfResults) {
 TEST(Plot, WritesSvgAndPng) {
   for (const char* ext : {"svg", "png"}) {
     const fs::path out = scratch() / (std::string("plot.") + ext);
-    const auto r = run("plot " + std::string(SIGHTLINE_TEST_DATA) + "/quadratic.json --basis -o " + out.string());
+    const auto r = run("plot " + std::string(SIGHTLINE_TEST_DATA) + "/quadratic.json --basis -o " +
+                       out.string());
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_GT(fs::file_size(out), 1000u);
   }
@@ -96,61 +97,73 @@ TEST(Demo, WritesTheGallery) {
   const fs::path dir = scratch() / "gallery";
   const auto r = run("demo --out " + dir.string());
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* name : {"bezier", "knot_kinds", "periodic_basis", "open_basis", "nurbs_circle", "interpolation"}) {
-    for (const char* ext : {".json", ".svg", ".png"}) EXPECT_TRUE(fs::exists(dir / (std::string(name) + ext))) << name << ext;
+  for (const char* name :
+       {"bezier", "knot_kinds", "periodic_basis", "open_basis", "nurbs_circle", "interpolation"}) {
+    for (const char* ext : {".json", ".svg", ".png"})
+      EXPECT_TRUE(fs::exists(dir / (std::string(name) + ext))) << name << ext;
   }
 }
 
 struct BadInput {
   const char* name;
-  const char* file;      // contents of the curve file
-  const char* command;   // {} is the file
-  const char* message;   // a fragment of the one-line message
+  const char* file;     // contents of the curve file
+  const char* command;  // {} is the file
+  const char* message;  // a fragment of the one-line message
 };
 
 const BadInput kBadInputs[] = {
-    {"malformed", R"({"type": "bezier", "points": [[0, 0], [1, 1]})", "plot {} -o OUT.svg", "malformed JSON"},
+    {"malformed", R"({"type": "bezier", "points": [[0, 0], [1, 1]})", "plot {} -o OUT.svg",
+     "malformed JSON"},
     {"truncated", R"({"type": "bspline", "points": [[0, 0)", "curve eval {}", "malformed JSON"},
-    {"decreasing", R"({"type": "bspline", "order": 3, "points": [[0,0],[1,1],[2,0],[3,1],[4,0]], "knots": [0,0,0,1,0.5,2,2,2]})",
-     "plot {} -o OUT.svg", "knots[4] = 0.5 is less than knots[3] = 1; knots must be non-decreasing"},
-    {"knot_count", R"({"type": "bspline", "order": 3, "points": [[0,0],[1,1],[2,0]], "knots": [0,0,1,1]})",
-     "curve eval {}", "knots: 4 knots given; 3 control points of order 3 (degree 2) need n+d+1 = 6"},
-    {"order_high", R"({"type": "bspline", "order": 5, "points": [[0,0],[1,1],[2,0]]})", "curve eval {}",
-     "order d = 5 (degree 4) needs at least 5 control points"},
-    {"degree_high", R"({"type": "bspline", "degree": 3, "points": [[0,0],[1,1],[2,0]]})", "curve eval {}",
-     "order d = 4 (degree 3) needs at least 4 control points"},
-    {"order_fraction", R"({"type": "bspline", "order": 2.5, "points": [[0,0],[1,1],[2,0]]})", "curve eval {}",
-     "order = 2.5 is not a whole number"},
-    {"multiplicity", R"({"type": "bspline", "order": 2, "points": [[0,0],[1,1],[2,0],[3,3]], "knots": [0,0,1,1,1,2]})",
+    {"decreasing",
+     R"({"type": "bspline", "order": 3, "points": [[0,0],[1,1],[2,0],[3,1],[4,0]], "knots": [0,0,0,1,0.5,2,2,2]})",
+     "plot {} -o OUT.svg",
+     "knots[4] = 0.5 is less than knots[3] = 1; knots must be non-decreasing"},
+    {"knot_count",
+     R"({"type": "bspline", "order": 3, "points": [[0,0],[1,1],[2,0]], "knots": [0,0,1,1]})",
+     "curve eval {}",
+     "knots: 4 knots given; 3 control points of order 3 (degree 2) need n+d+1 = 6"},
+    {"order_high", R"({"type": "bspline", "order": 5, "points": [[0,0],[1,1],[2,0]]})",
+     "curve eval {}", "order d = 5 (degree 4) needs at least 5 control points"},
+    {"degree_high", R"({"type": "bspline", "degree": 3, "points": [[0,0],[1,1],[2,0]]})",
+     "curve eval {}", "order d = 4 (degree 3) needs at least 4 control points"},
+    {"order_fraction", R"({"type": "bspline", "order": 2.5, "points": [[0,0],[1,1],[2,0]]})",
+     "curve eval {}", "order = 2.5 is not a whole number"},
+    {"multiplicity",
+     R"({"type": "bspline", "order": 2, "points": [[0,0],[1,1],[2,0],[3,3]], "knots": [0,0,1,1,1,2]})",
      "curve eval {}", "knots[4] = 1 is repeated 3 times"},
-    {"weight_zero", R"({"type": "bezier", "points": [[0,0],[1,1]], "weights": [1, 0]})", "plot {} -o OUT.png",
-     "weights[1] = 0 is not a finite positive number"},
-    {"weight_count", R"({"type": "bspline", "points": [[0,0],[1,1],[2,2]], "weights": [1, 2]})", "curve eval {}",
-     "weights: 2 weights for 3 control points"},
+    {"weight_zero", R"({"type": "bezier", "points": [[0,0],[1,1]], "weights": [1, 0]})",
+     "plot {} -o OUT.png", "weights[1] = 0 is not a finite positive number"},
+    {"weight_count", R"({"type": "bspline", "points": [[0,0],[1,1],[2,2]], "weights": [1, 2]})",
+     "curve eval {}", "weights: 2 weights for 3 control points"},
     {"overflow", R"({"type": "bezier", "points": [[0,0],[1e999,1]]})", "curve eval {}", ""},
     {"not_number", R"({"type": "bezier", "points": [[0,0],["nan",1]]})", "curve eval {}",
      "points[1][0] is a string; expected a number"},
     {"dimension", R"({"type": "bezier", "points": [[0,0],[1,1,1]]})", "curve eval {}",
      "points[1] has 3 coordinates but points[0] has 2"},
     {"no_type", R"({"points": [[0,0],[1,1]]})", "curve eval {}", "type is missing"},
-    {"bad_type", R"({"type": "nurbs", "points": [[0,0],[1,1]]})", "curve eval {}", "type is \"nurbs\""},
-    {"unknown_field", R"({"type": "bezier", "points": [[0,0],[1,1]], "knot": "open"})", "curve eval {}",
-     "unknown field \"knot\""},
-    {"bad_kind", R"({"type": "bspline", "points": [[0,0],[1,1]], "knots": "clamped"})", "curve eval {}",
-     "knots = \"clamped\" is not a knot kind"},
-    {"list_entry", R"([{"type": "bezier", "points": [[0,0],[1,1]]}, {"type": "bezier", "points": []}])",
+    {"bad_type", R"({"type": "nurbs", "points": [[0,0],[1,1]]})", "curve eval {}",
+     "type is \"nurbs\""},
+    {"unknown_field", R"({"type": "bezier", "points": [[0,0],[1,1]], "knot": "open"})",
+     "curve eval {}", "unknown field \"knot\""},
+    {"bad_kind", R"({"type": "bspline", "points": [[0,0],[1,1]], "knots": "clamped"})",
+     "curve eval {}", "knots = \"clamped\" is not a knot kind"},
+    {"list_entry",
+     R"([{"type": "bezier", "points": [[0,0],[1,1]]}, {"type": "bezier", "points": []}])",
      "curve eval {}", "curves[1]: points is empty"},
     {"outside_domain", R"({"type": "bezier", "points": [[0,0],[1,1]]})", "curve eval {} --at 1.5",
      "u = 1.5 lies outside the domain [0, 1]"},
-    {"nan_parameter", R"({"type": "bezier", "points": [[0,0],[1,1]]})", "curve eval {} --at nan", ""},
-    {"repeated_points", R"({"type": "interpolating", "points": [[0,0],[1,1],[1,1]]})", "curve eval {}",
-     "points[2] equals points[1]"},
+    {"nan_parameter", R"({"type": "bezier", "points": [[0,0],[1,1]]})", "curve eval {} --at nan",
+     ""},
+    {"repeated_points", R"({"type": "interpolating", "points": [[0,0],[1,1],[1,1]]})",
+     "curve eval {}", "points[2] equals points[1]"},
     {"bad_extension", R"({"type": "bezier", "points": [[0,0],[1,1]]})", "plot {} -o OUT.pdf",
      "the output must end in .svg or .png"},
-    {"unwritable", R"({"type": "bezier", "points": [[0,0],[1,1]]})", "plot {} -o /nonexistent/dir/out.svg",
-     "cannot write the output"},
+    {"unwritable", R"({"type": "bezier", "points": [[0,0],[1,1]]})",
+     "plot {} -o /nonexistent/dir/out.svg", "cannot write the output"},
     {"missing_file", nullptr, "curve eval /nonexistent/curve.json", "cannot read the curve file"},
-    {"bad_option", R"({"type": "bezier", "points": [[0,0],[1,1]]})", "curve eval {} --samples 0", ""},
+    {"bad_option", R"({"type": "bezier", "points": [[0,0],[1,1]]})", "curve eval {} --samples 0",
+     ""},
 };
 
 class BadInputTest : public ::testing::TestWithParam<BadInput> {};
@@ -173,12 +186,14 @@ TEST_P(BadInputTest, ExitsWithStatusTwoAndWritesNothing) {
   EXPECT_NE(r.err.find(bad.message), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   if (bad.file && std::string(bad.message).size() > 0 && std::string(bad.command).find("{}") == 0) {
-    EXPECT_NE(r.err.find(file.string()), std::string::npos) << "the message names the file: " << r.err;
+    EXPECT_NE(r.err.find(file.string()), std::string::npos)
+        << "the message names the file: " << r.err;
   }
   for (const char* ext : {".svg", ".png", ".pdf"}) EXPECT_FALSE(fs::exists(out.string() + ext));
   // No temporary file left beside the output either.
   for (const auto& entry : fs::directory_iterator(scratch())) {
-    EXPECT_EQ(entry.path().filename().string().find("." + out.filename().string()), std::string::npos);
+    EXPECT_EQ(entry.path().filename().string().find("." + out.filename().string()),
+              std::string::npos);
   }
 }
 
@@ -188,7 +203,8 @@ INSTANTIATE_TEST_SUITE_P(Cli, BadInputTest, ::testing::ValuesIn(kBadInputs),
 TEST(Plot, AFailedRunKeepsTheOlderOutput) {
   const fs::path out = scratch() / "keep.svg";
   std::ofstream(out) << "older";
-  const auto f = write("bad_keep.json", R"({"type": "bezier", "points": [[0,0],[1,1]], "weights": [1, -1]})");
+  const auto f =
+      write("bad_keep.json", R"({"type": "bezier", "points": [[0,0],[1,1]], "weights": [1, -1]})");
   EXPECT_EQ(run("plot " + f.string() + " -o " + out.string()).status, 2);
   std::ifstream in(out);
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "older");

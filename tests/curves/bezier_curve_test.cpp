@@ -88,7 +88,8 @@ TEST(BezierCurve, HodographIsTheDerivative) {
     for (double u : {0.0, 0.3, 0.77, 1.0}) {
       EXPECT_LT(distance<2>(hodograph.evaluate(u), curve.derivatives(u, 1)[1]), 1e-11);
       if (degree >= 2) {
-        EXPECT_LT(distance<2>(hodograph.hodograph().evaluate(u), curve.derivatives(u, 2)[2]), 1e-10);
+        EXPECT_LT(distance<2>(hodograph.hodograph().evaluate(u), curve.derivatives(u, 2)[2]),
+                  1e-10);
       }
     }
   }

@@ -49,7 +49,8 @@ TEST(BSplineCurve, OpenCurvesInterpolateTheirEndPoints) {
   std::mt19937_64 rng(22);
   for (int trial = 0; trial < 60; ++trial) {
     const int order = 2 + trial % 6;
-    const auto curve = test::random_bspline<2>(rng, order + trial % 5, order, trial % 2, trial % 3 == 0);
+    const auto curve =
+        test::random_bspline<2>(rng, order + trial % 5, order, trial % 2, trial % 3 == 0);
     const auto [a, b] = curve.domain();
     EXPECT_LT(distance<2>(curve.evaluate(a), curve.points().front()), 1e-12);
     EXPECT_LT(distance<2>(curve.evaluate(b), curve.points().back()), 1e-12);
@@ -94,8 +95,8 @@ TEST(BSplineCurve, KnotInsertionLeavesTheCurveUnchanged) {
   for (int trial = 0; trial < 200; ++trial) {
     SCOPED_TRACE(trial);
     const int order = 2 + trial % 6;
-    const auto curve = test::random_bspline<2>(rng, order + 1 + trial % 6, order, trial % 2 == 0,
-                                               trial % 3 != 0);
+    const auto curve =
+        test::random_bspline<2>(rng, order + 1 + trial % 6, order, trial % 2 == 0, trial % 3 != 0);
     const auto [a, b] = curve.domain();
     std::uniform_real_distribution<double> uniform(a, b);
     const double at = trial % 5 == 0 ? curve.knots()[order] : uniform(rng);
@@ -153,9 +154,10 @@ TEST(BSplineCurve, BezierPiecesReproduceTheCurve) {
 
 TEST(BSplineCurve, NurbsCircleIsExact) {
   const double s = std::sqrt(0.5);
-  const BSplineCurve2 circle({{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}, {1, 0}},
-                             KnotVector::nonuniform({0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4}, 9, 3),
-                             {1, s, 1, s, 1, s, 1, s, 1});
+  const BSplineCurve2 circle(
+      {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}, {1, 0}},
+      KnotVector::nonuniform({0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4}, 9, 3),
+      {1, s, 1, s, 1, s, 1, s, 1});
   for (int i = 0; i <= 400; ++i) EXPECT_NEAR(glm::length(circle.evaluate(i / 100.0)), 1.0, 1e-15);
 }
 

@@ -55,7 +55,8 @@ TEST(ClosestPoint, FindsTheGlobalMinimumOnRandomCurves) {
   for (int trial = 0; trial < 80; ++trial) {
     SCOPED_TRACE(trial);
     const int order = 2 + trial % 6;
-    const auto curve = test::random_bspline<2>(rng, order + trial % 6, order, trial % 3 == 0, trial % 2 == 0);
+    const auto curve =
+        test::random_bspline<2>(rng, order + trial % 6, order, trial % 3 == 0, trial % 2 == 0);
     const glm::dvec2 q = test::random_points<2>(rng, 1, 12.0)[0];
     const auto found = closest_point(curve, q);
     EXPECT_NEAR(found.distance, glm::length(found.point - q), 1e-12);
@@ -68,9 +69,10 @@ TEST(ClosestPoint, FindsTheGlobalMinimumOnRandomCurves) {
 
 TEST(ClosestPoint, CentreOfACircleIsAtTheRadiusAndAPointOutsideProjects) {
   const double s = std::sqrt(0.5);
-  const BSplineCurve2 circle({{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}, {1, 0}},
-                             KnotVector::nonuniform({0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4}, 9, 3),
-                             {1, s, 1, s, 1, s, 1, s, 1});
+  const BSplineCurve2 circle(
+      {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}, {1, 0}},
+      KnotVector::nonuniform({0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4}, 9, 3),
+      {1, s, 1, s, 1, s, 1, s, 1});
   EXPECT_NEAR(closest_point(circle, glm::dvec2(0, 0)).distance, 1.0, 1e-14);
   const auto outside = closest_point(circle, glm::dvec2(3, 4));
   EXPECT_NEAR(outside.distance, 4.0, 1e-12);
@@ -85,7 +87,8 @@ TEST(ClosestPoint, PrefersTheFarLobeWhenItIsNearer) {
   const glm::dvec2 q(0.3, 7.0);
   const auto found = closest_point(curve, q);
   double brute = INFINITY;
-  for (int i = 0; i <= 100000; ++i) brute = std::min(brute, glm::length(curve.evaluate(i / 1e5) - q));
+  for (int i = 0; i <= 100000; ++i)
+    brute = std::min(brute, glm::length(curve.evaluate(i / 1e5) - q));
   EXPECT_NEAR(found.distance, brute, 1e-8);
   EXPECT_GT(found.u, 0.5);
 }

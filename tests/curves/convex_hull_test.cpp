@@ -25,7 +25,8 @@ TEST(ConvexHull, BezierCurvesStayInsideTheHullOfTheirControlPoints) {
     SCOPED_TRACE(trial);
     const int degree = 2 + trial % 8;
     const auto points = test::random_points<2>(rng, degree + 1);
-    BezierCurve2 curve(points, trial % 2 ? test::random_weights(rng, degree + 1) : std::vector<double>{});
+    BezierCurve2 curve(points,
+                       trial % 2 ? test::random_weights(rng, degree + 1) : std::vector<double>{});
     const auto hull = convex_hull(points);
     for (int s = 1; s < 50; ++s) {
       // Shrink toward the centroid by a hair so that rounding in evaluation

@@ -24,7 +24,8 @@ TEST(CoxDeBoor, PeriodicQuadraticMatchesTheWorkedExample) {
     const double u = i / 100.0;
     if (u == 4.0) continue;  // the end of the domain takes the left limit; below
     const auto levels = cox_de_boor(knots, u);
-    for (int k = 0; k < 4; ++k) EXPECT_NEAR(levels[2][k], b0(u - k), 1e-14) << "u=" << u << " k=" << k;
+    for (int k = 0; k < 4; ++k)
+      EXPECT_NEAR(levels[2][k], b0(u - k), 1e-14) << "u=" << u << " k=" << k;
   }
   // At the domain end u = 4: the limit from the left.
   const auto end = cox_de_boor(knots, 4.0);
@@ -114,7 +115,8 @@ TEST(CoxDeBoor, DerivativesMatchFiniteDifferences) {
     for (int i = 0; i < order; ++i) {
       EXPECT_NEAR(d[0][i], mid[i], 1e-14);
       EXPECT_NEAR(d[1][i], (hi[i] - lo[i]) / (2 * h), 1e-6 * std::max(1.0, std::abs(d[1][i])));
-      EXPECT_NEAR(d[2][i], (hi[i] - 2 * mid[i] + lo[i]) / (h * h), 1e-3 * std::max(1.0, std::abs(d[2][i])));
+      EXPECT_NEAR(d[2][i], (hi[i] - 2 * mid[i] + lo[i]) / (h * h),
+                  1e-3 * std::max(1.0, std::abs(d[2][i])));
     }
   }
 }

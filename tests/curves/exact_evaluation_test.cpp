@@ -14,7 +14,9 @@
 namespace sightline::curves {
 namespace {
 
-mpq_class exact(double v) { return mpq_class(v); }
+mpq_class exact(double v) {
+  return mpq_class(v);
+}
 
 mpq_class exact_binomial(int n, int k) {
   mpz_class result;
@@ -101,10 +103,12 @@ TEST(ExactEvaluation, DeCasteljauAgreesWithExactArithmeticUpToDegreeTwenty) {
                          rational ? test::random_weights(rng, degree + 1) : std::vector<double>{});
       for (int s = 0; s < 4; ++s) {
         const double u = uniform(rng);
-        const double error = relative_error(curve.evaluate(u), exact_bezier(curve, u), curve.points());
+        const double error =
+            relative_error(curve.evaluate(u), exact_bezier(curve, u), curve.points());
         worst = std::max(worst, error);
         EXPECT_LT(error, 1e-12) << "degree " << degree << " u=" << u;
-        const double d0 = relative_error(curve.derivatives(u, 2)[0], exact_bezier(curve, u), curve.points());
+        const double d0 =
+            relative_error(curve.derivatives(u, 2)[0], exact_bezier(curve, u), curve.points());
         EXPECT_LT(d0, 1e-12);
       }
     }
@@ -124,10 +128,12 @@ TEST(ExactEvaluation, DeBoorAgreesWithExactArithmeticUpToDegreeTwenty) {
       std::uniform_real_distribution<double> uniform(a, b);
       for (int s = 0; s < 4; ++s) {
         const double u = s == 0 ? b : uniform(rng);
-        const double error = relative_error(curve.evaluate(u), exact_bspline(curve, u), curve.points());
+        const double error =
+            relative_error(curve.evaluate(u), exact_bspline(curve, u), curve.points());
         worst = std::max(worst, error);
         EXPECT_LT(error, 1e-12) << "order " << order << " u=" << u;
-        const double d0 = relative_error(curve.derivatives(u, 1)[0], exact_bspline(curve, u), curve.points());
+        const double d0 =
+            relative_error(curve.derivatives(u, 1)[0], exact_bspline(curve, u), curve.points());
         EXPECT_LT(d0, 1e-12);
       }
     }

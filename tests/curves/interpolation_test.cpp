@@ -34,14 +34,16 @@ TEST(CatmullRom, TangentsAreCentralDifferencesAndC1) {
 
 TEST(CubicInterpolation, PassesThroughEveryPointAtItsParameter) {
   std::mt19937_64 rng(42);
-  for (auto kind : {Parametrization::chord_length, Parametrization::uniform, Parametrization::centripetal}) {
+  for (auto kind :
+       {Parametrization::chord_length, Parametrization::uniform, Parametrization::centripetal}) {
     for (int count = 2; count <= 40; count += 3) {
       SCOPED_TRACE(count);
       const auto points = test::random_points<3>(rng, count);
       std::vector<double> t;
       const auto curve = interpolate_cubic<3>(points, kind, &t);
       ASSERT_EQ(t.size(), points.size());
-      for (int i = 0; i < count; ++i) EXPECT_LT(glm::length(curve.evaluate(t[i]) - points[i]), 1e-10);
+      for (int i = 0; i < count; ++i)
+        EXPECT_LT(glm::length(curve.evaluate(t[i]) - points[i]), 1e-10);
     }
   }
 }

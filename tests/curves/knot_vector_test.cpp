@@ -10,7 +10,9 @@
 namespace sightline::curves {
 namespace {
 
-std::vector<double> values(const KnotVector& k) { return {k.knots().begin(), k.knots().end()}; }
+std::vector<double> values(const KnotVector& k) {
+  return {k.knots().begin(), k.knots().end()};
+}
 
 std::string message_of(const std::function<void()>& f) {
   try {
@@ -68,24 +70,36 @@ TEST(KnotVector, FindSpanSkipsEmptySpansAtRepeatedKnots) {
 }
 
 TEST(KnotVector, ValidationNamesTheRuleBroken) {
-  EXPECT_EQ(message_of([] { KnotVector::nonuniform({0, 0, 0, 1, 0.5, 2, 2, 2}, 5, 3); }),
+  EXPECT_EQ(message_of([] {
+              KnotVector::nonuniform({0, 0, 0, 1, 0.5, 2, 2, 2}, 5, 3);
+            }),
             "knots[4] = 0.5 is less than knots[3] = 1; knots must be non-decreasing");
-  EXPECT_EQ(message_of([] { KnotVector::nonuniform({0, 0, 0, 1, 2, 2}, 5, 3); }),
+  EXPECT_EQ(message_of([] {
+              KnotVector::nonuniform({0, 0, 0, 1, 2, 2}, 5, 3);
+            }),
             "knots: 6 knots given; 5 control points of order 3 (degree 2) need n+d+1 = 8");
   EXPECT_EQ(message_of([] { KnotVector::open(4, 5); }),
             "order: order d = 5 (degree 4) needs at least 5 control points, but 4 are given; the "
             "order must satisfy 2 <= d <= n+1");
   EXPECT_EQ(message_of([] { KnotVector::periodic(4, 1); }),
             "order: order d = 1 (degree 0) is below 2; the order must satisfy 2 <= d <= n+1");
-  EXPECT_EQ(message_of([] { KnotVector::nonuniform({0, 0, 0, 1, 1, 1, 1, 2, 2, 2}, 7, 3); }),
+  EXPECT_EQ(message_of([] {
+              KnotVector::nonuniform({0, 0, 0, 1, 1, 1, 1, 2, 2, 2}, 7, 3);
+            }),
             "knots[6] = 1 is repeated 4 times; a knot's multiplicity must not exceed the order "
             "d = 3");
-  EXPECT_EQ(message_of([] { KnotVector::nonuniform({0, 1, 1, 1, 2}, 2, 3); }),
+  EXPECT_EQ(message_of([] {
+              KnotVector::nonuniform({0, 1, 1, 1, 2}, 2, 3);
+            }),
             "order: order d = 3 (degree 2) needs at least 3 control points, but 2 are given; the "
             "order must satisfy 2 <= d <= n+1");
-  EXPECT_EQ(message_of([] { KnotVector::nonuniform({0, 1, 1, 2}, 2, 2); }),
+  EXPECT_EQ(message_of([] {
+              KnotVector::nonuniform({0, 1, 1, 2}, 2, 2);
+            }),
             "knots: the domain [u_1, u_2] = [1, 1] is empty; it must have positive length");
-  EXPECT_EQ(message_of([] { KnotVector::nonuniform({0, 0, NAN, 1}, 2, 2); }),
+  EXPECT_EQ(message_of([] {
+              KnotVector::nonuniform({0, 0, NAN, 1}, 2, 2);
+            }),
             "knots[2] = nan is not finite");
 }
 

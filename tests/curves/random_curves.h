@@ -57,8 +57,9 @@ curves::BSplineCurve<N> random_bspline(std::mt19937_64& rng, int count, int orde
                                        bool nonuniform) {
   auto points = random_points<N>(rng, count);
   auto weights = rational ? random_weights(rng, count) : std::vector<double>{};
-  auto knots = nonuniform ? curves::KnotVector::nonuniform(random_knots(rng, count, order), count, order)
-                          : curves::KnotVector::open(count, order);
+  auto knots = nonuniform
+                   ? curves::KnotVector::nonuniform(random_knots(rng, count, order), count, order)
+                   : curves::KnotVector::open(count, order);
   return curves::BSplineCurve<N>(points, knots, weights);
 }
 

@@ -13,7 +13,8 @@ template <glm::length_t N>
 double distance_to_segment(const glm::vec<N, double>& p, const glm::vec<N, double>& a,
                            const glm::vec<N, double>& b) {
   const auto ab = b - a;
-  const double t = glm::dot(ab, ab) > 0 ? std::clamp(glm::dot(p - a, ab) / glm::dot(ab, ab), 0.0, 1.0) : 0.0;
+  const double t =
+      glm::dot(ab, ab) > 0 ? std::clamp(glm::dot(p - a, ab) / glm::dot(ab, ab), 0.0, 1.0) : 0.0;
   return glm::length(p - (a + t * ab));
 }
 
@@ -32,7 +33,8 @@ TEST(Sampling, AdaptiveChordsStayWithinTheToleranceEverywhere) {
   for (int trial = 0; trial < 60; ++trial) {
     SCOPED_TRACE(trial);
     const int order = 2 + trial % 6;
-    const auto curve = test::random_bspline<3>(rng, order + trial % 7, order, trial % 2 == 0, trial % 3 != 0);
+    const auto curve =
+        test::random_bspline<3>(rng, order + trial % 7, order, trial % 2 == 0, trial % 3 != 0);
     const double tolerance = trial % 2 ? 1e-2 : 1e-3;
     const auto samples = sample_adaptive(curve, tolerance);
     ASSERT_GE(samples.size(), 2u);
@@ -45,7 +47,8 @@ TEST(Sampling, AdaptiveChordsStayWithinTheToleranceEverywhere) {
     for (std::size_t i = 1; i < samples.size(); ++i) {
       for (int s = 1; s < 16; ++s) {
         const double u = samples[i - 1].u + (samples[i].u - samples[i - 1].u) * s / 16.0;
-        worst = std::max(worst, distance_to_segment<3>(curve.evaluate(u), samples[i - 1].point, samples[i].point));
+        worst = std::max(worst, distance_to_segment<3>(curve.evaluate(u), samples[i - 1].point,
+                                                       samples[i].point));
       }
       EXPECT_LT(glm::length(samples[i].point - curve.evaluate(samples[i].u)), 1e-9);
     }

@@ -32,7 +32,8 @@ TEST(SvgWriter, WritesEachItemInImageCoordinates) {
   EXPECT_NE(svg.find("viewBox=\"0 0 200 100\""), std::string::npos);
   EXPECT_EQ(count(svg, "<polyline points=\"0,0 10.5,20.25\""), 1);
   EXPECT_EQ(count(svg, "<polygon points=\"0,0 10.5,20.25\""), 1);
-  EXPECT_NE(svg.find("stroke=\"#ff0000\" stroke-width=\"2\" stroke-dasharray=\"4 2\""), std::string::npos);
+  EXPECT_NE(svg.find("stroke=\"#ff0000\" stroke-width=\"2\" stroke-dasharray=\"4 2\""),
+            std::string::npos);
   EXPECT_NE(svg.find("<circle cx=\"5\" cy=\"6\" r=\"2.5\" fill=\"#000000\""), std::string::npos);
   EXPECT_NE(svg.find(">B&lt;&amp;&gt;<tspan"), std::string::npos);
   EXPECT_NE(svg.find(">0,3</tspan>"), std::string::npos);
