@@ -84,6 +84,15 @@ std::string evaluate_entry(const CurveEntry& entry, const EvalOptions& options) 
     std::visit(
         [&](const auto& c) {
           const auto values = c.derivatives(u, options.derivatives);
+          for (const auto& v : values) {
+            for (int d = 0; d < entry.dimension; ++d) {
+              if (!std::isfinite(v[d])) {
+                throw InputError("u = " + curves::format_number(u) +
+                                 ": the curve's value is not finite; its coordinates, knots or "
+                                 "weights overflow double precision");
+              }
+            }
+          }
           out += "{\"u\": " + number(u) + ", \"point\": " + vector_text(values[0], entry.dimension);
           if (options.derivatives > 0) {
             out += ", \"derivatives\": [";
@@ -122,7 +131,7 @@ void register_curve(CLI::App& app) {
   auto* at = eval->add_option("--at", options->at, "Parameters u1,u2,... (within the domain)")
                  ->delimiter(',');
   eval->add_option("--samples", options->samples, "N parameters evenly spaced over the domain")
-      ->check(CLI::Range(1, 10000000))
+      ->check(CLI::Range(1, 1000000))
       ->excludes(at);
   eval->add_option("--derivatives", options->derivatives, "Also print derivatives 1..K")
       ->check(CLI::Range(0, 64));

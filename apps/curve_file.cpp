@@ -19,6 +19,10 @@ using nlohmann::json;
 
 namespace {
 
+// The highest degree sightline evaluates from a file: de Casteljau and de Boor
+// cost O(degree^2) a point, and C(n, k) stays finite in doubles to n = 1029.
+constexpr int kMaxDegree = 1000;
+
 std::string kind_of(const json& value) {
   if (value.is_null()) return "null";
   if (value.is_boolean()) return "a boolean";
@@ -118,6 +122,12 @@ AnyCurve build(const json& curve, const std::string& type, std::vector<glm::dvec
       throw InputError("points: " + std::to_string(points.size()) +
                        " control points given; a Bezier curve needs at least 2");
     }
+    if (points.size() > kMaxDegree + 1) {
+      throw InputError("points: " + std::to_string(points.size()) +
+                       " control points make a Bezier curve of degree " +
+                       std::to_string(points.size() - 1) + "; sightline evaluates degrees up to " +
+                       std::to_string(kMaxDegree) + " (use a B-spline for long polygons)");
+    }
     return curves::BezierCurve<N>(points, weights);
   }
   if (type == "bspline") {
@@ -127,6 +137,11 @@ AnyCurve build(const json& curve, const std::string& type, std::vector<glm::dvec
                        " control points given; a B-spline needs at least 2");
     }
     const int order = order_of(curve, std::min(4, count));
+    if (order > kMaxDegree + 1) {
+      throw InputError("order: order d = " + std::to_string(order) + " (degree " +
+                       std::to_string(order - 1) + ") exceeds the highest degree sightline " +
+                       "evaluates, " + std::to_string(kMaxDegree));
+    }
     const json knots = curve.contains("knots") ? curve["knots"] : json("open");
     {
       if (knots.is_string()) {

@@ -118,43 +118,62 @@ auto BSplineCurve<N>::evaluate(double u) const -> Point {
 template <glm::length_t N>
 void BSplineCurve<N>::evaluate(std::span<const double> us, std::span<Point> out) const {
   assert(us.size() == out.size());
-  int span = knots_.find_span(us.empty() ? 0.0 : us[0]);
   for (std::size_t i = 0; i < us.size(); ++i) {
-    span = knots_.find_span(us[i], span);
-    out[i] = evaluate_in_span<N>(points_, weights_, knots_.knots(), span, degree(), us[i]);
+    out[i] = evaluate_in_span<N>(points_, weights_, knots_.knots(), knots_.find_span(us[i]),
+                                 degree(), us[i]);
   }
 }
 
 template <glm::length_t N>
-auto BSplineCurve<N>::derivatives(double u, int k) const -> std::vector<Point> {
-  assert(k >= 0);
+void BSplineCurve<N>::derivatives(double u, std::span<Point> out) const {
+  assert(!out.empty());
+  const int k = static_cast<int>(out.size()) - 1;
   const int p = degree();
   const int w = p + 1;
   const int span = knots_.find_span(u);
   constexpr int kStack = 128;
-  double stack[kStack];
-  std::vector<double> heap;
-  std::span<double> basis(stack, (k + 1) * w);
+  double basis_stack[kStack];
+  std::vector<double> basis_heap;
+  std::span<double> basis(basis_stack, (k + 1) * w);
   if ((k + 1) * w > kStack) {
-    heap.resize((k + 1) * w);
-    basis = heap;
+    basis_heap.resize((k + 1) * w);
+    basis = basis_heap;
   }
   nonzero_basis_derivatives(knots_, span, u, k, basis);
   if (!is_rational()) {
-    std::vector<Point> result(k + 1, Point(0.0));
-    for (int r = 0; r <= std::min(k, p); ++r) {
-      for (int i = 0; i <= p; ++i) result[r] += basis[r * w + i] * points_[span - p + i];
+    for (int r = 0; r <= k; ++r) {
+      Point sum(0.0);
+      if (r <= p) {
+        for (int i = 0; i <= p; ++i) sum += basis[r * w + i] * points_[span - p + i];
+      }
+      out[r] = sum;
     }
-    return result;
+    return;
   }
-  std::vector<Homogeneous> h(k + 1, Homogeneous(0.0));
+  constexpr int kDerivatives = 8;
+  Homogeneous h_stack[kDerivatives];
+  std::vector<Homogeneous> h_heap;
+  std::span<Homogeneous> h(h_stack, k + 1);
+  if (k + 1 > kDerivatives) {
+    h_heap.resize(k + 1);
+    h = h_heap;
+  }
   for (int r = 0; r <= k; ++r) {
+    h[r] = Homogeneous(0.0);
     for (int i = 0; i <= p; ++i) {
       const int index = span - p + i;
       h[r] += basis[r * w + i] * to_homogeneous<N>(points_[index], weights_[index]);
     }
   }
-  return rational_derivatives<N>(h);
+  rational_derivatives<N>(h, out);
+}
+
+template <glm::length_t N>
+auto BSplineCurve<N>::derivatives(double u, int k) const -> std::vector<Point> {
+  assert(k >= 0);
+  std::vector<Point> result(k + 1);
+  derivatives(u, result);
+  return result;
 }
 
 template <glm::length_t N>

@@ -48,15 +48,17 @@ class BSplineCurve {
   // in the domain.
   Point evaluate(double u) const;
 
-  // C(u) for every u in `us` into `out` (same size). Consecutive parameters
-  // that fall in the same or the next span skip the span search, so a sweep
-  // over sorted parameters costs O(d^2) per point, whatever n is.
+  // C(u) for every u in `us` into `out` (same size), in O(d^2) per point
+  // whatever n is (the knot vector finds spans in O(1) for evenly spread knots).
   void evaluate(std::span<const double> us, std::span<Point> out) const;
 
   // C(u), C'(u), ..., C^(k)(u) from the derivatives of the blending functions
   // (and the quotient rule when rational). At a knot the derivatives are those
   // of the span to the right (of the last span at the end of the domain).
   std::vector<Point> derivatives(double u, int k) const;
+  // The same into out[0..k] (out.size() == k+1), without allocating for
+  // degree < 16 and k < 8.
+  void derivatives(double u, std::span<Point> out) const;
 
   // The same curve with the knot u inserted `times` times (Boehm 1980). Throws
   // InputError if u lies outside the domain or the knot's multiplicity would

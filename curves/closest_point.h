@@ -21,7 +21,8 @@ struct ClosestPoint {
 // found by subdivision with convex-hull pruning and Newton (bernstein_roots);
 // they and the ends are the candidates. Pieces whose control points' bounding
 // box lies farther than the best candidate so far are skipped. Ties go to the
-// smallest u.
+// smallest u. For degrees up to 300 (the rational polynomial has degree 3n-1,
+// and its Bernstein products need C(3n-1, k) finite in doubles).
 template <glm::length_t N>
 ClosestPoint<N> closest_point(const BezierCurve<N>& curve, const glm::vec<N, double>& q);
 template <glm::length_t N>

@@ -34,10 +34,9 @@ glm::vec<N - 1, double> from_homogeneous(const glm::vec<N, double>& h) {
 // C^(k) = (A^(k) - sum_{i=1}^{k} C(k,i) w^(i) C^(k-i)) / w (Piegl and Tiller,
 // The NURBS Book, eq. 4.8).
 template <glm::length_t N>
-std::vector<glm::vec<N, double>> rational_derivatives(
-    std::span<const glm::vec<N + 1, double>> homogeneous) {
-  assert(!homogeneous.empty());
-  std::vector<glm::vec<N, double>> result(homogeneous.size());
+void rational_derivatives(std::span<const glm::vec<N + 1, double>> homogeneous,
+                          std::span<glm::vec<N, double>> result) {
+  assert(!homogeneous.empty() && result.size() == homogeneous.size());
   const double w = homogeneous[0][N];
   for (std::size_t k = 0; k < homogeneous.size(); ++k) {
     glm::vec<N, double> value(0.0);
@@ -48,6 +47,13 @@ std::vector<glm::vec<N, double>> rational_derivatives(
     }
     result[k] = value / w;
   }
+}
+
+template <glm::length_t N>
+std::vector<glm::vec<N, double>> rational_derivatives(
+    std::span<const glm::vec<N + 1, double>> homogeneous) {
+  std::vector<glm::vec<N, double>> result(homogeneous.size());
+  rational_derivatives<N>(homogeneous, result);
   return result;
 }
 

@@ -30,6 +30,20 @@ KnotVector::KnotVector(std::vector<double> knots, int order, KnotKind kind)
   while (first_span_ < n && knots_[first_span_] == knots_[first_span_ + 1]) ++first_span_;
   last_span_ = n;
   while (last_span_ > order_ - 1 && knots_[last_span_] == knots_[last_span_ + 1]) --last_span_;
+  const double a = knots_[first_span_];
+  const double b = knots_[last_span_ + 1];
+  const int cells = last_span_ - first_span_ + 1;
+  cell_scale_ = cells / (b - a);
+  cells_.resize(cells);
+  for (int c = 0; c < cells; ++c) cells_[c] = search(a + c / cell_scale_);
+}
+
+int KnotVector::search(double u) const {
+  // The last j in [first_span_, last_span_] with u_j <= u.
+  const auto begin = knots_.begin() + first_span_;
+  const auto end = knots_.begin() + last_span_ + 1;
+  const int j = static_cast<int>(std::upper_bound(begin, end, u) - knots_.begin()) - 1;
+  return std::clamp(j, first_span_, last_span_);
 }
 
 KnotVector KnotVector::periodic(int control_count, int order) {
@@ -91,19 +105,16 @@ KnotVector KnotVector::nonuniform(std::vector<double> knots, int control_count, 
 int KnotVector::find_span(double u) const {
   if (!(u > knots_[first_span_])) return first_span_;  // also NaN
   if (u >= knots_[last_span_ + 1]) return last_span_;
-  // The last j in [first_span_, last_span_] with u_j <= u.
-  const auto begin = knots_.begin() + first_span_;
-  const auto end = knots_.begin() + last_span_ + 1;
-  return static_cast<int>(std::upper_bound(begin, end, u) - knots_.begin()) - 1;
-}
-
-int KnotVector::find_span(double u, int hint) const {
-  if (hint >= first_span_ && hint <= last_span_ && knots_[hint] <= u) {
-    for (int j = hint; j < hint + 4 && j <= last_span_; ++j) {
-      if (u < knots_[j + 1]) return j;
-    }
+  // The span where u's cell starts, then a few steps right; a binary search
+  // when rounding put the cell past u or the knots crowd into the cell.
+  const double x = (u - knots_[first_span_]) * cell_scale_;
+  const int last_cell = static_cast<int>(cells_.size()) - 1;
+  int j = cells_[x < last_cell ? static_cast<int>(x) : last_cell];  // also inf, nan
+  if (knots_[j] > u) return search(u);
+  for (int step = 0; step < 8; ++step, ++j) {
+    if (u < knots_[j + 1]) return j;
   }
-  return find_span(u);
+  return search(u);
 }
 
 int KnotVector::multiplicity(double u) const {

@@ -39,22 +39,24 @@ class KnotVector {
 
   // The span index j, d-1 <= j <= n, with u_j <= u < u_{j+1} (right-continuous);
   // at and beyond the end of the domain the last non-empty span (the limit
-  // from the left), before its start the first one. O(log n).
+  // from the left), before its start the first one. O(1) for knots spread
+  // evenly over the domain (a table of one cell per span), O(log n) at worst.
   int find_span(double u) const;
-  // As find_span, but first tries `hint` and its successors, so that a sweep over
-  // sorted parameters costs O(1) per parameter.
-  int find_span(double u, int hint) const;
 
   // How many knots equal u exactly.
   int multiplicity(double u) const;
 
  private:
   KnotVector(std::vector<double> knots, int order, KnotKind kind);
+  int search(double u) const;  // binary search within the domain's spans
   std::vector<double> knots_;
   int order_;
   KnotKind kind_;
   int first_span_;  // the first non-empty span >= d-1
   int last_span_;   // the last non-empty span <= n
+  // cell c of the domain, [a + c w, a + (c+1) w), starts in span cells_[c].
+  std::vector<int> cells_;
+  double cell_scale_;  // 1 / w
 };
 
 // Throws InputError unless 2 <= order <= control_count.

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 
 namespace sightline::curves {
 
@@ -23,11 +24,25 @@ double distance_to_segment(const glm::vec<N, double>& p, const glm::vec<N, doubl
 
 constexpr int kMaxDepth = 40;
 
-// Step 2, for the piece over [start, end] of the curve's parameter.
+// The tolerance actually met: never below 1e-10 of the piece's largest
+// coordinate (about 10^6 ulp), so that a tolerance near rounding cannot split
+// a piece into millions; no drawing resolves a finer one.
+template <glm::length_t N>
+double reachable(const BezierCurve<N>& piece, double tolerance) {
+  double scale = 0.0;
+  for (const auto& p : piece.points()) {
+    for (glm::length_t c = 0; c < N; ++c) scale = std::max(scale, std::abs(p[c]));
+  }
+  return std::max(tolerance, 1e-10 * scale);
+}
+
+// Step 2, for the piece over [start, end] of the curve's parameter. A bound
+// that is not finite (coordinates that overflow) ends the subdivision.
 template <glm::length_t N>
 void flatten(const BezierCurve<N>& piece, double start, double end, double tolerance, int depth,
              std::vector<CurveSample<N>>& out) {
-  if (depth < kMaxDepth && chord_deviation_bound(piece) > tolerance) {
+  const double bound = chord_deviation_bound(piece);
+  if (depth < kMaxDepth && std::isfinite(bound) && bound > reachable(piece, tolerance)) {
     const auto [left, right] = piece.subdivide(0.5);
     const double middle = 0.5 * (start + end);
     flatten(left, start, middle, tolerance, depth + 1, out);

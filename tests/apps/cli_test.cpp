@@ -162,6 +162,11 @@ const BadInput kBadInputs[] = {
     {"unwritable", R"({"type": "bezier", "points": [[0,0],[1,1]]})",
      "plot {} -o /nonexistent/dir/out.svg", "cannot write the output"},
     {"missing_file", nullptr, "curve eval /nonexistent/curve.json", "cannot read the curve file"},
+    {"overflowing_value",
+     R"({"type": "bezier", "points": [[0,0],[1.7e308,1],[1.7e308,0]], "weights": [1, 1e300, 1]})",
+     "curve eval {} --at 0.5", "the curve's value is not finite"},
+    {"huge_order", R"({"type": "bspline", "order": 100000, "points": [[0,0],[1,1]]})",
+     "curve eval {}", "order"},
     {"bad_option", R"({"type": "bezier", "points": [[0,0],[1,1]]})", "curve eval {} --samples 0",
      ""},
 };

@@ -105,12 +105,16 @@ void BSplineDerivatives(benchmark::State& state) {
   const auto curve = curve_of<3, 4>(static_cast<int>(state.range(0)));
   const auto [a, b] = curve.domain();
   const auto us = parameters(a, b, kBatch, false);
+  glm::dvec3 out[3];
   for (auto _ : state) {
-    for (double u : us) benchmark::DoNotOptimize(curve.derivatives(u, 2));
+    for (double u : us) {
+      curve.derivatives(u, out);
+      benchmark::DoNotOptimize(out);
+    }
   }
   state.SetItemsProcessed(state.iterations() * kBatch);
 }
-BENCHMARK(BSplineDerivatives)->Arg(100);
+BENCHMARK(BSplineDerivatives)->Arg(100)->Arg(1000);
 
 // Baseline: the textbook sum over all n+1 Cox-de Boor blending functions.
 void BSplineCoxDeBoorSum(benchmark::State& state) {

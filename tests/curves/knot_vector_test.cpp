@@ -58,8 +58,8 @@ TEST(KnotVector, FindSpanIsRightContinuousWithTheLeftLimitAtTheEnd) {
   EXPECT_EQ(k.find_span(1.0), 3);
   EXPECT_EQ(k.find_span(2.999), 4);
   EXPECT_EQ(k.find_span(3.0), 4);
-  EXPECT_EQ(k.find_span(2.5, 2), 4);
-  EXPECT_EQ(k.find_span(0.2, 4), 2);
+  EXPECT_EQ(k.find_span(-1.0), 2);
+  EXPECT_EQ(k.find_span(7.0), 4);
 }
 
 TEST(KnotVector, FindSpanSkipsEmptySpansAtRepeatedKnots) {
@@ -101,6 +101,24 @@ TEST(KnotVector, ValidationNamesTheRuleBroken) {
               KnotVector::nonuniform({0, 0, NAN, 1}, 2, 2);
             }),
             "knots[2] = nan is not finite");
+}
+
+TEST(KnotVector, FindSpanAgreesWithALinearScanOnCrowdedKnots) {
+  // Knots crowded at one end defeat the lookup table's cells; the search must
+  // still find the span u_j <= u < u_{j+1}.
+  std::vector<double> knots{0, 0, 0};
+  for (int i = 1; i <= 40; ++i) knots.push_back(1.0 - std::pow(0.5, i));
+  knots.insert(knots.end(), 3, 1.0);
+  const int count = static_cast<int>(knots.size()) - 3;
+  const auto k = KnotVector::nonuniform(knots, count, 3);
+  for (int s = 0; s <= 10000; ++s) {
+    const double u = s / 10000.0;
+    int expected = 2;
+    for (int j = 2; j < count; ++j) {
+      if (knots[j] <= u && knots[j] < knots[j + 1]) expected = j;
+    }
+    EXPECT_EQ(k.find_span(u), expected) << "u=" << u;
+  }
 }
 
 TEST(KnotVector, MultiplicityEqualToTheOrderIsAllowedInside) {

@@ -68,3 +68,21 @@ TEST(Sampling, FinerToleranceGivesMoreSamples) {
 
 }  // namespace
 }  // namespace sightline::curves
+
+namespace sightline::curves {
+namespace {
+
+TEST(Sampling, ToleranceBelowRoundingStillTerminates) {
+  // 1e-12 at coordinates of 1e12 is below one ulp: the tolerance is raised to
+  // 1e-10 of the coordinates instead of splitting 2^40 times.
+  const BezierCurve2 curve({{0, 0}, {1e12, 3e12}, {3e12, -2e12}, {4e12, 1e12}});
+  const auto samples = sample_adaptive(curve, 1e-12);
+  EXPECT_GT(samples.size(), 100u);
+  EXPECT_LT(samples.size(), 1000000u);
+  // Coordinates that overflow end the subdivision too.
+  const BezierCurve2 huge({{0, 0}, {1.7e308, 1.7e308}, {-1.7e308, 1.7e308}, {0, 0}});
+  EXPECT_LT(sample_adaptive(huge, 1e-3).size(), 100000u);
+}
+
+}  // namespace
+}  // namespace sightline::curves
