@@ -118,9 +118,11 @@ auto BSplineCurve<N>::evaluate(double u) const -> Point {
 template <glm::length_t N>
 void BSplineCurve<N>::evaluate(std::span<const double> us, std::span<Point> out) const {
   assert(us.size() == out.size());
+  // Evaluate into a local first: a store into `out` could alias the knot
+  // vector's doubles, which would make the compiler reload them every point.
   for (std::size_t i = 0; i < us.size(); ++i) {
-    out[i] = evaluate_in_span<N>(points_, weights_, knots_.knots(), knots_.find_span(us[i]),
-                                 degree(), us[i]);
+    const Point p = evaluate(us[i]);
+    out[i] = p;
   }
 }
 
