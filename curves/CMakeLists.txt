@@ -10,7 +10,11 @@ add_library(sightline_curves STATIC
   catmull_rom.cpp
   cubic_interpolation.cpp
   sampling.cpp
-  closest_point.cpp)
+  closest_point.cpp
+  bezier_patch.cpp
+  bspline_surface.cpp
+  revolution.cpp
+  extrusion.cpp)
 add_library(sightline::curves ALIAS sightline_curves)
 target_include_directories(sightline_curves PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_curves PUBLIC glm::glm PRIVATE sightline_warnings)

@@ -77,6 +77,15 @@ class BSplineCurve {
   std::vector<double> weights_;
 };
 
+// The Bezier curve as a B-spline of order n+1 with knots {0^(n+1), 1^(n+1)}.
+template <glm::length_t N>
+BSplineCurve<N> to_bspline(const BezierCurve<N>& curve) {
+  const int count = curve.degree() + 1;
+  return BSplineCurve<N>({curve.points().begin(), curve.points().end()},
+                         KnotVector::open(count, count),
+                         {curve.weights().begin(), curve.weights().end()});
+}
+
 using BSplineCurve2 = BSplineCurve<2>;
 using BSplineCurve3 = BSplineCurve<3>;
 

@@ -1,5 +1,10 @@
 add_library(sightline_meshing STATIC
-  atomic_write.cpp)
+  atomic_write.cpp
+  teapot.cpp
+  bezier_patch_file.cpp
+  weld.cpp
+  tessellate_surface.cpp
+  mesh_stats.cpp)
 add_library(sightline::meshing ALIAS sightline_meshing)
 target_include_directories(sightline_meshing PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_meshing

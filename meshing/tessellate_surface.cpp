@@ -1,0 +1,302 @@
+// Tessellation of Bezier patches and B-spline surfaces into polyhedra.
+// Steps: 1. choose the cells of each patch (uniform, or from the second
+// difference bound of Filip, Magedson and Markot 1986, raised until neighbour
+// normals agree within the angle); 2. give patches that share a boundary the
+// same count along it (union-find over patch directions); 3. sample points and
+// surface normals on the grid and emit quads counter-clockwise about
+// S_u x S_v; 4. weld, drop degenerate faces, orient outward.
+#include "meshing/tessellate_surface.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <numeric>
+
+namespace sightline::meshing {
+
+namespace {
+
+constexpr int kMaxCells = 1024;
+
+struct Grid {
+  std::vector<double> us, vs;  // parameters of the grid lines
+};
+
+std::vector<double> uniform(double a, double b, int cells) {
+  std::vector<double> t(cells + 1);
+  for (int i = 0; i <= cells; ++i) t[i] = i == cells ? b : a + (b - a) * i / cells;
+  return t;
+}
+
+// Step 3 for one grid of a surface given by `eval` (point and normal).
+void emit(const Grid& grid,
+          const std::function<void(double, double, glm::dvec3&, glm::dvec3&)>& eval, int group,
+          bool triangles, FaceSoup& soup, int& samples) {
+  const int nu = static_cast<int>(grid.us.size()), nv = static_cast<int>(grid.vs.size());
+  const int base = static_cast<int>(soup.points.size());
+  for (int i = 0; i < nu; ++i) {
+    for (int j = 0; j < nv; ++j) {
+      glm::dvec3 p, n;
+      eval(grid.us[i], grid.vs[j], p, n);
+      soup.points.push_back(p);
+      soup.normals.push_back(n);
+      ++samples;
+    }
+  }
+  auto at = [&](int i, int j) { return base + i * nv + j; };
+  for (int i = 0; i + 1 < nu; ++i) {
+    for (int j = 0; j + 1 < nv; ++j) {
+      // (u_i, v_j) -> (u_i+1, v_j) -> (u_i+1, v_j+1) -> (u_i, v_j+1) turns
+      // counter-clockwise about S_u x S_v.
+      const int a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+      if (!triangles) {
+        soup.faces.push_back({a, b, c, d});
+        soup.groups.push_back(group);
+        continue;
+      }
+      const double ac = glm::length(soup.points[a] - soup.points[c]);
+      const double bd = glm::length(soup.points[b] - soup.points[d]);
+      if (ac <= bd) {
+        soup.faces.push_back({a, b, c});
+        soup.faces.push_back({a, c, d});
+      } else {
+        soup.faces.push_back({a, b, d});
+        soup.faces.push_back({b, c, d});
+      }
+      soup.groups.push_back(group);
+      soup.groups.push_back(group);
+    }
+  }
+}
+
+// The largest angle in degrees between normals of grid neighbours along u
+// (along_u) or along v.
+double max_normal_angle(const Grid& grid,
+                        const std::function<void(double, double, glm::dvec3&, glm::dvec3&)>& eval,
+                        bool along_u) {
+  std::vector<glm::dvec3> normals;
+  for (double u : grid.us) {
+    for (double v : grid.vs) {
+      glm::dvec3 p, n;
+      eval(u, v, p, n);
+      normals.push_back(n);
+    }
+  }
+  const int nv = static_cast<int>(grid.vs.size());
+  double worst = 0.0;
+  for (int i = 0; i < static_cast<int>(grid.us.size()); ++i) {
+    for (int j = 0; j < nv; ++j) {
+      const int i2 = along_u ? i + 1 : i, j2 = along_u ? j : j + 1;
+      if (i2 >= static_cast<int>(grid.us.size()) || j2 >= nv) continue;
+      const glm::dvec3 a = normals[i * nv + j], b = normals[i2 * nv + j2];
+      if (a == glm::dvec3(0.0) || b == glm::dvec3(0.0)) continue;
+      worst = std::max(worst, std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0)) * 180.0 / M_PI);
+    }
+  }
+  return worst;
+}
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); }
+  void join(int a, int b) { parent[find(a)] = find(b); }
+};
+
+// A boundary row of control points as a key independent of its direction.
+std::vector<std::array<long long, 3>> boundary_key(std::vector<glm::dvec3> row, double scale) {
+  std::vector<std::array<long long, 3>> key;
+  for (const auto& p : row) {
+    key.push_back({std::llround(p.x / scale), std::llround(p.y / scale), std::llround(p.z / scale)});
+  }
+  auto reversed = key;
+  std::reverse(reversed.begin(), reversed.end());
+  return std::min(key, reversed);
+}
+
+}  // namespace
+
+std::pair<int, int> cells_for_tolerance(const curves::BezierPatch& patch, double tolerance) {
+  const int m = patch.degree_u(), n = patch.degree_v();
+  double muu = 0.0, mvv = 0.0, muv = 0.0;
+  for (int i = 0; i <= m; ++i) {
+    for (int j = 0; j <= n; ++j) {
+      if (i + 2 <= m) {
+        muu = std::max(muu, glm::length(patch.point(i + 2, j) - 2.0 * patch.point(i + 1, j) +
+                                        patch.point(i, j)));
+      }
+      if (j + 2 <= n) {
+        mvv = std::max(mvv, glm::length(patch.point(i, j + 2) - 2.0 * patch.point(i, j + 1) +
+                                        patch.point(i, j)));
+      }
+      if (i + 1 <= m && j + 1 <= n) {
+        muv = std::max(muv, glm::length(patch.point(i + 1, j + 1) - patch.point(i + 1, j) -
+                                        patch.point(i, j + 1) + patch.point(i, j)));
+      }
+    }
+  }
+  muu *= m * (m - 1);
+  mvv *= n * (n - 1);
+  muv *= m * n;
+  auto cells = [&](double second) {
+    const double c = std::ceil(std::sqrt(second / (4.0 * tolerance)));
+    return static_cast<int>(std::clamp(c, 1.0, static_cast<double>(kMaxCells)));
+  };
+  return {cells(muu + muv), cells(mvv + muv)};
+}
+
+Polyhedron tessellate(std::span<const curves::BezierPatch> patches,
+                      const TessellationOptions& options, TessellationReport* report) {
+  TessellationReport local;
+  TessellationReport& r = report ? *report : local;
+  r = {};
+  const int count = static_cast<int>(patches.size());
+  std::vector<int> cells(2 * count);  // [2p] along u, [2p+1] along v
+  auto evaluator = [&](const curves::BezierPatch& patch) {
+    return [&patch](double u, double v, glm::dvec3& p, glm::dvec3& n) {
+      p = patch.evaluate(u, v);
+      n = patch.normal(u, v);
+    };
+  };
+  // Step 1.
+  for (int p = 0; p < count; ++p) {
+    if (!(options.tolerance > 0.0)) {
+      cells[2 * p] = std::clamp(options.grid_u, 1, kMaxCells);
+      cells[2 * p + 1] = std::clamp(options.grid_v, 1, kMaxCells);
+      continue;
+    }
+    auto [nu, nv] = cells_for_tolerance(patches[p], options.tolerance);
+    const auto eval = evaluator(patches[p]);
+    for (int round = 0; round < 8; ++round) {
+      const Grid grid{uniform(0, 1, nu), uniform(0, 1, nv)};
+      const bool u_ok = max_normal_angle(grid, eval, true) <= options.max_angle || nu >= kMaxCells;
+      const bool v_ok = max_normal_angle(grid, eval, false) <= options.max_angle || nv >= kMaxCells;
+      if (u_ok && v_ok) break;
+      if (!u_ok) nu = std::min(2 * nu, kMaxCells);
+      if (!v_ok) nv = std::min(2 * nv, kMaxCells);
+    }
+    cells[2 * p] = nu;
+    cells[2 * p + 1] = nv;
+  }
+  // Step 2: boundaries v = 0, v = n run along u; u = 0, u = m along v.
+  if (options.tolerance > 0.0) {
+    glm::dvec3 lo(INFINITY), hi(-INFINITY);
+    for (const auto& patch : patches) {
+      for (const auto& q : patch.points()) lo = glm::min(lo, q), hi = glm::max(hi, q);
+    }
+    const double scale = std::max(1e-9 * glm::length(hi - lo), 1e-300);
+    UnionFind classes(2 * count);
+    std::map<std::vector<std::array<long long, 3>>, int> seen;
+    for (int p = 0; p < count; ++p) {
+      const auto& patch = patches[p];
+      const int m = patch.degree_u(), n = patch.degree_v();
+      std::vector<glm::dvec3> rows[4];
+      for (int i = 0; i <= m; ++i) rows[0].push_back(patch.point(i, 0)), rows[1].push_back(patch.point(i, n));
+      for (int j = 0; j <= n; ++j) rows[2].push_back(patch.point(0, j)), rows[3].push_back(patch.point(m, j));
+      for (int side = 0; side < 4; ++side) {
+        const auto key = boundary_key(rows[side], scale);
+        if (std::all_of(key.begin(), key.end(), [&](const auto& k) { return k == key[0]; })) continue;
+        const int node = 2 * p + (side < 2 ? 0 : 1);
+        const auto [it, inserted] = seen.emplace(key, node);
+        if (!inserted) classes.join(node, it->second);
+      }
+    }
+    std::vector<int> largest(2 * count, 0);
+    for (int node = 0; node < 2 * count; ++node) {
+      largest[classes.find(node)] = std::max(largest[classes.find(node)], cells[node]);
+    }
+    for (int node = 0; node < 2 * count; ++node) cells[node] = largest[classes.find(node)];
+  }
+  // Step 3.
+  FaceSoup soup;
+  for (int p = 0; p < count; ++p) {
+    const Grid grid{uniform(0, 1, cells[2 * p]), uniform(0, 1, cells[2 * p + 1])};
+    emit(grid, evaluator(patches[p]), p, options.triangles, soup, r.samples);
+  }
+  // Step 4.
+  return weld(soup, {}, &r.weld);
+}
+
+Polyhedron tessellate(const curves::BSplineSurface& surface, const TessellationOptions& options,
+                      TessellationReport* report) {
+  TessellationReport local;
+  TessellationReport& r = report ? *report : local;
+  r = {};
+  const auto eval = [&surface](double u, double v, glm::dvec3& p, glm::dvec3& n) {
+    p = surface.evaluate(u, v);
+    n = surface.normal(u, v);
+  };
+  // The distinct knots of each domain: every knot span gets its own cells.
+  auto spans = [](const curves::KnotVector& knots) {
+    const auto [a, b] = knots.domain();
+    std::vector<double> breaks;
+    for (double k : knots.knots()) {
+      if (k >= a && k <= b && (breaks.empty() || breaks.back() != k)) breaks.push_back(k);
+    }
+    return breaks;
+  };
+  const auto bu = spans(surface.knots_u()), bv = spans(surface.knots_v());
+  std::vector<int> cu(bu.size() - 1, std::clamp(options.grid_u, 1, kMaxCells));
+  std::vector<int> cv(bv.size() - 1, std::clamp(options.grid_v, 1, kMaxCells));
+  auto lines = [](const std::vector<double>& breaks, const std::vector<int>& cells) {
+    std::vector<double> t;
+    for (std::size_t s = 0; s + 1 < breaks.size(); ++s) {
+      const auto piece = uniform(breaks[s], breaks[s + 1], cells[s]);
+      t.insert(t.end(), piece.begin() + (s == 0 ? 0 : 1), piece.end());
+    }
+    return t;
+  };
+  if (options.tolerance > 0.0) {
+    // Estimate each span column's and row's second differences from samples
+    // (the span's polynomial is not at hand as a control net), then refine by
+    // the normal angle. Columns (rows) of spans share their counts, so the
+    // grid is one crack-free lattice.
+    auto estimate = [&](bool along_u) {
+      const auto& breaks = along_u ? bu : bv;
+      const auto& other = along_u ? bv : bu;
+      std::vector<int> result(breaks.size() - 1, 1);
+      for (std::size_t s = 0; s + 1 < breaks.size(); ++s) {
+        double second = 0.0;
+        const int k = 8;
+        const double h = (breaks[s + 1] - breaks[s]) / k;
+        for (std::size_t o = 0; o + 1 < other.size(); ++o) {
+          for (int q = 0; q <= 4; ++q) {
+            const double w = other[o] + (other[o + 1] - other[o]) * q / 4.0;
+            for (int i = 0; i + 2 <= k; ++i) {
+              const double t = breaks[s] + i * h;
+              auto at = [&](double x) {
+                return along_u ? surface.evaluate(x, w) : surface.evaluate(w, x);
+              };
+              second = std::max(second, glm::length(at(t + 2 * h) - 2.0 * at(t + h) + at(t)) / (h * h));
+              r.samples += 3;
+            }
+          }
+        }
+        // Chord error of a cell of width H is about second * H^2 / 8; with a
+        // margin of 2 for the sampled estimate.
+        const double width = breaks[s + 1] - breaks[s];
+        const double cells = std::ceil(width * std::sqrt(2.0 * second / (8.0 * options.tolerance)));
+        result[s] = static_cast<int>(std::clamp(cells, 1.0, static_cast<double>(kMaxCells)));
+      }
+      return result;
+    };
+    cu = estimate(true);
+    cv = estimate(false);
+    for (int round = 0; round < 8; ++round) {
+      const Grid grid{lines(bu, cu), lines(bv, cv)};
+      const bool u_ok = max_normal_angle(grid, eval, true) <= options.max_angle;
+      const bool v_ok = max_normal_angle(grid, eval, false) <= options.max_angle;
+      if (u_ok && v_ok) break;
+      for (auto& c : (u_ok ? cv : cu)) c = std::min(2 * c, kMaxCells);
+      if (!u_ok && !v_ok) {
+        for (auto& c : cv) c = std::min(2 * c, kMaxCells);
+      }
+    }
+  }
+  FaceSoup soup;
+  emit(Grid{lines(bu, cu), lines(bv, cv)}, eval, 0, options.triangles, soup, r.samples);
+  return weld(soup, {}, &r.weld);
+}
+
+}  // namespace sightline::meshing

@@ -1,0 +1,52 @@
+#pragma once
+
+#include <span>
+
+#include "curves/bezier_patch.h"
+#include "curves/bspline_surface.h"
+#include "meshing/polyhedron.h"
+#include "meshing/weld.h"
+
+namespace sightline::meshing {
+
+struct TessellationOptions {
+  // Uniform: grid_u x grid_v cells per Bezier patch, or per knot span of a
+  // B-spline surface (so that every knot lies on a grid line).
+  int grid_u = 8;
+  int grid_v = 8;
+  // Adaptive when > 0: the chordal tolerance in model units. Each patch gets
+  // the fewest cells whose bilinear facets are within it, and then more until
+  // neighbouring vertex normals differ by at most max_angle degrees.
+  double tolerance = 0.0;
+  double max_angle = 15.0;
+  // Split every quad along its shorter diagonal.
+  bool triangles = false;
+};
+
+// The cells per patch (or per knot span) chosen for each parameter direction.
+struct TessellationReport {
+  WeldReport weld;
+  int samples = 0;  // surface evaluations
+};
+
+// A polyhedron of the patches, which may share boundaries (as the teapot's do):
+// shared boundary vertices are welded into one, so the mesh has no cracks; in
+// adaptive mode patches that share a boundary share its number of cells.
+// Vertex normals are the surfaces' own; faces are counter-clockwise seen from
+// outside (orientation made consistent, then outward by signed volume).
+Polyhedron tessellate(std::span<const curves::BezierPatch> patches,
+                      const TessellationOptions& options = {},
+                      TessellationReport* report = nullptr);
+Polyhedron tessellate(const curves::BSplineSurface& surface,
+                      const TessellationOptions& options = {},
+                      TessellationReport* report = nullptr);
+
+// The number of cells along u and v that keep the bilinear facets of a
+// polynomial patch within `tolerance` of it: with M_uu = m(m-1) max|D2_u p|,
+// M_vv = n(n-1) max|D2_v p|, M_uv = m n max|D_u D_v p| over the control net,
+// the error is at most (M_uu h_u^2 + 2 M_uv h_u h_v + M_vv h_v^2) / 8 (Filip,
+// Magedson and Markot 1986), met by n_u^2 >= (M_uu + M_uv) / (4 tol) and
+// n_v^2 >= (M_vv + M_uv) / (4 tol).
+std::pair<int, int> cells_for_tolerance(const curves::BezierPatch& patch, double tolerance);
+
+}  // namespace sightline::meshing

@@ -1,0 +1,293 @@
+// Welding a face soup into a polyhedron. Steps: 1. merge points within the
+// tolerance through a hash grid of cells of that size; 2. drop repeated
+// vertices and faces without area; 3. orient: 2-colour the groups across
+// shared edges (a shared edge traversed the same way by both faces means one
+// group is reversed), then flip each connected component whose signed volume
+// is negative; 4. split each vertex where separate fans of faces meet into one
+// vertex per fan; 5. build the OpenMesh polyhedron, giving a face its own
+// vertices where an edge would still be non-manifold (three or more faces).
+#include "meshing/weld.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <functional>
+#include <numeric>
+#include <queue>
+#include <unordered_map>
+
+namespace sightline::meshing {
+
+namespace {
+
+struct CellHash {
+  std::size_t operator()(const std::array<long long, 3>& c) const {
+    std::size_t h = 1469598103934665603ull;
+    for (long long v : c) h = (h ^ static_cast<std::size_t>(v)) * 1099511628211ull;
+    return h;
+  }
+};
+
+// Step 1.
+std::vector<int> merge_points(const FaceSoup& soup, double tolerance, std::vector<int>& first_of,
+                              int& merged) {
+  std::unordered_map<std::array<long long, 3>, std::vector<int>, CellHash> grid;
+  std::vector<int> vertex_of(soup.points.size());
+  auto cell = [&](const glm::dvec3& p) {
+    return std::array<long long, 3>{static_cast<long long>(std::floor(p.x / tolerance)),
+                                    static_cast<long long>(std::floor(p.y / tolerance)),
+                                    static_cast<long long>(std::floor(p.z / tolerance))};
+  };
+  for (std::size_t i = 0; i < soup.points.size(); ++i) {
+    const glm::dvec3& p = soup.points[i];
+    const auto c = cell(p);
+    int found = -1;
+    for (long long dx = -1; dx <= 1 && found < 0; ++dx) {
+      for (long long dy = -1; dy <= 1 && found < 0; ++dy) {
+        for (long long dz = -1; dz <= 1 && found < 0; ++dz) {
+          const auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == grid.end()) continue;
+          for (int v : it->second) {
+            if (glm::length(soup.points[first_of[v]] - p) <= tolerance) {
+              found = v;
+              break;
+            }
+          }
+        }
+      }
+    }
+    if (found < 0) {
+      found = static_cast<int>(first_of.size());
+      first_of.push_back(static_cast<int>(i));
+      grid[c].push_back(found);
+    } else {
+      ++merged;
+    }
+    vertex_of[i] = found;
+  }
+  return vertex_of;
+}
+
+glm::dvec3 newell_normal(const std::vector<int>& face, const std::vector<glm::dvec3>& points) {
+  glm::dvec3 n(0.0);
+  for (std::size_t i = 0; i < face.size(); ++i) {
+    const glm::dvec3& a = points[face[i]];
+    const glm::dvec3& b = points[face[(i + 1) % face.size()]];
+    n += glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+  }
+  return n;
+}
+
+}  // namespace
+
+Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* report) {
+  WeldReport local;
+  WeldReport& r = report ? *report : local;
+  r = {};
+  glm::dvec3 lo(INFINITY), hi(-INFINITY);
+  for (const auto& p : soup.points) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  const double diagonal = soup.points.empty() ? 1.0 : glm::length(hi - lo);
+  double tolerance = options.tolerance > 0.0 ? options.tolerance : 1e-9 * diagonal;
+  if (!(tolerance > 0.0)) tolerance = 1e-12;
+  // Step 1.
+  std::vector<int> first_of;
+  const std::vector<int> vertex_of = merge_points(soup, tolerance, first_of, r.merged_points);
+  std::vector<glm::dvec3> points(first_of.size());
+  for (std::size_t v = 0; v < first_of.size(); ++v) points[v] = soup.points[first_of[v]];
+  // Step 2.
+  const double area_epsilon = 1e-14 * diagonal * diagonal;
+  std::vector<std::vector<int>> faces;
+  std::vector<int> groups;
+  std::vector<int> source_face;
+  for (std::size_t f = 0; f < soup.faces.size(); ++f) {
+    std::vector<int> face;
+    for (int i : soup.faces[f]) {
+      const int v = vertex_of[i];
+      if (face.empty() || face.back() != v) face.push_back(v);
+    }
+    while (face.size() > 1 && face.front() == face.back()) face.pop_back();
+    // A vertex visited twice (a pinched polygon) also makes the face unusable.
+    std::vector<int> sorted = face;
+    std::sort(sorted.begin(), sorted.end());
+    const bool repeated = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+    if (face.size() < 3 || repeated || glm::length(newell_normal(face, points)) <= area_epsilon) {
+      ++r.degenerate_faces;
+      continue;
+    }
+    faces.push_back(std::move(face));
+    groups.push_back(soup.groups.empty() ? 0 : soup.groups[f]);
+    source_face.push_back(static_cast<int>(f));
+  }
+  // Step 3.
+  int group_count = 0;
+  for (int g : groups) group_count = std::max(group_count, g + 1);
+  std::vector<int> flip(group_count, 0);
+  if (options.orient && !soup.groups.empty()) {
+    // Shared edges between different groups: +1 if traversed in opposite
+    // directions (consistent), -1 if the same way.
+    std::map<std::pair<int, int>, std::vector<std::pair<int, bool>>> edges;  // (min,max) -> (face, forward)
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      const auto& face = faces[f];
+      for (std::size_t i = 0; i < face.size(); ++i) {
+        const int a = face[i], b = face[(i + 1) % face.size()];
+        edges[{std::min(a, b), std::max(a, b)}].push_back({static_cast<int>(f), a < b});
+      }
+    }
+    std::vector<std::vector<std::pair<int, int>>> links(group_count);  // (other group, parity)
+    for (const auto& [key, uses] : edges) {
+      if (uses.size() != 2) continue;
+      const int g1 = groups[uses[0].first], g2 = groups[uses[1].first];
+      if (g1 == g2) continue;
+      const int parity = uses[0].second == uses[1].second ? 1 : 0;
+      links[g1].push_back({g2, parity});
+      links[g2].push_back({g1, parity});
+    }
+    std::vector<int> component(group_count, -1);
+    int components = 0;
+    for (int start = 0; start < group_count; ++start) {
+      if (component[start] >= 0) continue;
+      std::queue<int> queue;
+      queue.push(start);
+      component[start] = components;
+      while (!queue.empty()) {
+        const int g = queue.front();
+        queue.pop();
+        for (const auto& [other, parity] : links[g]) {
+          if (component[other] >= 0) continue;
+          component[other] = components;
+          flip[other] = flip[g] ^ parity;
+          queue.push(other);
+        }
+      }
+      ++components;
+    }
+    // Signed volume of each component about its centroid.
+    std::vector<glm::dvec3> centroid(components, glm::dvec3(0.0));
+    std::vector<double> weight(components, 0.0);
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      for (int v : faces[f]) {
+        centroid[component[groups[f]]] += points[v];
+        weight[component[groups[f]]] += 1.0;
+      }
+    }
+    for (int c = 0; c < components; ++c) {
+      if (weight[c] > 0) centroid[c] /= weight[c];
+    }
+    std::vector<double> volume(components, 0.0);
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      const int c = component[groups[f]];
+      const auto& face = faces[f];
+      const glm::dvec3 o = centroid[c];
+      double v = 0.0;
+      for (std::size_t i = 1; i + 1 < face.size(); ++i) {
+        v += glm::dot(points[face[0]] - o, glm::cross(points[face[i]] - o, points[face[i + 1]] - o));
+      }
+      volume[c] += flip[groups[f]] ? -v : v;
+    }
+    for (int g = 0; g < group_count; ++g) {
+      if (volume[component[g]] < 0.0) flip[g] ^= 1;
+      r.flipped_groups += flip[g];
+    }
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      if (flip[groups[f]]) std::reverse(faces[f].begin(), faces[f].end());
+    }
+  }
+  // Vertex normals: the welded surface normals, flipped with their group.
+  std::vector<glm::dvec3> normals(points.size(), glm::dvec3(0.0));
+  if (!soup.normals.empty()) {
+    std::vector<int> group_of_point(soup.points.size(), -1);
+    for (std::size_t f = 0; f < soup.faces.size(); ++f) {
+      for (int i : soup.faces[f]) group_of_point[i] = soup.groups.empty() ? 0 : soup.groups[f];
+    }
+    for (std::size_t i = 0; i < soup.points.size(); ++i) {
+      const int g = group_of_point[i];
+      if (g < 0) continue;
+      const double sign = (g < group_count && flip[g]) ? -1.0 : 1.0;
+      normals[vertex_of[i]] += sign * soup.normals[i];
+    }
+  }
+  // Step 4: a vertex where separate fans of faces meet (the teapot's handle
+  // touches its body at one control point) becomes one vertex per fan.
+  {
+    std::map<std::pair<int, int>, std::vector<int>> edge_faces;
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      const auto& face = faces[f];
+      for (std::size_t i = 0; i < face.size(); ++i) {
+        const int a = face[i], b = face[(i + 1) % face.size()];
+        edge_faces[{std::min(a, b), std::max(a, b)}].push_back(static_cast<int>(f));
+      }
+    }
+    std::vector<std::vector<int>> around(points.size());
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      for (int v : faces[f]) around[v].push_back(static_cast<int>(f));
+    }
+    const std::size_t original = points.size();
+    for (std::size_t v = 0; v < original; ++v) {
+      const auto& fan = around[v];
+      if (fan.size() < 2) continue;
+      std::vector<int> parent(fan.size());
+      std::iota(parent.begin(), parent.end(), 0);
+      std::function<int(int)> find = [&](int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); };
+      auto slot = [&](int f) { return static_cast<int>(std::find(fan.begin(), fan.end(), f) - fan.begin()); };
+      for (std::size_t k = 0; k < fan.size(); ++k) {
+        const auto& face = faces[fan[k]];
+        for (std::size_t i = 0; i < face.size(); ++i) {
+          const int a = face[i], b = face[(i + 1) % face.size()];
+          if (a != static_cast<int>(v) && b != static_cast<int>(v)) continue;
+          const auto& sharing = edge_faces[{std::min(a, b), std::max(a, b)}];
+          if (sharing.size() != 2) continue;
+          parent[find(slot(sharing[0]))] = find(slot(sharing[1]));
+        }
+      }
+      std::map<int, int> copy_of;  // fan class -> vertex
+      for (std::size_t k = 0; k < fan.size(); ++k) {
+        const int root = find(static_cast<int>(k));
+        if (copy_of.empty()) copy_of[root] = static_cast<int>(v);
+        if (!copy_of.count(root)) {
+          copy_of[root] = static_cast<int>(points.size());
+          points.push_back(points[v]);
+          normals.push_back(normals[v]);
+          ++r.split_vertices;
+        }
+        for (int& w : faces[fan[k]]) {
+          if (w == static_cast<int>(v)) w = copy_of[root];
+        }
+      }
+    }
+  }
+  Polyhedron mesh;
+  mesh.request_vertex_normals();
+  mesh.request_face_normals();
+  std::vector<char> used(points.size(), 0);
+  for (const auto& face : faces) {
+    for (int v : face) used[v] = 1;
+  }
+  std::vector<Polyhedron::VertexHandle> handles(points.size());
+  for (std::size_t v = 0; v < points.size(); ++v) {
+    if (!used[v]) continue;  // only faces that were dropped used it
+    handles[v] = mesh.add_vertex(to_openmesh(points[v]));
+    const double length = glm::length(normals[v]);
+    if (length > 0.0) mesh.set_normal(handles[v], to_openmesh(normals[v] / length));
+  }
+  // Step 5.
+  const bool errors_were_enabled = omerr().is_enabled();
+  omerr().disable();  // add_face reports refused faces on stderr; they are handled here
+  for (const auto& face : faces) {
+    std::vector<Polyhedron::VertexHandle> fh;
+    for (int v : face) fh.push_back(handles[v]);
+    if (mesh.add_face(fh).is_valid()) continue;
+    ++r.split_faces;
+    for (std::size_t i = 0; i < face.size(); ++i) {
+      fh[i] = mesh.add_vertex(to_openmesh(points[face[i]]));
+      const double length = glm::length(normals[face[i]]);
+      if (length > 0.0) mesh.set_normal(fh[i], to_openmesh(normals[face[i]] / length));
+    }
+    mesh.add_face(fh);
+  }
+  if (errors_were_enabled) omerr().enable();
+  mesh.update_face_normals();
+  if (soup.normals.empty()) mesh.update_vertex_normals();
+  return mesh;
+}
+
+}  // namespace sightline::meshing

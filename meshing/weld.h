@@ -1,0 +1,46 @@
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "meshing/polyhedron.h"
+
+namespace sightline::meshing {
+
+// Polygons over sample points before they share vertices: what tessellation
+// produces patch by patch (and what a triangle-soup file such as STL holds).
+struct FaceSoup {
+  std::vector<glm::dvec3> points;
+  std::vector<glm::dvec3> normals;        // one per point (surface normals), or empty
+  std::vector<std::vector<int>> faces;    // indices into points, counter-clockwise
+  std::vector<int> groups;                // per face: the patch it came from, or empty
+};
+
+struct WeldOptions {
+  // Points closer than this are one vertex; 0 chooses 1e-9 of the soup's
+  // bounding-box diagonal.
+  double tolerance = 0.0;
+  // Flip whole groups (patches) so that neighbours agree, then whole connected
+  // components so that each encloses a positive signed volume (normals out).
+  bool orient = true;
+};
+
+// What welding did, for statistics and tests.
+struct WeldReport {
+  int merged_points = 0;       // points that joined an earlier vertex
+  int degenerate_faces = 0;    // faces dropped: fewer than 3 distinct vertices or zero area
+  int flipped_groups = 0;      // groups reversed to orient the mesh
+  int split_vertices = 0;      // vertices duplicated where separate fans of faces met
+  int split_faces = 0;         // faces given their own vertices at non-manifold edges
+};
+
+// The polyhedron of the soup: coincident points welded into one vertex (its
+// normal the normalized sum of the welded surface normals), repeated vertices
+// removed from each face and faces without area dropped (a quad at a pole
+// becomes a triangle), orientation made consistent, a vertex where separate
+// fans of faces touch split into one per fan, and faces that would make an
+// edge non-manifold added with vertices of their own.
+Polyhedron weld(const FaceSoup& soup, const WeldOptions& options = {}, WeldReport* report = nullptr);
+
+}  // namespace sightline::meshing
