@@ -3,7 +3,9 @@ add_executable(sightline
   curve_file.cpp
   curve_eval.cpp
   plot.cpp
-  demo.cpp)
+  demo.cpp
+  surface_file.cpp
+  tessellate.cpp)
 target_include_directories(sightline PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline PRIVATE
   sightline::visibility sightline::fractals sightline::curves

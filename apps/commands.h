@@ -10,5 +10,6 @@ namespace sightline::apps {
 void register_demo(CLI::App& app);
 void register_curve(CLI::App& app);
 void register_plot(CLI::App& app);
+void register_tessellate(CLI::App& app);
 
 }  // namespace sightline::apps

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   sightline::apps::register_demo(app);
   sightline::apps::register_curve(app);
   sightline::apps::register_plot(app);
+  sightline::apps::register_tessellate(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& success) {  // --help, --version

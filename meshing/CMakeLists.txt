@@ -4,7 +4,10 @@ add_library(sightline_meshing STATIC
   bezier_patch_file.cpp
   weld.cpp
   tessellate_surface.cpp
-  mesh_stats.cpp)
+  mesh_stats.cpp
+  plane_equation.cpp
+  polygon_tables.cpp
+  mesh_file.cpp)
 add_library(sightline::meshing ALIAS sightline_meshing)
 target_include_directories(sightline_meshing PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_meshing

@@ -91,7 +91,14 @@ Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* re
   if (!(tolerance > 0.0)) tolerance = 1e-12;
   // Step 1.
   std::vector<int> first_of;
-  const std::vector<int> vertex_of = merge_points(soup, tolerance, first_of, r.merged_points);
+  std::vector<int> vertex_of;
+  if (options.merge) {
+    vertex_of = merge_points(soup, tolerance, first_of, r.merged_points);
+  } else {
+    vertex_of.resize(soup.points.size());
+    std::iota(vertex_of.begin(), vertex_of.end(), 0);
+    first_of = vertex_of;
+  }
   std::vector<glm::dvec3> points(first_of.size());
   for (std::size_t v = 0; v < first_of.size(); ++v) points[v] = soup.points[first_of[v]];
   // Step 2.

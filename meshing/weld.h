@@ -21,6 +21,9 @@ struct WeldOptions {
   // Points closer than this are one vertex; 0 chooses 1e-9 of the soup's
   // bounding-box diagonal.
   double tolerance = 0.0;
+  // Merge coincident points at all (off for indexed mesh files, whose
+  // vertices are kept as given).
+  bool merge = true;
   // Flip whole groups (patches) so that neighbours agree, then whole connected
   // components so that each encloses a positive signed volume (normals out).
   bool orient = true;

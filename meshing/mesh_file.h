@@ -1,0 +1,42 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "meshing/polyhedron.h"
+#include "meshing/weld.h"
+
+namespace sightline::meshing {
+
+enum class MeshFormat { obj, off, ply, stl };
+
+// The format named by a path's extension (.obj, .off, .ply, .stl, any case).
+// Throws curves::InputError for any other extension.
+MeshFormat mesh_format(const std::filesystem::path& path);
+
+// Parses a mesh file's contents into faces over points: OBJ (v and f lines;
+// indices 1-based or negative), OFF (and COFF/NOFF), PLY (ascii and binary of
+// both byte orders, any property types), STL (ascii and binary). Every count,
+// index and number is checked before use, and every allocation is bounded by
+// the size of the text. Throws curves::InputError naming the source, the line
+// (or byte offset) and what is wrong: a malformed or truncated file, an index
+// out of range, a coordinate that is not finite, a count that the file cannot
+// hold, or no faces at all.
+FaceSoup parse_mesh(std::string_view bytes, MeshFormat format, std::string_view source);
+
+// Reads a mesh file into a polyhedron: the vertices as the file gives them (STL
+// triangles welded at shared corners), degenerate faces dropped, non-manifold
+// spots split. Throws curves::InputError as parse_mesh does, and when the file
+// cannot be read or holds no usable face.
+Polyhedron read_mesh(const std::filesystem::path& path, WeldReport* report = nullptr);
+
+// The mesh in the format of the path's extension, through atomic_write:
+// OBJ with vertex normals, OFF, ASCII PLY with normals, binary STL (polygons
+// fanned into triangles). Throws curves::InputError when it cannot be written.
+void write_mesh(const Polyhedron& mesh, const std::filesystem::path& path);
+
+// The mesh as the bytes of a file of the given format.
+std::string format_mesh(const Polyhedron& mesh, MeshFormat format);
+
+}  // namespace sightline::meshing
