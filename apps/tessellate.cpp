@@ -68,7 +68,8 @@ meshing::Polyhedron run(const TessellateCommand& c) {
     } catch (const std::exception&) {
       throw InputError("--grid " + c.grid + ": expected UxV, two whole numbers such as 16x16");
     }
-    if (options.grid_u < 1 || options.grid_v < 1 || options.grid_u > 1024 || options.grid_v > 1024) {
+    if (options.grid_u < 1 || options.grid_v < 1 || options.grid_u > 1024 ||
+        options.grid_v > 1024) {
       throw InputError("--grid " + c.grid + ": each count must be between 1 and 1024");
     }
   }
@@ -92,8 +93,10 @@ meshing::Polyhedron run(const TessellateCommand& c) {
     mesh.request_vertex_normals();
     mesh.request_face_normals();
     for (const auto& s : surfaces) {
-      if (const auto* patch = std::get_if<curves::BezierPatch>(&s)) patches.push_back(*patch);
-      else append(mesh, meshing::tessellate(std::get<curves::BSplineSurface>(s), options, &report));
+      if (const auto* patch = std::get_if<curves::BezierPatch>(&s))
+        patches.push_back(*patch);
+      else
+        append(mesh, meshing::tessellate(std::get<curves::BSplineSurface>(s), options, &report));
     }
     if (!patches.empty()) append(mesh, meshing::tessellate(patches, options, &report));
     mesh.update_face_normals();
@@ -114,12 +117,14 @@ void register_tessellate(CLI::App& app) {
       "or convert a mesh file (.obj .off .ply .stl)");
   cmd->add_option("INPUT", c->input, "Surface file, Bezier patch file or mesh file");
   cmd->add_option("-o,--output", c->output, "Output mesh: .obj, .off, .ply or .stl")->required();
-  auto* teapot = cmd->add_flag("--teapot", c->teapot, "Tessellate the built-in Utah teapot (the default)");
+  auto* teapot =
+      cmd->add_flag("--teapot", c->teapot, "Tessellate the built-in Utah teapot (the default)");
   auto* grid = cmd->add_option("--grid", c->grid, "UxV cells per patch (uniform; default 8x8)");
   auto* tol = cmd->add_option("--tol", c->tolerance, "Chordal tolerance in model units (adaptive)")
                   ->check(CLI::PositiveNumber);
   grid->excludes(tol);
-  cmd->add_option("--angle", c->angle, "With --tol: largest angle between neighbouring normals, degrees")
+  cmd->add_option("--angle", c->angle,
+                  "With --tol: largest angle between neighbouring normals, degrees")
       ->check(CLI::Range(1.0, 90.0));
   cmd->add_flag("--triangles", c->triangles, "Split quads into triangles");
   cmd->add_flag("--tables", c->tables,

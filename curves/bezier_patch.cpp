@@ -15,7 +15,9 @@ namespace sightline::curves {
 
 BezierPatch::BezierPatch(int degree_u, int degree_v, std::vector<glm::dvec3> points,
                          std::vector<double> weights)
-    : degree_u_(degree_u), degree_v_(degree_v), points_(std::move(points)),
+    : degree_u_(degree_u),
+      degree_v_(degree_v),
+      points_(std::move(points)),
       weights_(std::move(weights)) {
   if (degree_u < 1 || degree_v < 1) {
     throw InputError("degrees " + std::to_string(degree_u) + " x " + std::to_string(degree_v) +
@@ -25,8 +27,8 @@ BezierPatch::BezierPatch(int degree_u, int degree_v, std::vector<glm::dvec3> poi
   if (points_.size() != expected) {
     throw InputError("points: " + std::to_string(points_.size()) +
                      " control points given; a patch of degrees " + std::to_string(degree_u) +
-                     " x " + std::to_string(degree_v) + " needs (m+1)(n+1) = " +
-                     std::to_string(expected));
+                     " x " + std::to_string(degree_v) +
+                     " needs (m+1)(n+1) = " + std::to_string(expected));
   }
   check_control_points<3>(points_, weights_, expected);
 }
@@ -56,7 +58,9 @@ BezierCurve3 BezierPatch::iso_v(double v) const {
   return BezierCurve3::from_homogeneous_points(curve, is_rational());
 }
 
-glm::dvec3 BezierPatch::evaluate(double u, double v) const { return iso_u(u).evaluate(v); }
+glm::dvec3 BezierPatch::evaluate(double u, double v) const {
+  return iso_u(u).evaluate(v);
+}
 
 SurfacePoint BezierPatch::derivatives(double u, double v) const {
   const auto along_v = iso_u(u).derivatives(v, 1);

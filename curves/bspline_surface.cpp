@@ -15,7 +15,9 @@ namespace sightline::curves {
 
 BSplineSurface::BSplineSurface(KnotVector knots_u, KnotVector knots_v,
                                std::vector<glm::dvec3> points, std::vector<double> weights)
-    : knots_u_(std::move(knots_u)), knots_v_(std::move(knots_v)), points_(std::move(points)),
+    : knots_u_(std::move(knots_u)),
+      knots_v_(std::move(knots_v)),
+      points_(std::move(points)),
       weights_(std::move(weights)) {
   const std::size_t expected = static_cast<std::size_t>(count_u()) * count_v();
   if (points_.size() != expected) {

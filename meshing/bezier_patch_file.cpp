@@ -93,8 +93,8 @@ std::vector<curves::BezierPatch> parse_bezier_patches(std::string_view text,
   patches.reserve(count);
   for (long p = 0; p < count; ++p) {
     if (at >= lines.size()) {
-      throw InputError(std::string(source) + ": the file ends after " + std::to_string(p) +
-                       " of " + std::to_string(count) + " patches");
+      throw InputError(std::string(source) + ": the file ends after " + std::to_string(p) + " of " +
+                       std::to_string(count) + " patches");
     }
     const Line& degrees = lines[at++];
     if (degrees.tokens.size() != 2) {

@@ -182,8 +182,8 @@ FaceSoup parse_off(std::string_view text, std::string_view source) {
   const auto room = static_cast<long long>(tokens.remaining());
   if (vertices < 0 || faces < 0 || vertices > room / 6 + 1 || faces > room / 8 + 1 ||
       vertices * 6 + faces * 8 > room + 16) {
-    throw InputError(tokens.where() + ": counts of " + std::to_string(vertices) +
-                     " vertices and " + std::to_string(faces) + " faces are impossible for the " +
+    throw InputError(tokens.where() + ": counts of " + std::to_string(vertices) + " vertices and " +
+                     std::to_string(faces) + " faces are impossible for the " +
                      std::to_string(room) + " bytes that follow");
   }
   const bool normals = keyword == "NOFF" || keyword == "CNOFF";
@@ -191,15 +191,15 @@ FaceSoup parse_off(std::string_view text, std::string_view source) {
   soup.points.reserve(vertices);
   for (long long v = 0; v < vertices; ++v) {
     if (!tokens.next_line(t)) {
-      throw InputError(std::string(source) + ": the file ends after " + std::to_string(v) +
-                       " of " + std::to_string(vertices) + " vertices");
+      throw InputError(std::string(source) + ": the file ends after " + std::to_string(v) + " of " +
+                       std::to_string(vertices) + " vertices");
     }
     soup.points.push_back(parse_point(t, 0, tokens.where()));
   }
   for (long long f = 0; f < faces; ++f) {
     if (!tokens.next_line(t)) {
-      throw InputError(std::string(source) + ": the file ends after " + std::to_string(f) +
-                       " of " + std::to_string(faces) + " faces");
+      throw InputError(std::string(source) + ": the file ends after " + std::to_string(f) + " of " +
+                       std::to_string(faces) + " faces");
     }
     const long long n = parse_integer(t[0], tokens.where(), "face size");
     if (n < 3) {
@@ -227,11 +227,11 @@ enum class PlyType { int8, uint8, int16, uint16, int32, uint32, float32, float64
 
 bool ply_type(std::string_view name, PlyType& type) {
   static const std::pair<const char*, PlyType> names[] = {
-      {"char", PlyType::int8},     {"int8", PlyType::int8},       {"uchar", PlyType::uint8},
-      {"uint8", PlyType::uint8},   {"short", PlyType::int16},     {"int16", PlyType::int16},
-      {"ushort", PlyType::uint16}, {"uint16", PlyType::uint16},   {"int", PlyType::int32},
-      {"int32", PlyType::int32},   {"uint", PlyType::uint32},     {"uint32", PlyType::uint32},
-      {"float", PlyType::float32}, {"float32", PlyType::float32}, {"double", PlyType::float64},
+      {"char", PlyType::int8},      {"int8", PlyType::int8},       {"uchar", PlyType::uint8},
+      {"uint8", PlyType::uint8},    {"short", PlyType::int16},     {"int16", PlyType::int16},
+      {"ushort", PlyType::uint16},  {"uint16", PlyType::uint16},   {"int", PlyType::int32},
+      {"int32", PlyType::int32},    {"uint", PlyType::uint32},     {"uint32", PlyType::uint32},
+      {"float", PlyType::float32},  {"float32", PlyType::float32}, {"double", PlyType::float64},
       {"float64", PlyType::float64}};
   for (const auto& [n, t] : names) {
     if (name == n) {
@@ -244,10 +244,18 @@ bool ply_type(std::string_view name, PlyType& type) {
 
 int ply_size(PlyType type) {
   switch (type) {
-    case PlyType::int8: case PlyType::uint8: return 1;
-    case PlyType::int16: case PlyType::uint16: return 2;
-    case PlyType::int32: case PlyType::uint32: case PlyType::float32: return 4;
-    case PlyType::float64: return 8;
+    case PlyType::int8:
+    case PlyType::uint8:
+      return 1;
+    case PlyType::int16:
+    case PlyType::uint16:
+      return 2;
+    case PlyType::int32:
+    case PlyType::uint32:
+    case PlyType::float32:
+      return 4;
+    case PlyType::float64:
+      return 8;
   }
   return 1;
 }
@@ -284,14 +292,40 @@ class PlyReader {
     const bool little = format_ == 1;
     if (little != (std::endian::native == std::endian::little)) std::reverse(bytes, bytes + size);
     switch (type) {
-      case PlyType::int8: return static_cast<std::int8_t>(bytes[0]);
-      case PlyType::uint8: return bytes[0];
-      case PlyType::int16: { std::int16_t v; std::memcpy(&v, bytes, 2); return v; }
-      case PlyType::uint16: { std::uint16_t v; std::memcpy(&v, bytes, 2); return v; }
-      case PlyType::int32: { std::int32_t v; std::memcpy(&v, bytes, 4); return v; }
-      case PlyType::uint32: { std::uint32_t v; std::memcpy(&v, bytes, 4); return v; }
-      case PlyType::float32: { float v; std::memcpy(&v, bytes, 4); return v; }
-      case PlyType::float64: { double v; std::memcpy(&v, bytes, 8); return v; }
+      case PlyType::int8:
+        return static_cast<std::int8_t>(bytes[0]);
+      case PlyType::uint8:
+        return bytes[0];
+      case PlyType::int16: {
+        std::int16_t v;
+        std::memcpy(&v, bytes, 2);
+        return v;
+      }
+      case PlyType::uint16: {
+        std::uint16_t v;
+        std::memcpy(&v, bytes, 2);
+        return v;
+      }
+      case PlyType::int32: {
+        std::int32_t v;
+        std::memcpy(&v, bytes, 4);
+        return v;
+      }
+      case PlyType::uint32: {
+        std::uint32_t v;
+        std::memcpy(&v, bytes, 4);
+        return v;
+      }
+      case PlyType::float32: {
+        float v;
+        std::memcpy(&v, bytes, 4);
+        return v;
+      }
+      case PlyType::float64: {
+        double v;
+        std::memcpy(&v, bytes, 8);
+        return v;
+      }
     }
     return 0.0;
   }
@@ -307,7 +341,8 @@ class PlyReader {
       if (data_[at_] == '\n') ++line_;
       ++at_;
     }
-    if (at_ >= data_.size()) throw InputError(std::string(source_) + ": the data ends inside an element");
+    if (at_ >= data_.size())
+      throw InputError(std::string(source_) + ": the data ends inside an element");
     std::size_t end = at_;
     while (end < data_.size() && !std::isspace(static_cast<unsigned char>(data_[end]))) ++end;
     const std::string_view token = data_.substr(at_, end - at_);
@@ -332,7 +367,8 @@ FaceSoup parse_ply(std::string_view bytes, std::string_view source) {
   const std::string src(source);
   if (bytes.substr(0, 3) != "ply") throw InputError(src + ": not a PLY file (no 'ply' magic)");
   const std::size_t header_end = bytes.find("end_header");
-  if (header_end == std::string_view::npos) throw InputError(src + ": the header has no end_header");
+  if (header_end == std::string_view::npos)
+    throw InputError(src + ": the header has no end_header");
   std::size_t data_start = bytes.find('\n', header_end);
   data_start = data_start == std::string_view::npos ? bytes.size() : data_start + 1;
   Tokens tokens(bytes.substr(0, header_end), source, false);
@@ -344,14 +380,20 @@ FaceSoup parse_ply(std::string_view bytes, std::string_view source) {
     if (t[0] == "comment" || t[0] == "obj_info") continue;
     if (t[0] == "format") {
       if (t.size() < 2) throw InputError(tokens.where() + ": the format line names no format");
-      if (t[1] == "ascii") format = 0;
-      else if (t[1] == "binary_little_endian") format = 1;
-      else if (t[1] == "binary_big_endian") format = 2;
-      else throw InputError(tokens.where() + ": unknown PLY format '" + std::string(t[1]) + "'");
+      if (t[1] == "ascii")
+        format = 0;
+      else if (t[1] == "binary_little_endian")
+        format = 1;
+      else if (t[1] == "binary_big_endian")
+        format = 2;
+      else
+        throw InputError(tokens.where() + ": unknown PLY format '" + std::string(t[1]) + "'");
     } else if (t[0] == "element") {
       if (t.size() != 3) throw InputError(tokens.where() + ": expected \"element NAME COUNT\"");
       const long long count = parse_integer(t[2], tokens.where(), "element count");
-      if (count < 0) throw InputError(tokens.where() + ": element count " + std::to_string(count) + " is negative");
+      if (count < 0)
+        throw InputError(tokens.where() + ": element count " + std::to_string(count) +
+                         " is negative");
       elements.push_back({std::string(t[1]), count, {}});
     } else if (t[0] == "property") {
       if (elements.empty()) {
@@ -360,8 +402,8 @@ FaceSoup parse_ply(std::string_view bytes, std::string_view source) {
       PlyProperty p;
       if (t.size() == 5 && t[1] == "list") {
         if (!ply_type(t[2], p.count_type) || !ply_type(t[3], p.type)) {
-          throw InputError(tokens.where() + ": unknown property type in '" + std::string(t[2]) + " " +
-                           std::string(t[3]) + "'");
+          throw InputError(tokens.where() + ": unknown property type in '" + std::string(t[2]) +
+                           " " + std::string(t[3]) + "'");
         }
         if (p.count_type == PlyType::float32 || p.count_type == PlyType::float64) {
           throw InputError(tokens.where() + ": a list count must have an integer type");
@@ -374,7 +416,9 @@ FaceSoup parse_ply(std::string_view bytes, std::string_view source) {
         }
         p.name = t[2];
       } else {
-        throw InputError(tokens.where() + ": expected \"property TYPE NAME\" or \"property list COUNT_TYPE TYPE NAME\"");
+        throw InputError(
+            tokens.where() +
+            ": expected \"property TYPE NAME\" or \"property list COUNT_TYPE TYPE NAME\"");
       }
       elements.back().properties.push_back(p);
     } else {
@@ -387,7 +431,8 @@ FaceSoup parse_ply(std::string_view bytes, std::string_view source) {
   long long minimum = 0;
   for (const auto& e : elements) {
     long long per = 0;
-    for (const auto& p : e.properties) per += format == 0 ? 2 : ply_size(p.list ? p.count_type : p.type);
+    for (const auto& p : e.properties)
+      per += format == 0 ? 2 : ply_size(p.list ? p.count_type : p.type);
     if (per > 0 && e.count > static_cast<long long>(data.size()) / per + 1) {
       throw InputError(src + ": element " + e.name + " promises " + std::to_string(e.count) +
                        " entries, more than the " + std::to_string(data.size()) +
@@ -411,15 +456,19 @@ FaceSoup parse_ply(std::string_view bytes, std::string_view source) {
       if (name == "x") xyz[0] = static_cast<int>(i);
       if (name == "y") xyz[1] = static_cast<int>(i);
       if (name == "z") xyz[2] = static_cast<int>(i);
-      if (e.properties[i].list && (name == "vertex_indices" || name == "vertex_index")) indices = static_cast<int>(i);
+      if (e.properties[i].list && (name == "vertex_indices" || name == "vertex_index"))
+        indices = static_cast<int>(i);
     }
     if (is_vertex) {
-      if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0) throw InputError(src + ": the vertex element lacks x, y or z");
+      if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0)
+        throw InputError(src + ": the vertex element lacks x, y or z");
       soup.points.reserve(e.count);
       have_vertices = true;
     }
-    if (is_face && indices < 0) throw InputError(src + ": the face element has no vertex_indices list");
-    if (is_face && !have_vertices) throw InputError(src + ": the face element comes before the vertex element");
+    if (is_face && indices < 0)
+      throw InputError(src + ": the face element has no vertex_indices list");
+    if (is_face && !have_vertices)
+      throw InputError(src + ": the face element comes before the vertex element");
     for (long long k = 0; k < e.count; ++k) {
       glm::dvec3 point(0.0);
       std::vector<int> face;
@@ -430,7 +479,8 @@ FaceSoup parse_ply(std::string_view bytes, std::string_view source) {
           for (int c = 0; c < 3; ++c) {
             if (is_vertex && static_cast<int>(i) == xyz[c]) {
               if (!std::isfinite(value)) {
-                throw InputError(reader.where() + ": vertex " + std::to_string(k) + " has a coordinate that is not finite");
+                throw InputError(reader.where() + ": vertex " + std::to_string(k) +
+                                 " has a coordinate that is not finite");
               }
               point[c] = value;
             }
@@ -438,22 +488,25 @@ FaceSoup parse_ply(std::string_view bytes, std::string_view source) {
           continue;
         }
         const double count = reader.read(p.count_type);
+        // Each item takes its size in binary, at least 2 bytes in ascii.
+        const double item = format == 0 ? 2.0 : ply_size(p.type);
         if (count < 0 || count != std::floor(count) ||
-            count * ply_size(p.type) > static_cast<double>(reader.remaining()) + 1) {
+            count * item > static_cast<double>(reader.remaining()) + 1) {
           throw InputError(reader.where() + ": list length " + curves::format_number(count) +
                            " is impossible here");
         }
         const int n = static_cast<int>(count);
         const bool wanted = is_face && static_cast<int>(i) == indices;
         if (wanted && n < 3) {
-          throw InputError(reader.where() + ": face " + std::to_string(k) + " has " + std::to_string(n) +
-                           " vertices; a face needs at least 3");
+          throw InputError(reader.where() + ": face " + std::to_string(k) + " has " +
+                           std::to_string(n) + " vertices; a face needs at least 3");
         }
         for (int j = 0; j < n; ++j) {
           const double value = reader.read(p.type);
           if (!wanted) continue;
           if (value != std::floor(value)) {
-            throw InputError(reader.where() + ": vertex index " + curves::format_number(value) + " is not a whole number");
+            throw InputError(reader.where() + ": vertex index " + curves::format_number(value) +
+                             " is not a whole number");
           }
           check_index(static_cast<long long>(value), soup.points.size(), reader.where());
           face.push_back(static_cast<int>(value));
@@ -490,8 +543,9 @@ FaceSoup parse_stl(std::string_view bytes, std::string_view source) {
           for (int c = 0; c < 3; ++c) {
             const float value = std::bit_cast<float>(little_u32(record + 12 + 12 * v + 4 * c));
             if (!std::isfinite(value)) {
-              throw InputError(src + ": byte " + std::to_string(84 + 50ull * f + 12 + 12 * v + 4 * c) +
-                               ": triangle " + std::to_string(f) + " has a coordinate that is not finite");
+              throw InputError(
+                  src + ": byte " + std::to_string(84 + 50ull * f + 12 + 12 * v + 4 * c) +
+                  ": triangle " + std::to_string(f) + " has a coordinate that is not finite");
             }
             p[c] = value;
           }
@@ -505,7 +559,8 @@ FaceSoup parse_stl(std::string_view bytes, std::string_view source) {
   }
   if (bytes.substr(0, 5) != "solid") {
     throw InputError(src + ": neither ASCII STL (no 'solid') nor binary STL (" +
-                     std::to_string(bytes.size()) + " bytes do not match 84 + 50 x the triangle count)");
+                     std::to_string(bytes.size()) +
+                     " bytes do not match 84 + 50 x the triangle count)");
   }
   Tokens tokens(bytes, source, false);
   std::vector<std::string_view> t;
@@ -525,7 +580,8 @@ FaceSoup parse_stl(std::string_view bytes, std::string_view source) {
     } else if (t[0] == "endloop") {
       if (!in_loop) throw InputError(tokens.where() + ": 'endloop' without 'outer loop'");
       if (face.size() < 3) {
-        throw InputError(tokens.where() + ": a facet needs 3 vertices, found " + std::to_string(face.size()));
+        throw InputError(tokens.where() + ": a facet needs 3 vertices, found " +
+                         std::to_string(face.size()));
       }
       soup.faces.push_back(face);
       in_loop = false;
@@ -536,7 +592,8 @@ FaceSoup parse_stl(std::string_view bytes, std::string_view source) {
       throw InputError(tokens.where() + ": unexpected '" + std::string(t[0]) + "' in ASCII STL");
     }
   }
-  if (in_loop || !ended) throw InputError(src + ": the ASCII STL ends before 'endsolid' (truncated)");
+  if (in_loop || !ended)
+    throw InputError(src + ": the ASCII STL ends before 'endsolid' (truncated)");
   return soup;
 }
 
@@ -563,10 +620,18 @@ MeshFormat mesh_format(const std::filesystem::path& path) {
 FaceSoup parse_mesh(std::string_view bytes, MeshFormat format, std::string_view source) {
   FaceSoup soup;
   switch (format) {
-    case MeshFormat::obj: soup = parse_obj(bytes, source); break;
-    case MeshFormat::off: soup = parse_off(bytes, source); break;
-    case MeshFormat::ply: soup = parse_ply(bytes, source); break;
-    case MeshFormat::stl: soup = parse_stl(bytes, source); break;
+    case MeshFormat::obj:
+      soup = parse_obj(bytes, source);
+      break;
+    case MeshFormat::off:
+      soup = parse_off(bytes, source);
+      break;
+    case MeshFormat::ply:
+      soup = parse_ply(bytes, source);
+      break;
+    case MeshFormat::stl:
+      soup = parse_stl(bytes, source);
+      break;
   }
   if (soup.faces.empty()) throw InputError(std::string(source) + ": the file holds no faces");
   return soup;
@@ -621,8 +686,8 @@ std::string format_mesh(const Polyhedron& mesh, MeshFormat format) {
       }
       break;
     case MeshFormat::off:
-      out += "OFF\n" + std::to_string(mesh.n_vertices()) + " " + std::to_string(mesh.n_faces()) + " " +
-             std::to_string(mesh.n_edges()) + "\n";
+      out += "OFF\n" + std::to_string(mesh.n_vertices()) + " " + std::to_string(mesh.n_faces()) +
+             " " + std::to_string(mesh.n_edges()) + "\n";
       for (auto v : mesh.vertices()) {
         const auto p = point(v);
         out += number(p[0]) + " " + number(p[1]) + " " + number(p[2]) + "\n";
@@ -677,7 +742,8 @@ std::string format_mesh(const Polyhedron& mesh, MeshFormat format) {
                                  static_cast<float>(length > 0 ? n[2] / length : 0)};
         put(normal, 12);
         for (const auto& p : tri) {
-          const float xyz[3] = {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])};
+          const float xyz[3] = {static_cast<float>(p[0]), static_cast<float>(p[1]),
+                                static_cast<float>(p[2])};
           put(xyz, 12);
         }
         const std::uint16_t attribute = 0;

@@ -56,7 +56,8 @@ MeshStats mesh_stats(const Polyhedron& mesh) {
 
 std::string format_stats(const MeshStats& s) {
   return "vertices=" + std::to_string(s.vertices) + " edges=" + std::to_string(s.edges) +
-         " faces=" + std::to_string(s.faces) + " boundary_edges=" + std::to_string(s.boundary_edges) +
+         " faces=" + std::to_string(s.faces) +
+         " boundary_edges=" + std::to_string(s.boundary_edges) +
          " boundary_loops=" + std::to_string(s.boundary_loops) +
          " components=" + std::to_string(s.components) + " closed=" + (s.closed ? "yes" : "no") +
          " manifold=" + (s.manifold ? "yes" : "no") +

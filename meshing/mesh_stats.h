@@ -14,10 +14,10 @@ struct MeshStats {
   int boundary_edges = 0;
   int boundary_loops = 0;
   int components = 0;
-  bool closed = false;    // no boundary edge
-  bool manifold = true;   // every vertex's faces form one fan (OpenMesh::is_manifold)
+  bool closed = false;           // no boundary edge
+  bool manifold = true;          // every vertex's faces form one fan (OpenMesh::is_manifold)
   int euler_characteristic = 0;  // V - E + F
-  double signed_volume = 0.0;    // by the divergence theorem; > 0 for outward faces of a closed mesh
+  double signed_volume = 0.0;  // by the divergence theorem; > 0 for outward faces of a closed mesh
   double area = 0.0;
 };
 

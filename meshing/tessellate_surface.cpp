@@ -108,7 +108,8 @@ struct UnionFind {
 std::vector<std::array<long long, 3>> boundary_key(std::vector<glm::dvec3> row, double scale) {
   std::vector<std::array<long long, 3>> key;
   for (const auto& p : row) {
-    key.push_back({std::llround(p.x / scale), std::llround(p.y / scale), std::llround(p.z / scale)});
+    key.push_back(
+        {std::llround(p.x / scale), std::llround(p.y / scale), std::llround(p.z / scale)});
   }
   auto reversed = key;
   std::reverse(reversed.begin(), reversed.end());
@@ -192,11 +193,14 @@ Polyhedron tessellate(std::span<const curves::BezierPatch> patches,
       const auto& patch = patches[p];
       const int m = patch.degree_u(), n = patch.degree_v();
       std::vector<glm::dvec3> rows[4];
-      for (int i = 0; i <= m; ++i) rows[0].push_back(patch.point(i, 0)), rows[1].push_back(patch.point(i, n));
-      for (int j = 0; j <= n; ++j) rows[2].push_back(patch.point(0, j)), rows[3].push_back(patch.point(m, j));
+      for (int i = 0; i <= m; ++i)
+        rows[0].push_back(patch.point(i, 0)), rows[1].push_back(patch.point(i, n));
+      for (int j = 0; j <= n; ++j)
+        rows[2].push_back(patch.point(0, j)), rows[3].push_back(patch.point(m, j));
       for (int side = 0; side < 4; ++side) {
         const auto key = boundary_key(rows[side], scale);
-        if (std::all_of(key.begin(), key.end(), [&](const auto& k) { return k == key[0]; })) continue;
+        if (std::all_of(key.begin(), key.end(), [&](const auto& k) { return k == key[0]; }))
+          continue;
         const int node = 2 * p + (side < 2 ? 0 : 1);
         const auto [it, inserted] = seen.emplace(key, node);
         if (!inserted) classes.join(node, it->second);
@@ -268,7 +272,8 @@ Polyhedron tessellate(const curves::BSplineSurface& surface, const TessellationO
               auto at = [&](double x) {
                 return along_u ? surface.evaluate(x, w) : surface.evaluate(w, x);
               };
-              second = std::max(second, glm::length(at(t + 2 * h) - 2.0 * at(t + h) + at(t)) / (h * h));
+              second =
+                  std::max(second, glm::length(at(t + 2 * h) - 2.0 * at(t + h) + at(t)) / (h * h));
               r.samples += 3;
             }
           }

@@ -10,8 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <functional>
+#include <map>
 #include <numeric>
 #include <queue>
 #include <unordered_map>
@@ -73,7 +73,8 @@ glm::dvec3 newell_normal(const std::vector<int>& face, const std::vector<glm::dv
   for (std::size_t i = 0; i < face.size(); ++i) {
     const glm::dvec3& a = points[face[i]];
     const glm::dvec3& b = points[face[(i + 1) % face.size()]];
-    n += glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+    n +=
+        glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
   }
   return n;
 }
@@ -132,7 +133,8 @@ Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* re
   if (options.orient && !soup.groups.empty()) {
     // Shared edges between different groups: +1 if traversed in opposite
     // directions (consistent), -1 if the same way.
-    std::map<std::pair<int, int>, std::vector<std::pair<int, bool>>> edges;  // (min,max) -> (face, forward)
+    std::map<std::pair<int, int>, std::vector<std::pair<int, bool>>>
+        edges;  // (min,max) -> (face, forward)
     for (std::size_t f = 0; f < faces.size(); ++f) {
       const auto& face = faces[f];
       for (std::size_t i = 0; i < face.size(); ++i) {
@@ -187,7 +189,8 @@ Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* re
       const glm::dvec3 o = centroid[c];
       double v = 0.0;
       for (std::size_t i = 1; i + 1 < face.size(); ++i) {
-        v += glm::dot(points[face[0]] - o, glm::cross(points[face[i]] - o, points[face[i + 1]] - o));
+        v +=
+            glm::dot(points[face[0]] - o, glm::cross(points[face[i]] - o, points[face[i + 1]] - o));
       }
       volume[c] += flip[groups[f]] ? -v : v;
     }
@@ -234,8 +237,12 @@ Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* re
       if (fan.size() < 2) continue;
       std::vector<int> parent(fan.size());
       std::iota(parent.begin(), parent.end(), 0);
-      std::function<int(int)> find = [&](int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); };
-      auto slot = [&](int f) { return static_cast<int>(std::find(fan.begin(), fan.end(), f) - fan.begin()); };
+      std::function<int(int)> find = [&](int x) {
+        return parent[x] == x ? x : parent[x] = find(parent[x]);
+      };
+      auto slot = [&](int f) {
+        return static_cast<int>(std::find(fan.begin(), fan.end(), f) - fan.begin());
+      };
       for (std::size_t k = 0; k < fan.size(); ++k) {
         const auto& face = faces[fan[k]];
         for (std::size_t i = 0; i < face.size(); ++i) {

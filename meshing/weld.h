@@ -12,9 +12,9 @@ namespace sightline::meshing {
 // produces patch by patch (and what a triangle-soup file such as STL holds).
 struct FaceSoup {
   std::vector<glm::dvec3> points;
-  std::vector<glm::dvec3> normals;        // one per point (surface normals), or empty
-  std::vector<std::vector<int>> faces;    // indices into points, counter-clockwise
-  std::vector<int> groups;                // per face: the patch it came from, or empty
+  std::vector<glm::dvec3> normals;      // one per point (surface normals), or empty
+  std::vector<std::vector<int>> faces;  // indices into points, counter-clockwise
+  std::vector<int> groups;              // per face: the patch it came from, or empty
 };
 
 struct WeldOptions {
@@ -31,11 +31,11 @@ struct WeldOptions {
 
 // What welding did, for statistics and tests.
 struct WeldReport {
-  int merged_points = 0;       // points that joined an earlier vertex
-  int degenerate_faces = 0;    // faces dropped: fewer than 3 distinct vertices or zero area
-  int flipped_groups = 0;      // groups reversed to orient the mesh
-  int split_vertices = 0;      // vertices duplicated where separate fans of faces met
-  int split_faces = 0;         // faces given their own vertices at non-manifold edges
+  int merged_points = 0;     // points that joined an earlier vertex
+  int degenerate_faces = 0;  // faces dropped: fewer than 3 distinct vertices or zero area
+  int flipped_groups = 0;    // groups reversed to orient the mesh
+  int split_vertices = 0;    // vertices duplicated where separate fans of faces met
+  int split_faces = 0;       // faces given their own vertices at non-manifold edges
 };
 
 // The polyhedron of the soup: coincident points welded into one vertex (its
@@ -44,6 +44,7 @@ struct WeldReport {
 // becomes a triangle), orientation made consistent, a vertex where separate
 // fans of faces touch split into one per fan, and faces that would make an
 // edge non-manifold added with vertices of their own.
-Polyhedron weld(const FaceSoup& soup, const WeldOptions& options = {}, WeldReport* report = nullptr);
+Polyhedron weld(const FaceSoup& soup, const WeldOptions& options = {},
+                WeldReport* report = nullptr);
 
 }  // namespace sightline::meshing

@@ -13,7 +13,8 @@ add_executable(sightline_curves_tests
   curves/interpolation_test.cpp
   curves/convex_hull_test.cpp
   curves/sampling_test.cpp
-  curves/closest_point_test.cpp)
+  curves/closest_point_test.cpp
+  curves/surface_test.cpp)
 target_include_directories(sightline_curves_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_curves_tests PRIVATE sightline::curves PkgConfig::GMPXX
                                                      GTest::gtest_main sightline_warnings)
@@ -44,3 +45,13 @@ if(SIGHTLINE_BENCHMARKS)
   target_link_libraries(sightline_curves_bench PRIVATE sightline::curves benchmark::benchmark
                                                        sightline_warnings)
 endif()
+
+add_executable(sightline_meshing_tests
+  meshing/teapot_test.cpp
+  meshing/tessellate_test.cpp
+  meshing/plane_equation_test.cpp
+  meshing/mesh_file_test.cpp)
+target_include_directories(sightline_meshing_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(sightline_meshing_tests PRIVATE sightline::meshing GTest::gtest_main
+                                                      sightline_warnings)
+gtest_discover_tests(sightline_meshing_tests DISCOVERY_TIMEOUT 60)

@@ -171,6 +171,10 @@ const BadInput kBadInputs[] = {
      ""},
 };
 
+void PrintTo(const BadInput& bad, std::ostream* out) {
+  *out << bad.name;
+}
+
 class BadInputTest : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(BadInputTest, ExitsWithStatusTwoAndWritesNothing) {

@@ -1,0 +1,140 @@
+#include "meshing/tessellate_surface.h"
+
+#include <gtest/gtest.h>
+
+#include "curves/revolution.h"
+#include "meshing/mesh_stats.h"
+#include "meshing/plane_equation.h"
+#include "meshing/teapot.h"
+
+namespace sightline::meshing {
+namespace {
+
+std::vector<glm::dvec3> face_points(const Polyhedron& mesh, OpenMesh::SmartFaceHandle f) {
+  std::vector<glm::dvec3> p;
+  for (auto v : f.vertices()) p.push_back(to_glm(mesh.point(v)));
+  return p;
+}
+
+// Every face has area, and its (Newell) normal agrees with the surface
+// normals at its vertices: the mesh is oriented the way the surface faces.
+void expect_faces_agree_with_surface_normals(const Polyhedron& mesh) {
+  int disagreeing = 0;
+  for (auto f : mesh.faces()) {
+    const auto p = face_points(mesh, f);
+    const glm::dvec3 n = newell_plane(p).normal();
+    ASSERT_GT(glm::length(n), 0.0);
+    for (auto v : f.vertices()) {
+      if (glm::dot(glm::normalize(n), to_glm(mesh.normal(v))) < 0.0) ++disagreeing;
+    }
+  }
+  EXPECT_EQ(disagreeing, 0);
+}
+
+TEST(Tessellate, TeapotIsManifoldWithItsSixOpenings) {
+  const auto patches = teapot();
+  for (const double tolerance : {0.0, 0.02}) {
+    SCOPED_TRACE(tolerance);
+    TessellationOptions options;
+    options.tolerance = tolerance;
+    TessellationReport report;
+    const auto mesh = tessellate(patches, options, &report);
+    const auto s = mesh_stats(mesh);
+    EXPECT_TRUE(s.manifold);
+    // Four pieces: body (rim, body, bottom), lid, handle, spout. The surface
+    // is open where Newell left it open: the rim's inner edge and the lid's
+    // lower edge (the lid sits in the rim), the spout's tip and base, the
+    // handle's two ends (spout and handle pass into the body unjoined).
+    EXPECT_EQ(s.components, 4);
+    EXPECT_EQ(s.boundary_loops, 6);
+    EXPECT_FALSE(s.closed);
+    EXPECT_EQ(report.weld.split_faces, 0);
+    EXPECT_EQ(report.weld.split_vertices, 1);  // the handle touches the body at (-2, 0, 0.9)
+    EXPECT_GT(s.signed_volume, 20.0);          // outward
+    expect_faces_agree_with_surface_normals(mesh);
+  }
+}
+
+TEST(Tessellate, UniformGridCountsAreExact) {
+  const auto patches = teapot();
+  TessellationOptions options;
+  options.grid_u = 4;
+  options.grid_v = 6;
+  const auto mesh = tessellate(patches, options);
+  EXPECT_EQ(mesh.n_faces(), 32u * 4 * 6);  // pole quads become triangles, none vanish
+  // Split into triangles, each quad gives two, except the 6 cells around each
+  // of the 8 patches that meet the lid's and bottom's poles: those are already
+  // triangles, and their second half has no area.
+  options.triangles = true;
+  EXPECT_EQ(tessellate(patches, options).n_faces(), 2u * 32 * 4 * 6 - 8 * 6);
+}
+
+TEST(Tessellate, AdaptiveFacetsAreWithinTheTolerance) {
+  const auto patches = teapot();
+  const double tolerance = 0.01;
+  for (int p : {4, 12, 16, 20}) {  // body, handle, spout, lid
+    SCOPED_TRACE(p);
+    const auto [nu, nv] = cells_for_tolerance(patches[p], tolerance);
+    // The surface at the centre of each cell against the bilinear facet's centre.
+    double worst = 0.0;
+    for (int i = 0; i < nu; ++i) {
+      for (int j = 0; j < nv; ++j) {
+        const double u0 = double(i) / nu, u1 = double(i + 1) / nu;
+        const double v0 = double(j) / nv, v1 = double(j + 1) / nv;
+        for (double a : {0.25, 0.5, 0.75}) {
+          for (double b : {0.25, 0.5, 0.75}) {
+            const glm::dvec3 bilinear = (1 - a) * (1 - b) * patches[p].evaluate(u0, v0) +
+                                        a * (1 - b) * patches[p].evaluate(u1, v0) +
+                                        a * b * patches[p].evaluate(u1, v1) +
+                                        (1 - a) * b * patches[p].evaluate(u0, v1);
+            const glm::dvec3 surface = patches[p].evaluate(u0 + a * (u1 - u0), v0 + b * (v1 - v0));
+            worst = std::max(worst, glm::length(bilinear - surface));
+          }
+        }
+      }
+    }
+    EXPECT_LE(worst, tolerance);
+  }
+}
+
+TEST(Tessellate, ClosedSurfacesOfRevolutionAreClosedWithEulerCharacteristicTwo) {
+  const double s = std::sqrt(0.5);
+  const curves::BSplineCurve3 semicircle(
+      {{0, 0, -1}, {1, 0, -1}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}},
+      curves::KnotVector::nonuniform({0, 0, 0, 1, 1, 2, 2, 2}, 5, 3), {1, s, 1, s, 1});
+  const auto sphere = curves::revolve(semicircle, glm::dvec3(0.0), glm::dvec3(0, 0, 1));
+  for (const double tolerance : {0.0, 1e-3}) {
+    TessellationOptions options;
+    options.tolerance = tolerance;
+    const auto mesh = tessellate(sphere, options);
+    const auto stats = mesh_stats(mesh);
+    EXPECT_TRUE(stats.closed);
+    EXPECT_TRUE(stats.manifold);
+    EXPECT_EQ(stats.euler_characteristic, 2);
+    EXPECT_NEAR(stats.signed_volume, 4.0 / 3.0 * M_PI, 0.25);
+    EXPECT_GT(stats.signed_volume, 0.0);
+    expect_faces_agree_with_surface_normals(mesh);
+    for (auto v : mesh.vertices()) EXPECT_NEAR(mesh.point(v).norm(), 1.0, 1e-12);
+  }
+  // A torus: closed, Euler characteristic 0.
+  const curves::BSplineCurve3 circle(
+      {{3, 0, 0},
+       {3, 0, 1},
+       {2, 0, 1},
+       {1, 0, 1},
+       {1, 0, 0},
+       {1, 0, -1},
+       {2, 0, -1},
+       {3, 0, -1},
+       {3, 0, 0}},
+      curves::KnotVector::nonuniform({0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4}, 9, 3),
+      {1, s, 1, s, 1, s, 1, s, 1});
+  const auto torus = tessellate(curves::revolve(circle, glm::dvec3(0.0), glm::dvec3(0, 0, 1)));
+  const auto t = mesh_stats(torus);
+  EXPECT_TRUE(t.closed);
+  EXPECT_EQ(t.euler_characteristic, 0);
+  EXPECT_NEAR(t.signed_volume, 2 * M_PI * M_PI * 2 * 1, 2.0);  // 2 pi^2 R r^2
+}
+
+}  // namespace
+}  // namespace sightline::meshing
