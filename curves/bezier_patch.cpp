@@ -62,10 +62,45 @@ glm::dvec3 BezierPatch::evaluate(double u, double v) const {
   return iso_u(u).evaluate(v);
 }
 
+namespace {
+
+// De Casteljau on `count` homogeneous points in place, keeping the last two
+// points of the pyramid: the value at t and the first derivative
+// (count-1) (b1 - b0).
+void value_and_derivative(glm::dvec4* work, int count, double t, glm::dvec4& value,
+                          glm::dvec4& derivative) {
+  for (int level = count - 1; level > 1; --level) {
+    for (int i = 0; i < level; ++i) work[i] = (1.0 - t) * work[i] + t * work[i + 1];
+  }
+  derivative = static_cast<double>(count - 1) * (work[1] - work[0]);
+  value = (1.0 - t) * work[0] + t * work[1];
+}
+
+}  // namespace
+
 SurfacePoint BezierPatch::derivatives(double u, double v) const {
-  const auto along_v = iso_u(u).derivatives(v, 1);
-  const auto along_u = iso_v(v).derivatives(u, 1);
-  return {along_v[0], along_u[1], along_v[1]};
+  constexpr int kStack = 16;
+  const int m = degree_u_, n = degree_v_;
+  if (m + 1 > kStack || n + 1 > kStack) {
+    const auto along_v = iso_u(u).derivatives(v, 1);
+    const auto along_u = iso_v(v).derivatives(u, 1);
+    return {along_v[0], along_u[1], along_v[1]};
+  }
+  // Step 1: each column collapses, at u, to a point C_j and its u-derivative D_j.
+  glm::dvec4 column[kStack], c[kStack], d[kStack];
+  for (int j = 0; j <= n; ++j) {
+    for (int i = 0; i <= m; ++i) {
+      column[i] = to_homogeneous<3>(point(i, j), is_rational() ? weights_[i * (n + 1) + j] : 1.0);
+    }
+    value_and_derivative(column, m + 1, u, c[j], d[j]);
+  }
+  // Step 2: the curve C(v) gives S and S_v; the curve D(v) gives S_u.
+  glm::dvec4 h, hv;
+  value_and_derivative(c, n + 1, v, h, hv);
+  const glm::dvec4 hu = de_casteljau<glm::dvec4>(std::span<const glm::dvec4>(d, n + 1), v);
+  // Step 3: the quotient rule.
+  const glm::dvec3 s = glm::dvec3(h) / h.w;
+  return {s, (glm::dvec3(hu) - hu.w * s) / h.w, (glm::dvec3(hv) - hv.w * s) / h.w};
 }
 
 glm::dvec3 unit_normal(const SurfacePoint& s) {

@@ -97,6 +97,13 @@ double max_normal_angle(const Grid& grid,
   return worst;
 }
 
+// The cells that bring a measured normal angle down to the largest allowed.
+int refine(int cells, double angle, double max_angle) {
+  if (angle <= max_angle) return cells;
+  const double wanted = std::ceil(cells * angle / max_angle * 1.1);
+  return static_cast<int>(std::clamp(wanted, cells + 1.0, static_cast<double>(kMaxCells)));
+}
+
 struct UnionFind {
   std::vector<int> parent;
   explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
@@ -156,8 +163,10 @@ Polyhedron tessellate(std::span<const curves::BezierPatch> patches,
   std::vector<int> cells(2 * count);  // [2p] along u, [2p+1] along v
   auto evaluator = [&](const curves::BezierPatch& patch) {
     return [&patch](double u, double v, glm::dvec3& p, glm::dvec3& n) {
-      p = patch.evaluate(u, v);
-      n = patch.normal(u, v);
+      const auto d = patch.derivatives(u, v);
+      p = d.point;
+      n = curves::unit_normal(d);
+      if (n == glm::dvec3(0.0)) n = patch.normal(u, v);  // a degenerate point
     };
   };
   // Step 1.
@@ -169,13 +178,15 @@ Polyhedron tessellate(std::span<const curves::BezierPatch> patches,
     }
     auto [nu, nv] = cells_for_tolerance(patches[p], options.tolerance);
     const auto eval = evaluator(patches[p]);
-    for (int round = 0; round < 8; ++round) {
+    // The normal turns about in proportion to the arc between samples, so a
+    // measured angle a at n cells asks for about n a / max_angle cells.
+    for (int round = 0; round < 4; ++round) {
       const Grid grid{uniform(0, 1, nu), uniform(0, 1, nv)};
-      const bool u_ok = max_normal_angle(grid, eval, true) <= options.max_angle || nu >= kMaxCells;
-      const bool v_ok = max_normal_angle(grid, eval, false) <= options.max_angle || nv >= kMaxCells;
-      if (u_ok && v_ok) break;
-      if (!u_ok) nu = std::min(2 * nu, kMaxCells);
-      if (!v_ok) nv = std::min(2 * nv, kMaxCells);
+      const double au = max_normal_angle(grid, eval, true);
+      const double av = max_normal_angle(grid, eval, false);
+      if (au <= options.max_angle && av <= options.max_angle) break;
+      nu = refine(nu, au, options.max_angle);
+      nv = refine(nv, av, options.max_angle);
     }
     cells[2 * p] = nu;
     cells[2 * p + 1] = nv;
@@ -228,8 +239,10 @@ Polyhedron tessellate(const curves::BSplineSurface& surface, const TessellationO
   TessellationReport& r = report ? *report : local;
   r = {};
   const auto eval = [&surface](double u, double v, glm::dvec3& p, glm::dvec3& n) {
-    p = surface.evaluate(u, v);
-    n = surface.normal(u, v);
+    const auto d = surface.derivatives(u, v);
+    p = d.point;
+    n = curves::unit_normal(d);
+    if (n == glm::dvec3(0.0)) n = surface.normal(u, v);  // a pole
   };
   // The distinct knots of each domain: every knot span gets its own cells.
   auto spans = [](const curves::KnotVector& knots) {
@@ -288,19 +301,63 @@ Polyhedron tessellate(const curves::BSplineSurface& surface, const TessellationO
     };
     cu = estimate(true);
     cv = estimate(false);
-    for (int round = 0; round < 8; ++round) {
-      const Grid grid{lines(bu, cu), lines(bv, cv)};
-      const bool u_ok = max_normal_angle(grid, eval, true) <= options.max_angle;
-      const bool v_ok = max_normal_angle(grid, eval, false) <= options.max_angle;
-      if (u_ok && v_ok) break;
-      for (auto& c : (u_ok ? cv : cu)) c = std::min(2 * c, kMaxCells);
-      if (!u_ok && !v_ok) {
-        for (auto& c : cv) c = std::min(2 * c, kMaxCells);
+    // Then measure: the surface at the centre and edge midpoints of each cell
+    // against its bilinear facet, and the normal angle between neighbours;
+    // refine the span columns (rows) that miss either.
+    for (int round = 0; round < 6; ++round) {
+      bool changed = false;
+      for (int direction = 0; direction < 2; ++direction) {
+        const bool along_u = direction == 0;
+        auto& counts = along_u ? cu : cv;
+        const auto& breaks = along_u ? bu : bv;
+        const auto other = lines(along_u ? bv : bu, along_u ? cv : cu);
+        for (std::size_t s = 0; s + 1 < breaks.size(); ++s) {
+          const auto mine = uniform(breaks[s], breaks[s + 1], counts[s]);
+          double error = 0.0, angle = 0.0;
+          for (std::size_t i = 0; i + 1 < mine.size(); ++i) {
+            for (std::size_t j = 0; j + 1 < other.size(); ++j) {
+              auto at = [&](double a, double b) {
+                return along_u ? surface.evaluate(a, b) : surface.evaluate(b, a);
+              };
+              auto normal_at = [&](double a, double b) {
+                return along_u ? surface.normal(a, b) : surface.normal(b, a);
+              };
+              const double a0 = mine[i], a1 = mine[i + 1], b0 = other[j], b1 = other[j + 1];
+              const glm::dvec3 p00 = at(a0, b0), p10 = at(a1, b0), p01 = at(a0, b1),
+                               p11 = at(a1, b1);
+              const glm::dvec3 centre = at(0.5 * (a0 + a1), 0.5 * (b0 + b1));
+              const glm::dvec3 mid = at(0.5 * (a0 + a1), b0);
+              error = std::max({error, glm::length(centre - 0.25 * (p00 + p10 + p01 + p11)),
+                                glm::length(mid - 0.5 * (p00 + p10))});
+              const glm::dvec3 n0 = normal_at(a0, b0), n1 = normal_at(a1, b0);
+              if (n0 != glm::dvec3(0.0) && n1 != glm::dvec3(0.0)) {
+                angle = std::max(angle,
+                                 std::acos(std::clamp(glm::dot(n0, n1), -1.0, 1.0)) * 180.0 / M_PI);
+              }
+              r.samples += 8;
+            }
+          }
+          int wanted = counts[s];
+          if (error > options.tolerance) {
+            // Chord error falls with the square of the cell width.
+            wanted = std::max(wanted, static_cast<int>(std::ceil(
+                                          counts[s] * std::sqrt(error / options.tolerance) * 1.1)));
+          }
+          wanted = std::max(wanted, refine(counts[s], angle, options.max_angle));
+          wanted = std::min(wanted, kMaxCells);
+          if (wanted != counts[s]) {
+            counts[s] = wanted;
+            changed = true;
+          }
+        }
       }
+      if (!changed) break;
     }
   }
   FaceSoup soup;
-  emit(Grid{lines(bu, cu), lines(bv, cv)}, eval, 0, options.triangles, soup, r.samples);
+  r.grid_u = lines(bu, cu);
+  r.grid_v = lines(bv, cv);
+  emit(Grid{r.grid_u, r.grid_v}, eval, 0, options.triangles, soup, r.samples);
   return weld(soup, {}, &r.weld);
 }
 

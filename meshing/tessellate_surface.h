@@ -16,17 +16,22 @@ struct TessellationOptions {
   int grid_v = 8;
   // Adaptive when > 0: the chordal tolerance in model units. Each patch gets
   // the fewest cells whose bilinear facets are within it, and then more until
-  // neighbouring vertex normals differ by at most max_angle degrees.
+  // neighbouring vertex normals differ by at most max_angle degrees. For
+  // Bezier patches the cells come from a bound (cells_for_tolerance) that
+  // guarantees the tolerance for polynomial patches; for B-spline surfaces
+  // (often rational, as revolutions are) they are refined until the error
+  // measured at each cell's centre and edge midpoints is within it.
   double tolerance = 0.0;
   double max_angle = 15.0;
   // Split every quad along its shorter diagonal.
   bool triangles = false;
 };
 
-// The cells per patch (or per knot span) chosen for each parameter direction.
+// What tessellation did.
 struct TessellationReport {
   WeldReport weld;
-  int samples = 0;  // surface evaluations
+  int samples = 0;                     // surface evaluations
+  std::vector<double> grid_u, grid_v;  // a B-spline surface's grid lines
 };
 
 // A polyhedron of the patches, which may share boundaries (as the teapot's do):

@@ -10,8 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
-#include <map>
+#include <cstdint>
 #include <numeric>
 #include <queue>
 #include <unordered_map>
@@ -126,31 +125,48 @@ Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* re
     groups.push_back(soup.groups.empty() ? 0 : soup.groups[f]);
     source_face.push_back(static_cast<int>(f));
   }
-  // Step 3.
+  // Step 3. Every use of an edge, sorted so that the uses of one edge are
+  // adjacent: (key = min << 32 | max, face, forward).
+  struct EdgeUse {
+    std::uint64_t key;
+    int face;
+    bool forward;
+    bool operator<(const EdgeUse& o) const { return key < o.key; }
+  };
+  std::vector<EdgeUse> uses;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const auto& face = faces[f];
+    for (std::size_t i = 0; i < face.size(); ++i) {
+      const auto a = static_cast<std::uint32_t>(face[i]);
+      const auto b = static_cast<std::uint32_t>(face[(i + 1) % face.size()]);
+      uses.push_back({static_cast<std::uint64_t>(std::min(a, b)) << 32 | std::max(a, b),
+                      static_cast<int>(f), a < b});
+    }
+  }
+  std::sort(uses.begin(), uses.end());
+  // Calls visit(first, second) for each edge used by exactly two faces.
+  auto for_each_manifold_edge = [&uses](const auto& visit) {
+    for (std::size_t i = 0; i < uses.size();) {
+      std::size_t j = i;
+      while (j < uses.size() && uses[j].key == uses[i].key) ++j;
+      if (j - i == 2) visit(uses[i], uses[i + 1]);
+      i = j;
+    }
+  };
   int group_count = 0;
   for (int g : groups) group_count = std::max(group_count, g + 1);
   std::vector<int> flip(group_count, 0);
   if (options.orient && !soup.groups.empty()) {
-    // Shared edges between different groups: +1 if traversed in opposite
-    // directions (consistent), -1 if the same way.
-    std::map<std::pair<int, int>, std::vector<std::pair<int, bool>>>
-        edges;  // (min,max) -> (face, forward)
-    for (std::size_t f = 0; f < faces.size(); ++f) {
-      const auto& face = faces[f];
-      for (std::size_t i = 0; i < face.size(); ++i) {
-        const int a = face[i], b = face[(i + 1) % face.size()];
-        edges[{std::min(a, b), std::max(a, b)}].push_back({static_cast<int>(f), a < b});
-      }
-    }
+    // Shared edges between different groups, with parity 1 where both faces
+    // traverse the edge the same way (one of the groups must be reversed).
     std::vector<std::vector<std::pair<int, int>>> links(group_count);  // (other group, parity)
-    for (const auto& [key, uses] : edges) {
-      if (uses.size() != 2) continue;
-      const int g1 = groups[uses[0].first], g2 = groups[uses[1].first];
-      if (g1 == g2) continue;
-      const int parity = uses[0].second == uses[1].second ? 1 : 0;
+    for_each_manifold_edge([&](const EdgeUse& e1, const EdgeUse& e2) {
+      const int g1 = groups[e1.face], g2 = groups[e2.face];
+      if (g1 == g2) return;
+      const int parity = e1.forward == e2.forward ? 1 : 0;
       links[g1].push_back({g2, parity});
       links[g2].push_back({g1, parity});
-    }
+    });
     std::vector<int> component(group_count, -1);
     int components = 0;
     for (int start = 0; start < group_count; ++start) {
@@ -217,55 +233,45 @@ Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* re
     }
   }
   // Step 4: a vertex where separate fans of faces meet (the teapot's handle
-  // touches its body at one control point) becomes one vertex per fan.
+  // touches its body at one control point) becomes one vertex per fan. Each
+  // corner (a face at one of its vertices) joins the corners of the same
+  // vertex across every manifold edge; the classes are the fans. (Reversing
+  // faces above kept every edge's key, so `uses` still holds.)
   {
-    std::map<std::pair<int, int>, std::vector<int>> edge_faces;
+    std::vector<int> first_corner(faces.size() + 1, 0);
     for (std::size_t f = 0; f < faces.size(); ++f) {
+      first_corner[f + 1] = first_corner[f] + static_cast<int>(faces[f].size());
+    }
+    std::vector<int> parent(first_corner.back());
+    std::iota(parent.begin(), parent.end(), 0);
+    auto find = [&parent](int x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    auto corner = [&](int f, int v) {
       const auto& face = faces[f];
-      for (std::size_t i = 0; i < face.size(); ++i) {
-        const int a = face[i], b = face[(i + 1) % face.size()];
-        edge_faces[{std::min(a, b), std::max(a, b)}].push_back(static_cast<int>(f));
-      }
-    }
-    std::vector<std::vector<int>> around(points.size());
+      return first_corner[f] +
+             static_cast<int>(std::find(face.begin(), face.end(), v) - face.begin());
+    };
+    for_each_manifold_edge([&](const EdgeUse& e1, const EdgeUse& e2) {
+      const int a = static_cast<int>(e1.key >> 32), b = static_cast<int>(e1.key & 0xffffffffu);
+      for (int v : {a, b}) parent[find(corner(e1.face, v))] = find(corner(e2.face, v));
+    });
+    std::vector<int> fan_of_vertex(points.size(), -1);  // the first fan's root keeps the vertex
+    std::unordered_map<int, int> copy_of_fan;
     for (std::size_t f = 0; f < faces.size(); ++f) {
-      for (int v : faces[f]) around[v].push_back(static_cast<int>(f));
-    }
-    const std::size_t original = points.size();
-    for (std::size_t v = 0; v < original; ++v) {
-      const auto& fan = around[v];
-      if (fan.size() < 2) continue;
-      std::vector<int> parent(fan.size());
-      std::iota(parent.begin(), parent.end(), 0);
-      std::function<int(int)> find = [&](int x) {
-        return parent[x] == x ? x : parent[x] = find(parent[x]);
-      };
-      auto slot = [&](int f) {
-        return static_cast<int>(std::find(fan.begin(), fan.end(), f) - fan.begin());
-      };
-      for (std::size_t k = 0; k < fan.size(); ++k) {
-        const auto& face = faces[fan[k]];
-        for (std::size_t i = 0; i < face.size(); ++i) {
-          const int a = face[i], b = face[(i + 1) % face.size()];
-          if (a != static_cast<int>(v) && b != static_cast<int>(v)) continue;
-          const auto& sharing = edge_faces[{std::min(a, b), std::max(a, b)}];
-          if (sharing.size() != 2) continue;
-          parent[find(slot(sharing[0]))] = find(slot(sharing[1]));
-        }
-      }
-      std::map<int, int> copy_of;  // fan class -> vertex
-      for (std::size_t k = 0; k < fan.size(); ++k) {
-        const int root = find(static_cast<int>(k));
-        if (copy_of.empty()) copy_of[root] = static_cast<int>(v);
-        if (!copy_of.count(root)) {
-          copy_of[root] = static_cast<int>(points.size());
+      for (std::size_t i = 0; i < faces[f].size(); ++i) {
+        int& v = faces[f][i];
+        const int root = find(first_corner[f] + static_cast<int>(i));
+        if (fan_of_vertex[v] < 0) fan_of_vertex[v] = root;
+        if (fan_of_vertex[v] == root) continue;
+        auto [it, inserted] = copy_of_fan.emplace(root, static_cast<int>(points.size()));
+        if (inserted) {
           points.push_back(points[v]);
           normals.push_back(normals[v]);
           ++r.split_vertices;
         }
-        for (int& w : faces[fan[k]]) {
-          if (w == static_cast<int>(v)) w = copy_of[root];
-        }
+        v = it->second;
       }
     }
   }

@@ -44,6 +44,10 @@ if(SIGHTLINE_BENCHMARKS)
   target_include_directories(sightline_curves_bench PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(sightline_curves_bench PRIVATE sightline::curves benchmark::benchmark
                                                        sightline_warnings)
+  add_executable(sightline_meshing_bench bench/meshing_bench.cpp)
+  target_include_directories(sightline_meshing_bench PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(sightline_meshing_bench PRIVATE sightline::meshing benchmark::benchmark
+                                                        sightline_warnings)
 endif()
 
 add_executable(sightline_meshing_tests

@@ -106,9 +106,10 @@ TEST(Demo, WritesTheGallery) {
 
 struct BadInput {
   const char* name;
-  const char* file;     // contents of the curve file
+  const char* file;     // contents of the input file, or none
   const char* command;  // {} is the file
   const char* message;  // a fragment of the one-line message
+  const char* extension = ".json";
 };
 
 const BadInput kBadInputs[] = {
@@ -167,6 +168,32 @@ const BadInput kBadInputs[] = {
      "curve eval {} --at 0.5", "the curve's value is not finite"},
     {"huge_order", R"({"type": "bspline", "order": 100000, "points": [[0,0],[1,1]]})",
      "curve eval {}", "order"},
+    {"mesh_index_out_of_range", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "tessellate {} -o OUT.ply",
+     "vertex index 9 is out of range", ".obj"},
+    {"mesh_short_off", "OFF\n3 5 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "tessellate {} -o OUT.obj",
+     "impossible", ".off"},
+    {"mesh_no_faces", "v 0 0 0\n", "tessellate {} -o OUT.obj", "holds no faces", ".obj"},
+    {"bpt_truncated", "2\n1 1\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n", "tessellate {} -o OUT.obj",
+     "impossible", ".bpt"},
+    {"surface_bad_type", R"({"type": "nurbs-patch"})", "tessellate {} -o OUT.obj",
+     "type is \"nurbs-patch\""},
+    {"surface_bad_knots",
+     R"({"type": "bspline-surface", "count_u": 2, "count_v": 2, "order_u": 2, "order_v": 2,
+      "knots_v": [0, 1, 0.5, 1], "points": [[0,0,0],[1,0,0],[0,1,0],[1,1,0]]})",
+     "tessellate {} -o OUT.obj", "knots_v: knots[2] = 0.5 is less than knots[1] = 1"},
+    {"surface_bad_profile",
+     R"({"type": "revolution", "profile": {"type": "bspline", "order": 9, "points": [[1,0],[1,1]]}})",
+     "tessellate {} -o OUT.obj", "profile: order: order d = 9"},
+    {"patch_count",
+     R"({"type": "bezier-patch", "degree_u": 3, "degree_v": 3, "points": [[0,0,0]]})",
+     "tessellate {} -o OUT.obj", "needs (m+1)(n+1) = 16"},
+    {"bad_grid", nullptr, "tessellate --teapot --grid 0x4 -o OUT.obj",
+     "each count must be between 1 and 1024"},
+    {"bad_grid_text", nullptr, "tessellate --teapot --grid ax4 -o OUT.obj", "expected UxV"},
+    {"grid_and_tol", nullptr, "tessellate --teapot --grid 4x4 --tol 0.1 -o OUT.obj", ""},
+    {"unknown_mesh_output", nullptr, "tessellate --teapot -o OUT.3ds",
+     "unknown mesh format '.3ds'"},
+    {"unknown_input", "x", "tessellate {} -o OUT.obj", "unknown mesh format '.txt'", ".txt"},
     {"bad_option", R"({"type": "bezier", "points": [[0,0],[1,1]]})", "curve eval {} --samples 0",
      ""},
 };
@@ -182,7 +209,7 @@ TEST_P(BadInputTest, ExitsWithStatusTwoAndWritesNothing) {
   std::string command = bad.command;
   fs::path file;
   if (bad.file) {
-    file = write(std::string(bad.name) + ".json", bad.file);
+    file = write(std::string(bad.name) + bad.extension, bad.file);
     command.replace(command.find("{}"), 2, file.string());
   }
   const fs::path out = scratch() / (std::string(bad.name) + "_out");
@@ -198,7 +225,9 @@ TEST_P(BadInputTest, ExitsWithStatusTwoAndWritesNothing) {
     EXPECT_NE(r.err.find(file.string()), std::string::npos)
         << "the message names the file: " << r.err;
   }
-  for (const char* ext : {".svg", ".png", ".pdf"}) EXPECT_FALSE(fs::exists(out.string() + ext));
+  for (const char* ext : {".svg", ".png", ".pdf", ".obj", ".ply", ".3ds"}) {
+    EXPECT_FALSE(fs::exists(out.string() + ext));
+  }
   // No temporary file left beside the output either.
   for (const auto& entry : fs::directory_iterator(scratch())) {
     EXPECT_EQ(entry.path().filename().string().find("." + out.filename().string()),
@@ -208,6 +237,37 @@ TEST_P(BadInputTest, ExitsWithStatusTwoAndWritesNothing) {
 
 INSTANTIATE_TEST_SUITE_P(Cli, BadInputTest, ::testing::ValuesIn(kBadInputs),
                          [](const auto& param_info) { return std::string(param_info.param.name); });
+
+TEST(Tessellate, TeapotToEveryFormatWithStatistics) {
+  for (const char* ext : {"obj", "off", "ply", "stl"}) {
+    const fs::path out = scratch() / (std::string("teapot.") + ext);
+    const auto r = run("tessellate --teapot --grid 6x6 -o " + out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("faces=1152"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("boundary_loops=6 components=4"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("manifold=yes"), std::string::npos) << r.err;
+    EXPECT_GT(fs::file_size(out), 1000u);
+    // The file converts back through the checked reader.
+    const auto back =
+        run("tessellate " + out.string() + " -o " + (scratch() / "back.off").string());
+    EXPECT_EQ(back.status, 0) << back.err;
+  }
+}
+
+TEST(Tessellate, TablesAndAClosedSphere) {
+  const auto f =
+      write("sphere.json", R"({"type": "revolution", "profile": {"type": "bspline", "order": 3,
+    "knots": [0, 0, 0, 1, 1, 2, 2, 2], "points": [[0, -1], [1, -1], [1, 0], [1, 1], [0, 1]],
+    "weights": [1, 0.70710678118654752, 1, 0.70710678118654752, 1]}})");
+  const auto r = run("tessellate " + f.string() + " --grid 4x4 --tables -o " +
+                     (scratch() / "sphere.obj").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("closed=yes manifold=yes euler=2"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("# vertex table"), std::string::npos);
+  EXPECT_NE(r.out.find("\nE0 V"), std::string::npos);
+  EXPECT_NE(r.out.find("\nS0 E"), std::string::npos);
+  EXPECT_NE(r.out.find("\nP0 "), std::string::npos);
+}
 
 TEST(Plot, AFailedRunKeepsTheOlderOutput) {
   const fs::path out = scratch() / "keep.svg";

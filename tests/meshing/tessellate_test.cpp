@@ -138,3 +138,52 @@ TEST(Tessellate, ClosedSurfacesOfRevolutionAreClosedWithEulerCharacteristicTwo) 
 
 }  // namespace
 }  // namespace sightline::meshing
+
+namespace sightline::meshing {
+namespace {
+
+TEST(Tessellate, AdaptiveBSplineFacetsAreWithinTheToleranceAtCellCentres) {
+  // A wavy open B-spline surface: the measured refinement must bring every
+  // cell's centre within the tolerance of its facet.
+  std::vector<glm::dvec3> points;
+  const int n = 8;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) points.push_back({double(i), double(j), ((i + 2 * j) % 3) * 0.7});
+  }
+  const curves::BSplineSurface surface(curves::KnotVector::open(n, 4),
+                                       curves::KnotVector::open(n, 4), points);
+  TessellationOptions options;
+  options.tolerance = 1e-3;
+  options.max_angle = 90;
+  TessellationReport report;
+  const auto mesh = tessellate(surface, options, &report);
+  // At points of each cell other than those the refinement measured (its
+  // quarter points), the surface against the cell's bilinear facet.
+  double worst = 0.0;
+  const auto& us = report.grid_u;
+  const auto& vs = report.grid_v;
+  ASSERT_GE(us.size(), 2u);
+  for (std::size_t i = 0; i + 1 < us.size(); ++i) {
+    for (std::size_t j = 0; j + 1 < vs.size(); ++j) {
+      for (double a : {0.25, 0.75}) {
+        for (double b : {0.25, 0.75}) {
+          const glm::dvec3 bilinear = (1 - a) * (1 - b) * surface.evaluate(us[i], vs[j]) +
+                                      a * (1 - b) * surface.evaluate(us[i + 1], vs[j]) +
+                                      a * b * surface.evaluate(us[i + 1], vs[j + 1]) +
+                                      (1 - a) * b * surface.evaluate(us[i], vs[j + 1]);
+          const glm::dvec3 p =
+              surface.evaluate(us[i] + a * (us[i + 1] - us[i]), vs[j] + b * (vs[j + 1] - vs[j]));
+          worst = std::max(worst, glm::length(p - bilinear));
+        }
+      }
+    }
+  }
+  EXPECT_LE(worst, options.tolerance);
+  EXPECT_EQ(mesh.n_faces(), (us.size() - 1) * (vs.size() - 1));
+  EXPECT_GT(mesh.n_faces(), 100u);
+  EXPECT_TRUE(mesh_stats(mesh).manifold);
+  EXPECT_EQ(mesh_stats(mesh).boundary_loops, 1);
+}
+
+}  // namespace
+}  // namespace sightline::meshing

@@ -1,0 +1,107 @@
+// Tessellation throughput: triangles per second (items_per_second counts the
+// triangles of the result, a quad as two). Baseline in the same run: the bare
+// surface evaluations of the same grid, without normals, welding or mesh.
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "meshing/teapot.h"
+#include "meshing/tessellate_surface.h"
+
+namespace {
+
+using namespace sightline;
+
+std::size_t triangles(const meshing::Polyhedron& mesh) {
+  std::size_t count = 0;
+  for (auto f : mesh.faces()) count += f.valence() - 2;
+  return count;
+}
+
+void TeapotUniform(benchmark::State& state) {
+  const auto patches = meshing::teapot();
+  meshing::TessellationOptions options;
+  options.grid_u = options.grid_v = static_cast<int>(state.range(0));
+  std::size_t count = 0;
+  for (auto _ : state) {
+    const auto mesh = meshing::tessellate(patches, options);
+    count = triangles(mesh);
+    benchmark::DoNotOptimize(count);
+  }
+  state.SetItemsProcessed(state.iterations() * count);
+  state.counters["triangles"] = static_cast<double>(count);
+}
+BENCHMARK(TeapotUniform)->Arg(8)->Arg(32)->Unit(benchmark::kMillisecond);
+
+void TeapotEvaluationOnly(benchmark::State& state) {
+  const auto patches = meshing::teapot();
+  const int n = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    for (const auto& patch : patches) {
+      for (int i = 0; i <= n; ++i) {
+        for (int j = 0; j <= n; ++j) benchmark::DoNotOptimize(patch.evaluate(double(i) / n, double(j) / n));
+      }
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * 32 * 2 * n * n);
+}
+BENCHMARK(TeapotEvaluationOnly)->Arg(32)->Unit(benchmark::kMillisecond);
+
+void TeapotAdaptive(benchmark::State& state) {
+  const auto patches = meshing::teapot();
+  meshing::TessellationOptions options;
+  options.tolerance = state.range(0) == 0 ? 0.01 : 0.001;
+  std::size_t count = 0;
+  for (auto _ : state) {
+    const auto mesh = meshing::tessellate(patches, options);
+    count = triangles(mesh);
+    benchmark::DoNotOptimize(count);
+  }
+  state.SetItemsProcessed(state.iterations() * count);
+  state.counters["triangles"] = static_cast<double>(count);
+}
+BENCHMARK(TeapotAdaptive)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+curves::BSplineSurface large_surface(int n) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> height(-0.5, 0.5);
+  std::vector<glm::dvec3> points;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) points.push_back({double(i), double(j), height(rng)});
+  }
+  return curves::BSplineSurface(curves::KnotVector::open(n, 4), curves::KnotVector::open(n, 4), points);
+}
+
+void LargeBSplineUniform(benchmark::State& state) {
+  const auto surface = large_surface(100);
+  meshing::TessellationOptions options;
+  options.grid_u = options.grid_v = 4;
+  std::size_t count = 0;
+  for (auto _ : state) {
+    const auto mesh = meshing::tessellate(surface, options);
+    count = triangles(mesh);
+    benchmark::DoNotOptimize(count);
+  }
+  state.SetItemsProcessed(state.iterations() * count);
+  state.counters["triangles"] = static_cast<double>(count);
+}
+BENCHMARK(LargeBSplineUniform)->Unit(benchmark::kMillisecond);
+
+void LargeBSplineAdaptive(benchmark::State& state) {
+  const auto surface = large_surface(100);
+  meshing::TessellationOptions options;
+  options.tolerance = 0.01;
+  std::size_t count = 0;
+  for (auto _ : state) {
+    const auto mesh = meshing::tessellate(surface, options);
+    count = triangles(mesh);
+    benchmark::DoNotOptimize(count);
+  }
+  state.SetItemsProcessed(state.iterations() * count);
+  state.counters["triangles"] = static_cast<double>(count);
+}
+BENCHMARK(LargeBSplineAdaptive)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
