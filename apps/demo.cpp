@@ -11,7 +11,12 @@
 #include "apps/curve_file.h"
 #include "apps/plot.h"
 #include "curves/input_error.h"
+#include "curves/sampling.h"
 #include "meshing/atomic_write.h"
+#include "meshing/bezier_patch_file.h"
+#include "meshing/mesh_file.h"
+#include "meshing/teapot.h"
+#include "meshing/tessellate_surface.h"
 #include "visibility/figure_file.h"
 
 namespace sightline::apps {
@@ -70,6 +75,39 @@ const Example kExamples[] = {
 ])json"},
 };
 
+// The teapot's patches as iso-parameter lines seen from the front (x, z),
+// one colour per part: the surfaces before any hidden-line removal.
+visibility::Figure teapot_figure() {
+  const auto patches = meshing::teapot();
+  const struct {
+    const char* name;
+    int first, last;
+  } parts[] = {{"rim", 0, 3},     {"body", 4, 11}, {"handle", 12, 15},
+               {"spout", 16, 19}, {"lid", 20, 27}, {"bottom", 28, 31}};
+  std::vector<visibility::PlotCurve> curves;
+  for (const auto& part : parts) {
+    visibility::PlotCurve plot;
+    plot.name = part.name;
+    for (int p = part.first; p <= part.last; ++p) {
+      for (int k = 0; k <= 4; ++k) {
+        for (const auto& iso : {patches[p].iso_u(k / 4.0), patches[p].iso_v(k / 4.0)}) {
+          std::vector<glm::dvec2> line;
+          for (const auto& s : curves::sample_adaptive(iso, 2e-3))
+            line.push_back({s.point.x, s.point.z});
+          plot.extra_polylines.push_back(std::move(line));
+        }
+      }
+    }
+    curves.push_back(std::move(plot));
+  }
+  visibility::PlotOptions options;
+  options.title =
+      "The Utah teapot: 32 bicubic patches, iso-parameter lines (front view, all lines)";
+  options.convex_hull = options.control_polygon = options.knots = false;
+  options.y_label = "z";
+  return visibility::plot_curves(curves, options);
+}
+
 }  // namespace
 
 void register_demo(CLI::App& app) {
@@ -100,6 +138,15 @@ void register_demo(CLI::App& app) {
       visibility::write_figure(figure, dir / (std::string(example.name) + ".svg"));
       visibility::write_figure(figure, dir / (std::string(example.name) + ".png"), 1.5);
     }
+    // The teapot: its patches, its figure, and its tessellation.
+    const auto patches = meshing::teapot();
+    meshing::atomic_write_text(dir / "teapot.bpt", meshing::format_bezier_patches(patches));
+    const auto figure = teapot_figure();
+    visibility::write_figure(figure, dir / "teapot.svg");
+    visibility::write_figure(figure, dir / "teapot.png", 1.5);
+    meshing::TessellationOptions options;
+    options.tolerance = 0.005;
+    meshing::write_mesh(meshing::tessellate(patches, options), dir / "teapot.obj");
   });
 }
 

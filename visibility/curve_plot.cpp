@@ -199,6 +199,9 @@ double draw_curve_panel(Figure& figure, std::span<const PlotCurve> curves,
   glm::dvec2 lo(INFINITY), hi(-INFINITY);
   for (const auto& c : curves) {
     for (const auto& p : c.polyline) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    for (const auto& extra : c.extra_polylines) {
+      for (const auto& p : extra) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    }
     for (const auto& p : c.points) lo = glm::min(lo, p), hi = glm::max(hi, p);
   }
   glm::dvec2 size = hi - lo;
@@ -218,7 +221,7 @@ double draw_curve_panel(Figure& figure, std::span<const PlotCurve> curves,
               centre.x + half.x,
               centre.y - half.y,
               centre.y + half.y};
-  draw_axes(figure, frame, "x", "y", options.title);
+  draw_axes(figure, frame, options.x_label, options.y_label, options.title);
 
   std::vector<LegendEntry> legend;
   for (std::size_t i = 0; i < curves.size(); ++i) {
@@ -241,9 +244,14 @@ double draw_curve_panel(Figure& figure, std::span<const PlotCurve> curves,
     if (options.control_polygon && !c.interpolates && !repeated) {
       figure.items.push_back(line(mapped, kMuted, 1.1, {6, 4}));
     }
+    for (const auto& extra : c.extra_polylines) {
+      std::vector<glm::dvec2> mapped_line;
+      for (const auto& p : extra) mapped_line.push_back(frame.map(p));
+      figure.items.push_back(line(mapped_line, color, 0.9));
+    }
     std::vector<glm::dvec2> polyline;
     for (const auto& p : c.polyline) polyline.push_back(frame.map(p));
-    figure.items.push_back(line(polyline, color, 2.4));
+    if (!polyline.empty()) figure.items.push_back(line(polyline, color, 2.4));
     if (options.knots) {
       for (const auto& k : c.knot_points) {
         figure.items.push_back(Circle{frame.map(k), 3.0, solid(Color{1, 1, 1}, 1.0), color});

@@ -18,7 +18,10 @@ namespace sightline::visibility {
 // 3D curve is drawn by its x, y).
 struct PlotCurve {
   std::string name;
-  std::vector<glm::dvec2> polyline;     // the curve, adaptively sampled
+  std::vector<glm::dvec2> polyline;  // the curve, adaptively sampled
+  // Further polylines drawn in the curve's colour, thinner (the iso-parameter
+  // lines of a surface, say).
+  std::vector<std::vector<glm::dvec2>> extra_polylines;
   std::vector<glm::dvec2> points;       // control points, or the data points it interpolates
   bool interpolates = false;            // `points` are data points on the curve
   std::vector<glm::dvec2> knot_points;  // C(u) at each distinct knot of the domain
@@ -44,6 +47,8 @@ struct PlotOptions {
   bool basis = false;    // add a panel of each curve's blending functions
   bool levels = false;   // with basis: every level B_{k,1} .. B_{k,d} of the recursion
   double width = 860.0;  // pixels
+  std::string x_label = "x";
+  std::string y_label = "y";
 };
 
 // The plot as a figure: a panel with the curves (equal scales on both axes,

@@ -39,7 +39,8 @@ void TeapotEvaluationOnly(benchmark::State& state) {
   for (auto _ : state) {
     for (const auto& patch : patches) {
       for (int i = 0; i <= n; ++i) {
-        for (int j = 0; j <= n; ++j) benchmark::DoNotOptimize(patch.evaluate(double(i) / n, double(j) / n));
+        for (int j = 0; j <= n; ++j)
+          benchmark::DoNotOptimize(patch.evaluate(double(i) / n, double(j) / n));
       }
     }
   }
@@ -69,7 +70,8 @@ curves::BSplineSurface large_surface(int n) {
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) points.push_back({double(i), double(j), height(rng)});
   }
-  return curves::BSplineSurface(curves::KnotVector::open(n, 4), curves::KnotVector::open(n, 4), points);
+  return curves::BSplineSurface(curves::KnotVector::open(n, 4), curves::KnotVector::open(n, 4),
+                                points);
 }
 
 void LargeBSplineUniform(benchmark::State& state) {
