@@ -650,7 +650,6 @@ Polyhedron read_mesh(const std::filesystem::path& path, WeldReport* report) {
   WeldOptions options;
   options.orient = false;
   options.merge = format == MeshFormat::stl;
-  options.tolerance = format == MeshFormat::stl ? 1e-300 : 0.0;  // exact corners
   WeldReport local;
   Polyhedron mesh = weld(soup, options, report ? report : &local);
   if (mesh.n_faces() == 0) {

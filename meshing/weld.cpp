@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <queue>
 #include <unordered_map>
@@ -32,10 +33,14 @@ std::vector<int> merge_points(const FaceSoup& soup, double tolerance, std::vecto
                               int& merged) {
   std::unordered_map<std::array<long long, 3>, std::vector<int>, CellHash> grid;
   std::vector<int> vertex_of(soup.points.size());
+  // Cell coordinates, clamped so that neither the conversion nor the
+  // neighbour offsets can overflow for extreme coordinates.
   auto cell = [&](const glm::dvec3& p) {
-    return std::array<long long, 3>{static_cast<long long>(std::floor(p.x / tolerance)),
-                                    static_cast<long long>(std::floor(p.y / tolerance)),
-                                    static_cast<long long>(std::floor(p.z / tolerance))};
+    std::array<long long, 3> c;
+    for (int k = 0; k < 3; ++k) {
+      c[k] = static_cast<long long>(std::clamp(std::floor(p[k] / tolerance), -4e18, 4e18));
+    }
+    return c;
   };
   for (std::size_t i = 0; i < soup.points.size(); ++i) {
     const glm::dvec3& p = soup.points[i];
@@ -89,6 +94,8 @@ Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* re
   const double diagonal = soup.points.empty() ? 1.0 : glm::length(hi - lo);
   double tolerance = options.tolerance > 0.0 ? options.tolerance : 1e-9 * diagonal;
   if (!(tolerance > 0.0)) tolerance = 1e-12;
+  // Coordinates near the limits of double overflow the diagonal.
+  if (!std::isfinite(tolerance)) tolerance = std::numeric_limits<double>::max() / 16;
   // Step 1.
   std::vector<int> first_of;
   std::vector<int> vertex_of;
@@ -102,7 +109,8 @@ Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* re
   std::vector<glm::dvec3> points(first_of.size());
   for (std::size_t v = 0; v < first_of.size(); ++v) points[v] = soup.points[first_of[v]];
   // Step 2.
-  const double area_epsilon = 1e-14 * diagonal * diagonal;
+  double area_epsilon = 1e-14 * diagonal * diagonal;
+  if (!std::isfinite(area_epsilon)) area_epsilon = std::numeric_limits<double>::max();
   std::vector<std::vector<int>> faces;
   std::vector<int> groups;
   std::vector<int> source_face;
