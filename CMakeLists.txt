@@ -12,6 +12,7 @@ endif()
 option(SIGHTLINE_WERROR "Treat compiler warnings as errors" OFF)
 option(SIGHTLINE_TESTS "Build the GoogleTest suites" ON)
 option(SIGHTLINE_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(SIGHTLINE_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
 add_library(sightline_warnings INTERFACE)
 target_compile_options(sightline_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
@@ -48,6 +49,13 @@ add_subdirectory(meshing)
 add_subdirectory(fractals)
 add_subdirectory(visibility)
 add_subdirectory(apps)
+
+if(SIGHTLINE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SIGHTLINE_FUZZ needs clang (libFuzzer); use the fuzz preset")
+  endif()
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(SIGHTLINE_TESTS)
   enable_testing()

@@ -11,6 +11,7 @@
 #include "curves/extrusion.h"
 #include "curves/input_error.h"
 #include "curves/revolution.h"
+#include "meshing/input_file.h"
 
 namespace sightline::apps {
 
@@ -29,8 +30,11 @@ double number(const json& value, const std::string& field) {
 
 int integer(const json& value, const std::string& field) {
   const double v = number(value, field);
-  if (v != std::floor(v) || std::abs(v) > 1e6) {
+  if (v != std::floor(v)) {
     throw InputError(field + " = " + curves::format_number(v) + " is not a whole number");
+  }
+  if (std::abs(v) > 1e6) {
+    throw InputError(field + " = " + curves::format_number(v) + " is out of range");
   }
   return static_cast<int>(v);
 }
@@ -214,13 +218,7 @@ std::vector<AnySurface> parse_surface_file(std::string_view text, std::string_vi
 }
 
 std::vector<AnySurface> read_surface_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code error;
-  if (!in || std::filesystem::is_directory(path, error))
-    throw InputError(path.string() + ": cannot read the surface file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_surface_file(text.str(), path.string());
+  return parse_surface_file(meshing::read_input_file(path, "surface"), path.string());
 }
 
 }  // namespace sightline::apps

@@ -134,7 +134,10 @@ void register_tessellate(CLI::App& app) {
     if (c->teapot && !c->input.empty()) throw InputError("give either INPUT or --teapot, not both");
     meshing::mesh_format(c->output);  // an unknown output format fails before any work
     const meshing::Polyhedron mesh = run(*c);
-    if (mesh.n_faces() == 0) throw InputError("the tessellation has no faces");
+    if (mesh.n_faces() == 0) {
+      const std::string what = c->input.empty() ? std::string("the teapot") : c->input;
+      throw InputError(what + ": the tessellation has no faces (every patch is degenerate)");
+    }
     meshing::write_mesh(mesh, c->output);
     std::cerr << "sightline: " << meshing::format_stats(meshing::mesh_stats(mesh)) << "\n";
     if (c->tables) std::cout << meshing::format_tables(meshing::polygon_tables(mesh));

@@ -7,7 +7,8 @@ add_library(sightline_meshing STATIC
   mesh_stats.cpp
   plane_equation.cpp
   polygon_tables.cpp
-  mesh_file.cpp)
+  mesh_file.cpp
+  input_file.cpp)
 add_library(sightline::meshing ALIAS sightline_meshing)
 target_include_directories(sightline_meshing PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_meshing

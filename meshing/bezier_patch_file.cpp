@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "curves/input_error.h"
+#include "meshing/input_file.h"
 
 namespace sightline::meshing {
 
@@ -134,14 +135,7 @@ std::vector<curves::BezierPatch> parse_bezier_patches(std::string_view text,
 }
 
 std::vector<curves::BezierPatch> read_bezier_patches(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code error;
-  if (!in || std::filesystem::is_directory(path, error)) {
-    throw InputError(path.string() + ": cannot read the Bezier patch file");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_bezier_patches(text.str(), path.string());
+  return parse_bezier_patches(read_input_file(path, "Bezier patch"), path.string());
 }
 
 std::string format_bezier_patches(const std::vector<curves::BezierPatch>& patches) {

@@ -20,6 +20,7 @@
 
 #include "curves/input_error.h"
 #include "meshing/atomic_write.h"
+#include "meshing/input_file.h"
 
 namespace sightline::meshing {
 
@@ -508,7 +509,11 @@ FaceSoup parse_ply(std::string_view bytes, std::string_view source) {
             throw InputError(reader.where() + ": vertex index " + curves::format_number(value) +
                              " is not a whole number");
           }
-          check_index(static_cast<long long>(value), soup.points.size(), reader.where());
+          if (value < 0 || value >= static_cast<double>(soup.points.size())) {
+            throw InputError(reader.where() + ": vertex index " + curves::format_number(value) +
+                             " is out of range; " + std::to_string(soup.points.size()) +
+                             " vertices are defined");
+          }
           face.push_back(static_cast<int>(value));
         }
       }
@@ -637,25 +642,23 @@ FaceSoup parse_mesh(std::string_view bytes, MeshFormat format, std::string_view 
   return soup;
 }
 
-Polyhedron read_mesh(const std::filesystem::path& path, WeldReport* report) {
-  const MeshFormat format = mesh_format(path);
-  std::ifstream in(path, std::ios::binary);
-  std::error_code error;
-  if (!in || std::filesystem::is_directory(path, error)) {
-    throw InputError(path.string() + ": cannot read the mesh file");
-  }
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  const FaceSoup soup = parse_mesh(bytes.str(), format, path.string());
+Polyhedron mesh_from_bytes(std::string_view bytes, MeshFormat format, std::string_view source,
+                           WeldReport* report) {
+  const FaceSoup soup = parse_mesh(bytes, format, source);
   WeldOptions options;
   options.orient = false;
-  options.merge = format == MeshFormat::stl;
+  options.merge = format == MeshFormat::stl;  // STL repeats each corner per triangle
   WeldReport local;
   Polyhedron mesh = weld(soup, options, report ? report : &local);
   if (mesh.n_faces() == 0) {
-    throw InputError(path.string() + ": every face of the file is degenerate (no area)");
+    throw InputError(std::string(source) + ": every face of the file is degenerate (no area)");
   }
   return mesh;
+}
+
+Polyhedron read_mesh(const std::filesystem::path& path, WeldReport* report) {
+  const MeshFormat format = mesh_format(path);
+  return mesh_from_bytes(read_input_file(path, "mesh"), format, path.string(), report);
 }
 
 std::string format_mesh(const Polyhedron& mesh, MeshFormat format) {

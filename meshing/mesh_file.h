@@ -25,6 +25,12 @@ MeshFormat mesh_format(const std::filesystem::path& path);
 // hold, or no faces at all.
 FaceSoup parse_mesh(std::string_view bytes, MeshFormat format, std::string_view source);
 
+// The polyhedron of a mesh file's bytes: parse_mesh, then weld as read_mesh
+// describes. Throws curves::InputError as parse_mesh does, and when no face is
+// usable.
+Polyhedron mesh_from_bytes(std::string_view bytes, MeshFormat format, std::string_view source,
+                           WeldReport* report = nullptr);
+
 // Reads a mesh file into a polyhedron: the vertices as the file gives them (STL
 // triangles welded at shared corners), degenerate faces dropped, non-manifold
 // spots split. Throws curves::InputError as parse_mesh does, and when the file

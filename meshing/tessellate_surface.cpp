@@ -7,8 +7,11 @@
 // S_u x S_v; 4. weld, drop degenerate faces, orient outward.
 #include "meshing/tessellate_surface.h"
 
+#include "curves/input_error.h"
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <numeric>
@@ -102,6 +105,18 @@ int refine(int cells, double angle, double max_angle) {
   if (angle <= max_angle) return cells;
   const double wanted = std::ceil(cells * angle / max_angle * 1.1);
   return static_cast<int>(std::clamp(wanted, cells + 1.0, static_cast<double>(kMaxCells)));
+}
+
+// Throws InputError when `cells` quads (split or not) exceed the limit.
+void check_size(double cells, const TessellationOptions& options) {
+  const double faces = options.triangles ? 2.0 * cells : cells;
+  if (faces <= static_cast<double>(options.max_faces)) return;
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer,
+                "the tessellation would make %.0f faces (about %.1f GiB); the limit is %zu faces: "
+                "use a coarser grid or a larger tolerance",
+                faces, faces * 400.0 / (1 << 30), options.max_faces);
+  throw curves::InputError(buffer);
 }
 
 struct UnionFind {
@@ -224,6 +239,9 @@ Polyhedron tessellate(std::span<const curves::BezierPatch> patches,
     for (int node = 0; node < 2 * count; ++node) cells[node] = largest[classes.find(node)];
   }
   // Step 3.
+  double total = 0.0;
+  for (int p = 0; p < count; ++p) total += static_cast<double>(cells[2 * p]) * cells[2 * p + 1];
+  check_size(total, options);
   FaceSoup soup;
   for (int p = 0; p < count; ++p) {
     const Grid grid{uniform(0, 1, cells[2 * p]), uniform(0, 1, cells[2 * p + 1])};
@@ -256,6 +274,12 @@ Polyhedron tessellate(const curves::BSplineSurface& surface, const TessellationO
   const auto bu = spans(surface.knots_u()), bv = spans(surface.knots_v());
   std::vector<int> cu(bu.size() - 1, std::clamp(options.grid_u, 1, kMaxCells));
   std::vector<int> cv(bv.size() - 1, std::clamp(options.grid_v, 1, kMaxCells));
+  auto check_grid = [&] {
+    const double su = std::accumulate(cu.begin(), cu.end(), 0.0);
+    const double sv = std::accumulate(cv.begin(), cv.end(), 0.0);
+    check_size(su * sv, options);
+  };
+  check_grid();
   auto lines = [](const std::vector<double>& breaks, const std::vector<int>& cells) {
     std::vector<double> t;
     for (std::size_t s = 0; s + 1 < breaks.size(); ++s) {
@@ -352,11 +376,13 @@ Polyhedron tessellate(const curves::BSplineSurface& surface, const TessellationO
         }
       }
       if (!changed) break;
+      check_grid();
     }
   }
-  FaceSoup soup;
   r.grid_u = lines(bu, cu);
   r.grid_v = lines(bv, cv);
+  check_size(static_cast<double>(r.grid_u.size() - 1) * (r.grid_v.size() - 1), options);
+  FaceSoup soup;
   emit(Grid{r.grid_u, r.grid_v}, eval, 0, options.triangles, soup, r.samples);
   return weld(soup, {}, &r.weld);
 }

@@ -25,6 +25,9 @@ struct TessellationOptions {
   double max_angle = 15.0;
   // Split every quad along its shorter diagonal.
   bool triangles = false;
+  // The most faces a tessellation may make (about 400 bytes each while it is
+  // built); more throws curves::InputError before any surface is sampled.
+  std::size_t max_faces = 10'000'000;
 };
 
 // What tessellation did.

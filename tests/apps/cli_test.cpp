@@ -104,139 +104,97 @@ TEST(Demo, WritesTheGallery) {
   }
 }
 
+// One row of tests/data/bad_inputs.tsv.
 struct BadInput {
-  const char* name;
-  const char* file;     // contents of the input file, or none
-  const char* command;  // {} is the file
-  const char* message;  // a fragment of the one-line message
-  const char* extension = ".json";
-};
-
-const BadInput kBadInputs[] = {
-    {"malformed", R"({"type": "bezier", "points": [[0, 0], [1, 1]})", "plot {} -o OUT.svg",
-     "malformed JSON"},
-    {"truncated", R"({"type": "bspline", "points": [[0, 0)", "curve eval {}", "malformed JSON"},
-    {"decreasing",
-     R"({"type": "bspline", "order": 3, "points": [[0,0],[1,1],[2,0],[3,1],[4,0]], "knots": [0,0,0,1,0.5,2,2,2]})",
-     "plot {} -o OUT.svg",
-     "knots[4] = 0.5 is less than knots[3] = 1; knots must be non-decreasing"},
-    {"knot_count",
-     R"({"type": "bspline", "order": 3, "points": [[0,0],[1,1],[2,0]], "knots": [0,0,1,1]})",
-     "curve eval {}",
-     "knots: 4 knots given; 3 control points of order 3 (degree 2) need n+d+1 = 6"},
-    {"order_high", R"({"type": "bspline", "order": 5, "points": [[0,0],[1,1],[2,0]]})",
-     "curve eval {}", "order d = 5 (degree 4) needs at least 5 control points"},
-    {"degree_high", R"({"type": "bspline", "degree": 3, "points": [[0,0],[1,1],[2,0]]})",
-     "curve eval {}", "order d = 4 (degree 3) needs at least 4 control points"},
-    {"order_fraction", R"({"type": "bspline", "order": 2.5, "points": [[0,0],[1,1],[2,0]]})",
-     "curve eval {}", "order = 2.5 is not a whole number"},
-    {"multiplicity",
-     R"({"type": "bspline", "order": 2, "points": [[0,0],[1,1],[2,0],[3,3]], "knots": [0,0,1,1,1,2]})",
-     "curve eval {}", "knots[4] = 1 is repeated 3 times"},
-    {"weight_zero", R"({"type": "bezier", "points": [[0,0],[1,1]], "weights": [1, 0]})",
-     "plot {} -o OUT.png", "weights[1] = 0 is not a finite positive number"},
-    {"weight_count", R"({"type": "bspline", "points": [[0,0],[1,1],[2,2]], "weights": [1, 2]})",
-     "curve eval {}", "weights: 2 weights for 3 control points"},
-    {"overflow", R"({"type": "bezier", "points": [[0,0],[1e999,1]]})", "curve eval {}", ""},
-    {"not_number", R"({"type": "bezier", "points": [[0,0],["nan",1]]})", "curve eval {}",
-     "points[1][0] is a string; expected a number"},
-    {"dimension", R"({"type": "bezier", "points": [[0,0],[1,1,1]]})", "curve eval {}",
-     "points[1] has 3 coordinates but points[0] has 2"},
-    {"no_type", R"({"points": [[0,0],[1,1]]})", "curve eval {}", "type is missing"},
-    {"bad_type", R"({"type": "nurbs", "points": [[0,0],[1,1]]})", "curve eval {}",
-     "type is \"nurbs\""},
-    {"unknown_field", R"({"type": "bezier", "points": [[0,0],[1,1]], "knot": "open"})",
-     "curve eval {}", "unknown field \"knot\""},
-    {"bad_kind", R"({"type": "bspline", "points": [[0,0],[1,1]], "knots": "clamped"})",
-     "curve eval {}", "knots = \"clamped\" is not a knot kind"},
-    {"list_entry",
-     R"([{"type": "bezier", "points": [[0,0],[1,1]]}, {"type": "bezier", "points": []}])",
-     "curve eval {}", "curves[1]: points is empty"},
-    {"outside_domain", R"({"type": "bezier", "points": [[0,0],[1,1]]})", "curve eval {} --at 1.5",
-     "u = 1.5 lies outside the domain [0, 1]"},
-    {"nan_parameter", R"({"type": "bezier", "points": [[0,0],[1,1]]})", "curve eval {} --at nan",
-     ""},
-    {"repeated_points", R"({"type": "interpolating", "points": [[0,0],[1,1],[1,1]]})",
-     "curve eval {}", "points[2] equals points[1]"},
-    {"bad_extension", R"({"type": "bezier", "points": [[0,0],[1,1]]})", "plot {} -o OUT.pdf",
-     "the output must end in .svg or .png"},
-    {"unwritable", R"({"type": "bezier", "points": [[0,0],[1,1]]})",
-     "plot {} -o /nonexistent/dir/out.svg", "cannot write the output"},
-    {"missing_file", nullptr, "curve eval /nonexistent/curve.json", "cannot read the curve file"},
-    {"overflowing_value",
-     R"({"type": "bezier", "points": [[0,0],[1.7e308,1],[1.7e308,0]], "weights": [1, 1e300, 1]})",
-     "curve eval {} --at 0.5", "the curve's value is not finite"},
-    {"huge_order", R"({"type": "bspline", "order": 100000, "points": [[0,0],[1,1]]})",
-     "curve eval {}", "order"},
-    {"mesh_index_out_of_range", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "tessellate {} -o OUT.ply",
-     "vertex index 9 is out of range", ".obj"},
-    {"mesh_short_off", "OFF\n3 5 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "tessellate {} -o OUT.obj",
-     "impossible", ".off"},
-    {"mesh_no_faces", "v 0 0 0\n", "tessellate {} -o OUT.obj", "holds no faces", ".obj"},
-    {"bpt_truncated", "2\n1 1\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n", "tessellate {} -o OUT.obj",
-     "impossible", ".bpt"},
-    {"surface_bad_type", R"({"type": "nurbs-patch"})", "tessellate {} -o OUT.obj",
-     "type is \"nurbs-patch\""},
-    {"surface_bad_knots",
-     R"({"type": "bspline-surface", "count_u": 2, "count_v": 2, "order_u": 2, "order_v": 2,
-      "knots_v": [0, 1, 0.5, 1], "points": [[0,0,0],[1,0,0],[0,1,0],[1,1,0]]})",
-     "tessellate {} -o OUT.obj", "knots_v: knots[2] = 0.5 is less than knots[1] = 1"},
-    {"surface_bad_profile",
-     R"({"type": "revolution", "profile": {"type": "bspline", "order": 9, "points": [[1,0],[1,1]]}})",
-     "tessellate {} -o OUT.obj", "profile: order: order d = 9"},
-    {"patch_count",
-     R"({"type": "bezier-patch", "degree_u": 3, "degree_v": 3, "points": [[0,0,0]]})",
-     "tessellate {} -o OUT.obj", "needs (m+1)(n+1) = 16"},
-    {"bad_grid", nullptr, "tessellate --teapot --grid 0x4 -o OUT.obj",
-     "each count must be between 1 and 1024"},
-    {"bad_grid_text", nullptr, "tessellate --teapot --grid ax4 -o OUT.obj", "expected UxV"},
-    {"grid_and_tol", nullptr, "tessellate --teapot --grid 4x4 --tol 0.1 -o OUT.obj", ""},
-    {"unknown_mesh_output", nullptr, "tessellate --teapot -o OUT.3ds",
-     "unknown mesh format '.3ds'"},
-    {"unknown_input", "x", "tessellate {} -o OUT.obj", "unknown mesh format '.txt'", ".txt"},
-    {"bad_option", R"({"type": "bezier", "points": [[0,0],[1,1]]})", "curve eval {} --samples 0",
-     ""},
+  std::string name;
+  std::string input;    // a file in tests/data/bad/, or empty
+  std::string command;  // {} is the input, OUT the output stem
+  int status = 2;       // 2: refused; 0: handled
+  std::string message;  // a fragment of stderr; {} is the input path
 };
 
 void PrintTo(const BadInput& bad, std::ostream* out) {
   *out << bad.name;
 }
 
-class BadInputTest : public ::testing::TestWithParam<BadInput> {};
+std::vector<BadInput> bad_inputs() {
+  std::ifstream in(std::string(SIGHTLINE_TEST_DATA) + "/bad_inputs.tsv");
+  std::vector<BadInput> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> fields;
+    std::size_t start = 0;
+    for (std::size_t tab; (tab = line.find('\t', start)) != std::string::npos; start = tab + 1) {
+      fields.push_back(line.substr(start, tab - start));
+    }
+    fields.push_back(line.substr(start));
+    if (fields.size() != 5) {
+      ADD_FAILURE() << "bad_inputs.tsv: a row needs 5 tab-separated fields: " << line;
+      continue;
+    }
+    rows.push_back(
+        {fields[0], fields[1] == "-" ? "" : fields[1], fields[2], std::stoi(fields[3]), fields[4]});
+  }
+  return rows;
+}
 
-TEST_P(BadInputTest, ExitsWithStatusTwoAndWritesNothing) {
-  const BadInput& bad = GetParam();
-  std::string command = bad.command;
-  fs::path file;
-  if (bad.file) {
-    file = write(std::string(bad.name) + bad.extension, bad.file);
-    command.replace(command.find("{}"), 2, file.string());
-  }
-  const fs::path out = scratch() / (std::string(bad.name) + "_out");
-  for (auto at = command.find("OUT"); at != std::string::npos; at = command.find("OUT")) {
-    command.replace(at, 3, out.string());
-  }
-  const auto r = run(command);
-  EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_EQ(r.out, "");
-  EXPECT_NE(r.err.find(bad.message), std::string::npos) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  if (bad.file && std::string(bad.message).size() > 0 && std::string(bad.command).find("{}") == 0) {
-    EXPECT_NE(r.err.find(file.string()), std::string::npos)
-        << "the message names the file: " << r.err;
-  }
-  for (const char* ext : {".svg", ".png", ".pdf", ".obj", ".ply", ".3ds"}) {
-    EXPECT_FALSE(fs::exists(out.string() + ext));
-  }
-  // No temporary file left beside the output either.
-  for (const auto& entry : fs::directory_iterator(scratch())) {
-    EXPECT_EQ(entry.path().filename().string().find("." + out.filename().string()),
-              std::string::npos);
+void replace_all(std::string& text, const std::string& from, const std::string& to) {
+  for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+    text.replace(at, from.size(), to);
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Cli, BadInputTest, ::testing::ValuesIn(kBadInputs),
-                         [](const auto& param_info) { return std::string(param_info.param.name); });
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+class BadInputTest : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputTest, ExitsWithItsStatusAndLosesNothing) {
+  const BadInput& bad = GetParam();
+  const std::string input =
+      bad.input.empty() ? std::string() : std::string(SIGHTLINE_TEST_DATA) + "/bad/" + bad.input;
+  const fs::path dir = scratch() / bad.name;
+  fs::create_directories(dir);
+  const std::string stem = (dir / "out").string();
+  std::string command = bad.command;
+  replace_all(command, "{}", input);
+  replace_all(command, "OUT", stem);
+  // An older output at the output path: a failed run must leave it as it was.
+  std::string output;
+  const auto at = command.find(stem);
+  if (at != std::string::npos) {
+    const auto end = command.find(' ', at);
+    output = command.substr(at, end == std::string::npos ? std::string::npos : end - at);
+    std::ofstream(output) << "older";
+  }
+  const auto r = run(command);
+  EXPECT_EQ(r.status, bad.status) << r.err;
+  std::string message = bad.message;
+  replace_all(message, "{}", input);
+  EXPECT_NE(r.err.find(message), std::string::npos)
+      << "expected: " << message << "\ngot: " << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  if (!output.empty()) {
+    if (bad.status == 0) {
+      EXPECT_NE(slurp(output), "older");
+    } else {
+      EXPECT_EQ(slurp(output), "older");
+    }
+  }
+  if (bad.status != 0) {
+    EXPECT_EQ(r.out, "");
+  }
+  // No temporary file is left beside the output.
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    EXPECT_EQ(entry.path().filename().string().rfind(".out", 0), std::string::npos) << entry.path();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, BadInputTest, ::testing::ValuesIn(bad_inputs()),
+                         [](const auto& param_info) { return param_info.param.name; });
 
 TEST(Tessellate, TeapotToEveryFormatWithStatistics) {
   for (const char* ext : {"obj", "off", "ply", "stl"}) {
