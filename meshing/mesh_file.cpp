@@ -470,6 +470,7 @@ FaceSoup parse_ply(std::string_view bytes, std::string_view source) {
       throw InputError(src + ": the face element has no vertex_indices list");
     if (is_face && !have_vertices)
       throw InputError(src + ": the face element comes before the vertex element");
+    if (e.properties.empty()) continue;  // its entries hold no data to read
     for (long long k = 0; k < e.count; ++k) {
       glm::dvec3 point(0.0);
       std::vector<int> face;

@@ -1,26 +1,35 @@
 #!/bin/sh
-# Runs every fuzz target for SECONDS (default 30) on a copy of its seed corpus,
-# with its dictionary; a crash, leak, timeout or out-of-memory fails the run
-# and leaves the input in build/fuzz/artifacts/. Usage: tests/fuzz/run.sh [SECONDS]
+# Runs every fuzz target on a fresh copy of its seed corpus, with its
+# dictionary: a fixed seed and a fixed number of executions (about 30 s each
+# here), capped at SECONDS (default 45), so a run is reproducible. A crash,
+# leak, timeout or out-of-memory fails the run and leaves the input in
+# build/fuzz/artifacts/. Usage: tests/fuzz/run.sh [SECONDS] [RUN_SCALE]
+# (RUN_SCALE multiplies the executions; 0 runs until SECONDS alone).
 set -eu
 cd "$(dirname "$0")/../.."
-seconds=${1:-30}
+seconds=${1:-45}
+scale=${2:-1}
 bin=build/fuzz/tests/fuzz
 mkdir -p build/fuzz/artifacts
 status=0
-for reader in obj off ply stl bpt curve_json surface_json; do
+for entry in obj:400000 off:600000 ply:800000 stl:600000 bpt:100000 curve_json:500000 \
+             surface_json:500000; do
+  reader=${entry%%:*}
+  runs=$(( ${entry#*:} * scale ))
+  [ "$scale" -eq 0 ] && runs=-1
   work=build/fuzz/work/$reader
+  rm -rf "$work"
   mkdir -p "$work"
-  echo "fuzz_$reader: ${seconds}s"
-  if ! "$bin/fuzz_$reader" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-      -max_len=65536 -dict="tests/fuzz/dict/$reader.dict" -print_final_stats=1 \
-      -artifact_prefix="build/fuzz/artifacts/$reader-" "$work" "tests/fuzz/corpus/$reader" \
-      > "build/fuzz/$reader.log" 2>&1; then
-    echo "fuzz_$reader FAILED; see build/fuzz/$reader.log"
-    tail -n 40 "build/fuzz/$reader.log"
+  log=build/fuzz/$reader.log
+  if "$bin/fuzz_$reader" -seed=1 -runs="$runs" -max_total_time="$seconds" -timeout=10 \
+      -rss_limit_mb=2048 -max_len=65536 -dict="tests/fuzz/dict/$reader.dict" \
+      -print_final_stats=1 -artifact_prefix="build/fuzz/artifacts/$reader-" \
+      "$work" "tests/fuzz/corpus/$reader" > "$log" 2>&1; then
+    echo "fuzz_$reader: $(grep -E '^#[0-9]+' "$log" | tail -n 1 | cut -c1-90)"
+  else
+    echo "fuzz_$reader FAILED; see $log"
+    tail -n 40 "$log"
     status=1
   fi
-  grep -E "^stat::number_of_executed_units|^stat::peak_rss_mb" "build/fuzz/$reader.log" || true
-  grep -E "#[0-9]+.*(pulse|REDUCE|NEW)" "build/fuzz/$reader.log" | tail -n 1 || true
 done
 exit $status
