@@ -1,6 +1,7 @@
 # The readers of the program's own file formats (curve and surface files), a
 # library so that the fuzz targets drive exactly the code the program runs.
 add_library(sightline_apps_io STATIC
+  json_fields.cpp
   curve_file.cpp
   surface_file.cpp)
 target_include_directories(sightline_apps_io PUBLIC ${PROJECT_SOURCE_DIR})
