@@ -102,9 +102,7 @@ meshing::Polyhedron run(const TessellateCommand& c) {
     mesh.update_face_normals();
     return mesh;
   }
-  meshing::mesh_format(c.input);  // refuses unknown extensions by name
-  auto mesh = meshing::read_mesh(c.input);
-  return mesh;
+  return meshing::read_mesh(c.input);  // refuses unknown extensions by name
 }
 
 }  // namespace
@@ -117,8 +115,7 @@ void register_tessellate(CLI::App& app) {
       "or convert a mesh file (.obj .off .ply .stl)");
   cmd->add_option("INPUT", c->input, "Surface file, Bezier patch file or mesh file");
   cmd->add_option("-o,--output", c->output, "Output mesh: .obj, .off, .ply or .stl")->required();
-  auto* teapot =
-      cmd->add_flag("--teapot", c->teapot, "Tessellate the built-in Utah teapot (the default)");
+  cmd->add_flag("--teapot", c->teapot, "Tessellate the built-in Utah teapot (the default)");
   auto* grid = cmd->add_option("--grid", c->grid, "UxV cells per patch (uniform; default 8x8)");
   auto* tol = cmd->add_option("--tol", c->tolerance, "Chordal tolerance in model units (adaptive)")
                   ->check(CLI::PositiveNumber);
@@ -129,7 +126,6 @@ void register_tessellate(CLI::App& app) {
   cmd->add_flag("--triangles", c->triangles, "Split quads into triangles");
   cmd->add_flag("--tables", c->tables,
                 "Print the vertex, edge and polygon-surface tables and plane equations on stdout");
-  (void)teapot;
   cmd->callback([c] {
     if (c->teapot && !c->input.empty()) throw InputError("give either INPUT or --teapot, not both");
     meshing::mesh_format(c->output);  // an unknown output format fails before any work

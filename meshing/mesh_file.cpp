@@ -161,17 +161,16 @@ FaceSoup parse_off(std::string_view text, std::string_view source) {
   // The keyword may stand alone or share its line with the counts ("OFF 8 6 12").
   std::size_t first = 0;
   const std::string keyword(t[0]);
-  const bool has_keyword = keyword.size() >= 3 && keyword.substr(keyword.size() - 3) == "OFF";
-  if (has_keyword) {
+  if (keyword.size() >= 3 && keyword.substr(keyword.size() - 3) == "OFF") {
     if (keyword != "OFF" && keyword != "COFF" && keyword != "NOFF" && keyword != "CNOFF") {
       throw InputError(tokens.where() + ": '" + keyword +
                        "' is not an OFF variant that sightline reads (OFF, COFF, NOFF, CNOFF)");
     }
-    first = 1;
-    if (t.size() == 1 && !tokens.next_line(t)) {
+    if (t.size() > 1) {
+      first = 1;
+    } else if (!tokens.next_line(t)) {
       throw InputError(std::string(source) + ": the file ends before the vertex and face counts");
     }
-    if (t.size() != 1 || t[0] != keyword) first = t[0] == keyword ? 1 : 0;
   }
   if (t.size() < first + 2) {
     throw InputError(tokens.where() + ": expected the counts \"vertices faces edges\"");
@@ -187,8 +186,6 @@ FaceSoup parse_off(std::string_view text, std::string_view source) {
                      std::to_string(faces) + " faces are impossible for the " +
                      std::to_string(room) + " bytes that follow");
   }
-  const bool normals = keyword == "NOFF" || keyword == "CNOFF";
-  (void)normals;
   soup.points.reserve(vertices);
   for (long long v = 0; v < vertices; ++v) {
     if (!tokens.next_line(t)) {

@@ -1,5 +1,4 @@
 add_library(sightline_visibility STATIC
-  figure.cpp
   svg_writer.cpp
   figure_png.cpp
   figure_file.cpp

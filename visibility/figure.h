@@ -63,8 +63,5 @@ struct Figure {
   std::vector<FigureItem> items;
 };
 
-// An estimate of a label's advance width in pixels (for layout; SVG text is
-// measured by the viewer, so figures leave room).
-double label_width(const Label& label);
 
 }  // namespace sightline::visibility

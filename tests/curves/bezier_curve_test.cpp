@@ -148,6 +148,7 @@ TEST(BezierCurve, RejectsBadWeightsAndCoordinates) {
   EXPECT_THROW(BezierCurve2({{0, 0}, {1, INFINITY}}), InputError);
   try {
     BezierCurve2({{0, 0}, {1, 1}, {2, 0}}, {1, -2, 1});
+    FAIL() << "a negative weight was accepted";
   } catch (const InputError& error) {
     EXPECT_STREQ(error.what(),
                  "weights[1] = -2 is not a finite positive number; weights must be positive");
