@@ -28,35 +28,25 @@ BSplineSurface::BSplineSurface(KnotVector knots_u, KnotVector knots_v,
   check_control_points<3>(points_, weights_, expected);
 }
 
-namespace {
-
-// Sum of basis_u[r][a] basis_v[s][b] H_{su - pu + a, sv - pv + b} for the
-// derivative orders (r, s).
-struct Homogeneous3 {
-  glm::dvec4 value{0.0}, du{0.0}, dv{0.0};
-};
-
-}  // namespace
-
 SurfacePoint BSplineSurface::derivatives(double u, double v) const {
   const int pu = knots_u_.degree(), pv = knots_v_.degree();
   const int su = knots_u_.find_span(u), sv = knots_v_.find_span(v);
   std::vector<double> bu(2 * (pu + 1)), bv(2 * (pv + 1));
   nonzero_basis_derivatives(knots_u_, su, u, 1, bu);
   nonzero_basis_derivatives(knots_v_, sv, v, 1, bv);
-  Homogeneous3 h;
+  glm::dvec4 h(0.0), hu(0.0), hv(0.0);
   for (int a = 0; a <= pu; ++a) {
     for (int b = 0; b <= pv; ++b) {
       const int index = (su - pu + a) * count_v() + (sv - pv + b);
       const glm::dvec4 p = to_homogeneous<3>(points_[index], is_rational() ? weights_[index] : 1.0);
-      h.value += bu[a] * bv[b] * p;
-      h.du += bu[pu + 1 + a] * bv[b] * p;
-      h.dv += bu[a] * bv[pv + 1 + b] * p;
+      h += bu[a] * bv[b] * p;
+      hu += bu[pu + 1 + a] * bv[b] * p;
+      hv += bu[a] * bv[pv + 1 + b] * p;
     }
   }
-  const glm::dvec3 s = glm::dvec3(h.value) / h.value.w;
-  return {s, (glm::dvec3(h.du) - h.du.w * s) / h.value.w,
-          (glm::dvec3(h.dv) - h.dv.w * s) / h.value.w};
+  // The quotient rule: S = A / w, S_u = (A_u - w_u S) / w.
+  const glm::dvec3 s = glm::dvec3(h) / h.w;
+  return {s, (glm::dvec3(hu) - hu.w * s) / h.w, (glm::dvec3(hv) - hv.w * s) / h.w};
 }
 
 glm::dvec3 BSplineSurface::evaluate(double u, double v) const {

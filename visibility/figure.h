@@ -63,5 +63,4 @@ struct Figure {
   std::vector<FigureItem> items;
 };
 
-
 }  // namespace sightline::visibility

@@ -1,6 +1,7 @@
 // Tessellation throughput: triangles per second (items_per_second counts the
 // triangles of the result, a quad as two). Baseline in the same run: the bare
-// surface evaluations of the same grid, without normals, welding or mesh.
+// surface evaluations of the same grid, without normals, welding or mesh
+// (TeapotEvaluationOnly counts points, not triangles).
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -18,18 +19,24 @@ std::size_t triangles(const meshing::Polyhedron& mesh) {
   return count;
 }
 
-void TeapotUniform(benchmark::State& state) {
-  const auto patches = meshing::teapot();
-  meshing::TessellationOptions options;
-  options.grid_u = options.grid_v = static_cast<int>(state.range(0));
+// Tessellates `surface` (patches or a B-spline surface) once per iteration.
+template <typename Surface>
+void measure(benchmark::State& state, const Surface& surface,
+             const meshing::TessellationOptions& options) {
   std::size_t count = 0;
   for (auto _ : state) {
-    const auto mesh = meshing::tessellate(patches, options);
+    const auto mesh = meshing::tessellate(surface, options);
     count = triangles(mesh);
     benchmark::DoNotOptimize(count);
   }
   state.SetItemsProcessed(state.iterations() * count);
   state.counters["triangles"] = static_cast<double>(count);
+}
+
+void TeapotUniform(benchmark::State& state) {
+  meshing::TessellationOptions options;
+  options.grid_u = options.grid_v = static_cast<int>(state.range(0));
+  measure(state, meshing::teapot(), options);
 }
 BENCHMARK(TeapotUniform)->Arg(8)->Arg(32)->Unit(benchmark::kMillisecond);
 
@@ -44,22 +51,14 @@ void TeapotEvaluationOnly(benchmark::State& state) {
       }
     }
   }
-  state.SetItemsProcessed(state.iterations() * 32 * 2 * n * n);
+  state.SetItemsProcessed(state.iterations() * 32 * (n + 1) * (n + 1));  // points
 }
 BENCHMARK(TeapotEvaluationOnly)->Arg(32)->Unit(benchmark::kMillisecond);
 
 void TeapotAdaptive(benchmark::State& state) {
-  const auto patches = meshing::teapot();
   meshing::TessellationOptions options;
   options.tolerance = state.range(0) == 0 ? 0.01 : 0.001;
-  std::size_t count = 0;
-  for (auto _ : state) {
-    const auto mesh = meshing::tessellate(patches, options);
-    count = triangles(mesh);
-    benchmark::DoNotOptimize(count);
-  }
-  state.SetItemsProcessed(state.iterations() * count);
-  state.counters["triangles"] = static_cast<double>(count);
+  measure(state, meshing::teapot(), options);
 }
 BENCHMARK(TeapotAdaptive)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
@@ -75,32 +74,16 @@ curves::BSplineSurface large_surface(int n) {
 }
 
 void LargeBSplineUniform(benchmark::State& state) {
-  const auto surface = large_surface(100);
   meshing::TessellationOptions options;
   options.grid_u = options.grid_v = 4;
-  std::size_t count = 0;
-  for (auto _ : state) {
-    const auto mesh = meshing::tessellate(surface, options);
-    count = triangles(mesh);
-    benchmark::DoNotOptimize(count);
-  }
-  state.SetItemsProcessed(state.iterations() * count);
-  state.counters["triangles"] = static_cast<double>(count);
+  measure(state, large_surface(100), options);
 }
 BENCHMARK(LargeBSplineUniform)->Unit(benchmark::kMillisecond);
 
 void LargeBSplineAdaptive(benchmark::State& state) {
-  const auto surface = large_surface(100);
   meshing::TessellationOptions options;
   options.tolerance = 0.01;
-  std::size_t count = 0;
-  for (auto _ : state) {
-    const auto mesh = meshing::tessellate(surface, options);
-    count = triangles(mesh);
-    benchmark::DoNotOptimize(count);
-  }
-  state.SetItemsProcessed(state.iterations() * count);
-  state.counters["triangles"] = static_cast<double>(count);
+  measure(state, large_surface(100), options);
 }
 BENCHMARK(LargeBSplineAdaptive)->Unit(benchmark::kMillisecond);
 
