@@ -14,7 +14,11 @@ add_executable(sightline
   curve_eval.cpp
   plot.cpp
   demo.cpp
-  tessellate.cpp)
+  tessellate.cpp
+  hlr.cpp
+  mesh_input.cpp
+  camera_options.cpp
+  option_values.cpp)
 target_include_directories(sightline PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline PRIVATE
   sightline_apps_io sightline::visibility sightline::fractals sightline::curves

@@ -11,5 +11,6 @@ void register_demo(CLI::App& app);
 void register_curve(CLI::App& app);
 void register_plot(CLI::App& app);
 void register_tessellate(CLI::App& app);
+void register_hlr(CLI::App& app);
 
 }  // namespace sightline::apps

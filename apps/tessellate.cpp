@@ -8,7 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.h"
-#include "apps/surface_file.h"
+#include "apps/mesh_input.h"
 #include "curves/input_error.h"
 #include "meshing/bezier_patch_file.h"
 #include "meshing/mesh_file.h"
@@ -34,77 +34,6 @@ struct TessellateCommand {
   bool tables = false;
 };
 
-std::string extension_of(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
-// Appends the mesh of `b` to `a`, its vertices renumbered.
-void append(meshing::Polyhedron& a, const meshing::Polyhedron& b) {
-  std::vector<meshing::Polyhedron::VertexHandle> map;
-  for (auto v : b.vertices()) {
-    auto w = a.add_vertex(b.point(v));
-    a.set_normal(w, b.normal(v));
-    map.push_back(w);
-  }
-  for (auto f : b.faces()) {
-    std::vector<meshing::Polyhedron::VertexHandle> face;
-    for (auto v : f.vertices()) face.push_back(map[v.idx()]);
-    a.add_face(face);
-  }
-}
-
-meshing::Polyhedron run(const TessellateCommand& c) {
-  meshing::TessellationOptions options;
-  if (!c.grid.empty()) {
-    const auto x = c.grid.find('x');
-    try {
-      if (x == std::string::npos) throw std::invalid_argument("no x");
-      std::size_t used_u = 0, used_v = 0;
-      options.grid_u = std::stoi(c.grid.substr(0, x), &used_u);
-      options.grid_v = std::stoi(c.grid.substr(x + 1), &used_v);
-      if (used_u != x || used_v != c.grid.size() - x - 1) throw std::invalid_argument("trailing");
-    } catch (const std::exception&) {
-      throw InputError("--grid " + c.grid + ": expected UxV, two whole numbers such as 16x16");
-    }
-    if (options.grid_u < 1 || options.grid_v < 1 || options.grid_u > 1024 ||
-        options.grid_v > 1024) {
-      throw InputError("--grid " + c.grid + ": each count must be between 1 and 1024");
-    }
-  }
-  options.tolerance = c.tolerance;
-  options.max_angle = c.angle;
-  options.triangles = c.triangles;
-  meshing::TessellationReport report;
-  if (c.teapot || c.input.empty()) {
-    const auto patches = meshing::teapot();
-    return meshing::tessellate(patches, options, &report);
-  }
-  const std::string ext = extension_of(c.input);
-  if (ext == ".bpt") {
-    const auto patches = meshing::read_bezier_patches(c.input);
-    return meshing::tessellate(patches, options, &report);
-  }
-  if (ext == ".json") {
-    const auto surfaces = read_surface_file(c.input);
-    std::vector<curves::BezierPatch> patches;
-    meshing::Polyhedron mesh;
-    mesh.request_vertex_normals();
-    mesh.request_face_normals();
-    for (const auto& s : surfaces) {
-      if (const auto* patch = std::get_if<curves::BezierPatch>(&s))
-        patches.push_back(*patch);
-      else
-        append(mesh, meshing::tessellate(std::get<curves::BSplineSurface>(s), options, &report));
-    }
-    if (!patches.empty()) append(mesh, meshing::tessellate(patches, options, &report));
-    mesh.update_face_normals();
-    return mesh;
-  }
-  return meshing::read_mesh(c.input);  // refuses unknown extensions by name
-}
-
 }  // namespace
 
 void register_tessellate(CLI::App& app) {
@@ -129,7 +58,11 @@ void register_tessellate(CLI::App& app) {
   cmd->callback([c] {
     if (c->teapot && !c->input.empty()) throw InputError("give either INPUT or --teapot, not both");
     meshing::mesh_format(c->output);  // an unknown output format fails before any work
-    const meshing::Polyhedron mesh = run(*c);
+    meshing::TessellationOptions options = grid_options(c->grid);
+    options.tolerance = c->tolerance;
+    options.max_angle = c->angle;
+    options.triangles = c->triangles;
+    const meshing::Polyhedron mesh = load_mesh(c->input, c->teapot, options);
     if (mesh.n_faces() == 0) {
       const std::string what = c->input.empty() ? std::string("the teapot") : c->input;
       throw InputError(what + ": the tessellation has no faces (every patch is degenerate)");

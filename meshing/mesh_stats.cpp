@@ -64,4 +64,31 @@ std::string format_stats(const MeshStats& s) {
          " euler=" + std::to_string(s.euler_characteristic);
 }
 
+std::vector<int> face_components(const Polyhedron& mesh, int* count) {
+  std::vector<int> component(mesh.n_faces(), -1);
+  std::vector<int> stack;
+  int components = 0;
+  for (auto seed : mesh.faces()) {
+    if (component[seed.idx()] >= 0) continue;
+    component[seed.idx()] = components;
+    stack.push_back(seed.idx());
+    while (!stack.empty()) {
+      const auto f = mesh.face_handle(stack.back());
+      stack.pop_back();
+      for (auto h : mesh.fh_range(f)) {
+        const auto o = h.opp();
+        if (o.is_boundary()) continue;
+        const int g = o.face().idx();
+        if (component[g] < 0) {
+          component[g] = components;
+          stack.push_back(g);
+        }
+      }
+    }
+    ++components;
+  }
+  if (count) *count = components;
+  return component;
+}
+
 }  // namespace sightline::meshing

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "meshing/polyhedron.h"
 
@@ -22,6 +23,10 @@ struct MeshStats {
 };
 
 MeshStats mesh_stats(const Polyhedron& mesh);
+
+// The connected component of every face (faces joined across shared edges),
+// numbered from 0 in the order of their first faces; `count` receives how many.
+std::vector<int> face_components(const Polyhedron& mesh, int* count = nullptr);
 
 // "vertices=V edges=E faces=F boundary_edges=B boundary_loops=L components=C
 // closed=yes|no manifold=yes|no euler=X", one line.

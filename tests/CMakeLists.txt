@@ -40,6 +40,8 @@ sightline_test_suite(visibility
   SOURCES
     visibility/svg_writer_test.cpp
     visibility/curve_plot_test.cpp
+    visibility/camera_test.cpp
+    visibility/hlr_test.cpp
   LIBRARIES sightline::visibility)
 
 # The program itself, run as a user runs it, on tests/data.

@@ -2,9 +2,28 @@ add_library(sightline_visibility STATIC
   svg_writer.cpp
   figure_png.cpp
   figure_file.cpp
-  curve_plot.cpp)
+  curve_plot.cpp
+  camera.cpp
+  clip.cpp
+  edge_selection.cpp
+  image_grid.cpp
+  projected_scene.cpp
+  line_drawing.cpp
+  appel.cpp
+  roberts.cpp
+  chain_polylines.cpp
+  haloed_lines.cpp
+  hidden_line_svg.cpp)
 add_library(sightline::visibility ALIAS sightline_visibility)
 target_include_directories(sightline_visibility PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_visibility
   PUBLIC sightline::meshing
-  PRIVATE PkgConfig::CAIRO sightline_warnings)
+  PRIVATE PkgConfig::CAIRO TBB::tbb sightline_warnings)
+
+# CGAL stays private to the exact predicates, in their own object library, so
+# that its -frounding-math does not slow down the rest of the visibility code.
+add_library(sightline_visibility_cgal OBJECT predicates.cpp)
+target_include_directories(sightline_visibility_cgal PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(sightline_visibility_cgal PRIVATE glm::glm CGAL::CGAL sightline_warnings)
+target_sources(sightline_visibility PRIVATE $<TARGET_OBJECTS:sightline_visibility_cgal>)
+target_link_libraries(sightline_visibility PRIVATE $<LINK_ONLY:CGAL::CGAL>)

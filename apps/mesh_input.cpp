@@ -1,0 +1,75 @@
+#include "apps/mesh_input.h"
+
+#include <cctype>
+#include <filesystem>
+#include <variant>
+#include <vector>
+
+#include "apps/option_values.h"
+#include "apps/surface_file.h"
+#include "meshing/bezier_patch_file.h"
+#include "meshing/mesh_file.h"
+#include "meshing/teapot.h"
+
+namespace sightline::apps {
+
+namespace {
+
+std::string extension_of(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+// Appends the mesh of `b` to `a`, its vertices renumbered.
+void append(meshing::Polyhedron& a, const meshing::Polyhedron& b) {
+  std::vector<meshing::Polyhedron::VertexHandle> map;
+  for (auto v : b.vertices()) {
+    auto w = a.add_vertex(b.point(v));
+    a.set_normal(w, b.normal(v));
+    map.push_back(w);
+  }
+  for (auto f : b.faces()) {
+    std::vector<meshing::Polyhedron::VertexHandle> face;
+    for (auto v : f.vertices()) face.push_back(map[v.idx()]);
+    a.add_face(face);
+  }
+}
+
+}  // namespace
+
+meshing::TessellationOptions grid_options(const std::string& grid) {
+  meshing::TessellationOptions options;
+  if (grid.empty()) return options;
+  const auto [u, v] = parse_size(grid, "--grid", 1, 1024, "16x16");
+  options.grid_u = u;
+  options.grid_v = v;
+  return options;
+}
+
+meshing::Polyhedron load_mesh(const std::string& input, bool teapot,
+                              const meshing::TessellationOptions& options) {
+  meshing::TessellationReport report;
+  if (teapot || input.empty()) return meshing::tessellate(meshing::teapot(), options, &report);
+  const std::string ext = extension_of(input);
+  if (ext == ".bpt") return meshing::tessellate(meshing::read_bezier_patches(input), options, &report);
+  if (ext == ".json") {
+    const auto surfaces = read_surface_file(input);
+    std::vector<curves::BezierPatch> patches;
+    meshing::Polyhedron mesh;
+    mesh.request_vertex_normals();
+    mesh.request_face_normals();
+    for (const auto& s : surfaces) {
+      if (const auto* patch = std::get_if<curves::BezierPatch>(&s))
+        patches.push_back(*patch);
+      else
+        append(mesh, meshing::tessellate(std::get<curves::BSplineSurface>(s), options, &report));
+    }
+    if (!patches.empty()) append(mesh, meshing::tessellate(patches, options, &report));
+    mesh.update_face_normals();
+    return mesh;
+  }
+  return meshing::read_mesh(input);  // refuses unknown extensions by name
+}
+
+}  // namespace sightline::apps

@@ -1,0 +1,263 @@
+// The visible-line algorithms against hand-worked scenes, against each other,
+// and against the brute-force sampling reference of tests/support.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "curves/input_error.h"
+#include "meshing/teapot.h"
+#include "meshing/tessellate_surface.h"
+#include "tests/support/hidden_line_reference.h"
+#include "tests/support/scenes.h"
+#include "visibility/appel.h"
+#include "visibility/edge_selection.h"
+#include "visibility/roberts.h"
+
+namespace sightline::visibility {
+namespace {
+
+using meshing::Polyhedron;
+
+View top_view() {
+  Camera c;
+  c.eye = {0, 0, 10};
+  c.target = {0, 0, 0};
+  c.up = {0, 1, 0};
+  c.projection = Projection::orthographic;
+  c.ortho_height = 8.0;
+  c.width = c.height = 800;  // 100 pixels per unit
+  return make_view(c);
+}
+
+// Given two 4x4x1 boxes seen from straight above, the upper one over a
+// quarter of the lower one,
+// When the feature edges are drawn,
+// Then the upper box's top square (1600 px) and three quarters of the lower
+// box's top square (1200 px) are visible, and the two bottom squares (which
+// coincide in the image with the tops, 1600 px each, hidden by their own top
+// faces) and the covered quarter of the lower top (400 px) are hidden. The
+// side faces are edge-on.
+Polyhedron stacked_boxes() {
+  Polyhedron mesh;
+  test::add_box(mesh, {-2, -2, 0}, {2, 2, 1});
+  test::add_box(mesh, {0, 0, 2}, {4, 4, 3});
+  return mesh;
+}
+
+TEST(HiddenLines, StackedBoxesFromAboveMatchTheHandWorkedLengths) {
+  const Polyhedron mesh = stacked_boxes();
+  for (bool cull : {true, false}) {
+    HlrOptions options;
+    options.scene.cull_back_faces = cull;
+    options.keep_hidden = true;
+    for (const auto& d : {draw_appel(mesh, top_view(), options), draw_roberts(mesh, top_view(), options)}) {
+      EXPECT_NEAR(d.stats.visible_length, 1600.0 + 1200.0, 1e-9 * 6400);
+      EXPECT_NEAR(d.stats.hidden_length, 1600.0 + 1600.0 + 400.0, 1e-9 * 6400);
+    }
+  }
+}
+
+// Given a 2x2x1 box on a 6x6 floor seen orthographically from 45 degrees
+// above the -y direction, the side faces x = +-1 edge-on,
+// Then visible: the top's four edges (2 + 2 + sqrt2 + sqrt2 units), the front
+// verticals (1/sqrt2 each), the front bottom edge (2, in the floor's plane and
+// so not hidden by it) and the floor's outline (6 + 6 + 3 sqrt2 + 3 sqrt2);
+// hidden: the side bottom edges (sqrt2 each) and the back verticals (1/sqrt2
+// each). 100 pixels per unit.
+TEST(HiddenLines, BoxOnAFloorMatchesTheHandWorkedLengths) {
+  Polyhedron mesh;
+  test::add_box(mesh, {-1, -1, 0}, {1, 1, 1});
+  test::add_floor(mesh, 3.0);
+  Camera c;
+  c.eye = {0, -10, 10};
+  c.target = {0, 0, 0};
+  c.up = {0, 0, 1};
+  c.projection = Projection::orthographic;
+  c.ortho_height = 8.0;
+  c.width = c.height = 800;
+  const View view = make_view(c);
+  const double r2 = std::sqrt(2.0);
+  HlrOptions options;
+  options.keep_hidden = true;
+  for (const auto& d : {draw_appel(mesh, view, options), draw_roberts(mesh, view, options)}) {
+    EXPECT_NEAR(d.stats.visible_length, 100.0 * (18.0 + 9.0 * r2), 1e-9 * 3000);
+    EXPECT_NEAR(d.stats.hidden_length, 100.0 * 3.0 * r2, 1e-9 * 3000);
+  }
+}
+
+// The per-edge check against the sampling reference: every sample whose
+// reference classification is clear (away from the boundaries of faces in
+// the image, where the closed projection decides) must agree with Appel.
+struct Agreement {
+  int samples = 0, disagreements = 0;
+};
+
+Agreement compare_with_reference(const Polyhedron& mesh, const View& view,
+                                  const EdgeSelectionOptions& edge_options, int per_edge) {
+  const ProjectedScene scene = project_scene(mesh, view);
+  const auto edges = select_edges(mesh, scene.facing, edge_options);
+  AppelScratch scratch;
+  std::vector<QiRun> runs;
+  Agreement result;
+  for (const auto& e : edges) {
+    const glm::dvec3 va = view.to_view(e.a), vb = view.to_view(e.b);
+    if (View::distance(va) < view.near || View::distance(vb) < view.near) continue;
+    const glm::dvec3 a = view.to_image(va), b = view.to_image(vb);
+    const glm::dvec2 a2(a), b2(b);
+    if (glm::length(b2 - a2) < 1e-6) continue;
+    scratch.quantitative_invisibility(scene, {a, b, e.face0, e.face1}, runs);
+    for (int k = 0; k < per_edge; ++k) {
+      const double s = (k + 0.5) / per_edge;
+      const glm::dvec3 p = e.a + s * (e.b - e.a);
+      // Clear cases only: hidden even with every triangle shrunk a little,
+      // or visible even with every triangle grown a little.
+      const bool hidden_inner = test::reference_hidden(mesh, view, p, e.face0, e.face1, 1e-7);
+      const bool hidden_outer = test::reference_hidden(mesh, view, p, e.face0, e.face1, -1e-7);
+      if (hidden_inner != hidden_outer) continue;
+      const glm::dvec2 q(view.to_image(view.to_view(p)));
+      const double t = glm::dot(q - a2, b2 - a2) / glm::dot(b2 - a2, b2 - a2);
+      // Skip samples within 1e-6 of a change of QI (the reference samples
+      // points, the algorithm finds the exact change).
+      bool near_change = false;
+      int qi = 0;
+      for (const auto& r : runs) {
+        if (std::abs(t - r.t0) < 1e-6 || std::abs(t - r.t1) < 1e-6) near_change = true;
+        if (t >= r.t0 && t <= r.t1) qi = r.qi;
+      }
+      if (near_change) continue;
+      ++result.samples;
+      if ((qi > 0) != hidden_inner) {
+        ++result.disagreements;
+        if (std::getenv("SIGHTLINE_DEBUG_HLR")) {
+          std::fprintf(stderr, "edge (%g %g %g)-(%g %g %g) faces %d %d kind %d t=%.9g qi=%d ref=%d runs:",
+                       e.a.x, e.a.y, e.a.z, e.b.x, e.b.y, e.b.z, e.face0, e.face1, int(e.kind), t, qi,
+                       int(hidden_inner));
+          for (const auto& r : runs) std::fprintf(stderr, " [%.6g %.6g]=%d", r.t0, r.t1, r.qi);
+          std::fprintf(stderr, "\n");
+        }
+      }
+    }
+  }
+  return result;
+}
+
+TEST(HiddenLines, AppelAgreesWithTheSamplingReferenceOnRandomBoxes) {
+  for (int seed = 1; seed <= 12; ++seed) {
+    SCOPED_TRACE(seed);
+    std::mt19937 rng(seed);
+    const Polyhedron mesh = test::random_boxes(rng, 6);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Camera c;
+    c.eye = 7.0 * glm::normalize(glm::dvec3(u(rng), u(rng), u(rng)));
+    c.target = {0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng)};
+    c.up = {0, 0, 1};
+    c.fov = 50.0;
+    if (seed % 3 == 0) {
+      c.projection = Projection::orthographic;
+      c.ortho_height = 6.0;
+    }
+    const View view = make_view(c);
+    const Agreement a = compare_with_reference(mesh, view, {true, 30.0}, 40);
+    EXPECT_GT(a.samples, 500);
+    EXPECT_EQ(a.disagreements, 0);
+  }
+}
+
+TEST(HiddenLines, RobertsAndAppelAgreeOnConvexScenes) {
+  for (int seed = 1; seed <= 12; ++seed) {
+    SCOPED_TRACE(seed);
+    std::mt19937 rng(100 + seed);
+    Polyhedron mesh = test::random_boxes(rng, 5);
+    test::add_floor(mesh, 4.0, -2.5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Camera c;
+    c.eye = glm::dvec3(7.0 * u(rng), 7.0 * u(rng), 4.0 + 3.0 * std::abs(u(rng)));
+    c.target = {0, 0, 0};
+    c.fov = 45.0;
+    const View view = make_view(c);
+    HlrOptions options;
+    options.edges.all_edges = seed % 2 == 0;
+    options.keep_hidden = true;
+    const LineDrawing a = draw_appel(mesh, view, options);
+    const LineDrawing r = draw_roberts(mesh, view, options);
+    const double total = a.stats.visible_length + a.stats.hidden_length;
+    EXPECT_NEAR(total, r.stats.visible_length + r.stats.hidden_length, 1e-9 * total);
+    EXPECT_NEAR(a.stats.visible_length, r.stats.visible_length, 1e-6 * total);
+  }
+}
+
+TEST(HiddenLines, AppelAgreesWithTheSamplingReferenceOnTheTeapot) {
+  meshing::TessellationOptions t;
+  t.grid_u = t.grid_v = 5;
+  const Polyhedron mesh = meshing::tessellate(meshing::teapot(), t);
+  const glm::dvec3 eyes[] = {{9, -12, 6}, {-12, -4, 3}, {0, 10, 12}, {3, 2, -12}};
+  for (const auto& eye : eyes) {
+    SCOPED_TRACE(eye.x);
+    Camera c;
+    c.eye = eye;
+    c.target = {0.2, 0, 1.5};
+    c.fov = 30.0;
+    const Agreement a = compare_with_reference(mesh, make_view(c), {false, 30.0}, 12);
+    EXPECT_GT(a.samples, 1000);
+    EXPECT_EQ(a.disagreements, 0);
+  }
+}
+
+// Views from inside the scene: the eye among boxes on a floor, edges and faces
+// crossing the near plane are clipped.
+TEST(HiddenLines, ViewsFromInsideTheSceneAgreeWithTheReference) {
+  std::mt19937 rng(7);
+  Polyhedron mesh = test::random_boxes(rng, 10);
+  test::add_floor(mesh, 5.0, -2.0);
+  for (int k = 0; k < 4; ++k) {
+    SCOPED_TRACE(k);
+    Camera c;
+    c.eye = {0.4 * k - 0.6, -0.3 * k, -1.5};
+    c.target = c.eye + glm::dvec3(std::cos(k * 1.6), std::sin(k * 1.6), 0.1);
+    c.fov = 100.0;
+    c.near = 0.05;
+    const Agreement a = compare_with_reference(mesh, make_view(c), {true, 30.0}, 30);
+    EXPECT_GT(a.samples, 100);
+    EXPECT_EQ(a.disagreements, 0);
+  }
+}
+
+TEST(Roberts, RefusesANonConvexComponentAndSuggestsAppel) {
+  meshing::TessellationOptions t;
+  t.grid_u = t.grid_v = 4;
+  const Polyhedron mesh = meshing::tessellate(meshing::teapot(), t);
+  try {
+    draw_roberts(mesh, top_view());
+    FAIL() << "the teapot was accepted as convex";
+  } catch (const curves::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("mesh component 1 of"), std::string::npos) << m;
+    EXPECT_NE(m.find("--algorithm appel"), std::string::npos) << m;
+  }
+}
+
+TEST(EdgeSelection, ACubeSeenFromACornerHasSixSilhouettesAndThreeCreases) {
+  Polyhedron mesh;
+  test::add_box(mesh, {-1, -1, -1}, {1, 1, 1});
+  Camera c;
+  c.eye = {5, -6, 7};
+  const View view = make_view(c);
+  const auto facing = face_facing(mesh, view);
+  const auto edges = select_edges(mesh, facing, {});
+  int silhouettes = 0, creases = 0;
+  for (const auto& e : edges) {
+    silhouettes += e.kind == EdgeKind::silhouette;
+    creases += e.kind == EdgeKind::crease;
+  }
+  EXPECT_EQ(silhouettes, 6);
+  EXPECT_EQ(creases, 3);
+  EXPECT_EQ(edges.size(), 9u);  // the three edges between back faces are never drawn
+  // With a crease angle above 90 degrees only the silhouettes remain.
+  EXPECT_EQ(select_edges(mesh, facing, {false, 95.0}).size(), 6u);
+}
+
+}  // namespace
+}  // namespace sightline::visibility

@@ -1,0 +1,183 @@
+// Appel's algorithm: quantitative invisibility.
+//
+// A. Appel, "The notion of quantitative invisibility and the machine rendering
+// of solids", Proc. ACM National Conference, 1967.
+//
+// The quantitative invisibility (QI) of a point is the number of faces that
+// hide it. It changes along a line only where the line passes behind the edge
+// of the region a face covers in the image (Appel's contour lines) or where the
+// line passes through a face. So:
+//  1. Gather the faces near the segment from the image grid. A face that lies
+//     wholly in front of the segment's line cannot change its QI: skip it.
+//  2. Collect the events: the segment pierces a face inside its projection
+//     (+1 going behind it, -1 coming out), or crosses a coverage edge of a
+//     face while behind the face's plane (+1 entering the face's projection,
+//     -1 leaving it). The faces the segment lies on are left out, so the
+//     edges toward them count as coverage edges too. The side tests are exact (orient2d) with a half-open rule
+//     at vertices, so that a line through a shared vertex counts one crossing.
+//  3. Ray-test one point of the segment, in the middle of the longest stretch
+//     without events: count the faces whose projection holds it and that lie
+//     strictly nearer. A point on the outline of a face's projection (a line
+//     running along an edge in the image) is decided by the same half-open
+//     rule as the crossings, so that the count and the events agree.
+//  4. Propagate the QI from that point forward and backward through the events.
+// The segment is visible where its QI is zero.
+#include "visibility/appel.h"
+
+#include <algorithm>
+#include <memory>
+
+#include "visibility/predicates.h"
+
+namespace sightline::visibility {
+
+namespace {
+
+glm::dvec2 xy(const glm::dvec3& p) { return {p.x, p.y}; }
+
+double cross(const glm::dvec2& u, const glm::dvec2& v) { return u.x * v.y - u.y * v.x; }
+
+// Whether q lies in the triangle's projection under the same rule as the
+// crossing tests: those count a vertex on the segment's line as lying right of
+// it, as if the line were moved an infinitesimal step to its left. So a point
+// on an edge of the triangle is inside when that step (along `left`) enters
+// the triangle, and a point on two edges (a vertex) when it enters both.
+bool covers_left_of(const ProjectedTriangle& t, const glm::dvec2& q, const glm::dvec2& left,
+                    const glm::dvec2& along) {
+  for (int e = 0; e < 3; ++e) {
+    const glm::dvec2 p0 = xy(t.p[e]), p1 = xy(t.p[(e + 1) % 3]);
+    const int o = orient2d(p0, p1, q);
+    if (o > 0) continue;
+    if (o < 0) return false;
+    const double c = cross(p1 - p0, left);
+    if (c < 0.0 || (c == 0.0 && cross(p1 - p0, along) <= 0.0)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+void AppelScratch::quantitative_invisibility(const ProjectedScene& scene,
+                                             const ProjectedSegment& s,
+                                             std::vector<QiRun>& runs) {
+  runs.clear();
+  const auto& triangles = scene.triangles;
+  if (stamp_.size() < triangles.size()) stamp_.assign(triangles.size(), 0);
+  if (++round_ == 0) {
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    round_ = 1;
+  }
+  const glm::dvec2 a = xy(s.a), b = xy(s.b);
+  const double tol_a = ProjectedScene::depth_tolerance(s.a.z);
+  const double tol_b = ProjectedScene::depth_tolerance(s.b.z);
+
+  // 1. The faces near the segment.
+  near_.clear();
+  scene.grid.for_each_near_segment(a, b, [&](std::uint32_t i) {
+    if (stamp_[i] == round_) return;
+    stamp_[i] = round_;
+    const int f = triangles[i].face;
+    if (f != s.face0 && f != s.face1) near_.push_back(i);
+  });
+
+  // 2. Events.
+  events_.clear();
+  for (std::uint32_t i : near_) {
+    const ProjectedTriangle& t = triangles[i];
+    const double da = s.a.z - t.depth_at(a), db = s.b.z - t.depth_at(b);
+    const bool behind_a = da > tol_a, behind_b = db > tol_b;
+    if (!behind_a && !behind_b) continue;  // wholly in front of (or on) the face's plane
+    if (behind_a != behind_b && (behind_a ? db < -tol_b : da < -tol_a)) {
+      const double tp = da / (da - db);
+      if (covers(t, a + tp * (b - a))) events_.push_back({tp, da < db ? 1 : -1});
+    }
+    for (int e = 0; e < 3; ++e) {
+      const bool toward_own = t.neighbor_face[e] >= 0 && (t.neighbor_face[e] == s.face0 ||
+                                                           t.neighbor_face[e] == s.face1);
+      if (!(t.coverage_edges & (1u << e)) && !toward_own) continue;
+      const glm::dvec2 p = xy(t.p[e]), q = xy(t.p[(e + 1) % 3]);
+      const bool left_a = orient2d(p, q, a) > 0, left_b = orient2d(p, q, b) > 0;
+      if (left_a == left_b) continue;
+      if ((orient2d(a, b, p) > 0) == (orient2d(a, b, q) > 0)) continue;
+      const double denominator = cross(b - a, q - p);
+      double tc = denominator != 0.0 ? cross(p - a, q - p) / denominator : 0.5;
+      tc = std::clamp(tc, 0.0, 1.0);
+      const double d = da + tc * (db - da);
+      if (d <= ProjectedScene::depth_tolerance(s.a.z + tc * (s.b.z - s.a.z))) continue;
+      events_.push_back({tc, left_b ? 1 : -1});  // the inside of the face is on the left
+    }
+  }
+  std::sort(events_.begin(), events_.end(),
+            [](const Event& x, const Event& y) { return x.t < y.t; });
+
+  // 3. Ray test in the middle of the longest stretch without events.
+  double best_gap = -1.0, sample = 0.5;
+  std::size_t after = 0;  // events before the sample
+  for (std::size_t k = 0; k <= events_.size(); ++k) {
+    const double lo = k == 0 ? 0.0 : events_[k - 1].t;
+    const double hi = k == events_.size() ? 1.0 : events_[k].t;
+    if (hi - lo > best_gap) {
+      best_gap = hi - lo;
+      sample = 0.5 * (lo + hi);
+      after = k;
+    }
+  }
+  const glm::dvec3 point = s.a + sample * (s.b - s.a);
+  const glm::dvec2 q = xy(point), along = b - a, left(-along.y, along.x);
+  const double tol = ProjectedScene::depth_tolerance(point.z);
+  int qi = 0;
+  scene.grid.for_each_at_point(q, [&](std::uint32_t i) {
+    const ProjectedTriangle& t = triangles[i];
+    if (t.face == s.face0 || t.face == s.face1) return;
+    if (point.z - t.depth_at(q) > tol && covers_left_of(t, q, left, along)) ++qi;
+  });
+
+  // 4. Propagate: the QI of the stretch between event k-1 and event k.
+  const std::size_t m = events_.size();
+  std::vector<int>& values = value_buffer_;
+  values.assign(m + 1, 0);
+  values[after] = qi;
+  for (std::size_t k = after; k < m; ++k) values[k + 1] = values[k] + events_[k].delta;
+  for (std::size_t k = after; k > 0; --k) values[k - 1] = values[k] - events_[k - 1].delta;
+  for (std::size_t k = 0; k <= m; ++k) {
+    const double lo = k == 0 ? 0.0 : events_[k - 1].t;
+    const double hi = k == m ? 1.0 : events_[k].t;
+    if (!runs.empty() && runs.back().qi == values[k]) {
+      runs.back().t1 = hi;
+      continue;
+    }
+    runs.push_back({lo, hi, values[k]});
+  }
+}
+
+LineDrawing draw_appel(const ProjectedScene& scene, std::span<const WorldSegment> segments,
+                       bool keep_hidden) {
+  LineDrawing drawing = trace_segments(scene.view, segments, keep_hidden, [&scene] {
+    auto scratch = std::make_shared<AppelScratch>();
+    auto qi = std::make_shared<std::vector<QiRun>>();
+    return SegmentVisibility([&scene, scratch, qi](const ProjectedSegment& s,
+                                                   std::vector<VisibilityRun>& runs) {
+      scratch->quantitative_invisibility(scene, s, *qi);
+      for (const QiRun& r : *qi) {
+        const bool hidden = r.qi > 0;
+        if (!runs.empty() && runs.back().hidden == hidden)
+          runs.back().t1 = r.t1;
+        else
+          runs.push_back({r.t0, r.t1, hidden});
+      }
+    });
+  });
+  drawing.stats.occluders = scene.triangles.size();
+  drawing.stats.culled_faces = static_cast<std::size_t>(scene.culled_faces);
+  return drawing;
+}
+
+LineDrawing draw_appel(const meshing::Polyhedron& mesh, const View& view,
+                       const HlrOptions& options) {
+  const ProjectedScene scene = project_scene(mesh, view, options.scene);
+  const auto edges = select_edges(mesh, scene.facing, options.edges);
+  const auto segments = edge_segments(edges);
+  return draw_appel(scene, segments, options.keep_hidden);
+}
+
+}  // namespace sightline::visibility

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "meshing/polyhedron.h"
+#include "visibility/camera.h"
+#include "visibility/line_drawing.h"
+#include "visibility/projected_scene.h"
+
+namespace sightline::visibility {
+
+// The quantitative invisibility (QI) of a segment: the number of faces that
+// hide each part of it, as runs over t in [0, 1].
+struct QiRun {
+  double t0 = 0.0, t1 = 1.0;
+  int qi = 0;
+};
+
+// Appel's method for one segment of the scene's normalized space: the QI at
+// one point of the segment by a ray test (counting the faces whose closed
+// projection holds the point and which lie strictly nearer), then propagated
+// along the segment, changing by one wherever it passes behind a coverage edge
+// of a face (a contour: silhouette, boundary or near-plane cut) and wherever
+// it pierces a face. The faces the segment lies on are skipped. `scratch`
+// belongs to the calling thread.
+class AppelScratch {
+ public:
+  void quantitative_invisibility(const ProjectedScene& scene, const ProjectedSegment& segment,
+                                 std::vector<QiRun>& runs);
+
+ private:
+  struct Event {
+    double t;
+    int delta;
+  };
+  std::vector<std::uint32_t> stamp_;
+  std::uint32_t round_ = 0;
+  std::vector<std::uint32_t> near_;
+  std::vector<Event> events_;
+  std::vector<int> value_buffer_;
+};
+
+// A hidden-line drawing of the mesh by Appel's algorithm (Appel 1967): the
+// selected edges (options.edges), each visible where its QI is zero. Works
+// for any polyhedron: open or closed, non-convex, interpenetrating.
+LineDrawing draw_appel(const meshing::Polyhedron& mesh, const View& view,
+                       const HlrOptions& options = {});
+
+// Any 3D segments (curves, iso-parameter lines, contour lines) drawn with
+// their hidden parts removed by the faces of `scene`.
+LineDrawing draw_appel(const ProjectedScene& scene, std::span<const WorldSegment> segments,
+                       bool keep_hidden = false);
+
+}  // namespace sightline::visibility

@@ -1,0 +1,230 @@
+// Chaining line pieces into plotter-ready polylines.
+//  1. Merge: pieces on one line (same direction and offset, within a tolerance)
+//     whose parameter intervals overlap or touch become one piece.
+//  2. Drop pieces shorter than the minimum length.
+//  3. Chain: from every end point where the number of pieces is not two, then
+//     around the remaining cycles, walk from piece to piece through shared end
+//     points, keeping to one edge kind.
+//  4. Order: start at the origin, then repeatedly take the unused polyline with
+//     the end point nearest to the pen (either end, reversing if needed), found
+//     in a grid of end points.
+#include "visibility/chain_polylines.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <unordered_map>
+
+namespace sightline::visibility {
+
+namespace {
+
+struct Line {
+  double angle;   // direction in [0, pi)
+  double offset;  // signed distance of the line from the origin
+  double t0, t1;  // interval along the direction
+  EdgeKind kind;
+};
+
+std::vector<LinePiece> merge_overlaps(std::span<const LinePiece> pieces, double tolerance) {
+  std::vector<Line> lines;
+  lines.reserve(pieces.size());
+  for (const LinePiece& p : pieces) {
+    glm::dvec2 d = p.b - p.a;
+    const double length = glm::length(d);
+    if (!(length > 0.0)) continue;
+    d /= length;
+    if (d.y < 0.0 || (d.y == 0.0 && d.x < 0.0)) d = -d;
+    double angle = std::atan2(d.y, d.x);
+    if (angle >= std::numbers::pi) angle -= std::numbers::pi;
+    const double offset = d.x * p.a.y - d.y * p.a.x;
+    const double ta = glm::dot(d, p.a), tb = glm::dot(d, p.b);
+    lines.push_back({angle, offset, std::min(ta, tb), std::max(ta, tb), p.kind});
+  }
+  std::sort(lines.begin(), lines.end(), [](const Line& x, const Line& y) {
+    if (x.angle != y.angle) return x.angle < y.angle;
+    if (x.offset != y.offset) return x.offset < y.offset;
+    return x.t0 < y.t0;
+  });
+  std::vector<LinePiece> out;
+  std::vector<Line> group;
+  auto flush = [&] {
+    std::sort(group.begin(), group.end(), [](const Line& x, const Line& y) { return x.t0 < y.t0; });
+    const Line& ref = group.front();
+    const glm::dvec2 d(std::cos(ref.angle), std::sin(ref.angle));
+    const glm::dvec2 n(-d.y, d.x);
+    for (std::size_t i = 0; i < group.size();) {
+      double t0 = group[i].t0, t1 = group[i].t1;
+      EdgeKind kind = group[i].kind;
+      std::size_t j = i + 1;
+      for (; j < group.size() && group[j].t0 <= t1 + tolerance; ++j) {
+        t1 = std::max(t1, group[j].t1);
+        kind = std::min(kind, group[j].kind);  // the most telling kind wins
+      }
+      out.push_back({ref.offset * n + t0 * d, ref.offset * n + t1 * d, kind, 0.0, 0.0});
+      i = j;
+    }
+    group.clear();
+  };
+  const double angle_tolerance = 1e-9;
+  for (const Line& l : lines) {
+    if (!group.empty() && (l.angle - group.front().angle > angle_tolerance ||
+                           std::abs(l.offset - group.front().offset) > tolerance))
+      flush();
+    group.push_back(l);
+  }
+  if (!group.empty()) flush();
+  return out;
+}
+
+struct PointKey {
+  long long x, y;
+  bool operator==(const PointKey&) const = default;
+};
+struct PointKeyHash {
+  std::size_t operator()(const PointKey& k) const {
+    return std::hash<long long>()(k.x * 73856093LL ^ k.y * 19349663LL);
+  }
+};
+
+double travel(std::span<const Polyline> polylines) {
+  double total = 0.0;
+  glm::dvec2 pen(0.0);
+  for (const auto& p : polylines) {
+    total += glm::length(p.points.front() - pen);
+    pen = p.points.back();
+  }
+  return total;
+}
+
+}  // namespace
+
+std::vector<Polyline> chain_polylines(std::span<const LinePiece> pieces_in,
+                                      const ChainOptions& options, ChainReport* report) {
+  // 1. Merge overlaps; 2. drop short pieces.
+  std::vector<LinePiece> merged = merge_overlaps(pieces_in, options.join_distance);
+  const std::size_t after_merge = merged.size();
+  std::erase_if(merged, [&](const LinePiece& p) {
+    return glm::length(p.b - p.a) < options.min_length;
+  });
+
+  // 3. Chain through shared end points (snapped to the join distance).
+  const double snap = std::max(options.join_distance, 1e-12);
+  auto key = [&](const glm::dvec2& p) {
+    return PointKey{std::llround(p.x / snap), std::llround(p.y / snap)};
+  };
+  std::unordered_map<PointKey, std::vector<int>, PointKeyHash> at;
+  at.reserve(merged.size() * 2);
+  for (int i = 0; i < static_cast<int>(merged.size()); ++i) {
+    at[key(merged[i].a)].push_back(i);
+    at[key(merged[i].b)].push_back(i);
+  }
+  std::vector<char> used(merged.size(), 0);
+  std::vector<Polyline> polylines;
+  auto walk = [&](int first, bool from_a) {
+    Polyline line;
+    line.kind = merged[first].kind;
+    glm::dvec2 end = from_a ? merged[first].b : merged[first].a;
+    line.points = {from_a ? merged[first].a : merged[first].b, end};
+    used[first] = 1;
+    for (;;) {
+      int next = -1;
+      for (int j : at[key(end)])
+        if (!used[j] && merged[j].kind == line.kind) {
+          next = j;
+          break;
+        }
+      if (next < 0) break;
+      used[next] = 1;
+      const bool forward = key(merged[next].a) == key(end);
+      end = forward ? merged[next].b : merged[next].a;
+      line.points.push_back(end);
+    }
+    polylines.push_back(std::move(line));
+  };
+  for (int i = 0; i < static_cast<int>(merged.size()); ++i) {
+    if (used[i]) continue;
+    if (at[key(merged[i].a)].size() != 2)
+      walk(i, true);
+    else if (at[key(merged[i].b)].size() != 2)
+      walk(i, false);
+  }
+  for (int i = 0; i < static_cast<int>(merged.size()); ++i)
+    if (!used[i]) walk(i, true);
+  const double before = travel(polylines);
+
+  // 4. Order greedily by nearest end point, through a grid of end points.
+  if (options.order_for_pen && polylines.size() > 1) {
+    glm::dvec2 lo(1e300), hi(-1e300);
+    for (const auto& p : polylines)
+      for (const auto& q : {p.points.front(), p.points.back()}) {
+        lo = glm::min(lo, q);
+        hi = glm::max(hi, q);
+      }
+    const int n = static_cast<int>(polylines.size());
+    const int side = std::max(1, static_cast<int>(std::sqrt(double(n))));
+    const glm::dvec2 extent = glm::max(hi - lo, glm::dvec2(1e-9));
+    auto cell_of = [&](const glm::dvec2& q) {
+      const int cx = std::clamp(static_cast<int>((q.x - lo.x) / extent.x * side), 0, side - 1);
+      const int cy = std::clamp(static_cast<int>((q.y - lo.y) / extent.y * side), 0, side - 1);
+      return glm::ivec2(cx, cy);
+    };
+    std::vector<std::vector<int>> cells(static_cast<std::size_t>(side) * side);
+    for (int i = 0; i < n; ++i)
+      for (int e = 0; e < 2; ++e) {
+        const glm::ivec2 c = cell_of(e ? polylines[i].points.back() : polylines[i].points.front());
+        cells[static_cast<std::size_t>(c.y) * side + c.x].push_back(2 * i + e);
+      }
+    std::vector<char> taken(n, 0);
+    std::vector<Polyline> ordered;
+    ordered.reserve(n);
+    glm::dvec2 pen(0.0);
+    const double cell_w = std::min(extent.x, extent.y) / side;
+    for (int k = 0; k < n; ++k) {
+      const glm::ivec2 c = cell_of(pen);
+      int best = -1;
+      double best_d = 1e300;
+      for (int r = 0; r <= side; ++r) {
+        // Cells in the ring at Chebyshev distance r around the pen's cell.
+        for (int y = c.y - r; y <= c.y + r; ++y) {
+          if (y < 0 || y >= side) continue;
+          const bool edge_row = y == c.y - r || y == c.y + r;
+          for (int x = c.x - r; x <= c.x + r; x += edge_row ? 1 : 2 * r) {
+            if (x >= 0 && x < side) {
+              std::vector<int>& list = cells[static_cast<std::size_t>(y) * side + x];
+              std::erase_if(list, [&](int id) { return taken[id / 2] != 0; });
+              for (int id : list) {
+                const auto& p = polylines[id / 2].points;
+                const double d = glm::length((id % 2 ? p.back() : p.front()) - pen);
+                if (d < best_d) {
+                  best_d = d;
+                  best = id;
+                }
+              }
+            }
+            if (r == 0) break;
+          }
+        }
+        // Anything found is the nearest once the next ring cannot hold nearer.
+        if (best >= 0 && best_d <= r * cell_w) break;
+      }
+      taken[best / 2] = 1;
+      Polyline p = std::move(polylines[best / 2]);
+      if (best % 2) std::reverse(p.points.begin(), p.points.end());
+      pen = p.points.back();
+      ordered.push_back(std::move(p));
+    }
+    polylines = std::move(ordered);
+  }
+  if (report) {
+    report->pieces_in = pieces_in.size();
+    report->pieces_merged = pieces_in.size() - after_merge;
+    report->pieces_dropped = after_merge - merged.size();
+    report->polylines = polylines.size();
+    report->travel_before = before;
+    report->travel_after = travel(polylines);
+  }
+  return polylines;
+}
+
+}  // namespace sightline::visibility

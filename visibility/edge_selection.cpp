@@ -1,0 +1,159 @@
+#include "visibility/edge_selection.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <unordered_map>
+
+#include "meshing/plane_equation.h"
+
+namespace sightline::visibility {
+
+namespace {
+
+using meshing::Polyhedron;
+
+glm::dvec3 face_normal(const Polyhedron& mesh, Polyhedron::FaceHandle f, glm::dvec3* centroid) {
+  std::array<glm::dvec3, 8> small;
+  std::vector<glm::dvec3> large;
+  int n = 0;
+  glm::dvec3 sum(0.0);
+  for (auto v : mesh.fv_range(f)) {
+    const glm::dvec3 p = meshing::to_glm(mesh.point(v));
+    sum += p;
+    if (n < 8) small[n] = p;
+    if (n == 8) large.assign(small.begin(), small.end());
+    if (n >= 8) large.push_back(p);
+    ++n;
+  }
+  if (centroid) *centroid = sum / double(std::max(n, 1));
+  const auto plane = n <= 8 ? meshing::newell_plane(std::span(small.data(), n))
+                            : meshing::newell_plane(large);
+  return plane.normal();
+}
+
+// Coincident edges (the same two end points in either order) are one edge.
+struct EdgeKey {
+  glm::dvec3 lo, hi;
+  bool operator==(const EdgeKey&) const = default;
+};
+struct EdgeKeyHash {
+  std::size_t operator()(const EdgeKey& k) const {
+    std::size_t h = 1469598103934665603ull;
+    for (double d : {k.lo.x, k.lo.y, k.lo.z, k.hi.x, k.hi.y, k.hi.z}) {
+      h ^= std::hash<double>()(d);
+      h *= 1099511628211ull;
+    }
+    return h;
+  }
+};
+bool less(const glm::dvec3& a, const glm::dvec3& b) {
+  return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
+}
+EdgeKey key_of(const glm::dvec3& a, const glm::dvec3& b) {
+  return less(a, b) ? EdgeKey{a, b} : EdgeKey{b, a};
+}
+
+}  // namespace
+
+std::string_view edge_kind_name(EdgeKind kind) {
+  switch (kind) {
+    case EdgeKind::boundary: return "boundary";
+    case EdgeKind::non_manifold: return "non-manifold";
+    case EdgeKind::silhouette: return "silhouette";
+    case EdgeKind::crease: return "crease";
+    case EdgeKind::smooth: return "edge";
+  }
+  return "edge";
+}
+
+std::vector<Facing> face_facing(const Polyhedron& mesh, const View& view) {
+  std::vector<Facing> facing(mesh.n_faces(), Facing::edge_on);
+  for (auto f : mesh.faces()) {
+    glm::dvec3 c;
+    const glm::dvec3 n = face_normal(mesh, f, &c);
+    const double length = glm::length(n);
+    if (!(length > 0.0)) continue;
+    double cosine = view.facing(c, n) / length;
+    if (view.camera.projection == Projection::perspective) {
+      const double d = glm::length(view.camera.eye - c);
+      cosine = d > 0.0 ? cosine / d : 0.0;
+    }
+    if (cosine > 1e-12)
+      facing[f.idx()] = Facing::front;
+    else if (cosine < -1e-12)
+      facing[f.idx()] = Facing::back;
+  }
+  return facing;
+}
+
+std::vector<SelectedEdge> select_edges(const Polyhedron& mesh, std::span<const Facing> facing,
+                                       const EdgeSelectionOptions& options) {
+  const double crease_cos = std::cos(glm::radians(options.crease_angle));
+  // Boundary edges that coincide with another edge are where a welded mesh
+  // split a non-manifold edge: gather the faces of each such group.
+  struct Group {
+    int first_edge = -1;  // index in `out` of the edge drawn for the group
+    int count = 0;
+    bool any_front = false;
+  };
+  std::unordered_map<EdgeKey, Group, EdgeKeyHash> boundary_groups;
+  for (auto e : mesh.edges()) {
+    if (!e.is_boundary()) continue;
+    auto h = e.h0().is_boundary() ? e.h1() : e.h0();
+    const EdgeKey k = key_of(meshing::to_glm(mesh.point(h.from())), meshing::to_glm(mesh.point(h.to())));
+    boundary_groups[k].count++;
+  }
+  std::vector<glm::dvec3> normals(mesh.n_faces());
+  for (auto f : mesh.faces()) normals[f.idx()] = face_normal(mesh, f, nullptr);
+
+  std::vector<SelectedEdge> out;
+  for (auto e : mesh.edges()) {
+    const auto h0 = e.h0(), h1 = e.h1();
+    const glm::dvec3 a = meshing::to_glm(mesh.point(h0.from()));
+    const glm::dvec3 b = meshing::to_glm(mesh.point(h0.to()));
+    if (e.is_boundary()) {
+      const auto h = h0.is_boundary() ? h1 : h0;
+      const int f = h.face().idx();
+      auto it = boundary_groups.find(key_of(a, b));
+      if (it != boundary_groups.end() && it->second.count > 1) {
+        Group& g = it->second;
+        const bool front = facing[f] != Facing::back;
+        if (g.first_edge < 0) {
+          g.first_edge = static_cast<int>(out.size());
+          out.push_back({a, b, EdgeKind::non_manifold, f, -1});
+        } else if (out[g.first_edge].face1 < 0) {
+          out[g.first_edge].face1 = f;
+        }
+        g.any_front = g.any_front || front;
+        continue;
+      }
+      out.push_back({a, b, EdgeKind::boundary, f, -1});
+      continue;
+    }
+    const int f0 = h0.face().idx(), f1 = h1.face().idx();
+    const Facing s0 = facing[f0], s1 = facing[f1];
+    if (s0 == Facing::back && s1 == Facing::back) continue;
+    EdgeKind kind = EdgeKind::smooth;
+    if (s0 != s1) {
+      kind = EdgeKind::silhouette;
+    } else {
+      const double l0 = glm::length(normals[f0]), l1 = glm::length(normals[f1]);
+      const double c = l0 > 0.0 && l1 > 0.0 ? glm::dot(normals[f0], normals[f1]) / (l0 * l1) : 1.0;
+      if (c < crease_cos) kind = EdgeKind::crease;
+    }
+    if (kind == EdgeKind::smooth && !options.all_edges) continue;
+    out.push_back({a, b, kind, f0, f1});
+  }
+  // A non-manifold edge whose faces all turn away is not drawn.
+  std::vector<char> drop(out.size(), 0);
+  for (const auto& [key, g] : boundary_groups)
+    if (g.first_edge >= 0 && !g.any_front) drop[g.first_edge] = 1;
+  std::size_t w = 0;
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (!drop[i]) out[w++] = out[i];
+  out.resize(w);
+  return out;
+}
+
+}  // namespace sightline::visibility

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "meshing/polyhedron.h"
+#include "visibility/camera.h"
+
+namespace sightline::visibility {
+
+// How a face turns to the eye: toward it, away from it, or edge-on (its
+// projection has zero area).
+enum class Facing : std::uint8_t { front, back, edge_on };
+
+// Why an edge is drawn, in order of precedence.
+enum class EdgeKind : std::uint8_t { boundary, non_manifold, silhouette, crease, smooth };
+
+// The name of the kind as used in SVG layers and summaries ("silhouette", ...).
+std::string_view edge_kind_name(EdgeKind kind);
+
+struct EdgeSelectionOptions {
+  bool all_edges = false;     // every edge not between back faces, for wireframes
+  double crease_angle = 30.0;  // degrees between the faces' normals
+};
+
+// A mesh edge chosen for drawing, with the faces it lies on (-1 where there is
+// none): those faces never hide it.
+struct SelectedEdge {
+  glm::dvec3 a, b;  // world coordinates
+  EdgeKind kind = EdgeKind::smooth;
+  int face0 = -1, face1 = -1;
+};
+
+// The facing of every face of the mesh as seen from the view (Newell normal;
+// edge-on when the cosine to the eye is below 1e-12).
+std::vector<Facing> face_facing(const meshing::Polyhedron& mesh, const View& view);
+
+// The edges of a hidden-line drawing: boundary edges (one face) whichever way
+// the face turns; non-manifold edges (three or more faces meeting, which a
+// welded mesh keeps as coincident edges) once; silhouette edges between faces
+// that face differently; crease edges where the faces' normals differ by more
+// than the crease angle; with `all_edges`, every other edge too. An edge whose
+// faces are all back-facing is never selected. Edges are those of the
+// polygons, not of a triangulation.
+std::vector<SelectedEdge> select_edges(const meshing::Polyhedron& mesh,
+                                       std::span<const Facing> facing,
+                                       const EdgeSelectionOptions& options = {});
+
+}  // namespace sightline::visibility

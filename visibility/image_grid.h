@@ -1,0 +1,114 @@
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace sightline::visibility {
+
+// An axis-aligned box in the image plane.
+struct Box2 {
+  glm::dvec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+  void add(const glm::dvec2& p) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  bool empty() const { return lo.x > hi.x || lo.y > hi.y; }
+  bool overlaps(const Box2& o) const {
+    return lo.x <= o.hi.x && o.lo.x <= hi.x && lo.y <= o.hi.y && o.lo.y <= hi.y;
+  }
+};
+
+// A uniform grid over the image plane that lists, per cell, the items whose
+// boxes overlap it: the spatial index that lets each line meet only the faces
+// near it, so that the cost of a drawing grows close to linearly with the
+// scene. Items whose boxes would cover more than a quarter of the grid are
+// kept in one list that every query returns.
+class ImageGrid {
+ public:
+  ImageGrid() = default;
+  // About `target_cells` cells over the union of the boxes (at most 2^22).
+  ImageGrid(std::span<const Box2> boxes, std::size_t target_cells);
+
+  // Calls visit(item) for every item whose cell range meets the segment a-b,
+  // possibly more than once for one item; the caller removes repeats.
+  template <class Visit>
+  void for_each_near_segment(const glm::dvec2& a, const glm::dvec2& b, Visit&& visit) const;
+  // Calls visit(item) for the items of the cell holding p, and the large ones.
+  template <class Visit>
+  void for_each_at_point(const glm::dvec2& p, Visit&& visit) const;
+
+  int columns() const { return nx_; }
+  int rows() const { return ny_; }
+  std::size_t size_in_bytes() const {
+    return (start_.size() + items_.size() + large_.size()) * sizeof(std::uint32_t);
+  }
+
+ private:
+  int column(double x) const;
+  int row(double y) const;
+  template <class Visit>
+  void visit_cells(int row, int c0, int c1, Visit& visit) const;
+
+  Box2 box_;
+  int nx_ = 0, ny_ = 0;
+  double sx_ = 1.0, sy_ = 1.0;         // cells per pixel
+  std::vector<std::uint32_t> start_;  // CSR offsets, one per cell plus one
+  std::vector<std::uint32_t> items_;
+  std::vector<std::uint32_t> large_;
+};
+
+inline int ImageGrid::column(double x) const {
+  const double c = (x - box_.lo.x) * sx_;
+  return c <= 0.0 ? 0 : c >= nx_ - 1 ? nx_ - 1 : static_cast<int>(c);
+}
+inline int ImageGrid::row(double y) const {
+  const double r = (y - box_.lo.y) * sy_;
+  return r <= 0.0 ? 0 : r >= ny_ - 1 ? ny_ - 1 : static_cast<int>(r);
+}
+
+template <class Visit>
+void ImageGrid::visit_cells(int r, int c0, int c1, Visit& visit) const {
+  for (int c = c0; c <= c1; ++c) {
+    const std::size_t cell = static_cast<std::size_t>(r) * nx_ + c;
+    for (std::uint32_t i = start_[cell]; i < start_[cell + 1]; ++i) visit(items_[i]);
+  }
+}
+
+template <class Visit>
+void ImageGrid::for_each_near_segment(const glm::dvec2& a, const glm::dvec2& b,
+                                      Visit&& visit) const {
+  for (std::uint32_t i : large_) visit(i);
+  if (nx_ == 0) return;
+  Box2 s;
+  s.add(a);
+  s.add(b);
+  if (!s.overlaps(box_)) return;
+  const int r0 = row(s.lo.y), r1 = row(s.hi.y);
+  if (r0 == r1 || a.y == b.y) {
+    for (int r = r0; r <= r1; ++r) visit_cells(r, column(s.lo.x), column(s.hi.x), visit);
+    return;
+  }
+  // Row by row, the columns the segment passes within the row's band.
+  const double dxdy = (b.x - a.x) / (b.y - a.y);
+  for (int r = r0; r <= r1; ++r) {
+    const double y0 = std::max(s.lo.y, box_.lo.y + r / sy_);
+    const double y1 = std::min(s.hi.y, box_.lo.y + (r + 1) / sy_);
+    const double xa = a.x + (y0 - a.y) * dxdy, xb = a.x + (y1 - a.y) * dxdy;
+    const int c0 = column(std::min(xa, xb)), c1 = column(std::max(xa, xb));
+    visit_cells(r, std::max(0, c0 - (c0 > 0)), std::min(nx_ - 1, c1 + (c1 < nx_ - 1)), visit);
+  }
+}
+
+template <class Visit>
+void ImageGrid::for_each_at_point(const glm::dvec2& p, Visit&& visit) const {
+  for (std::uint32_t i : large_) visit(i);
+  if (nx_ == 0) return;
+  if (p.x < box_.lo.x || p.x > box_.hi.x || p.y < box_.lo.y || p.y > box_.hi.y) return;
+  visit_cells(row(p.y), column(p.x), column(p.x), visit);
+}
+
+}  // namespace sightline::visibility

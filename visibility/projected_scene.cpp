@@ -1,0 +1,141 @@
+#include "visibility/projected_scene.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "meshing/mesh_stats.h"
+#include "visibility/clip.h"
+#include "visibility/predicates.h"
+
+namespace sightline::visibility {
+
+namespace {
+
+using meshing::Polyhedron;
+
+// Tags of a triangle edge before the coverage edges are known.
+constexpr int kCut = -1;          // on the near plane
+constexpr int kDiagonalOpen = -2;  // fan diagonal whose neighbour lies on the same side or is absent
+constexpr int kDiagonalShared = -3;
+
+glm::dvec2 xy(const glm::dvec3& p) { return {p.x, p.y}; }
+
+// Per face: whether its component is closed (no boundary edge) and lies
+// wholly beyond the near plane.
+std::vector<char> cullable_faces(const Polyhedron& mesh, std::span<const glm::dvec3> view_points,
+                                 double near) {
+  int count = 0;
+  const std::vector<int> component = meshing::face_components(mesh, &count);
+  std::vector<char> ok(count, 1);
+  for (auto f : mesh.faces())
+    for (auto h : mesh.fh_range(f))
+      if (h.opp().is_boundary() || -view_points[h.to().idx()].z < near) ok[component[f.idx()]] = 0;
+  std::vector<char> out(mesh.n_faces());
+  for (std::size_t f = 0; f < out.size(); ++f) out[f] = ok[component[f]];
+  return out;
+}
+
+}  // namespace
+
+bool covers(const ProjectedTriangle& t, const glm::dvec2& q) {
+  return orient2d(xy(t.p[0]), xy(t.p[1]), q) >= 0 && orient2d(xy(t.p[1]), xy(t.p[2]), q) >= 0 &&
+         orient2d(xy(t.p[2]), xy(t.p[0]), q) >= 0;
+}
+
+ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
+                             const SceneOptions& options) {
+  ProjectedScene scene;
+  scene.view = view;
+  scene.facing = face_facing(mesh, view);
+  std::vector<glm::dvec3> view_points(mesh.n_vertices());
+  for (auto v : mesh.vertices()) view_points[v.idx()] = view.to_view(meshing::to_glm(mesh.point(v)));
+  std::vector<char> cullable;
+  if (options.cull_back_faces) cullable = cullable_faces(mesh, view_points, view.near);
+
+  // Pass 1: clip and fan every face; remember which side of each polygon edge
+  // its triangle lies on (orient2d of the edge and the triangle's third point).
+  std::vector<int> side(mesh.n_halfedges(), 0);
+  std::vector<std::array<int, 3>> tags;
+  std::vector<glm::dvec3> polygon;
+  std::vector<int> halfedges;
+  for (auto f : mesh.faces()) {
+    if (!cullable.empty() && cullable[f.idx()] && scene.facing[f.idx()] == Facing::back) {
+      ++scene.culled_faces;
+      continue;
+    }
+    polygon.clear();
+    halfedges.clear();
+    for (auto h : mesh.fh_range(f)) {
+      polygon.push_back(view_points[h.from().idx()]);
+      halfedges.push_back(h.idx());
+    }
+    const auto clipped = clip_polygon_near(polygon, view.near);
+    if (clipped.size() != polygon.size() ||
+        std::any_of(clipped.begin(), clipped.end(), [](const ClippedVertex& v) { return v.edge < 0; }))
+      ++scene.clipped_faces;
+    const int n = static_cast<int>(clipped.size());
+    if (n < 3) continue;
+    std::vector<glm::dvec3> image(n);
+    for (int i = 0; i < n; ++i) image[i] = view.to_image(clipped[i].point);
+    auto edge_tag = [&](int i) { return clipped[i].edge < 0 ? kCut : halfedges[clipped[i].edge]; };
+    int previous_orientation = 0;  // of the fan triangle before, across the diagonal 0-i
+    int previous_diagonal = 2;     // where that diagonal sits in its (possibly swapped) tags
+    for (int i = 1; i + 1 < n; ++i) {
+      ProjectedTriangle t;
+      t.p = {image[0], image[i], image[i + 1]};
+      t.face = f.idx();
+      const int o = orient2d(xy(t.p[0]), xy(t.p[1]), xy(t.p[2]));
+      std::array<int, 3> tag = {i == 1 ? edge_tag(0) : kDiagonalOpen, edge_tag(i),
+                                i + 2 == n ? edge_tag(n - 1) : kDiagonalOpen};
+      // The diagonal 0-i is shared with the previous fan triangle; it bounds
+      // the coverage unless that triangle continues on the other side.
+      if (i > 1 && o != 0 && o == previous_orientation) {
+        tag[0] = kDiagonalShared;
+        tags.back()[previous_diagonal] = kDiagonalShared;  // its edge i -> 0 likewise
+      }
+      previous_orientation = o;
+      previous_diagonal = o < 0 ? 0 : 2;
+      if (o == 0) continue;  // zero projected area: edge-on, hides nothing
+      for (int k = 0; k < 3; ++k)
+        if (tag[k] >= 0) side[tag[k]] = o;
+      if (o < 0) {
+        std::swap(t.p[1], t.p[2]);
+        tag = {tag[2], tag[1], tag[0]};
+      }
+      scene.triangles.push_back(t);
+      tags.push_back(tag);
+    }
+  }
+  // Pass 2: the coverage edges, now that both sides of every polygon edge are known.
+  for (std::size_t k = 0; k < scene.triangles.size(); ++k) {
+    ProjectedTriangle& t = scene.triangles[k];
+    std::uint8_t bits = 0;
+    for (int e = 0; e < 3; ++e) {
+      const int tag = tags[k][e];
+      bool bounds = true;
+      t.neighbor_face[e] = tag == kDiagonalShared || tag == kDiagonalOpen ? t.face : -1;
+      if (tag == kDiagonalShared) {
+        bounds = false;
+      } else if (tag >= 0) {
+        const auto h = mesh.halfedge_handle(tag);
+        const auto o = mesh.opposite_halfedge_handle(h);
+        bounds = mesh.is_boundary(o) || side[o.idx()] != side[tag];
+        if (!mesh.is_boundary(o)) t.neighbor_face[e] = mesh.face_handle(o).idx();
+      }
+      if (bounds) bits |= std::uint8_t(1u << e);
+    }
+    t.coverage_edges = bits;
+    // The depth plane through the three points.
+    const glm::dvec3 u = t.p[1] - t.p[0], v = t.p[2] - t.p[0];
+    const glm::dvec3 n = glm::cross(u, v);  // n.z > 0: positive area
+    t.plane = {-n.x / n.z, -n.y / n.z, 0.0};
+    t.plane.z = t.p[0].z - t.plane.x * t.p[0].x - t.plane.y * t.p[0].y;
+  }
+  std::vector<Box2> boxes(scene.triangles.size());
+  for (std::size_t k = 0; k < boxes.size(); ++k)
+    for (const auto& p : scene.triangles[k].p) boxes[k].add(xy(p));
+  scene.grid = ImageGrid(boxes, scene.triangles.size());
+  return scene;
+}
+
+}  // namespace sightline::visibility
