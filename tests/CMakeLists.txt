@@ -55,7 +55,7 @@ add_dependencies(sightline_apps_tests sightline)
 
 if(SIGHTLINE_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  foreach(folder curves meshing)
+  foreach(folder curves meshing visibility)
     add_executable(sightline_${folder}_bench bench/${folder}_bench.cpp)
     target_include_directories(sightline_${folder}_bench PRIVATE ${PROJECT_SOURCE_DIR})
     target_link_libraries(sightline_${folder}_bench PRIVATE sightline::${folder}

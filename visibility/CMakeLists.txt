@@ -8,6 +8,7 @@ add_library(sightline_visibility STATIC
   edge_selection.cpp
   image_grid.cpp
   projected_scene.cpp
+  intersecting_faces.cpp
   line_drawing.cpp
   appel.cpp
   roberts.cpp

@@ -62,51 +62,79 @@ void AppelScratch::quantitative_invisibility(const ProjectedScene& scene,
                                              std::vector<QiRun>& runs) {
   runs.clear();
   const auto& triangles = scene.triangles;
-  if (stamp_.size() < triangles.size()) stamp_.assign(triangles.size(), 0);
+  if (triangle_stamp_.size() < triangles.size()) triangle_stamp_.assign(triangles.size(), 0);
+  if (edge_stamp_.size() < scene.coverage_edges.size())
+    edge_stamp_.assign(scene.coverage_edges.size(), 0);
   if (++round_ == 0) {
-    std::fill(stamp_.begin(), stamp_.end(), 0);
+    std::fill(triangle_stamp_.begin(), triangle_stamp_.end(), 0);
+    std::fill(edge_stamp_.begin(), edge_stamp_.end(), 0);
     round_ = 1;
   }
   const glm::dvec2 a = xy(s.a), b = xy(s.b);
   const double tol_a = ProjectedScene::depth_tolerance(s.a.z);
   const double tol_b = ProjectedScene::depth_tolerance(s.b.z);
-
-  // 1. The faces near the segment.
-  near_.clear();
-  scene.grid.for_each_near_segment(a, b, [&](std::uint32_t i) {
-    if (stamp_[i] == round_) return;
-    stamp_[i] = round_;
-    const int f = triangles[i].face;
-    if (f != s.face0 && f != s.face1) near_.push_back(i);
-  });
-
-  // 2. Events.
+  auto own = [&](int face) { return face == s.face0 || face == s.face1; };
+  auto depth_gap = [&](const ProjectedTriangle& t, double& da, double& db) {
+    da = s.a.z - t.depth_at(a);
+    db = s.b.z - t.depth_at(b);
+    return da > tol_a || db > tol_b;  // behind the face's plane somewhere
+  };
   events_.clear();
-  for (std::uint32_t i : near_) {
-    const ProjectedTriangle& t = triangles[i];
-    const double da = s.a.z - t.depth_at(a), db = s.b.z - t.depth_at(b);
-    const bool behind_a = da > tol_a, behind_b = db > tol_b;
-    if (!behind_a && !behind_b) continue;  // wholly in front of (or on) the face's plane
-    if (behind_a != behind_b && (behind_a ? db < -tol_b : da < -tol_a)) {
-      const double tp = da / (da - db);
-      if (covers(t, a + tp * (b - a))) events_.push_back({tp, da < db ? 1 : -1});
-    }
-    for (int e = 0; e < 3; ++e) {
-      const bool toward_own = t.neighbor_face[e] >= 0 && (t.neighbor_face[e] == s.face0 ||
-                                                           t.neighbor_face[e] == s.face1);
-      if (!(t.coverage_edges & (1u << e)) && !toward_own) continue;
-      const glm::dvec2 p = xy(t.p[e]), q = xy(t.p[(e + 1) % 3]);
-      const bool left_a = orient2d(p, q, a) > 0, left_b = orient2d(p, q, b) > 0;
-      if (left_a == left_b) continue;
-      if ((orient2d(a, b, p) > 0) == (orient2d(a, b, q) > 0)) continue;
-      const double denominator = cross(b - a, q - p);
-      double tc = denominator != 0.0 ? cross(p - a, q - p) / denominator : 0.5;
-      tc = std::clamp(tc, 0.0, 1.0);
-      const double d = da + tc * (db - da);
-      if (d <= ProjectedScene::depth_tolerance(s.a.z + tc * (s.b.z - s.a.z))) continue;
-      events_.push_back({tc, left_b ? 1 : -1});  // the inside of the face is on the left
+
+  // 2a. Crossings of coverage edges (p -> q with the triangle's inside on the
+  // left), counted where the segment lies behind the triangle's plane.
+  auto crossing = [&](const glm::dvec2& p, const glm::dvec2& q, double da, double db) {
+    const bool left_a = orient2d(p, q, a) > 0, left_b = orient2d(p, q, b) > 0;
+    if (left_a == left_b) return;
+    if ((orient2d(a, b, p) > 0) == (orient2d(a, b, q) > 0)) return;
+    const double denominator = cross(b - a, q - p);
+    const double tc =
+        std::clamp(denominator != 0.0 ? cross(p - a, q - p) / denominator : 0.5, 0.0, 1.0);
+    const double d = da + tc * (db - da);
+    if (d <= ProjectedScene::depth_tolerance(s.a.z + tc * (s.b.z - s.a.z))) return;
+    events_.push_back({tc, left_b ? 1 : -1});
+  };
+  scene.coverage_grid.for_each_near_segment(a, b, [&](std::uint32_t i) {
+    if (edge_stamp_[i] == round_) return;
+    edge_stamp_[i] = round_;
+    const CoverageEdge& e = scene.coverage_edges[i];
+    const ProjectedTriangle& t = triangles[e.triangle];
+    double da, db;
+    if (own(t.face) || !depth_gap(t, da, db)) return;
+    crossing(e.p, e.q, da, db);
+  });
+  // The segment's own faces are left out, so the edges of the triangles
+  // across their outlines bound the coverage for it as well.
+  for (const int f : {s.face0, s.face1}) {
+    if (f < 0 || (f == s.face1 && s.face1 == s.face0)) continue;
+    for (std::uint32_t k = scene.face_start[f]; k < scene.face_start[f + 1]; ++k) {
+      const std::int64_t code = scene.across[k];
+      if (code < 0) continue;
+      const ProjectedTriangle& t = triangles[code / 4];
+      const int e = static_cast<int>(code % 4);
+      double da, db;
+      if (own(t.face) || (t.coverage_edges & (1u << e)) || !depth_gap(t, da, db)) continue;
+      crossing(xy(t.p[e]), xy(t.p[(e + 1) % 3]), da, db);
     }
   }
+
+  // 2b. Piercings: a mesh edge can only pass through a triangle that
+  // interpenetrates another; any other line is tested against all.
+  auto piercing = [&](std::uint32_t k) {
+    if (triangle_stamp_[k] == round_) return;
+    triangle_stamp_[k] = round_;
+    const ProjectedTriangle& t = triangles[k];
+    double da, db;
+    if (own(t.face) || !depth_gap(t, da, db)) return;
+    if ((da > tol_a) == (db > tol_b) || !(da > tol_a ? db < -tol_b : da < -tol_a)) return;
+    const double tp = da / (da - db);
+    if (covers(t, a + tp * (b - a))) events_.push_back({tp, da < db ? 1 : -1});
+  };
+  if (s.face0 >= 0)
+    scene.intersecting_grid.for_each_near_segment(
+        a, b, [&](std::uint32_t i) { piercing(scene.intersecting[i]); });
+  else
+    scene.grid.for_each_near_segment(a, b, piercing);
   std::sort(events_.begin(), events_.end(),
             [](const Event& x, const Event& y) { return x.t < y.t; });
 

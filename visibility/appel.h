@@ -35,9 +35,8 @@ class AppelScratch {
     double t;
     int delta;
   };
-  std::vector<std::uint32_t> stamp_;
+  std::vector<std::uint32_t> triangle_stamp_, edge_stamp_;
   std::uint32_t round_ = 0;
-  std::vector<std::uint32_t> near_;
   std::vector<Event> events_;
   std::vector<int> value_buffer_;
 };

@@ -25,8 +25,9 @@ std::optional<std::pair<double, double>> clip_segment_near(const glm::dvec3& a,
   return wa >= 0.0 ? std::pair{0.0, t} : std::pair{t, 1.0};
 }
 
-std::vector<ClippedVertex> clip_polygon_near(std::span<const glm::dvec3> polygon, double near) {
-  std::vector<ClippedVertex> out;
+void clip_polygon_near(std::span<const glm::dvec3> polygon, double near,
+                       std::vector<ClippedVertex>& out) {
+  out.clear();
   const int n = static_cast<int>(polygon.size());
   for (int i = 0; i < n; ++i) {
     const glm::dvec3& a = polygon[i];
@@ -40,7 +41,6 @@ std::vector<ClippedVertex> clip_polygon_near(std::span<const glm::dvec3> polygon
       out.push_back({p, a_in ? -1 : i});
     }
   }
-  return out;
 }
 
 }  // namespace sightline::visibility

@@ -30,6 +30,8 @@ struct ClippedVertex {
 // The part of a planar polygon at distance >= near (Sutherland-Hodgman against
 // one plane): a convex polygon stays convex; the result is empty when the
 // polygon lies wholly in front of the near plane.
-std::vector<ClippedVertex> clip_polygon_near(std::span<const glm::dvec3> polygon, double near);
+// The result goes to `out`, which is cleared first.
+void clip_polygon_near(std::span<const glm::dvec3> polygon, double near,
+                       std::vector<ClippedVertex>& out);
 
 }  // namespace sightline::visibility

@@ -7,6 +7,8 @@
 
 #include <glm/glm.hpp>
 
+#include "meshing/big_vector.h"
+
 namespace sightline::visibility {
 
 // An axis-aligned box in the image plane.
@@ -37,6 +39,10 @@ class ImageGrid {
   // possibly more than once for one item; the caller removes repeats.
   template <class Visit>
   void for_each_near_segment(const glm::dvec2& a, const glm::dvec2& b, Visit&& visit) const;
+  // Calls visit(item) for every item filed in a cell that the box meets, and
+  // the large ones, possibly more than once for one item.
+  template <class Visit>
+  void for_each_in_box(const Box2& box, Visit&& visit) const;
   // Calls visit(item) for the items of the cell holding p, and the large ones.
   template <class Visit>
   void for_each_at_point(const glm::dvec2& p, Visit&& visit) const;
@@ -56,8 +62,8 @@ class ImageGrid {
   Box2 box_;
   int nx_ = 0, ny_ = 0;
   double sx_ = 1.0, sy_ = 1.0;         // cells per pixel
-  std::vector<std::uint32_t> start_;  // CSR offsets, one per cell plus one
-  std::vector<std::uint32_t> items_;
+  meshing::BigVector<std::uint32_t> start_;  // CSR offsets, one per cell plus one
+  meshing::BigVector<std::uint32_t> items_;
   std::vector<std::uint32_t> large_;
 };
 
@@ -98,9 +104,18 @@ void ImageGrid::for_each_near_segment(const glm::dvec2& a, const glm::dvec2& b,
     const double y0 = std::max(s.lo.y, box_.lo.y + r / sy_);
     const double y1 = std::min(s.hi.y, box_.lo.y + (r + 1) / sy_);
     const double xa = a.x + (y0 - a.y) * dxdy, xb = a.x + (y1 - a.y) * dxdy;
-    const int c0 = column(std::min(xa, xb)), c1 = column(std::max(xa, xb));
-    visit_cells(r, std::max(0, c0 - (c0 > 0)), std::min(nx_ - 1, c1 + (c1 < nx_ - 1)), visit);
+    // A hair wider than the band's x-range, against rounding.
+    const double slack = 1e-9 * (std::abs(xa) + std::abs(xb) + 1.0);
+    visit_cells(r, column(std::min(xa, xb) - slack), column(std::max(xa, xb) + slack), visit);
   }
+}
+
+template <class Visit>
+void ImageGrid::for_each_in_box(const Box2& box, Visit&& visit) const {
+  for (std::uint32_t i : large_) visit(i);
+  if (nx_ == 0 || !box.overlaps(box_)) return;
+  for (int r = row(box.lo.y); r <= row(box.hi.y); ++r)
+    visit_cells(r, column(box.lo.x), column(box.hi.x), visit);
 }
 
 template <class Visit>

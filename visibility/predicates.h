@@ -1,5 +1,8 @@
 #pragma once
 
+#include <array>
+#include <cmath>
+
 #include <glm/glm.hpp>
 
 namespace sightline::visibility {
@@ -11,6 +14,25 @@ namespace sightline::visibility {
 // CGAL's exact predicate behind it, so that the decisions of the
 // visible-line algorithms (which side of an edge a point lies on) never
 // contradict each other at shared edges and vertices.
-int orient2d(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c);
+inline int orient2d(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c);
+
+// Whether two triangles in space share a point (exact: CGAL's do_intersect
+// with filtered predicates).
+bool triangles_intersect(const std::array<glm::dvec3, 3>& a, const std::array<glm::dvec3, 3>& b);
+
+// The exact sign where the filter cannot decide (CGAL's filtered predicate).
+int orient2d_exact(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c);
+
+inline int orient2d(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+  // Shewchuk's orient2dfast with the error bound of his adaptive orient2d:
+  // when |det| exceeds it the sign of the rounded determinant is certain.
+  const double left = (a.x - c.x) * (b.y - c.y);
+  const double right = (a.y - c.y) * (b.x - c.x);
+  const double det = left - right;
+  const double bound = 3.3306690738754716e-16 * (std::abs(left) + std::abs(right));
+  if (det > bound) return 1;
+  if (-det > bound) return -1;
+  return orient2d_exact(a, b, c);
+}
 
 }  // namespace sightline::visibility

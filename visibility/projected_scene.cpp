@@ -5,6 +5,7 @@
 
 #include "meshing/mesh_stats.h"
 #include "visibility/clip.h"
+#include "visibility/intersecting_faces.h"
 #include "visibility/predicates.h"
 
 namespace sightline::visibility {
@@ -47,17 +48,22 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   ProjectedScene scene;
   scene.view = view;
   scene.facing = face_facing(mesh, view);
-  std::vector<glm::dvec3> view_points(mesh.n_vertices());
+  meshing::BigVector<glm::dvec3> view_points(mesh.n_vertices());
   for (auto v : mesh.vertices()) view_points[v.idx()] = view.to_view(meshing::to_glm(mesh.point(v)));
   std::vector<char> cullable;
   if (options.cull_back_faces) cullable = cullable_faces(mesh, view_points, view.near);
 
   // Pass 1: clip and fan every face; remember which side of each polygon edge
   // its triangle lies on (orient2d of the edge and the triangle's third point).
-  std::vector<int> side(mesh.n_halfedges(), 0);
-  std::vector<std::array<int, 3>> tags;
-  std::vector<glm::dvec3> polygon;
+  meshing::BigVector<int> side(mesh.n_halfedges(), 0);
+  meshing::BigVector<std::array<int, 3>> tags;
+  std::size_t most_triangles = 0;  // a clipped polygon gains at most one vertex
+  for (auto f : mesh.faces()) most_triangles += mesh.valence(f) - 1;
+  scene.triangles.reserve(most_triangles);
+  tags.reserve(most_triangles);
+  std::vector<glm::dvec3> polygon, image;
   std::vector<int> halfedges;
+  std::vector<ClippedVertex> clipped;
   for (auto f : mesh.faces()) {
     if (!cullable.empty() && cullable[f.idx()] && scene.facing[f.idx()] == Facing::back) {
       ++scene.culled_faces;
@@ -69,13 +75,13 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
       polygon.push_back(view_points[h.from().idx()]);
       halfedges.push_back(h.idx());
     }
-    const auto clipped = clip_polygon_near(polygon, view.near);
+    clip_polygon_near(polygon, view.near, clipped);
     if (clipped.size() != polygon.size() ||
         std::any_of(clipped.begin(), clipped.end(), [](const ClippedVertex& v) { return v.edge < 0; }))
       ++scene.clipped_faces;
     const int n = static_cast<int>(clipped.size());
     if (n < 3) continue;
-    std::vector<glm::dvec3> image(n);
+    image.resize(n);
     for (int i = 0; i < n; ++i) image[i] = view.to_image(clipped[i].point);
     auto edge_tag = [&](int i) { return clipped[i].edge < 0 ? kCut : halfedges[clipped[i].edge]; };
     int previous_orientation = 0;  // of the fan triangle before, across the diagonal 0-i
@@ -107,20 +113,20 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     }
   }
   // Pass 2: the coverage edges, now that both sides of every polygon edge are known.
+  meshing::BigVector<std::int64_t> halfedge_code(mesh.n_halfedges(), -1);
   for (std::size_t k = 0; k < scene.triangles.size(); ++k) {
     ProjectedTriangle& t = scene.triangles[k];
     std::uint8_t bits = 0;
     for (int e = 0; e < 3; ++e) {
       const int tag = tags[k][e];
       bool bounds = true;
-      t.neighbor_face[e] = tag == kDiagonalShared || tag == kDiagonalOpen ? t.face : -1;
       if (tag == kDiagonalShared) {
         bounds = false;
       } else if (tag >= 0) {
         const auto h = mesh.halfedge_handle(tag);
         const auto o = mesh.opposite_halfedge_handle(h);
         bounds = mesh.is_boundary(o) || side[o.idx()] != side[tag];
-        if (!mesh.is_boundary(o)) t.neighbor_face[e] = mesh.face_handle(o).idx();
+        halfedge_code[tag] = 4 * static_cast<std::int64_t>(k) + e;
       }
       if (bounds) bits |= std::uint8_t(1u << e);
     }
@@ -131,10 +137,46 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     t.plane = {-n.x / n.z, -n.y / n.z, 0.0};
     t.plane.z = t.p[0].z - t.plane.x * t.p[0].x - t.plane.y * t.p[0].y;
   }
-  std::vector<Box2> boxes(scene.triangles.size());
+  meshing::BigVector<Box2> boxes(scene.triangles.size());
   for (std::size_t k = 0; k < boxes.size(); ++k)
     for (const auto& p : scene.triangles[k].p) boxes[k].add(xy(p));
   scene.grid = ImageGrid(boxes, scene.triangles.size());
+
+  // The coverage edges and their grid.
+  for (std::size_t k = 0; k < scene.triangles.size(); ++k) {
+    const ProjectedTriangle& t = scene.triangles[k];
+    for (int e = 0; e < 3; ++e)
+      if (t.coverage_edges & (1u << e))
+        scene.coverage_edges.push_back(
+            {xy(t.p[e]), xy(t.p[(e + 1) % 3]), static_cast<std::uint32_t>(k)});
+  }
+  boxes.resize(scene.coverage_edges.size());
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    boxes[k] = Box2{};
+    boxes[k].add(scene.coverage_edges[k].p);
+    boxes[k].add(scene.coverage_edges[k].q);
+  }
+  scene.coverage_grid = ImageGrid(boxes, scene.coverage_edges.size());
+
+  // Across each polygon edge of each face.
+  scene.face_start.assign(mesh.n_faces() + 1, 0);
+  scene.across.reserve(mesh.n_halfedges());
+  for (auto f : mesh.faces()) {
+    for (auto h : mesh.fh_range(f))
+      scene.across.push_back(h.opp().is_boundary() ? -1 : halfedge_code[h.opp().idx()]);
+    scene.face_start[f.idx() + 1] = static_cast<std::uint32_t>(scene.across.size());
+  }
+
+  // The triangles that pass through others, and their grid.
+  const std::vector<char> pierceable = intersecting_faces(mesh);
+  for (std::size_t k = 0; k < scene.triangles.size(); ++k)
+    if (pierceable[scene.triangles[k].face]) scene.intersecting.push_back(static_cast<std::uint32_t>(k));
+  boxes.resize(scene.intersecting.size());
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    boxes[k] = Box2{};
+    for (const auto& p : scene.triangles[scene.intersecting[k]].p) boxes[k].add(xy(p));
+  }
+  scene.intersecting_grid = ImageGrid(boxes, scene.intersecting.size());
   return scene;
 }
 

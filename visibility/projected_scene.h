@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include "meshing/big_vector.h"
 #include "meshing/polyhedron.h"
 #include "visibility/camera.h"
 #include "visibility/edge_selection.h"
@@ -26,10 +27,6 @@ struct ProjectedTriangle {
   // a line passing behind it changes its quantitative invisibility. Clear for
   // an edge shared with a neighbour that continues on the other side.
   std::uint8_t coverage_edges = 0;
-  // The mesh face across each edge (the triangle's own face across a fan
-  // diagonal, -1 across a boundary or a cut). A line that lies on a face skips
-  // that face, so for it the edges toward that face bound the coverage too.
-  std::array<int, 3> neighbor_face{-1, -1, -1};
 
   double depth_at(const glm::dvec2& q) const { return plane.x * q.x + plane.y * q.y + plane.z; }
 };
@@ -41,12 +38,32 @@ struct SceneOptions {
   bool cull_back_faces = true;
 };
 
+// An edge of a triangle that bounds the coverage (Appel's contour lines):
+// the triangle's inside lies left of p -> q (orient2d > 0).
+struct CoverageEdge {
+  glm::dvec2 p, q;
+  std::uint32_t triangle = 0;
+};
+
 // The faces that can hide lines, ready for visibility queries.
 struct ProjectedScene {
   View view;
   std::vector<Facing> facing;                // per mesh face
-  std::vector<ProjectedTriangle> triangles;  // faces clipped at the near plane, fanned
+  meshing::BigVector<ProjectedTriangle> triangles;  // faces clipped at the near plane, fanned
   ImageGrid grid;                            // over the triangles' image boxes
+  meshing::BigVector<CoverageEdge> coverage_edges;  // every coverage edge of every triangle
+  ImageGrid coverage_grid;                   // over the coverage edges
+  // The triangles of faces that pass through another face (not joined to it
+  // in the mesh): only these can be pierced by a mesh edge. Their grid lists
+  // positions in this vector.
+  std::vector<std::uint32_t> intersecting;
+  ImageGrid intersecting_grid;
+  // For mesh face f, across[face_start[f] .. face_start[f + 1]) names, for
+  // each of its polygon edges, the triangle edge on the other side as
+  // 4 * triangle + edge (-1 for none). A line that lies on a face leaves the
+  // face out, so the edges toward it bound the coverage for that line.
+  meshing::BigVector<std::uint32_t> face_start;
+  meshing::BigVector<std::int64_t> across;
   int culled_faces = 0;
   int clipped_faces = 0;  // faces cut by the near plane
 

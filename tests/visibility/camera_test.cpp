@@ -113,7 +113,8 @@ TEST(Clip, SegmentsAndPolygonsAreCutAtTheNearPlaneNotWrapped) {
   EXPECT_DOUBLE_EQ(kept->second, 0.5);  // z = -1 at t = 0.5
   EXPECT_FALSE(clip_segment_near({0, 0, 2}, {1, 0, 0.5}, 1.0));  // behind the eye
   const std::vector<glm::dvec3> square = {{-1, 0, -3}, {1, 0, -3}, {1, 0, 1}, {-1, 0, 1}};
-  const auto clipped = clip_polygon_near(square, 1.0);
+  std::vector<ClippedVertex> clipped;
+  clip_polygon_near(square, 1.0, clipped);
   ASSERT_EQ(clipped.size(), 4u);
   for (const auto& v : clipped) EXPECT_LE(v.point.z, -1.0 + 1e-15);
   int cut_edges = 0;

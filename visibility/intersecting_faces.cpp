@@ -1,0 +1,162 @@
+// Interpenetrating faces.
+//  1. Fan each face into triangles and box it in world coordinates.
+//  2. File the boxes in a uniform grid over the two longest axes of the
+//     mesh's box (a surface stacks only a few layers along the third).
+//  3. For each face, the faces in its cells with a larger index whose 3D
+//     boxes overlap and which share no vertex with it are candidates; a
+//     triangle pair is rejected when its shadows on the grid's plane are
+//     clearly apart or one lies strictly on one side of the other's plane,
+//     and decided exactly otherwise.
+#include "visibility/intersecting_faces.h"
+
+#include <algorithm>
+#include <atomic>
+#include <array>
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "visibility/image_grid.h"
+#include "visibility/predicates.h"
+
+namespace sightline::visibility {
+
+namespace {
+
+using Triangle = std::array<glm::dvec3, 3>;
+
+struct Box3 {
+  glm::dvec3 lo{1e300}, hi{-1e300};
+  void add(const glm::dvec3& p) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  bool overlaps(const Box3& o) const {
+    return lo.x <= o.hi.x && o.lo.x <= hi.x && lo.y <= o.hi.y && o.lo.y <= hi.y &&
+           lo.z <= o.hi.z && o.lo.z <= hi.z;
+  }
+};
+
+// Whether every vertex of b lies strictly on one side of a's plane.
+bool one_side(const Triangle& a, const Triangle& b) {
+  const glm::dvec3 n = glm::cross(a[1] - a[0], a[2] - a[0]);
+  double lo = 1e300, hi = -1e300, scale = 0.0;
+  for (const auto& q : b) {
+    const double d = glm::dot(n, q - a[0]);
+    lo = std::min(lo, d);
+    hi = std::max(hi, d);
+    scale = std::max(scale, std::abs(d));
+  }
+  const double tol = 1e-12 * scale;
+  return lo > tol || hi < -tol;
+}
+
+// Whether the shadows of the two triangles on the plane of axes u, v are
+// clearly apart (a separating line along one of their edges, with a margin
+// against rounding): then the triangles cannot meet in space.
+bool apart_in_plane(const Triangle& a, const Triangle& b, int u, int v) {
+  auto test = [&](const Triangle& s, const Triangle& t) {
+    for (int e = 0; e < 3; ++e) {
+      const glm::dvec2 p(s[e][u], s[e][v]), q(s[(e + 1) % 3][u], s[(e + 1) % 3][v]);
+      const glm::dvec2 r(s[(e + 2) % 3][u], s[(e + 2) % 3][v]);
+      const glm::dvec2 n(p.y - q.y, q.x - p.x);
+      const double side = glm::dot(n, r - p);
+      double lo = 1e300, scale = std::abs(side);
+      for (const auto& w : t) {
+        const double d = glm::dot(n, glm::dvec2(w[u], w[v]) - p) * (side < 0 ? -1.0 : 1.0);
+        lo = std::min(lo, -d);
+        scale = std::max(scale, std::abs(d));
+      }
+      if (lo > 1e-9 * scale) return true;  // every vertex of t beyond the edge
+    }
+    return false;
+  };
+  return test(a, b) || test(b, a);
+}
+
+}  // namespace
+
+std::vector<char> intersecting_faces(const meshing::Polyhedron& mesh) {
+  const std::size_t n = mesh.n_faces();
+  std::vector<char> hit(n, 0);
+  if (n < 2) return hit;
+  // 1. Fans and boxes.
+  meshing::BigVector<std::uint32_t> first(n + 1, 0), corner_start(n + 1, 0);
+  meshing::BigVector<Triangle> triangles;
+  meshing::BigVector<int> corners;  // the vertices of each face
+  triangles.reserve(mesh.n_halfedges() / 2);
+  corners.reserve(mesh.n_halfedges() / 2 + n);
+  meshing::BigVector<Box3> boxes(n);
+  Box3 all;
+  for (auto f : mesh.faces()) {
+    glm::dvec3 p0(0.0), previous(0.0);
+    int k = 0;
+    for (auto h : mesh.fh_range(f)) {
+      corners.push_back(h.from().idx());
+      const glm::dvec3 p = meshing::to_glm(mesh.point(h.from()));
+      boxes[f.idx()].add(p);
+      if (k == 0) p0 = p;
+      if (k >= 2) triangles.push_back({p0, previous, p});
+      previous = p;
+      ++k;
+    }
+    first[f.idx() + 1] = static_cast<std::uint32_t>(triangles.size());
+    corner_start[f.idx() + 1] = static_cast<std::uint32_t>(corners.size());
+    all.add(boxes[f.idx()].lo);
+    all.add(boxes[f.idx()].hi);
+  }
+  // 2. The grid over the two longest axes.
+  const glm::dvec3 extent = all.hi - all.lo;
+  int drop = 0;  // the shortest axis
+  for (int axis = 1; axis < 3; ++axis)
+    if (extent[axis] < extent[drop]) drop = axis;
+  const int u = drop == 0 ? 1 : 0, v = drop == 2 ? 1 : 2;
+  meshing::BigVector<Box2> flat(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    flat[i].add({boxes[i].lo[u], boxes[i].lo[v]});
+    flat[i].add({boxes[i].hi[u], boxes[i].hi[v]});
+  }
+  const ImageGrid grid(flat, 2 * n);
+  // 3. Candidates and exact decisions, in parallel over the faces; a pair is
+  // visited from its smaller index.
+  meshing::BigVector<std::atomic<char>> found(n);
+  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(n), 4096),
+                    [&](const tbb::blocked_range<std::uint32_t>& range) {
+    std::vector<std::uint32_t> near;
+    for (std::uint32_t i = range.begin(); i != range.end(); ++i) {
+      near.clear();
+      grid.for_each_in_box(flat[i], [&](std::uint32_t j) {
+        if (j > i && boxes[i].overlaps(boxes[j])) near.push_back(j);
+      });
+      std::sort(near.begin(), near.end());
+      near.erase(std::unique(near.begin(), near.end()), near.end());
+      for (std::uint32_t j : near) {
+        if (found[i].load(std::memory_order_relaxed) && found[j].load(std::memory_order_relaxed))
+          continue;
+        bool joined = false;
+        for (std::uint32_t a = corner_start[i]; a < corner_start[i + 1] && !joined; ++a)
+          for (std::uint32_t b = corner_start[j]; b < corner_start[j + 1]; ++b)
+            if (corners[a] == corners[b]) {
+              joined = true;
+              break;
+            }
+        if (joined) continue;
+        for (std::uint32_t a = first[i]; a < first[i + 1]; ++a)
+          for (std::uint32_t b = first[j]; b < first[j + 1]; ++b) {
+            if (apart_in_plane(triangles[a], triangles[b], u, v) ||
+                one_side(triangles[a], triangles[b]) || one_side(triangles[b], triangles[a]))
+              continue;
+            if (triangles_intersect(triangles[a], triangles[b])) {
+              found[i].store(1, std::memory_order_relaxed);
+              found[j].store(1, std::memory_order_relaxed);
+            }
+          }
+      }
+    }
+  });
+  for (std::size_t i = 0; i < n; ++i) hit[i] = found[i].load();
+  return hit;
+}
+
+}  // namespace sightline::visibility

@@ -1,0 +1,18 @@
+#pragma once
+
+#include <vector>
+
+#include "meshing/polyhedron.h"
+
+namespace sightline::visibility {
+
+// Per face: whether it shares a point with a face to which it is not joined
+// (no common vertex), as where the teapot's handle and spout pierce its body.
+// Only such faces can be pierced by an edge of the mesh, so Appel's algorithm
+// tests piercings against them alone. It depends on the mesh, not the view.
+// Candidate pairs come from a uniform grid over the faces' boxes in the plane
+// of the two longest axes of the mesh's box, are screened by box overlap and
+// plane sides, and are decided exactly on the faces' fan triangles.
+std::vector<char> intersecting_faces(const meshing::Polyhedron& mesh);
+
+}  // namespace sightline::visibility
