@@ -74,6 +74,7 @@ void run(const HlrCommand& c) {
                      ": the margins must leave room on the page");
 
   const meshing::Polyhedron mesh = load_mesh(c.input, c.teapot, grid_options(c.grid));
+  const auto loaded = std::chrono::steady_clock::now();
   const visibility::View view = make_view(c.camera, mesh);
   visibility::HlrOptions options;
   options.edges.all_edges = c.edges == "all";
@@ -82,8 +83,11 @@ void run(const HlrCommand& c) {
   const visibility::LineDrawing drawing = c.algorithm == "roberts"
                                               ? visibility::draw_roberts(mesh, view, options)
                                               : visibility::draw_appel(mesh, view, options);
-  std::vector<visibility::LinePiece> visible_pieces = drawing.visible;
-  if (c.halo > 0.0) visible_pieces = visibility::haloed_lines(drawing.visible, c.halo);
+  const auto drawn = std::chrono::steady_clock::now();
+  const std::vector<visibility::LinePiece> haloed =
+      c.halo > 0.0 ? visibility::haloed_lines(drawing.visible, c.halo)
+                   : std::vector<visibility::LinePiece>{};
+  const auto& visible_pieces = c.halo > 0.0 ? haloed : drawing.visible;
   visibility::ChainOptions chain;
   chain.min_length = c.min_length;
   visibility::ChainReport visible_report, hidden_report;
@@ -102,8 +106,10 @@ void run(const HlrCommand& c) {
         visibility::hidden_line_figure(drawing.width, drawing.height, visible, hidden, c.stroke),
         c.output);
   }
-  const double total_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const auto end = std::chrono::steady_clock::now();
+  auto ms = [](auto from, auto to) {
+    return std::chrono::duration<double, std::milli>(to - from).count();
+  };
   std::cerr << "sightline hlr: algorithm=" << c.algorithm << " faces=" << mesh.n_faces()
             << " occluders=" << drawing.stats.occluders << " culled=" << drawing.stats.culled_faces
             << " edges=" << drawing.stats.edges_considered
@@ -112,8 +118,9 @@ void run(const HlrCommand& c) {
             << " polylines=" << visible_report.polylines
             << " pen_travel_px=" << fixed(visible_report.travel_before) << "->"
             << fixed(visible_report.travel_after)
-            << " visibility_ms=" << fixed(drawing.stats.milliseconds)
-            << " total_ms=" << fixed(total_ms) << "\n";
+            << " load_ms=" << fixed(ms(start, loaded)) << " hlr_ms=" << fixed(ms(loaded, drawn))
+            << " (visibility_ms=" << fixed(drawing.stats.milliseconds) << ")"
+            << " output_ms=" << fixed(ms(drawn, end)) << " total_ms=" << fixed(ms(start, end)) << "\n";
 }
 
 }  // namespace

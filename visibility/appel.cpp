@@ -94,7 +94,9 @@ void AppelScratch::quantitative_invisibility(const ProjectedScene& scene,
     if (d <= ProjectedScene::depth_tolerance(s.a.z + tc * (s.b.z - s.a.z))) return;
     events_.push_back({tc, left_b ? 1 : -1});
   };
-  scene.coverage_grid.for_each_near_segment(a, b, [&](std::uint32_t i) {
+  // Faces wholly beyond the segment's far end cannot hide any of it.
+  const double far = std::max(s.a.z, s.b.z);
+  scene.coverage_grid.for_each_near_segment_below(a, b, far, [&](std::uint32_t i) {
     if (edge_stamp_[i] == round_) return;
     edge_stamp_[i] = round_;
     const CoverageEdge& e = scene.coverage_edges[i];
@@ -134,7 +136,7 @@ void AppelScratch::quantitative_invisibility(const ProjectedScene& scene,
     scene.intersecting_grid.for_each_near_segment(
         a, b, [&](std::uint32_t i) { piercing(scene.intersecting[i]); });
   else
-    scene.grid.for_each_near_segment(a, b, piercing);
+    scene.grid.for_each_near_segment_below(a, b, far, piercing);
   std::sort(events_.begin(), events_.end(),
             [](const Event& x, const Event& y) { return x.t < y.t; });
 
@@ -154,7 +156,7 @@ void AppelScratch::quantitative_invisibility(const ProjectedScene& scene,
   const glm::dvec2 q = xy(point), along = b - a, left(-along.y, along.x);
   const double tol = ProjectedScene::depth_tolerance(point.z);
   int qi = 0;
-  scene.grid.for_each_at_point(q, [&](std::uint32_t i) {
+  scene.grid.for_each_at_point_below(q, point.z, [&](std::uint32_t i) {
     const ProjectedTriangle& t = triangles[i];
     if (t.face == s.face0 || t.face == s.face1) return;
     if (point.z - t.depth_at(q) > tol && covers_left_of(t, q, left, along)) ++qi;

@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 namespace sightline::visibility {
 
-ImageGrid::ImageGrid(std::span<const Box2> boxes, std::size_t target_cells) {
+ImageGrid::ImageGrid(std::span<const Box2> boxes, std::size_t target_cells,
+                     std::span<const float> keys) {
   for (const Box2& b : boxes)
     if (!b.empty()) {
       box_.add(b.lo);
@@ -52,6 +56,18 @@ ImageGrid::ImageGrid(std::span<const Box2> boxes, std::size_t target_cells) {
       for (int c = c0; c <= c1; ++c)
         items_[fill[static_cast<std::size_t>(r) * nx_ + c]++] = static_cast<std::uint32_t>(i);
   }
+  if (keys.empty()) return;
+  // Each cell by increasing key.
+  keys_.resize(items_.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n_cells, 1024),
+                    [&](const tbb::blocked_range<std::size_t>& block) {
+    for (std::size_t cell = block.begin(); cell != block.end(); ++cell) {
+      auto* first = items_.data() + start_[cell];
+      auto* last = items_.data() + start_[cell + 1];
+      std::sort(first, last, [&](std::uint32_t x, std::uint32_t y) { return keys[x] < keys[y]; });
+      for (auto* it = first; it != last; ++it) keys_[it - items_.data()] = keys[*it];
+    }
+  });
 }
 
 }  // namespace sightline::visibility

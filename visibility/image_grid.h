@@ -33,7 +33,10 @@ class ImageGrid {
  public:
   ImageGrid() = default;
   // About `target_cells` cells over the union of the boxes (at most 2^22).
-  ImageGrid(std::span<const Box2> boxes, std::size_t target_cells);
+  // With `keys` (one per box, such as a nearest depth) each cell lists its
+  // items by increasing key, so that queries can stop at a key bound.
+  ImageGrid(std::span<const Box2> boxes, std::size_t target_cells,
+            std::span<const float> keys = {});
 
   // Calls visit(item) for every item whose cell range meets the segment a-b,
   // possibly more than once for one item; the caller removes repeats.
@@ -46,6 +49,13 @@ class ImageGrid {
   // Calls visit(item) for the items of the cell holding p, and the large ones.
   template <class Visit>
   void for_each_at_point(const glm::dvec2& p, Visit&& visit) const;
+  // The same, for a grid with keys, leaving out the filed items whose key is
+  // at least `bound` (large items are always visited).
+  template <class Visit>
+  void for_each_at_point_below(const glm::dvec2& p, double bound, Visit&& visit) const;
+  template <class Visit>
+  void for_each_near_segment_below(const glm::dvec2& a, const glm::dvec2& b, double bound,
+                                   Visit&& visit) const;
 
   int columns() const { return nx_; }
   int rows() const { return ny_; }
@@ -58,12 +68,18 @@ class ImageGrid {
   int row(double y) const;
   template <class Visit>
   void visit_cells(int row, int c0, int c1, Visit& visit) const;
+  template <class Visit>
+  void visit_cells_below(int row, int c0, int c1, double bound, Visit& visit) const;
+  // The cells along the segment, row by row: visit_row(row, c0, c1).
+  template <class VisitRow>
+  void segment_rows(const glm::dvec2& a, const glm::dvec2& b, VisitRow&& visit_row) const;
 
   Box2 box_;
   int nx_ = 0, ny_ = 0;
   double sx_ = 1.0, sy_ = 1.0;         // cells per pixel
   meshing::BigVector<std::uint32_t> start_;  // CSR offsets, one per cell plus one
   meshing::BigVector<std::uint32_t> items_;
+  meshing::BigVector<float> keys_;  // per filed item, when the grid has keys
   std::vector<std::uint32_t> large_;
 };
 
@@ -85,9 +101,16 @@ void ImageGrid::visit_cells(int r, int c0, int c1, Visit& visit) const {
 }
 
 template <class Visit>
-void ImageGrid::for_each_near_segment(const glm::dvec2& a, const glm::dvec2& b,
-                                      Visit&& visit) const {
-  for (std::uint32_t i : large_) visit(i);
+void ImageGrid::visit_cells_below(int r, int c0, int c1, double bound, Visit& visit) const {
+  for (int c = c0; c <= c1; ++c) {
+    const std::size_t cell = static_cast<std::size_t>(r) * nx_ + c;
+    for (std::uint32_t i = start_[cell]; i < start_[cell + 1] && keys_[i] < bound; ++i)
+      visit(items_[i]);
+  }
+}
+
+template <class VisitRow>
+void ImageGrid::segment_rows(const glm::dvec2& a, const glm::dvec2& b, VisitRow&& visit_row) const {
   if (nx_ == 0) return;
   Box2 s;
   s.add(a);
@@ -95,7 +118,7 @@ void ImageGrid::for_each_near_segment(const glm::dvec2& a, const glm::dvec2& b,
   if (!s.overlaps(box_)) return;
   const int r0 = row(s.lo.y), r1 = row(s.hi.y);
   if (r0 == r1 || a.y == b.y) {
-    for (int r = r0; r <= r1; ++r) visit_cells(r, column(s.lo.x), column(s.hi.x), visit);
+    for (int r = r0; r <= r1; ++r) visit_row(r, column(s.lo.x), column(s.hi.x));
     return;
   }
   // Row by row, the columns the segment passes within the row's band.
@@ -106,8 +129,30 @@ void ImageGrid::for_each_near_segment(const glm::dvec2& a, const glm::dvec2& b,
     const double xa = a.x + (y0 - a.y) * dxdy, xb = a.x + (y1 - a.y) * dxdy;
     // A hair wider than the band's x-range, against rounding.
     const double slack = 1e-9 * (std::abs(xa) + std::abs(xb) + 1.0);
-    visit_cells(r, column(std::min(xa, xb) - slack), column(std::max(xa, xb) + slack), visit);
+    visit_row(r, column(std::min(xa, xb) - slack), column(std::max(xa, xb) + slack));
   }
+}
+
+template <class Visit>
+void ImageGrid::for_each_near_segment(const glm::dvec2& a, const glm::dvec2& b,
+                                      Visit&& visit) const {
+  for (std::uint32_t i : large_) visit(i);
+  segment_rows(a, b, [&](int r, int c0, int c1) { visit_cells(r, c0, c1, visit); });
+}
+
+template <class Visit>
+void ImageGrid::for_each_near_segment_below(const glm::dvec2& a, const glm::dvec2& b,
+                                            double bound, Visit&& visit) const {
+  for (std::uint32_t i : large_) visit(i);
+  segment_rows(a, b, [&](int r, int c0, int c1) { visit_cells_below(r, c0, c1, bound, visit); });
+}
+
+template <class Visit>
+void ImageGrid::for_each_at_point_below(const glm::dvec2& p, double bound, Visit&& visit) const {
+  for (std::uint32_t i : large_) visit(i);
+  if (nx_ == 0) return;
+  if (p.x < box_.lo.x || p.x > box_.hi.x || p.y < box_.lo.y || p.y > box_.hi.y) return;
+  visit_cells_below(row(p.y), column(p.x), column(p.x), bound, visit);
 }
 
 template <class Visit>

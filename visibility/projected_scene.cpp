@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "meshing/mesh_stats.h"
 #include "visibility/clip.h"
@@ -20,6 +21,12 @@ constexpr int kDiagonalOpen = -2;  // fan diagonal whose neighbour lies on the s
 constexpr int kDiagonalShared = -3;
 
 glm::dvec2 xy(const glm::dvec3& p) { return {p.x, p.y}; }
+
+// A float no greater than z, as a conservative grid key.
+float nearest_float_below(double z) {
+  const float f = static_cast<float>(z);
+  return static_cast<double>(f) <= z ? f : std::nextafter(f, -std::numeric_limits<float>::infinity());
+}
 
 // Per face: whether its component is closed (no boundary edge) and lies
 // wholly beyond the near plane.
@@ -138,9 +145,16 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     t.plane.z = t.p[0].z - t.plane.x * t.p[0].x - t.plane.y * t.p[0].y;
   }
   meshing::BigVector<Box2> boxes(scene.triangles.size());
-  for (std::size_t k = 0; k < boxes.size(); ++k)
-    for (const auto& p : scene.triangles[k].p) boxes[k].add(xy(p));
-  scene.grid = ImageGrid(boxes, scene.triangles.size());
+  meshing::BigVector<float> nearest(scene.triangles.size());
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    double z = 1e300;
+    for (const auto& p : scene.triangles[k].p) {
+      boxes[k].add(xy(p));
+      z = std::min(z, p.z);
+    }
+    nearest[k] = nearest_float_below(z);
+  }
+  scene.grid = ImageGrid(boxes, scene.triangles.size(), nearest);
 
   // The coverage edges and their grid.
   for (std::size_t k = 0; k < scene.triangles.size(); ++k) {
@@ -156,7 +170,12 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     boxes[k].add(scene.coverage_edges[k].p);
     boxes[k].add(scene.coverage_edges[k].q);
   }
-  scene.coverage_grid = ImageGrid(boxes, scene.coverage_edges.size());
+  nearest.resize(scene.coverage_edges.size());
+  for (std::size_t k = 0; k < nearest.size(); ++k) {
+    const auto& t = scene.triangles[scene.coverage_edges[k].triangle];
+    nearest[k] = nearest_float_below(std::min({t.p[0].z, t.p[1].z, t.p[2].z}));
+  }
+  scene.coverage_grid = ImageGrid(boxes, scene.coverage_edges.size(), nearest);
 
   // Across each polygon edge of each face.
   scene.face_start.assign(mesh.n_faces() + 1, 0);
