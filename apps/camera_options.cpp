@@ -14,8 +14,9 @@ void add_camera_options(CLI::App& command, CameraOptions& options) {
   command.add_option("--target", options.target,
                      "Point looked at, x,y,z (default: the centre of the scene)");
   command.add_option("--up", options.up, "Up direction x,y,z")->capture_default_str();
-  auto* fov = command.add_option("--fov", options.fov, "Perspective vertical field of view, degrees")
-                  ->capture_default_str();
+  auto* fov =
+      command.add_option("--fov", options.fov, "Perspective vertical field of view, degrees")
+          ->capture_default_str();
   auto* ortho = command.add_option("--ortho", options.ortho,
                                    "Orthographic view height in world units (instead of --fov)");
   fov->excludes(ortho);
@@ -37,7 +38,8 @@ visibility::View make_view(const CameraOptions& options, const meshing::Polyhedr
   const double radius = std::max(0.5 * glm::length(hi - lo), 1e-9);
   camera.target = options.target.empty() ? 0.5 * (lo + hi) : parse_vec3(options.target, "--target");
   const bool ortho = options.ortho != 0.0 || std::isnan(options.ortho);
-  camera.projection = ortho ? visibility::Projection::orthographic : visibility::Projection::perspective;
+  camera.projection =
+      ortho ? visibility::Projection::orthographic : visibility::Projection::perspective;
   camera.fov = options.fov;
   if (!(options.fov > 0.0 && options.fov < 180.0))
     throw curves::InputError("--fov " + curves::format_number(options.fov) +

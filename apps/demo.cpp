@@ -1,6 +1,7 @@
 // sightline demo [--out DIR]: the gallery. Writes each built-in example curve
 // file and its plots (SVG and PNG) into DIR, through the same reader and
-// plotter as `sightline plot`.
+// plotter as `sightline plot`, and hidden-line drawings of the teapot and of
+// boxes on a floor through the same code as `sightline hlr`.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -17,7 +18,10 @@
 #include "meshing/mesh_file.h"
 #include "meshing/teapot.h"
 #include "meshing/tessellate_surface.h"
+#include "visibility/appel.h"
 #include "visibility/figure_file.h"
+#include "visibility/line_drawing_file.h"
+#include "visibility/roberts.h"
 
 namespace sightline::apps {
 
@@ -108,12 +112,106 @@ visibility::Figure teapot_figure() {
   return visibility::plot_curves(curves, options);
 }
 
+// Three boxes on a floor, for Roberts' algorithm (convex solids only).
+constexpr const char* kBoxesObj = R"obj(# three boxes on a floor
+v -4 -4 0
+v 4 -4 0
+v 4 4 0
+v -4 4 0
+f 1 2 3 4
+v -2.5 -2 0
+v -0.5 -2 0
+v -0.5 0 0
+v -2.5 0 0
+v -2.5 -2 2
+v -0.5 -2 2
+v -0.5 0 2
+v -2.5 0 2
+f 5 8 7 6
+f 9 10 11 12
+f 5 6 10 9
+f 6 7 11 10
+f 7 8 12 11
+f 8 5 9 12
+v 0.5 -1 0
+v 2.5 -1 0
+v 2.5 1 0
+v 0.5 1 0
+v 0.5 -1 1
+v 2.5 -1 1
+v 2.5 1 1
+v 0.5 1 1
+f 13 16 15 14
+f 17 18 19 20
+f 13 14 18 17
+f 14 15 19 18
+f 15 16 20 19
+f 16 13 17 20
+v -1.5 1 0
+v 0 1 0
+v 0 2.5 0
+v -1.5 2.5 0
+v -1.5 1 3.5
+v 0 1 3.5
+v 0 2.5 3.5
+v -1.5 2.5 3.5
+f 21 24 23 22
+f 25 26 27 28
+f 21 22 26 25
+f 22 23 27 26
+f 23 24 28 27
+f 24 21 25 28
+)obj";
+
+// The hidden-line drawings: the teapot's feature lines with the hidden ones
+// dashed (Appel), its haloed wireframe, and the boxes by Roberts' algorithm.
+void write_hidden_line_gallery(const std::filesystem::path& dir) {
+  visibility::Camera camera;
+  camera.eye = {7.5, -10.0, 6.5};
+  camera.target = {0.2, 0.0, 1.35};
+  camera.fov = 24.0;
+  camera.width = 960;
+  camera.height = 640;
+  const visibility::View view = visibility::make_view(camera);
+  auto both = [&](const visibility::LineDrawing& drawing, const std::string& name,
+                  const visibility::LineOutputOptions& output) {
+    visibility::write_line_drawing(drawing, dir / (name + ".svg"), output);
+    visibility::write_line_drawing(drawing, dir / (name + ".png"), output);
+  };
+  meshing::TessellationOptions fine;
+  fine.grid_u = fine.grid_v = 16;
+  visibility::HlrOptions feature;
+  feature.keep_hidden = true;
+  both(visibility::draw_appel(meshing::tessellate(meshing::teapot(), fine), view, feature),
+       "teapot_hidden_lines", {});
+  meshing::TessellationOptions coarse;
+  coarse.grid_u = coarse.grid_v = 6;
+  visibility::HlrOptions all;
+  all.edges.all_edges = true;
+  visibility::LineOutputOptions halo;
+  halo.halo = 3.0;
+  both(visibility::draw_appel(meshing::tessellate(meshing::teapot(), coarse), view, all),
+       "teapot_haloed_wireframe", halo);
+  meshing::atomic_write_text(dir / "boxes.obj", kBoxesObj);
+  const auto boxes = meshing::mesh_from_bytes(kBoxesObj, meshing::MeshFormat::obj, "boxes.obj");
+  visibility::Camera box_camera = camera;
+  box_camera.eye = {9.0, -11.0, 8.0};
+  box_camera.target = {0.0, 0.0, 1.0};
+  box_camera.fov = 40.0;
+  visibility::HlrOptions roberts;
+  roberts.keep_hidden = true;
+  both(visibility::draw_roberts(boxes, visibility::make_view(box_camera), roberts), "boxes_roberts",
+       {});
+}
+
 }  // namespace
 
 void register_demo(CLI::App& app) {
   auto out = std::make_shared<std::string>("out");
   auto* demo = app.add_subcommand(
-      "demo", "Write the gallery (curve files and their plots, SVG and PNG) into a directory");
+      "demo",
+      "Write the gallery (curve files and their plots, hidden-line drawings; SVG and PNG) into a "
+      "directory");
   demo->add_option("--out", *out, "Output directory (created if missing)")->capture_default_str();
   demo->callback([out] {
     const std::filesystem::path dir(*out);
@@ -147,6 +245,7 @@ void register_demo(CLI::App& app) {
     meshing::TessellationOptions options;
     options.tolerance = 0.005;
     meshing::write_mesh(meshing::tessellate(patches, options), dir / "teapot.obj");
+    write_hidden_line_gallery(dir);
   });
 }
 

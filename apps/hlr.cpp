@@ -13,12 +13,8 @@
 #include "apps/commands.h"
 #include "apps/mesh_input.h"
 #include "curves/input_error.h"
-#include "meshing/atomic_write.h"
 #include "visibility/appel.h"
-#include "visibility/chain_polylines.h"
-#include "visibility/figure_file.h"
-#include "visibility/haloed_lines.h"
-#include "visibility/hidden_line_svg.h"
+#include "visibility/line_drawing_file.h"
 #include "visibility/roberts.h"
 
 namespace sightline::apps {
@@ -44,12 +40,6 @@ struct HlrCommand {
   CameraOptions camera;
 };
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
 std::string fixed(double value, int digits = 1) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
@@ -58,20 +48,24 @@ std::string fixed(double value, int digits = 1) {
 
 void run(const HlrCommand& c) {
   const auto start = std::chrono::steady_clock::now();
-  const std::string ext = lower_extension(c.output);
-  if (ext != ".svg" && ext != ".png")
-    throw InputError(c.output + ": the output must be an .svg or .png file");
+  visibility::check_line_drawing_path(c.output);
   if (c.teapot && !c.input.empty()) throw InputError("give either INPUT or --teapot, not both");
-  std::optional<glm::dvec2> page;
+  visibility::LineOutputOptions output;
+  output.halo = c.halo;
+  output.chain.min_length = c.min_length;
+  output.svg.stroke_width = c.stroke;
+  output.svg.margin_mm = c.margin;
   if (!c.page.empty()) {
-    page = visibility::page_size_mm(c.page);
-    if (!page)
-      throw InputError("--page " + c.page +
-                       ": expected a4, a3, a5, letter, legal or WxH in millimetres such as 300x200");
+    output.svg.page_mm = visibility::page_size_mm(c.page);
+    if (!output.svg.page_mm)
+      throw InputError(
+          "--page " + c.page +
+          ": expected a4, a3, a5, letter, legal or WxH in millimetres such as 300x200");
+    if (!(c.margin >= 0.0 &&
+          2.0 * c.margin < std::min(output.svg.page_mm->x, output.svg.page_mm->y)))
+      throw InputError("--margin " + curves::format_number(c.margin) +
+                       ": the margins must leave room on the page");
   }
-  if (page && !(c.margin >= 0.0 && 2.0 * c.margin < std::min(page->x, page->y)))
-    throw InputError("--margin " + curves::format_number(c.margin) +
-                     ": the margins must leave room on the page");
 
   const meshing::Polyhedron mesh = load_mesh(c.input, c.teapot, grid_options(c.grid));
   const auto loaded = std::chrono::steady_clock::now();
@@ -84,28 +78,7 @@ void run(const HlrCommand& c) {
                                               ? visibility::draw_roberts(mesh, view, options)
                                               : visibility::draw_appel(mesh, view, options);
   const auto drawn = std::chrono::steady_clock::now();
-  const std::vector<visibility::LinePiece> haloed =
-      c.halo > 0.0 ? visibility::haloed_lines(drawing.visible, c.halo)
-                   : std::vector<visibility::LinePiece>{};
-  const auto& visible_pieces = c.halo > 0.0 ? haloed : drawing.visible;
-  visibility::ChainOptions chain;
-  chain.min_length = c.min_length;
-  visibility::ChainReport visible_report, hidden_report;
-  const auto visible = visibility::chain_polylines(visible_pieces, chain, &visible_report);
-  const auto hidden = visibility::chain_polylines(drawing.hidden, chain, &hidden_report);
-
-  if (ext == ".svg") {
-    visibility::HiddenLineSvgOptions svg;
-    svg.stroke_width = c.stroke;
-    svg.page_mm = page;
-    svg.margin_mm = c.margin;
-    meshing::atomic_write_text(
-        c.output, visibility::hidden_line_svg(drawing.width, drawing.height, visible, hidden, svg));
-  } else {
-    visibility::write_figure(
-        visibility::hidden_line_figure(drawing.width, drawing.height, visible, hidden, c.stroke),
-        c.output);
-  }
+  const auto report = visibility::write_line_drawing(drawing, c.output, output);
   const auto end = std::chrono::steady_clock::now();
   auto ms = [](auto from, auto to) {
     return std::chrono::duration<double, std::milli>(to - from).count();
@@ -115,12 +88,13 @@ void run(const HlrCommand& c) {
             << " edges=" << drawing.stats.edges_considered
             << " visible_px=" << fixed(drawing.stats.visible_length)
             << " hidden_px=" << fixed(drawing.stats.hidden_length)
-            << " polylines=" << visible_report.polylines
-            << " pen_travel_px=" << fixed(visible_report.travel_before) << "->"
-            << fixed(visible_report.travel_after)
-            << " load_ms=" << fixed(ms(start, loaded)) << " hlr_ms=" << fixed(ms(loaded, drawn))
+            << " polylines=" << report.visible.polylines
+            << " pen_travel_px=" << fixed(report.visible.travel_before) << "->"
+            << fixed(report.visible.travel_after) << " load_ms=" << fixed(ms(start, loaded))
+            << " hlr_ms=" << fixed(ms(loaded, drawn))
             << " (visibility_ms=" << fixed(drawing.stats.milliseconds) << ")"
-            << " output_ms=" << fixed(ms(drawn, end)) << " total_ms=" << fixed(ms(start, end)) << "\n";
+            << " output_ms=" << fixed(ms(drawn, end)) << " total_ms=" << fixed(ms(start, end))
+            << "\n";
 }
 
 }  // namespace
@@ -148,7 +122,8 @@ void register_hlr(CLI::App& app) {
   cmd->add_option("--hidden", c->hidden, "none, or dashed to draw hidden lines dashed")
       ->check(CLI::IsMember({"none", "dashed"}))
       ->capture_default_str();
-  cmd->add_option("--halo", c->halo, "Haloed lines: gap in pixels where a line passes behind another")
+  cmd->add_option("--halo", c->halo,
+                  "Haloed lines: gap in pixels where a line passes behind another")
       ->check(CLI::Range(0.0, 1000.0));
   cmd->add_option("--stroke", c->stroke, "Stroke width: pixels, or millimetres with --page")
       ->check(CLI::Range(0.0, 1000.0))

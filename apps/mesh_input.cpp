@@ -52,7 +52,8 @@ meshing::Polyhedron load_mesh(const std::string& input, bool teapot,
   meshing::TessellationReport report;
   if (teapot || input.empty()) return meshing::tessellate(meshing::teapot(), options, &report);
   const std::string ext = extension_of(input);
-  if (ext == ".bpt") return meshing::tessellate(meshing::read_bezier_patches(input), options, &report);
+  if (ext == ".bpt")
+    return meshing::tessellate(meshing::read_bezier_patches(input), options, &report);
   if (ext == ".json") {
     const auto surfaces = read_surface_file(input);
     std::vector<curves::BezierPatch> patches;

@@ -28,9 +28,9 @@ glm::dvec3 parse_vec3(const std::string& text, const std::string& option) {
   for (int i = 0; i < 3; ++i) {
     const std::size_t comma = text.find(',', start);
     if ((i < 2) != (comma != std::string::npos) ||
-        !parse_exact(text.substr(start, comma == std::string::npos ? std::string::npos
-                                                                    : comma - start),
-                     v[i]) ||
+        !parse_exact(
+            text.substr(start, comma == std::string::npos ? std::string::npos : comma - start),
+            v[i]) ||
         !std::isfinite(v[i]))
       throw InputError(option + " " + text +
                        ": expected three finite numbers separated by commas, such as 1,2.5,-3");

@@ -14,7 +14,8 @@ add_library(sightline_visibility STATIC
   roberts.cpp
   chain_polylines.cpp
   haloed_lines.cpp
-  hidden_line_svg.cpp)
+  hidden_line_svg.cpp
+  line_drawing_file.cpp)
 add_library(sightline::visibility ALIAS sightline_visibility)
 target_include_directories(sightline_visibility PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_visibility

@@ -13,8 +13,8 @@
 //     (+1 going behind it, -1 coming out), or crosses a coverage edge of a
 //     face while behind the face's plane (+1 entering the face's projection,
 //     -1 leaving it). The faces the segment lies on are left out, so the
-//     edges toward them count as coverage edges too. The side tests are exact (orient2d) with a half-open rule
-//     at vertices, so that a line through a shared vertex counts one crossing.
+//     edges toward them count as coverage edges too. The side tests are exact (orient2d) with a
+//     half-open rule at vertices, so that a line through a shared vertex counts one crossing.
 //  3. Ray-test one point of the segment, in the middle of the longest stretch
 //     without events: count the faces whose projection holds it and that lie
 //     strictly nearer. A point on the outline of a face's projection (a line
@@ -33,9 +33,13 @@ namespace sightline::visibility {
 
 namespace {
 
-glm::dvec2 xy(const glm::dvec3& p) { return {p.x, p.y}; }
+glm::dvec2 xy(const glm::dvec3& p) {
+  return {p.x, p.y};
+}
 
-double cross(const glm::dvec2& u, const glm::dvec2& v) { return u.x * v.y - u.y * v.x; }
+double cross(const glm::dvec2& u, const glm::dvec2& v) {
+  return u.x * v.y - u.y * v.x;
+}
 
 // Whether q lies in the triangle's projection under the same rule as the
 // crossing tests: those count a vertex on the segment's line as lying right of
@@ -57,8 +61,7 @@ bool covers_left_of(const ProjectedTriangle& t, const glm::dvec2& q, const glm::
 
 }  // namespace
 
-void AppelScratch::quantitative_invisibility(const ProjectedScene& scene,
-                                             const ProjectedSegment& s,
+void AppelScratch::quantitative_invisibility(const ProjectedScene& scene, const ProjectedSegment& s,
                                              std::vector<QiRun>& runs) {
   runs.clear();
   const auto& triangles = scene.triangles;
@@ -185,17 +188,17 @@ LineDrawing draw_appel(const ProjectedScene& scene, std::span<const WorldSegment
   LineDrawing drawing = trace_segments(scene.view, segments, keep_hidden, [&scene] {
     auto scratch = std::make_shared<AppelScratch>();
     auto qi = std::make_shared<std::vector<QiRun>>();
-    return SegmentVisibility([&scene, scratch, qi](const ProjectedSegment& s,
-                                                   std::vector<VisibilityRun>& runs) {
-      scratch->quantitative_invisibility(scene, s, *qi);
-      for (const QiRun& r : *qi) {
-        const bool hidden = r.qi > 0;
-        if (!runs.empty() && runs.back().hidden == hidden)
-          runs.back().t1 = r.t1;
-        else
-          runs.push_back({r.t0, r.t1, hidden});
-      }
-    });
+    return SegmentVisibility(
+        [&scene, scratch, qi](const ProjectedSegment& s, std::vector<VisibilityRun>& runs) {
+          scratch->quantitative_invisibility(scene, s, *qi);
+          for (const QiRun& r : *qi) {
+            const bool hidden = r.qi > 0;
+            if (!runs.empty() && runs.back().hidden == hidden)
+              runs.back().t1 = r.t1;
+            else
+              runs.push_back({r.t0, r.t1, hidden});
+          }
+        });
   });
   drawing.stats.occluders = scene.triangles.size();
   drawing.stats.culled_faces = static_cast<std::size_t>(scene.culled_faces);

@@ -59,8 +59,7 @@ View make_view(const Camera& camera) {
     throw InputError("camera size " + std::to_string(camera.width) + "x" +
                      std::to_string(camera.height) + ": each side must be between 1 and " +
                      std::to_string(kMaxImageSide) + " pixels");
-  if (camera.projection == Projection::perspective &&
-      !(camera.fov > 0.0 && camera.fov < 180.0))
+  if (camera.projection == Projection::perspective && !(camera.fov > 0.0 && camera.fov < 180.0))
     throw InputError("camera fov " + format_number(camera.fov) +
                      ": the field of view must lie strictly between 0 and 180 degrees");
   if (camera.projection == Projection::orthographic &&

@@ -104,9 +104,8 @@ std::vector<Polyline> chain_polylines(std::span<const LinePiece> pieces_in,
   // 1. Merge overlaps; 2. drop short pieces.
   std::vector<LinePiece> merged = merge_overlaps(pieces_in, options.join_distance);
   const std::size_t after_merge = merged.size();
-  std::erase_if(merged, [&](const LinePiece& p) {
-    return glm::length(p.b - p.a) < options.min_length;
-  });
+  std::erase_if(merged,
+                [&](const LinePiece& p) { return glm::length(p.b - p.a) < options.min_length; });
 
   // 3. Chain through shared end points (snapped to the join distance).
   const double snap = std::max(options.join_distance, 1e-12);

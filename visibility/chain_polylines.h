@@ -16,9 +16,9 @@ struct Polyline {
 };
 
 struct ChainOptions {
-  double min_length = 0.05;   // pixels; shorter pieces (after merging) are dropped
+  double min_length = 0.05;     // pixels; shorter pieces (after merging) are dropped
   double join_distance = 1e-6;  // pixels; end points closer than this are one point
-  bool order_for_pen = true;  // reorder (and reverse) polylines to shorten pen-up travel
+  bool order_for_pen = true;    // reorder (and reverse) polylines to shorten pen-up travel
 };
 
 // What chaining did: the pen-up travel (pixels) between consecutive

@@ -16,8 +16,8 @@ glm::dvec3 near_crossing(const glm::dvec3& a, const glm::dvec3& b, double near) 
 
 }  // namespace
 
-std::optional<std::pair<double, double>> clip_segment_near(const glm::dvec3& a,
-                                                           const glm::dvec3& b, double near) {
+std::optional<std::pair<double, double>> clip_segment_near(const glm::dvec3& a, const glm::dvec3& b,
+                                                           double near) {
   const double wa = -a.z - near, wb = -b.z - near;  // >= 0 where kept
   if (wa < 0.0 && wb < 0.0) return std::nullopt;
   if (wa >= 0.0 && wb >= 0.0) return std::pair{0.0, 1.0};

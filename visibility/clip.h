@@ -16,8 +16,8 @@ namespace sightline::visibility {
 
 // The parameter range [t0, t1] of the segment a + t (b - a), t in [0, 1],
 // whose points lie at distance >= near; nothing when none does.
-std::optional<std::pair<double, double>> clip_segment_near(const glm::dvec3& a,
-                                                           const glm::dvec3& b, double near);
+std::optional<std::pair<double, double>> clip_segment_near(const glm::dvec3& a, const glm::dvec3& b,
+                                                           double near);
 
 // One vertex of a clipped polygon: its view-space position, and the index of
 // the input edge that starts here and runs to the next vertex (edge i joins

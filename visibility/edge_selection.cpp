@@ -27,8 +27,8 @@ glm::dvec3 face_normal(const Polyhedron& mesh, Polyhedron::FaceHandle f, glm::dv
     ++n;
   }
   if (centroid) *centroid = sum / double(std::max(n, 1));
-  const auto plane = n <= 8 ? meshing::newell_plane(std::span(small.data(), n))
-                            : meshing::newell_plane(large);
+  const auto plane =
+      n <= 8 ? meshing::newell_plane(std::span(small.data(), n)) : meshing::newell_plane(large);
   return plane.normal();
 }
 
@@ -58,11 +58,16 @@ EdgeKey key_of(const glm::dvec3& a, const glm::dvec3& b) {
 
 std::string_view edge_kind_name(EdgeKind kind) {
   switch (kind) {
-    case EdgeKind::boundary: return "boundary";
-    case EdgeKind::non_manifold: return "non-manifold";
-    case EdgeKind::silhouette: return "silhouette";
-    case EdgeKind::crease: return "crease";
-    case EdgeKind::smooth: return "edge";
+    case EdgeKind::boundary:
+      return "boundary";
+    case EdgeKind::non_manifold:
+      return "non-manifold";
+    case EdgeKind::silhouette:
+      return "silhouette";
+    case EdgeKind::crease:
+      return "crease";
+    case EdgeKind::smooth:
+      return "edge";
   }
   return "edge";
 }
@@ -101,7 +106,8 @@ std::vector<SelectedEdge> select_edges(const Polyhedron& mesh, std::span<const F
   for (auto e : mesh.edges()) {
     if (!e.is_boundary()) continue;
     auto h = e.h0().is_boundary() ? e.h1() : e.h0();
-    const EdgeKey k = key_of(meshing::to_glm(mesh.point(h.from())), meshing::to_glm(mesh.point(h.to())));
+    const EdgeKey k =
+        key_of(meshing::to_glm(mesh.point(h.from())), meshing::to_glm(mesh.point(h.to())));
     boundary_groups[k].count++;
   }
   std::vector<glm::dvec3> normals(mesh.n_faces());

@@ -23,7 +23,7 @@ enum class EdgeKind : std::uint8_t { boundary, non_manifold, silhouette, crease,
 std::string_view edge_kind_name(EdgeKind kind);
 
 struct EdgeSelectionOptions {
-  bool all_edges = false;     // every edge not between back faces, for wireframes
+  bool all_edges = false;      // every edge not between back faces, for wireframes
   double crease_angle = 30.0;  // degrees between the faces' normals
 };
 

@@ -16,7 +16,9 @@ namespace sightline::visibility {
 
 namespace {
 
-double cross(const glm::dvec2& u, const glm::dvec2& v) { return u.x * v.y - u.y * v.x; }
+double cross(const glm::dvec2& u, const glm::dvec2& v) {
+  return u.x * v.y - u.y * v.x;
+}
 
 }  // namespace
 

@@ -40,8 +40,7 @@ std::optional<glm::dvec2> page_size_mm(const std::string& name) {
 }
 
 std::string hidden_line_svg(int width, int height, std::span<const Polyline> visible,
-                            std::span<const Polyline> hidden,
-                            const HiddenLineSvgOptions& options) {
+                            std::span<const Polyline> hidden, const HiddenLineSvgOptions& options) {
   // Image pixels to output units: identity, or fitted and centred on a page.
   double scale = 1.0;
   glm::dvec2 shift(0.0);
@@ -51,8 +50,8 @@ std::string hidden_line_svg(int width, int height, std::span<const Polyline> vis
     const glm::dvec2 room = glm::max(page - 2.0 * options.margin_mm, glm::dvec2(1e-6));
     scale = std::min(room.x / width, room.y / height);
     shift = 0.5 * (page - scale * glm::dvec2(width, height));
-    size = "width=\"" + number(page.x) + "mm\" height=\"" + number(page.y) +
-           "mm\" viewBox=\"0 0 " + number(page.x) + " " + number(page.y) + "\"";
+    size = "width=\"" + number(page.x) + "mm\" height=\"" + number(page.y) + "mm\" viewBox=\"0 0 " +
+           number(page.x) + " " + number(page.y) + "\"";
   } else {
     size = "width=\"" + std::to_string(width) + "\" height=\"" + std::to_string(height) +
            "\" viewBox=\"0 0 " + std::to_string(width) + " " + std::to_string(height) + "\"";
@@ -72,8 +71,10 @@ std::string hidden_line_svg(int width, int height, std::span<const Polyline> vis
   };
   const std::string stroke = "fill=\"none\" stroke-width=\"" + number(options.stroke_width) +
                              "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"";
-  out += "<g id=\"visible\" inkscape:groupmode=\"layer\" inkscape:label=\"visible\" stroke=\"#000000\" " +
-         stroke + ">\n";
+  out +=
+      "<g id=\"visible\" inkscape:groupmode=\"layer\" inkscape:label=\"visible\" "
+      "stroke=\"#000000\" " +
+      stroke + ">\n";
   for (EdgeKind kind : kLayerOrder) {
     if (std::none_of(visible.begin(), visible.end(),
                      [&](const Polyline& p) { return p.kind == kind; }))
@@ -90,9 +91,10 @@ std::string hidden_line_svg(int width, int height, std::span<const Polyline> vis
     std::string dash;
     for (std::size_t i = 0; i < options.hidden_dash.size(); ++i)
       dash += (i ? " " : "") + number(options.hidden_dash[i] * options.stroke_width);
-    out += "<g id=\"hidden\" class=\"hidden\" inkscape:groupmode=\"layer\" "
-           "inkscape:label=\"hidden\" stroke=\"#808080\" stroke-dasharray=\"" +
-           dash + "\" " + stroke + ">\n";
+    out +=
+        "<g id=\"hidden\" class=\"hidden\" inkscape:groupmode=\"layer\" "
+        "inkscape:label=\"hidden\" stroke=\"#808080\" stroke-dasharray=\"" +
+        dash + "\" " + stroke + ">\n";
     for (const Polyline& p : hidden) polyline(p);
     out += "</g>\n";
   }
@@ -110,7 +112,8 @@ Figure hidden_line_figure(int width, int height, std::span<const Polyline> visib
                                 Stroke{{0.55, 0.55, 0.55}, 0.7 * stroke_width, {4.0, 3.0}, 1.0},
                                 std::nullopt});
   for (const Polyline& p : visible)
-    figure.items.push_back(Path{p.points, false, Stroke{{0, 0, 0}, stroke_width, {}, 1.0}, std::nullopt});
+    figure.items.push_back(
+        Path{p.points, false, Stroke{{0, 0, 0}, stroke_width, {}, 1.0}, std::nullopt});
   return figure;
 }
 

@@ -61,13 +61,16 @@ ImageGrid::ImageGrid(std::span<const Box2> boxes, std::size_t target_cells,
   keys_.resize(items_.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n_cells, 1024),
                     [&](const tbb::blocked_range<std::size_t>& block) {
-    for (std::size_t cell = block.begin(); cell != block.end(); ++cell) {
-      auto* first = items_.data() + start_[cell];
-      auto* last = items_.data() + start_[cell + 1];
-      std::sort(first, last, [&](std::uint32_t x, std::uint32_t y) { return keys[x] < keys[y]; });
-      for (auto* it = first; it != last; ++it) keys_[it - items_.data()] = keys[*it];
-    }
-  });
+                      for (std::size_t cell = block.begin(); cell != block.end(); ++cell) {
+                        auto* first = items_.data() + start_[cell];
+                        auto* last = items_.data() + start_[cell + 1];
+                        std::sort(first, last, [&](std::uint32_t x, std::uint32_t y) {
+                          return keys[x] < keys[y];
+                        });
+                        for (auto* it = first; it != last; ++it)
+                          keys_[it - items_.data()] = keys[*it];
+                      }
+                    });
 }
 
 }  // namespace sightline::visibility

@@ -76,7 +76,7 @@ class ImageGrid {
 
   Box2 box_;
   int nx_ = 0, ny_ = 0;
-  double sx_ = 1.0, sy_ = 1.0;         // cells per pixel
+  double sx_ = 1.0, sy_ = 1.0;               // cells per pixel
   meshing::BigVector<std::uint32_t> start_;  // CSR offsets, one per cell plus one
   meshing::BigVector<std::uint32_t> items_;
   meshing::BigVector<float> keys_;  // per filed item, when the grid has keys
@@ -141,8 +141,8 @@ void ImageGrid::for_each_near_segment(const glm::dvec2& a, const glm::dvec2& b,
 }
 
 template <class Visit>
-void ImageGrid::for_each_near_segment_below(const glm::dvec2& a, const glm::dvec2& b,
-                                            double bound, Visit&& visit) const {
+void ImageGrid::for_each_near_segment_below(const glm::dvec2& a, const glm::dvec2& b, double bound,
+                                            Visit&& visit) const {
   for (std::uint32_t i : large_) visit(i);
   segment_rows(a, b, [&](int r, int c0, int c1) { visit_cells_below(r, c0, c1, bound, visit); });
 }

@@ -10,8 +10,8 @@
 #include "visibility/intersecting_faces.h"
 
 #include <algorithm>
-#include <atomic>
 #include <array>
+#include <atomic>
 #include <cmath>
 
 #include <tbb/blocked_range.h>
@@ -33,8 +33,8 @@ struct Box3 {
     hi = glm::max(hi, p);
   }
   bool overlaps(const Box3& o) const {
-    return lo.x <= o.hi.x && o.lo.x <= hi.x && lo.y <= o.hi.y && o.lo.y <= hi.y &&
-           lo.z <= o.hi.z && o.lo.z <= hi.z;
+    return lo.x <= o.hi.x && o.lo.x <= hi.x && lo.y <= o.hi.y && o.lo.y <= hi.y && lo.z <= o.hi.z &&
+           o.lo.z <= hi.z;
   }
 };
 
@@ -121,40 +121,42 @@ std::vector<char> intersecting_faces(const meshing::Polyhedron& mesh) {
   // 3. Candidates and exact decisions, in parallel over the faces; a pair is
   // visited from its smaller index.
   meshing::BigVector<std::atomic<char>> found(n);
-  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(n), 4096),
-                    [&](const tbb::blocked_range<std::uint32_t>& range) {
-    std::vector<std::uint32_t> near;
-    for (std::uint32_t i = range.begin(); i != range.end(); ++i) {
-      near.clear();
-      grid.for_each_in_box(flat[i], [&](std::uint32_t j) {
-        if (j > i && boxes[i].overlaps(boxes[j])) near.push_back(j);
-      });
-      std::sort(near.begin(), near.end());
-      near.erase(std::unique(near.begin(), near.end()), near.end());
-      for (std::uint32_t j : near) {
-        if (found[i].load(std::memory_order_relaxed) && found[j].load(std::memory_order_relaxed))
-          continue;
-        bool joined = false;
-        for (std::uint32_t a = corner_start[i]; a < corner_start[i + 1] && !joined; ++a)
-          for (std::uint32_t b = corner_start[j]; b < corner_start[j + 1]; ++b)
-            if (corners[a] == corners[b]) {
-              joined = true;
-              break;
-            }
-        if (joined) continue;
-        for (std::uint32_t a = first[i]; a < first[i + 1]; ++a)
-          for (std::uint32_t b = first[j]; b < first[j + 1]; ++b) {
-            if (apart_in_plane(triangles[a], triangles[b], u, v) ||
-                one_side(triangles[a], triangles[b]) || one_side(triangles[b], triangles[a]))
+  tbb::parallel_for(
+      tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(n), 4096),
+      [&](const tbb::blocked_range<std::uint32_t>& range) {
+        std::vector<std::uint32_t> near;
+        for (std::uint32_t i = range.begin(); i != range.end(); ++i) {
+          near.clear();
+          grid.for_each_in_box(flat[i], [&](std::uint32_t j) {
+            if (j > i && boxes[i].overlaps(boxes[j])) near.push_back(j);
+          });
+          std::sort(near.begin(), near.end());
+          near.erase(std::unique(near.begin(), near.end()), near.end());
+          for (std::uint32_t j : near) {
+            if (found[i].load(std::memory_order_relaxed) &&
+                found[j].load(std::memory_order_relaxed))
               continue;
-            if (triangles_intersect(triangles[a], triangles[b])) {
-              found[i].store(1, std::memory_order_relaxed);
-              found[j].store(1, std::memory_order_relaxed);
-            }
+            bool joined = false;
+            for (std::uint32_t a = corner_start[i]; a < corner_start[i + 1] && !joined; ++a)
+              for (std::uint32_t b = corner_start[j]; b < corner_start[j + 1]; ++b)
+                if (corners[a] == corners[b]) {
+                  joined = true;
+                  break;
+                }
+            if (joined) continue;
+            for (std::uint32_t a = first[i]; a < first[i + 1]; ++a)
+              for (std::uint32_t b = first[j]; b < first[j + 1]; ++b) {
+                if (apart_in_plane(triangles[a], triangles[b], u, v) ||
+                    one_side(triangles[a], triangles[b]) || one_side(triangles[b], triangles[a]))
+                  continue;
+                if (triangles_intersect(triangles[a], triangles[b])) {
+                  found[i].store(1, std::memory_order_relaxed);
+                  found[j].store(1, std::memory_order_relaxed);
+                }
+              }
           }
-      }
-    }
-  });
+        }
+      });
   for (std::size_t i = 0; i < n; ++i) hit[i] = found[i].load();
   return hit;
 }

@@ -16,16 +16,20 @@ namespace {
 using meshing::Polyhedron;
 
 // Tags of a triangle edge before the coverage edges are known.
-constexpr int kCut = -1;          // on the near plane
-constexpr int kDiagonalOpen = -2;  // fan diagonal whose neighbour lies on the same side or is absent
+constexpr int kCut = -1;  // on the near plane
+constexpr int kDiagonalOpen =
+    -2;  // fan diagonal whose neighbour lies on the same side or is absent
 constexpr int kDiagonalShared = -3;
 
-glm::dvec2 xy(const glm::dvec3& p) { return {p.x, p.y}; }
+glm::dvec2 xy(const glm::dvec3& p) {
+  return {p.x, p.y};
+}
 
 // A float no greater than z, as a conservative grid key.
 float nearest_float_below(double z) {
   const float f = static_cast<float>(z);
-  return static_cast<double>(f) <= z ? f : std::nextafter(f, -std::numeric_limits<float>::infinity());
+  return static_cast<double>(f) <= z ? f
+                                     : std::nextafter(f, -std::numeric_limits<float>::infinity());
 }
 
 // Per face: whether its component is closed (no boundary edge) and lies
@@ -56,7 +60,8 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   scene.view = view;
   scene.facing = face_facing(mesh, view);
   meshing::BigVector<glm::dvec3> view_points(mesh.n_vertices());
-  for (auto v : mesh.vertices()) view_points[v.idx()] = view.to_view(meshing::to_glm(mesh.point(v)));
+  for (auto v : mesh.vertices())
+    view_points[v.idx()] = view.to_view(meshing::to_glm(mesh.point(v)));
   std::vector<char> cullable;
   if (options.cull_back_faces) cullable = cullable_faces(mesh, view_points, view.near);
 
@@ -84,7 +89,8 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     }
     clip_polygon_near(polygon, view.near, clipped);
     if (clipped.size() != polygon.size() ||
-        std::any_of(clipped.begin(), clipped.end(), [](const ClippedVertex& v) { return v.edge < 0; }))
+        std::any_of(clipped.begin(), clipped.end(),
+                    [](const ClippedVertex& v) { return v.edge < 0; }))
       ++scene.clipped_faces;
     const int n = static_cast<int>(clipped.size());
     if (n < 3) continue;
@@ -189,7 +195,8 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   // The triangles that pass through others, and their grid.
   const std::vector<char> pierceable = intersecting_faces(mesh);
   for (std::size_t k = 0; k < scene.triangles.size(); ++k)
-    if (pierceable[scene.triangles[k].face]) scene.intersecting.push_back(static_cast<std::uint32_t>(k));
+    if (pierceable[scene.triangles[k].face])
+      scene.intersecting.push_back(static_cast<std::uint32_t>(k));
   boxes.resize(scene.intersecting.size());
   for (std::size_t k = 0; k < boxes.size(); ++k) {
     boxes[k] = Box2{};

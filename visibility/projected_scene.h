@@ -48,11 +48,11 @@ struct CoverageEdge {
 // The faces that can hide lines, ready for visibility queries.
 struct ProjectedScene {
   View view;
-  std::vector<Facing> facing;                // per mesh face
+  std::vector<Facing> facing;                       // per mesh face
   meshing::BigVector<ProjectedTriangle> triangles;  // faces clipped at the near plane, fanned
-  ImageGrid grid;                            // over the triangles' image boxes, by nearest depth
+  ImageGrid grid;  // over the triangles' image boxes, by nearest depth
   meshing::BigVector<CoverageEdge> coverage_edges;  // every coverage edge of every triangle
-  ImageGrid coverage_grid;                   // over the coverage edges, by their face's nearest depth
+  ImageGrid coverage_grid;  // over the coverage edges, by their face's nearest depth
   // The triangles of faces that pass through another face (not joined to it
   // in the mesh): only these can be pierced by a mesh edge. Their grid lists
   // positions in this vector.

@@ -21,9 +21,9 @@
 #include "visibility/roberts.h"
 
 #include <algorithm>
-#include <memory>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "curves/input_error.h"
@@ -273,32 +273,32 @@ LineDrawing draw_roberts(const Polyhedron& mesh, const View& view, const HlrOpti
     auto stamp = std::make_shared<std::vector<std::uint32_t>>(solids.size(), 0);
     auto round = std::make_shared<std::uint32_t>(0);
     auto hidden = std::make_shared<std::vector<std::pair<double, double>>>();
-    return SegmentVisibility([&, stamp, round, hidden](const ProjectedSegment& s,
-                                                       std::vector<VisibilityRun>& runs) {
-      // 2. Phase 2: the solids that can reach the edge.
-      const double far = std::max(s.a.z, s.b.z);
-      hidden->clear();
-      ++*round;
-      auto test = [&](std::uint32_t i) {
-        if ((*stamp)[i] == *round) return;
-        (*stamp)[i] = *round;
-        const ConvexSolid& solid = solids[i];
-        if (solid.min_depth >= far) return;
-        if (auto h = hidden_by(solid, s.a, s.b)) hidden->push_back(*h);
-      };
-      for (std::uint32_t i : unbounded) test(i);
-      grid.for_each_near_segment({s.a.x, s.a.y}, {s.b.x, s.b.y}, test);
-      // 3. The visible parts are the complement of the union.
-      std::sort(hidden->begin(), hidden->end());
-      double t = 0.0;
-      for (const auto& [lo, hi] : *hidden) {
-        if (hi <= t) continue;
-        if (lo > t) runs.push_back({t, lo, false});
-        runs.push_back({std::max(lo, t), hi, true});
-        t = hi;
-      }
-      if (t < 1.0) runs.push_back({t, 1.0, false});
-    });
+    return SegmentVisibility(
+        [&, stamp, round, hidden](const ProjectedSegment& s, std::vector<VisibilityRun>& runs) {
+          // 2. Phase 2: the solids that can reach the edge.
+          const double far = std::max(s.a.z, s.b.z);
+          hidden->clear();
+          ++*round;
+          auto test = [&](std::uint32_t i) {
+            if ((*stamp)[i] == *round) return;
+            (*stamp)[i] = *round;
+            const ConvexSolid& solid = solids[i];
+            if (solid.min_depth >= far) return;
+            if (auto h = hidden_by(solid, s.a, s.b)) hidden->push_back(*h);
+          };
+          for (std::uint32_t i : unbounded) test(i);
+          grid.for_each_near_segment({s.a.x, s.a.y}, {s.b.x, s.b.y}, test);
+          // 3. The visible parts are the complement of the union.
+          std::sort(hidden->begin(), hidden->end());
+          double t = 0.0;
+          for (const auto& [lo, hi] : *hidden) {
+            if (hi <= t) continue;
+            if (lo > t) runs.push_back({t, lo, false});
+            runs.push_back({std::max(lo, t), hi, true});
+            t = hi;
+          }
+          if (t < 1.0) runs.push_back({t, 1.0, false});
+        });
   });
   return drawing;
 }

@@ -102,6 +102,10 @@ TEST(Demo, WritesTheGallery) {
     for (const char* ext : {".json", ".svg", ".png"})
       EXPECT_TRUE(fs::exists(dir / (std::string(name) + ext))) << name << ext;
   }
+  for (const char* name : {"teapot_hidden_lines", "teapot_haloed_wireframe", "boxes_roberts"}) {
+    for (const char* ext : {".svg", ".png"})
+      EXPECT_GT(fs::file_size(dir / (std::string(name) + ext)), 1000u) << name << ext;
+  }
 }
 
 // One row of tests/data/bad_inputs.tsv.
@@ -238,3 +242,49 @@ TEST(Plot, AFailedRunKeepsTheOlderOutput) {
 }
 
 }  // namespace
+
+TEST(Hlr, TeapotAsLayeredPlotterSvgWithASummary) {
+  const fs::path out = scratch() / "teapot_hlr.svg";
+  const auto r = run("hlr --teapot --hidden dashed --size 640x480 -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string svg = slurp(out);
+  EXPECT_NE(svg.find("width=\"640\" height=\"480\" viewBox=\"0 0 640 480\""), std::string::npos);
+  EXPECT_NE(svg.find("<g id=\"visible\" inkscape:groupmode=\"layer\""), std::string::npos);
+  EXPECT_NE(
+      svg.find(
+          "id=\"visible-silhouette\" inkscape:groupmode=\"layer\" inkscape:label=\"silhouette\""),
+      std::string::npos);
+  EXPECT_NE(svg.find("<g id=\"hidden\" class=\"hidden\""), std::string::npos);
+  EXPECT_NE(svg.find("stroke-dasharray"), std::string::npos);
+  for (const char* key : {"algorithm=appel", "edges=", "visible_px=", "hidden_px=", "total_ms="})
+    EXPECT_NE(r.err.find(key), std::string::npos) << key << " in " << r.err;
+}
+
+TEST(Hlr, PageOutputIsInMillimetresAndCentred) {
+  const fs::path out = scratch() / "teapot_a4.svg";
+  const auto r = run("hlr --teapot --page a4 --margin 15 --stroke 0.3 -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string svg = slurp(out);
+  EXPECT_NE(svg.find("width=\"210mm\" height=\"297mm\" viewBox=\"0 0 210 297\""),
+            std::string::npos);
+  EXPECT_NE(svg.find("stroke-width=\"0.3\""), std::string::npos);
+}
+
+TEST(Hlr, RobertsAndAppelDrawTheSameConvexScene) {
+  const auto f = write(
+      "two_boxes.obj",
+      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+      "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n"
+      "v 2 0.5 0\nv 3 0.5 0\nv 3 1.5 0\nv 2 1.5 0\nv 2 0.5 2\nv 3 0.5 2\nv 3 1.5 2\nv 2 1.5 2\n"
+      "f 9 12 11 10\nf 13 14 15 16\nf 9 10 14 13\nf 10 11 15 14\nf 11 12 16 15\nf 12 9 13 16\n");
+  std::string visible[2];
+  int k = 0;
+  for (const char* algorithm : {"appel", "roberts"}) {
+    const auto r = run("hlr " + f.string() + " --algorithm " + algorithm + " --eye 6,-5,4 -o " +
+                       (scratch() / (std::string(algorithm) + ".svg")).string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto at = r.err.find("visible_px=");
+    visible[k++] = r.err.substr(at, r.err.find(' ', at) - at);
+  }
+  EXPECT_EQ(visible[0], visible[1]);
+}

@@ -71,7 +71,9 @@ void TerrainProjectOnly(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(mesh.n_faces()));
 }
 BENCHMARK(TerrainProjectOnly)
-    ->Arg(20000)->Arg(200000)->Arg(2000000)
+    ->Arg(20000)
+    ->Arg(200000)
+    ->Arg(2000000)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

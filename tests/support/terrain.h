@@ -23,7 +23,8 @@ inline meshing::Polyhedron sine_terrain(int n, unsigned seed = 1) {
   for (int octave = 0; octave < 10; ++octave) {
     for (int k = 0; k < 3; ++k) {
       const double angle = u(rng);
-      waves.push_back({frequency * std::cos(angle), frequency * std::sin(angle), u(rng), amplitude});
+      waves.push_back(
+          {frequency * std::cos(angle), frequency * std::sin(angle), u(rng), amplitude});
     }
     amplitude *= std::pow(2.0, -0.8);
     frequency *= 2.0;

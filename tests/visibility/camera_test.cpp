@@ -59,8 +59,8 @@ TEST(Camera, NormalizingTransformKeepsPlanesPlanarAndDepthOrdered) {
   const View view = make_view(c);
   // Four points of one world plane stay coplanar in the normalized space.
   const glm::dvec3 o(0.3, 0.5, -0.2), u(1, 0.2, 0.1), v(-0.3, 0.4, 1);
-  const glm::dvec3 p0 = image_of(view, o), p1 = image_of(view, o + u),
-                   p2 = image_of(view, o + v), p3 = image_of(view, o + 0.7 * u - 1.3 * v);
+  const glm::dvec3 p0 = image_of(view, o), p1 = image_of(view, o + u), p2 = image_of(view, o + v),
+                   p3 = image_of(view, o + 0.7 * u - 1.3 * v);
   const glm::dvec3 n = glm::cross(p1 - p0, p2 - p0);
   EXPECT_NEAR(glm::dot(n, p3 - p0) / (glm::length(n) * glm::length(p3 - p0)), 0.0, 1e-12);
   // Along a viewing ray, depth grows with the distance.
@@ -110,7 +110,7 @@ TEST(Clip, SegmentsAndPolygonsAreCutAtTheNearPlaneNotWrapped) {
   const auto kept = clip_segment_near({0, 0, -3}, {0, 0, 1}, 1.0);
   ASSERT_TRUE(kept);
   EXPECT_DOUBLE_EQ(kept->first, 0.0);
-  EXPECT_DOUBLE_EQ(kept->second, 0.5);  // z = -1 at t = 0.5
+  EXPECT_DOUBLE_EQ(kept->second, 0.5);                           // z = -1 at t = 0.5
   EXPECT_FALSE(clip_segment_near({0, 0, 2}, {1, 0, 0.5}, 1.0));  // behind the eye
   const std::vector<glm::dvec3> square = {{-1, 0, -3}, {1, 0, -3}, {1, 0, 1}, {-1, 0, 1}};
   std::vector<ClippedVertex> clipped;

@@ -53,7 +53,8 @@ TEST(HiddenLines, StackedBoxesFromAboveMatchTheHandWorkedLengths) {
     HlrOptions options;
     options.scene.cull_back_faces = cull;
     options.keep_hidden = true;
-    for (const auto& d : {draw_appel(mesh, top_view(), options), draw_roberts(mesh, top_view(), options)}) {
+    for (const auto& d :
+         {draw_appel(mesh, top_view(), options), draw_roberts(mesh, top_view(), options)}) {
       EXPECT_NEAR(d.stats.visible_length, 1600.0 + 1200.0, 1e-9 * 6400);
       EXPECT_NEAR(d.stats.hidden_length, 1600.0 + 1600.0 + 400.0, 1e-9 * 6400);
     }
@@ -96,7 +97,7 @@ struct Agreement {
 };
 
 Agreement compare_with_reference(const Polyhedron& mesh, const View& view,
-                                  const EdgeSelectionOptions& edge_options, int per_edge) {
+                                 const EdgeSelectionOptions& edge_options, int per_edge) {
   const ProjectedScene scene = project_scene(mesh, view);
   const auto edges = select_edges(mesh, scene.facing, edge_options);
   AppelScratch scratch;
@@ -132,9 +133,10 @@ Agreement compare_with_reference(const Polyhedron& mesh, const View& view,
       if ((qi > 0) != hidden_inner) {
         ++result.disagreements;
         if (std::getenv("SIGHTLINE_DEBUG_HLR")) {
-          std::fprintf(stderr, "edge (%g %g %g)-(%g %g %g) faces %d %d kind %d t=%.9g qi=%d ref=%d runs:",
-                       e.a.x, e.a.y, e.a.z, e.b.x, e.b.y, e.b.z, e.face0, e.face1, int(e.kind), t, qi,
-                       int(hidden_inner));
+          std::fprintf(stderr,
+                       "edge (%g %g %g)-(%g %g %g) faces %d %d kind %d t=%.9g qi=%d ref=%d runs:",
+                       e.a.x, e.a.y, e.a.z, e.b.x, e.b.y, e.b.z, e.face0, e.face1, int(e.kind), t,
+                       qi, int(hidden_inner));
           for (const auto& r : runs) std::fprintf(stderr, " [%.6g %.6g]=%d", r.t0, r.t1, r.qi);
           std::fprintf(stderr, "\n");
         }
