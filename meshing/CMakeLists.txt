@@ -6,6 +6,7 @@ add_library(sightline_meshing STATIC
   tessellate_surface.cpp
   mesh_stats.cpp
   plane_equation.cpp
+  triangulate_polygon.cpp
   polygon_tables.cpp
   mesh_file.cpp
   input_file.cpp)

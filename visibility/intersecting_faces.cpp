@@ -1,5 +1,6 @@
 // Interpenetrating faces.
-//  1. Fan each face into triangles and box it in world coordinates.
+//  1. Triangulate each face (as projected scenes do) and box it in world
+//     coordinates.
 //  2. File the boxes in a uniform grid over the two longest axes of the
 //     mesh's box (a surface stacks only a few layers along the third).
 //  3. For each face, the faces in its cells with a larger index whose 3D
@@ -17,6 +18,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "meshing/triangulate_polygon.h"
 #include "visibility/image_grid.h"
 #include "visibility/predicates.h"
 
@@ -89,18 +91,17 @@ std::vector<char> intersecting_faces(const meshing::Polyhedron& mesh) {
   corners.reserve(mesh.n_halfedges() / 2 + n);
   meshing::BigVector<Box3> boxes(n);
   Box3 all;
+  std::vector<glm::dvec3> polygon;
+  std::vector<std::array<int, 3>> pieces;
   for (auto f : mesh.faces()) {
-    glm::dvec3 p0(0.0), previous(0.0);
-    int k = 0;
-    for (auto h : mesh.fh_range(f)) {
-      corners.push_back(h.from().idx());
-      const glm::dvec3 p = meshing::to_glm(mesh.point(h.from()));
-      boxes[f.idx()].add(p);
-      if (k == 0) p0 = p;
-      if (k >= 2) triangles.push_back({p0, previous, p});
-      previous = p;
-      ++k;
+    polygon.clear();
+    for (auto v : mesh.fv_range(f)) {  // from the face's first vertex, as projected scenes do
+      corners.push_back(v.idx());
+      polygon.push_back(meshing::to_glm(mesh.point(v)));
+      boxes[f.idx()].add(polygon.back());
     }
+    meshing::triangulate_polygon(polygon, pieces);
+    for (const auto& c : pieces) triangles.push_back({polygon[c[0]], polygon[c[1]], polygon[c[2]]});
     first[f.idx() + 1] = static_cast<std::uint32_t>(triangles.size());
     corner_start[f.idx() + 1] = static_cast<std::uint32_t>(corners.size());
     all.add(boxes[f.idx()].lo);

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "meshing/mesh_stats.h"
+#include "meshing/triangulate_polygon.h"
 #include "visibility/clip.h"
 #include "visibility/intersecting_faces.h"
 #include "visibility/predicates.h"
@@ -65,65 +66,122 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   std::vector<char> cullable;
   if (options.cull_back_faces) cullable = cullable_faces(mesh, view_points, view.near);
 
-  // Pass 1: clip and fan every face; remember which side of each polygon edge
-  // its triangle lies on (orient2d of the edge and the triangle's third point).
+  // Pass 1: triangulate every face (ear clipping where it is concave), clip
+  // each triangle at the near plane and fan what is left; remember which side
+  // of each polygon edge its triangle lies on (orient2d of the edge and the
+  // triangle's third point).
   meshing::BigVector<int> side(mesh.n_halfedges(), 0);
   meshing::BigVector<std::array<int, 3>> tags;
-  std::size_t most_triangles = 0;  // a clipped polygon gains at most one vertex
-  for (auto f : mesh.faces()) most_triangles += mesh.valence(f) - 1;
+  std::size_t most_triangles = 0;  // a clipped triangle becomes at most two
+  for (auto f : mesh.faces()) most_triangles += 2 * (mesh.valence(f) - 2);
   scene.triangles.reserve(most_triangles);
   tags.reserve(most_triangles);
-  std::vector<glm::dvec3> polygon, image;
-  std::vector<int> halfedges;
+  std::vector<glm::dvec3> world, polygon, image;
+  std::vector<int> loop;  // the halfedge of polygon edge k (vertex k to k + 1)
+  std::vector<std::array<int, 3>> pieces;
   std::vector<ClippedVertex> clipped;
+  struct Diagonal {
+    int lo, hi;            // the polygon vertices it joins
+    std::size_t triangle;  // in scene.triangles
+    int edge, orientation;
+  };
+  std::vector<Diagonal> diagonals;
   for (auto f : mesh.faces()) {
     if (!cullable.empty() && cullable[f.idx()] && scene.facing[f.idx()] == Facing::back) {
       ++scene.culled_faces;
       continue;
     }
+    world.clear();
     polygon.clear();
-    halfedges.clear();
-    for (auto h : mesh.fh_range(f)) {
-      polygon.push_back(view_points[h.from().idx()]);
-      halfedges.push_back(h.idx());
-    }
-    clip_polygon_near(polygon, view.near, clipped);
-    if (clipped.size() != polygon.size() ||
-        std::any_of(clipped.begin(), clipped.end(),
-                    [](const ClippedVertex& v) { return v.edge < 0; }))
-      ++scene.clipped_faces;
-    const int n = static_cast<int>(clipped.size());
-    if (n < 3) continue;
-    image.resize(n);
-    for (int i = 0; i < n; ++i) image[i] = view.to_image(clipped[i].point);
-    auto edge_tag = [&](int i) { return clipped[i].edge < 0 ? kCut : halfedges[clipped[i].edge]; };
-    int previous_orientation = 0;  // of the fan triangle before, across the diagonal 0-i
-    int previous_diagonal = 2;     // where that diagonal sits in its (possibly swapped) tags
-    for (int i = 1; i + 1 < n; ++i) {
-      ProjectedTriangle t;
-      t.p = {image[0], image[i], image[i + 1]};
-      t.face = f.idx();
-      const int o = orient2d(xy(t.p[0]), xy(t.p[1]), xy(t.p[2]));
-      std::array<int, 3> tag = {i == 1 ? edge_tag(0) : kDiagonalOpen, edge_tag(i),
-                                i + 2 == n ? edge_tag(n - 1) : kDiagonalOpen};
-      // The diagonal 0-i is shared with the previous fan triangle; it bounds
-      // the coverage unless that triangle continues on the other side.
-      if (i > 1 && o != 0 && o == previous_orientation) {
-        tag[0] = kDiagonalShared;
-        tags.back()[previous_diagonal] = kDiagonalShared;  // its edge i -> 0 likewise
+    loop.clear();
+    // From the face's first vertex as given (OpenMesh keeps the halfedge into it).
+    const auto first = mesh.next_halfedge_handle(mesh.halfedge_handle(f));
+    auto h = first;
+    do {
+      const auto v = mesh.from_vertex_handle(h);
+      world.push_back(meshing::to_glm(mesh.point(v)));
+      polygon.push_back(view_points[v.idx()]);
+      loop.push_back(h.idx());
+      h = mesh.next_halfedge_handle(h);
+    } while (h != first);
+    const int n = static_cast<int>(polygon.size());
+    meshing::triangulate_polygon(world, pieces);
+    diagonals.clear();
+    bool cut = false;
+    for (const auto& corner : pieces) {
+      const std::array<glm::dvec3, 3> triangle = {polygon[corner[0]], polygon[corner[1]],
+                                                  polygon[corner[2]]};
+      clip_polygon_near(triangle, view.near, clipped);
+      cut = cut || clipped.size() != 3 ||
+            std::any_of(clipped.begin(), clipped.end(),
+                        [](const ClippedVertex& v) { return v.edge < 0; });
+      const int m = static_cast<int>(clipped.size());
+      if (m < 3) continue;
+      image.resize(m);
+      for (int i = 0; i < m; ++i) image[i] = view.to_image(clipped[i].point);
+      // The tag of the clipped edge starting at vertex i: a polygon edge's
+      // halfedge, a diagonal of the triangulation, or the near-plane cut.
+      auto edge_tag = [&](int i, int* diagonal) {
+        *diagonal = -1;
+        const int e = clipped[i].edge;
+        if (e < 0) return kCut;
+        const int a = corner[e], b = corner[(e + 1) % 3];
+        if (b == (a + 1) % n) return loop[a];
+        *diagonal = e;
+        return kDiagonalOpen;
+      };
+      int previous_orientation = 0;  // of the fan triangle before, across the diagonal 0-s
+      int previous_diagonal = 2;     // where that diagonal sits in its (possibly swapped) tags
+      for (int s = 1; s + 1 < m; ++s) {
+        ProjectedTriangle t;
+        t.p = {image[0], image[s], image[s + 1]};
+        t.face = f.idx();
+        const int o = orient2d(xy(t.p[0]), xy(t.p[1]), xy(t.p[2]));
+        std::array<int, 3> diagonal = {-1, -1, -1};
+        std::array<int, 3> tag = {s == 1 ? edge_tag(0, &diagonal[0]) : kDiagonalOpen,
+                                  edge_tag(s, &diagonal[1]),
+                                  s + 2 == m ? edge_tag(m - 1, &diagonal[2]) : kDiagonalOpen};
+        // The fan diagonal 0-s inside the clipped triangle is shared with the
+        // previous fan triangle; it bounds the coverage unless that triangle
+        // continues on the other side.
+        if (s > 1 && o != 0 && o == previous_orientation) {
+          tag[0] = kDiagonalShared;
+          tags.back()[previous_diagonal] = kDiagonalShared;  // its edge s -> 0 likewise
+        }
+        previous_orientation = o;
+        previous_diagonal = o < 0 ? 0 : 2;
+        if (o == 0) continue;  // zero projected area: edge-on, hides nothing
+        for (int k = 0; k < 3; ++k)
+          if (tag[k] >= 0) side[tag[k]] = o;
+        if (o < 0) {
+          std::swap(t.p[1], t.p[2]);
+          tag = {tag[2], tag[1], tag[0]};
+          diagonal = {diagonal[2], diagonal[1], diagonal[0]};
+        }
+        for (int k = 0; k < 3; ++k) {
+          if (diagonal[k] < 0) continue;
+          const int a = corner[diagonal[k]], b = corner[(diagonal[k] + 1) % 3];
+          diagonals.push_back({std::min(a, b), std::max(a, b), scene.triangles.size(), k, o});
+        }
+        scene.triangles.push_back(t);
+        tags.push_back(tag);
       }
-      previous_orientation = o;
-      previous_diagonal = o < 0 ? 0 : 2;
-      if (o == 0) continue;  // zero projected area: edge-on, hides nothing
-      for (int k = 0; k < 3; ++k)
-        if (tag[k] >= 0) side[tag[k]] = o;
-      if (o < 0) {
-        std::swap(t.p[1], t.p[2]);
-        tag = {tag[2], tag[1], tag[0]};
-      }
-      scene.triangles.push_back(t);
-      tags.push_back(tag);
     }
+    // A diagonal of the triangulation is shared by the two triangles on its
+    // sides when both are there and continue on opposite sides in the image.
+    std::sort(diagonals.begin(), diagonals.end(), [](const Diagonal& x, const Diagonal& y) {
+      return std::pair(x.lo, x.hi) < std::pair(y.lo, y.hi);
+    });
+    for (std::size_t i = 0; i + 1 < diagonals.size(); ++i) {
+      const Diagonal &x = diagonals[i], &y = diagonals[i + 1];
+      if (x.lo != y.lo || x.hi != y.hi) continue;
+      if (x.orientation == y.orientation) {
+        tags[x.triangle][x.edge] = kDiagonalShared;
+        tags[y.triangle][y.edge] = kDiagonalShared;
+      }
+      ++i;
+    }
+    if (cut) ++scene.clipped_faces;
   }
   // Pass 2: the coverage edges, now that both sides of every polygon edge are known.
   meshing::BigVector<std::int64_t> halfedge_code(mesh.n_halfedges(), -1);

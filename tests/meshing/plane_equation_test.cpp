@@ -84,3 +84,43 @@ TEST(PolygonTables, CubeHasEightVerticesTwelveEdgesSixSquares) {
 
 }  // namespace
 }  // namespace sightline::meshing
+
+#include "meshing/triangulate_polygon.h"
+
+namespace sightline::meshing {
+namespace {
+
+double area2(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  return glm::cross(b - a, c - a).z;
+}
+
+TEST(TriangulatePolygon, EarClippingCoversAConcavePolygonExactly) {
+  // An L listed from a vertex whose fan would cover the notch.
+  const std::vector<glm::dvec3> l = {{2, 1, 0}, {1, 1, 0}, {1, 2, 0},
+                                     {0, 2, 0}, {0, 0, 0}, {2, 0, 0}};
+  std::vector<std::array<int, 3>> triangles;
+  triangulate_polygon(l, triangles);
+  ASSERT_EQ(triangles.size(), 4u);
+  double total = 0.0;
+  for (const auto& t : triangles) {
+    const double a = area2(l[t[0]], l[t[1]], l[t[2]]);
+    EXPECT_GT(a, 0.0);  // counter-clockwise, like the polygon
+    total += a;
+    // No triangle reaches into the notch (1, 2) x (1, 2).
+    const glm::dvec3 c = (l[t[0]] + l[t[1]] + l[t[2]]) / 3.0;
+    EXPECT_FALSE(c.x > 1.0 && c.y > 1.0);
+  }
+  EXPECT_DOUBLE_EQ(total, 2.0 * 3.0);
+}
+
+TEST(TriangulatePolygon, ConvexPolygonsAreFannedFromTheirFirstVertex) {
+  const std::vector<glm::dvec3> quad = {{0, 0, 0}, {1, 0, 0.2}, {1, 1, 0}, {0, 1, 0.1}};
+  std::vector<std::array<int, 3>> triangles;
+  triangulate_polygon(quad, triangles);
+  ASSERT_EQ(triangles.size(), 2u);
+  EXPECT_EQ(triangles[0], (std::array<int, 3>{0, 1, 2}));
+  EXPECT_EQ(triangles[1], (std::array<int, 3>{0, 2, 3}));
+}
+
+}  // namespace
+}  // namespace sightline::meshing

@@ -19,8 +19,8 @@ namespace sightline::test {
 // (Moller-Trumbore, in world coordinates). `margin` shrinks (> 0) or grows
 // (< 0) every triangle by that much of its barycentric range, so that callers
 // can tell clear cases from ties on an outline. Faces are fanned into
-// triangles from the start of the face's first halfedge; edge-on ones hide
-// nothing.
+// triangles from the face's first vertex (the scenes' faces are convex);
+// edge-on ones hide nothing.
 inline bool reference_hidden(const meshing::Polyhedron& mesh, const visibility::View& view,
                              const glm::dvec3& p, int skip0, int skip1, double margin = 0.0) {
   const glm::dvec3 eye = view.camera.eye;
@@ -31,9 +31,9 @@ inline bool reference_hidden(const meshing::Polyhedron& mesh, const visibility::
   for (auto f : mesh.faces()) {
     if (f.idx() == skip0 || f.idx() == skip1) continue;
     std::vector<glm::dvec3> poly;
-    // The fan from the face's first halfedge, as the algorithms triangulate
-    // (a non-planar polygon's coverage depends on the diagonal).
-    for (auto h : f.halfedges()) poly.push_back(meshing::to_glm(mesh.point(h.from())));
+    // The fan from the face's first vertex, as the algorithms triangulate a
+    // convex polygon (a non-planar polygon's coverage depends on the diagonal).
+    for (auto v : f.vertices()) poly.push_back(meshing::to_glm(mesh.point(v)));
     for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
       const glm::dvec3 a = poly[0], e1 = poly[i] - a, e2 = poly[i + 1] - a;
       const glm::dvec3 n = glm::cross(e1, e2);

@@ -263,3 +263,28 @@ TEST(EdgeSelection, ACubeSeenFromACornerHasSixSilhouettesAndThreeCreases) {
 
 }  // namespace
 }  // namespace sightline::visibility
+
+namespace sightline::visibility {
+namespace {
+
+// Given an L-shaped face at height 1, listed from a vertex that cannot see
+// the whole outline (a fan from it would cover the notch), and a floor edge
+// under the notch and under the L,
+// When drawn from straight above,
+// Then the part under the notch is visible and the part under the L hidden.
+TEST(HiddenLines, AConcaveFaceHidesOnlyWhatItCovers) {
+  Polyhedron mesh;
+  test::add_polygon(mesh, {{2, 1, 1}, {1, 1, 1}, {1, 2, 1}, {0, 2, 1}, {0, 0, 1}, {2, 0, 1}});
+  test::add_polygon(mesh, {{1.5, 0.5, 0}, {1.6, 1.9, 0}, {1.4, 1.9, 0}});
+  HlrOptions options;
+  options.keep_hidden = true;
+  const LineDrawing d = draw_appel(mesh, top_view(), options);
+  // The floor triangle's long edges run from y = 0.5 to 1.9; y < 1 lies under the L.
+  double hidden = 0.0;
+  for (const auto& p : d.hidden) hidden += glm::length(p.b - p.a);
+  const double long_edge = 100.0 * std::hypot(0.1, 1.4);
+  EXPECT_NEAR(hidden, 2.0 * long_edge * (0.5 / 1.4), 1e-6);
+}
+
+}  // namespace
+}  // namespace sightline::visibility
