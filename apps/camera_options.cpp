@@ -24,17 +24,22 @@ void add_camera_options(CLI::App& command, CameraOptions& options) {
 }
 
 visibility::View make_view(const CameraOptions& options, const meshing::Polyhedron& mesh) {
-  visibility::Camera camera;
-  const auto [w, h] = parse_size(options.size, "--size", 1, visibility::kMaxImageSide, "800x600");
-  camera.width = w;
-  camera.height = h;
-  camera.up = parse_vec3(options.up, "--up");
   glm::dvec3 lo(1e300), hi(-1e300);
   for (auto v : mesh.vertices()) {
     lo = glm::min(lo, meshing::to_glm(mesh.point(v)));
     hi = glm::max(hi, meshing::to_glm(mesh.point(v)));
   }
   if (mesh.n_vertices() == 0) lo = hi = glm::dvec3(0.0);
+  return make_view(options, lo, hi);
+}
+
+visibility::View make_view(const CameraOptions& options, const glm::dvec3& lo,
+                           const glm::dvec3& hi) {
+  visibility::Camera camera;
+  const auto [w, h] = parse_size(options.size, "--size", 1, visibility::kMaxImageSide, "800x600");
+  camera.width = w;
+  camera.height = h;
+  camera.up = parse_vec3(options.up, "--up");
   const double radius = std::max(0.5 * glm::length(hi - lo), 1e-9);
   camera.target = options.target.empty() ? 0.5 * (lo + hi) : parse_vec3(options.target, "--target");
   const bool ortho = options.ortho != 0.0 || std::isnan(options.ortho);

@@ -168,6 +168,17 @@ std::vector<CurveEntry> parse_curve_file(std::string_view text, std::string_view
   return entries;
 }
 
+bool looks_like_curve_file(std::string_view text) {
+  const json doc = json::parse(text, nullptr, false);
+  if (doc.is_discarded()) return false;
+  if (doc.is_object() && doc.contains("curves")) return true;
+  const json* first = doc.is_array() && !doc.empty() ? &doc.front() : &doc;
+  if (!first->is_object() || !first->contains("type") || !(*first)["type"].is_string())
+    return false;
+  const std::string type = (*first)["type"].get<std::string>();
+  return type == "bezier" || type == "bspline" || type == "catmull-rom" || type == "interpolating";
+}
+
 std::vector<CurveEntry> read_curve_file(const std::filesystem::path& path) {
   return parse_curve_file(meshing::read_input_file(path, "curve"), path.string());
 }

@@ -32,6 +32,12 @@ struct CurveEntry {
 // "a.json: curves[1].knots[4] = 0.5 is less than knots[3] = 1; ...".
 std::vector<CurveEntry> parse_curve_file(std::string_view text, std::string_view source);
 
+// Whether JSON text is meant as a curve file rather than a surface file: a
+// {"curves": ...} object, or a curve object (or a list starting with one)
+// whose type is a curve type. Malformed text is not (the surface reader then
+// names the problem).
+bool looks_like_curve_file(std::string_view text);
+
 // Reads and parses a curve file; throws InputError if it cannot be read.
 std::vector<CurveEntry> read_curve_file(const std::filesystem::path& path);
 

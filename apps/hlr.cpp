@@ -11,8 +11,11 @@
 
 #include "apps/camera_options.h"
 #include "apps/commands.h"
+#include "apps/curve_file.h"
 #include "apps/mesh_input.h"
 #include "curves/input_error.h"
+#include "curves/sampling.h"
+#include "meshing/input_file.h"
 #include "visibility/appel.h"
 #include "visibility/line_drawing_file.h"
 #include "visibility/roberts.h"
@@ -39,6 +42,36 @@ struct HlrCommand {
   double margin = 10.0;
   CameraOptions camera;
 };
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return ext;
+}
+
+// A curve of a curve file as a 3D polyline within 1e-4 of its control
+// points' extent (2D curves in the plane z = 0).
+std::vector<glm::dvec3> sample_curve(const CurveEntry& entry) {
+  std::vector<glm::dvec3> out;
+  std::visit(
+      [&](const auto& curve) {
+        glm::dvec3 lo(1e300), hi(-1e300);
+        for (const auto& p : curve.points()) {
+          glm::dvec3 q(0.0);
+          for (int k = 0; k < static_cast<int>(p.length()); ++k) q[k] = p[k];
+          lo = glm::min(lo, q);
+          hi = glm::max(hi, q);
+        }
+        const double tolerance = std::max(1e-4 * glm::length(hi - lo), 1e-12);
+        for (const auto& s : curves::sample_adaptive(curve, tolerance)) {
+          glm::dvec3 p(0.0);
+          for (int k = 0; k < static_cast<int>(s.point.length()); ++k) p[k] = s.point[k];
+          out.push_back(p);
+        }
+      },
+      entry.curve);
+  return out;
+}
 
 std::string fixed(double value, int digits = 1) {
   char buffer[64];
@@ -67,16 +100,36 @@ void run(const HlrCommand& c) {
                        ": the margins must leave room on the page");
   }
 
-  const meshing::Polyhedron mesh = load_mesh(c.input, c.teapot, grid_options(c.grid));
+  // A curve file is drawn as its curves; anything else as a mesh.
+  std::vector<visibility::WorldSegment> curves;
+  glm::dvec3 lo(1e300), hi(-1e300);
+  meshing::Polyhedron mesh;
+  if (lower_extension(c.input) == ".json") {
+    const std::string text = meshing::read_input_file(c.input, "curve or surface");
+    if (looks_like_curve_file(text)) {
+      for (const auto& entry : parse_curve_file(text, c.input)) {
+        const auto points = sample_curve(entry);
+        for (const auto& p : points) {
+          lo = glm::min(lo, p);
+          hi = glm::max(hi, p);
+        }
+        visibility::append_polyline_segments(points, visibility::EdgeKind::curve, curves);
+      }
+    }
+  }
+  if (curves.empty()) mesh = load_mesh(c.input, c.teapot, grid_options(c.grid));
   const auto loaded = std::chrono::steady_clock::now();
-  const visibility::View view = make_view(c.camera, mesh);
+  const visibility::View view =
+      curves.empty() ? make_view(c.camera, mesh) : make_view(c.camera, lo, hi);
   visibility::HlrOptions options;
   options.edges.all_edges = c.edges == "all";
   options.edges.crease_angle = c.crease;
   options.keep_hidden = c.hidden == "dashed";
-  const visibility::LineDrawing drawing = c.algorithm == "roberts"
-                                              ? visibility::draw_roberts(mesh, view, options)
-                                              : visibility::draw_appel(mesh, view, options);
+  const visibility::LineDrawing drawing =
+      !curves.empty() ? visibility::draw_appel(visibility::project_scene(mesh, view), curves,
+                                               options.keep_hidden)
+      : c.algorithm == "roberts" ? visibility::draw_roberts(mesh, view, options)
+                                 : visibility::draw_appel(mesh, view, options);
   const auto drawn = std::chrono::steady_clock::now();
   const auto report = visibility::write_line_drawing(drawing, c.output, output);
   const auto end = std::chrono::steady_clock::now();
@@ -104,8 +157,8 @@ void register_hlr(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "hlr",
       "Hidden-line drawing (SVG for plotters, or PNG) of a mesh file (.obj .off .ply .stl), a "
-      "surface file (.json), Bezier patches (.bpt) or --teapot");
-  cmd->add_option("INPUT", c->input, "Mesh, surface or Bezier patch file");
+      "surface or curve file (.json), Bezier patches (.bpt) or --teapot");
+  cmd->add_option("INPUT", c->input, "Mesh, surface, curve or Bezier patch file");
   cmd->add_option("-o,--output", c->output, "Output drawing: .svg or .png")->required();
   cmd->add_flag("--teapot", c->teapot, "Draw the built-in Utah teapot (the default)");
   cmd->add_option("--grid", c->grid, "UxV cells per patch when tessellating (default 8x8)");

@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 
 #include "curves/input_error.h"
 
@@ -22,9 +21,22 @@ std::string read_input_file(const std::filesystem::path& path, std::string_view 
     throw curves::InputError(path.string() + ": " + buffer +
                              " exceeds the 2 GiB limit for an input file");
   }
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
+  std::string bytes;
+  if (!error && std::filesystem::is_regular_file(path, error)) {
+    // A regular file: one read of its size (it may shrink meanwhile).
+    bytes.resize(static_cast<std::size_t>(size));
+    in.read(bytes.data(), static_cast<std::streamsize>(size));
+    bytes.resize(static_cast<std::size_t>(in.gcount()));
+    if (in.peek() == std::char_traits<char>::eof()) return bytes;
+  }
+  // Anything else (a pipe, a file that grew): in chunks, up to the limit.
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    bytes.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (bytes.size() > kMaxInputBytes)
+      throw curves::InputError(path.string() + ": more than the 2 GiB limit for an input file");
+  }
+  return bytes;
 }
 
 }  // namespace sightline::meshing

@@ -114,17 +114,32 @@ Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* re
   std::vector<std::vector<int>> faces;
   std::vector<int> groups;
   std::vector<int> source_face;
+  faces.reserve(soup.faces.size());
+  groups.reserve(soup.faces.size());
+  source_face.reserve(soup.faces.size());
+  std::vector<int> sorted;
   for (std::size_t f = 0; f < soup.faces.size(); ++f) {
     std::vector<int> face;
+    face.reserve(soup.faces[f].size());
     for (int i : soup.faces[f]) {
       const int v = vertex_of[i];
       if (face.empty() || face.back() != v) face.push_back(v);
     }
     while (face.size() > 1 && face.front() == face.back()) face.pop_back();
     // A vertex visited twice (a pinched polygon) also makes the face unusable.
-    std::vector<int> sorted = face;
-    std::sort(sorted.begin(), sorted.end());
-    const bool repeated = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+    bool repeated = false;
+    if (face.size() <= 8) {
+      for (std::size_t i = 0; i < face.size() && !repeated; ++i)
+        for (std::size_t j = i + 1; j < face.size(); ++j)
+          if (face[i] == face[j]) {
+            repeated = true;
+            break;
+          }
+    } else {
+      sorted.assign(face.begin(), face.end());
+      std::sort(sorted.begin(), sorted.end());
+      repeated = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+    }
     if (face.size() < 3 || repeated || glm::length(newell_normal(face, points)) <= area_epsilon) {
       ++r.degenerate_faces;
       continue;
@@ -142,6 +157,11 @@ Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* re
     bool operator<(const EdgeUse& o) const { return key < o.key; }
   };
   std::vector<EdgeUse> uses;
+  {
+    std::size_t corners = 0;
+    for (const auto& face : faces) corners += face.size();
+    uses.reserve(corners);
+  }
   for (std::size_t f = 0; f < faces.size(); ++f) {
     const auto& face = faces[f];
     for (std::size_t i = 0; i < face.size(); ++i) {
@@ -286,6 +306,11 @@ Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* re
   Polyhedron mesh;
   mesh.request_vertex_normals();
   mesh.request_face_normals();
+  {
+    std::size_t corners = 0;
+    for (const auto& face : faces) corners += face.size();
+    mesh.reserve(points.size(), corners / 2 + corners / 8, faces.size());
+  }
   std::vector<char> used(points.size(), 0);
   for (const auto& face : faces) {
     for (int v : face) used[v] = 1;
@@ -300,8 +325,9 @@ Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* re
   // Step 5.
   const bool errors_were_enabled = omerr().is_enabled();
   omerr().disable();  // add_face reports refused faces on stderr; they are handled here
+  std::vector<Polyhedron::VertexHandle> fh;
   for (const auto& face : faces) {
-    std::vector<Polyhedron::VertexHandle> fh;
+    fh.clear();
     for (int v : face) fh.push_back(handles[v]);
     if (mesh.add_face(fh).is_valid()) continue;
     ++r.split_faces;

@@ -68,6 +68,8 @@ std::string_view edge_kind_name(EdgeKind kind) {
       return "crease";
     case EdgeKind::smooth:
       return "edge";
+    case EdgeKind::curve:
+      return "curve";
   }
   return "edge";
 }

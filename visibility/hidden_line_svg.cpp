@@ -18,8 +18,8 @@ std::string number(double value) {
   return text;
 }
 
-constexpr EdgeKind kLayerOrder[] = {EdgeKind::silhouette, EdgeKind::crease, EdgeKind::boundary,
-                                    EdgeKind::non_manifold, EdgeKind::smooth};
+constexpr EdgeKind kLayerOrder[] = {EdgeKind::silhouette,   EdgeKind::crease, EdgeKind::boundary,
+                                    EdgeKind::non_manifold, EdgeKind::smooth, EdgeKind::curve};
 
 }  // namespace
 

@@ -288,3 +288,14 @@ TEST(Hlr, RobertsAndAppelDrawTheSameConvexScene) {
   }
   EXPECT_EQ(visible[0], visible[1]);
 }
+
+TEST(Hlr, CurveFilesAreDrawnAsTheirCurvesInTheirOwnLayer) {
+  const auto f = write("space_curve.json",
+                       R"({"curves": [{"type": "bspline", "order": 3,
+      "points": [[0, 0, 0], [1, 0, 1], [1, 1, 2], [0, 1, 3]]}]})");
+  const fs::path out = scratch() / "space_curve.svg";
+  const auto r = run("hlr " + f.string() + " -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(slurp(out).find("id=\"visible-curve\""), std::string::npos);
+  EXPECT_NE(r.err.find("hidden_px=0.0"), std::string::npos) << r.err;
+}
