@@ -113,7 +113,7 @@ void AppelScratch::quantitative_invisibility(const ProjectedScene& scene, const 
   for (const int f : {s.face0, s.face1}) {
     if (f < 0 || (f == s.face1 && s.face1 == s.face0)) continue;
     for (std::uint32_t k = scene.face_start[f]; k < scene.face_start[f + 1]; ++k) {
-      const std::int64_t code = scene.across[k];
+      const std::int32_t code = scene.across[k];
       if (code < 0) continue;
       const ProjectedTriangle& t = triangles[code / 4];
       const int e = static_cast<int>(code % 4);
@@ -208,8 +208,7 @@ LineDrawing draw_appel(const ProjectedScene& scene, std::span<const WorldSegment
 LineDrawing draw_appel(const meshing::Polyhedron& mesh, const View& view,
                        const HlrOptions& options) {
   const ProjectedScene scene = project_scene(mesh, view, options.scene);
-  const auto edges = select_edges(mesh, scene.facing, options.edges);
-  const auto segments = edge_segments(edges);
+  const auto segments = select_edges(mesh, scene.facing, options.edges);
   return draw_appel(scene, segments, options.keep_hidden);
 }
 

@@ -94,7 +94,7 @@ std::vector<Facing> face_facing(const Polyhedron& mesh, const View& view) {
   return facing;
 }
 
-std::vector<SelectedEdge> select_edges(const Polyhedron& mesh, std::span<const Facing> facing,
+std::vector<WorldSegment> select_edges(const Polyhedron& mesh, std::span<const Facing> facing,
                                        const EdgeSelectionOptions& options) {
   const double crease_cos = std::cos(glm::radians(options.crease_angle));
   // Boundary edges that coincide with another edge are where a welded mesh
@@ -112,10 +112,14 @@ std::vector<SelectedEdge> select_edges(const Polyhedron& mesh, std::span<const F
         key_of(meshing::to_glm(mesh.point(h.from())), meshing::to_glm(mesh.point(h.to())));
     boundary_groups[k].count++;
   }
-  std::vector<glm::dvec3> normals(mesh.n_faces());
-  for (auto f : mesh.faces()) normals[f.idx()] = face_normal(mesh, f, nullptr);
+  std::vector<glm::vec3> normals(mesh.n_faces());  // unit; float is ample for an angle
+  for (auto f : mesh.faces()) {
+    const glm::dvec3 n = face_normal(mesh, f, nullptr);
+    const double length = glm::length(n);
+    normals[f.idx()] = length > 0.0 ? glm::vec3(n / length) : glm::vec3(0.0f);
+  }
 
-  std::vector<SelectedEdge> out;
+  std::vector<WorldSegment> out;
   for (auto e : mesh.edges()) {
     const auto h0 = e.h0(), h1 = e.h1();
     const glm::dvec3 a = meshing::to_glm(mesh.point(h0.from()));
@@ -146,8 +150,8 @@ std::vector<SelectedEdge> select_edges(const Polyhedron& mesh, std::span<const F
     if (s0 != s1) {
       kind = EdgeKind::silhouette;
     } else {
-      const double l0 = glm::length(normals[f0]), l1 = glm::length(normals[f1]);
-      const double c = l0 > 0.0 && l1 > 0.0 ? glm::dot(normals[f0], normals[f1]) / (l0 * l1) : 1.0;
+      const bool both = normals[f0] != glm::vec3(0.0f) && normals[f1] != glm::vec3(0.0f);
+      const double c = both ? glm::dot(glm::dvec3(normals[f0]), glm::dvec3(normals[f1])) : 1.0;
       if (c < crease_cos) kind = EdgeKind::crease;
     }
     if (kind == EdgeKind::smooth && !options.all_edges) continue;

@@ -28,10 +28,11 @@ struct EdgeSelectionOptions {
   double crease_angle = 30.0;  // degrees between the faces' normals
 };
 
-// A mesh edge chosen for drawing, with the faces it lies on (-1 where there is
-// none): those faces never hide it.
-struct SelectedEdge {
-  glm::dvec3 a, b;  // world coordinates
+// A line to draw in world coordinates: a mesh edge chosen for drawing, or a
+// piece of a 3D polyline, with the faces it lies on (-1 where there is none):
+// those faces never hide it.
+struct WorldSegment {
+  glm::dvec3 a, b;
   EdgeKind kind = EdgeKind::smooth;
   int face0 = -1, face1 = -1;
 };
@@ -47,7 +48,7 @@ std::vector<Facing> face_facing(const meshing::Polyhedron& mesh, const View& vie
 // than the crease angle; with `all_edges`, every other edge too. An edge whose
 // faces are all back-facing is never selected. Edges are those of the
 // polygons, not of a triangulation.
-std::vector<SelectedEdge> select_edges(const meshing::Polyhedron& mesh,
+std::vector<WorldSegment> select_edges(const meshing::Polyhedron& mesh,
                                        std::span<const Facing> facing,
                                        const EdgeSelectionOptions& options = {});
 

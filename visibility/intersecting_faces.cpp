@@ -83,41 +83,50 @@ std::vector<char> intersecting_faces(const meshing::Polyhedron& mesh) {
   const std::size_t n = mesh.n_faces();
   std::vector<char> hit(n, 0);
   if (n < 2) return hit;
-  // 1. Fans and boxes.
-  meshing::BigVector<std::uint32_t> first(n + 1, 0), corner_start(n + 1, 0);
-  meshing::BigVector<Triangle> triangles;
-  meshing::BigVector<int> corners;  // the vertices of each face
-  triangles.reserve(mesh.n_halfedges() / 2);
-  corners.reserve(mesh.n_halfedges() / 2 + n);
-  meshing::BigVector<Box3> boxes(n);
+  // 2. The plane of the two longest axes of the mesh's box.
   Box3 all;
-  std::vector<glm::dvec3> polygon;
-  std::vector<std::array<int, 3>> pieces;
-  for (auto f : mesh.faces()) {
-    polygon.clear();
-    for (auto v : mesh.fv_range(f)) {  // from the face's first vertex, as projected scenes do
-      corners.push_back(v.idx());
-      polygon.push_back(meshing::to_glm(mesh.point(v)));
-      boxes[f.idx()].add(polygon.back());
-    }
-    meshing::triangulate_polygon(polygon, pieces);
-    for (const auto& c : pieces) triangles.push_back({polygon[c[0]], polygon[c[1]], polygon[c[2]]});
-    first[f.idx() + 1] = static_cast<std::uint32_t>(triangles.size());
-    corner_start[f.idx() + 1] = static_cast<std::uint32_t>(corners.size());
-    all.add(boxes[f.idx()].lo);
-    all.add(boxes[f.idx()].hi);
-  }
-  // 2. The grid over the two longest axes.
+  for (auto v : mesh.vertices()) all.add(meshing::to_glm(mesh.point(v)));
   const glm::dvec3 extent = all.hi - all.lo;
   int drop = 0;  // the shortest axis
   for (int axis = 1; axis < 3; ++axis)
     if (extent[axis] < extent[drop]) drop = axis;
   const int u = drop == 0 ? 1 : 0, v = drop == 2 ? 1 : 2;
+  // 1. Triangles (as corner indices) and boxes: in the plane, and along the
+  // dropped axis.
+  struct Piece {
+    std::uint32_t a, b, c;  // positions in `corners`
+  };
+  meshing::BigVector<std::uint32_t> first(n + 1, 0), corner_start(n + 1, 0);
+  meshing::BigVector<Piece> pieces;
+  meshing::BigVector<int> corners;  // the vertices of each face
+  pieces.reserve(mesh.n_halfedges() / 2);
+  corners.reserve(mesh.n_halfedges() / 2 + n);
   meshing::BigVector<Box2> flat(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    flat[i].add({boxes[i].lo[u], boxes[i].lo[v]});
-    flat[i].add({boxes[i].hi[u], boxes[i].hi[v]});
+  meshing::BigVector<glm::dvec2> along(n, glm::dvec2(1e300, -1e300));  // range on the dropped axis
+  std::vector<glm::dvec3> polygon;
+  std::vector<std::array<int, 3>> fan;
+  for (auto f : mesh.faces()) {
+    const std::size_t i = static_cast<std::size_t>(f.idx());
+    const auto base = static_cast<std::uint32_t>(corners.size());
+    polygon.clear();
+    for (auto w : mesh.fv_range(f)) {  // from the face's first vertex, as projected scenes do
+      corners.push_back(w.idx());
+      const glm::dvec3 p = meshing::to_glm(mesh.point(w));
+      polygon.push_back(p);
+      flat[i].add({p[u], p[v]});
+      along[i] = {std::min(along[i].x, p[drop]), std::max(along[i].y, p[drop])};
+    }
+    meshing::triangulate_polygon(polygon, fan);
+    for (const auto& c : fan) pieces.push_back({base + c[0], base + c[1], base + c[2]});
+    first[i + 1] = static_cast<std::uint32_t>(pieces.size());
+    corner_start[i + 1] = static_cast<std::uint32_t>(corners.size());
   }
+  auto triangle = [&](const Piece& p) {
+    auto at = [&](std::uint32_t k) {
+      return meshing::to_glm(mesh.point(meshing::Polyhedron::VertexHandle(corners[k])));
+    };
+    return Triangle{at(p.a), at(p.b), at(p.c)};
+  };
   const ImageGrid grid(flat, 2 * n);
   // 3. Candidates and exact decisions, in parallel over the faces; a pair is
   // visited from its smaller index.
@@ -129,7 +138,9 @@ std::vector<char> intersecting_faces(const meshing::Polyhedron& mesh) {
         for (std::uint32_t i = range.begin(); i != range.end(); ++i) {
           near.clear();
           grid.for_each_in_box(flat[i], [&](std::uint32_t j) {
-            if (j > i && boxes[i].overlaps(boxes[j])) near.push_back(j);
+            if (j > i && flat[i].overlaps(flat[j]) && along[i].x <= along[j].y &&
+                along[j].x <= along[i].y)
+              near.push_back(j);
           });
           std::sort(near.begin(), near.end());
           near.erase(std::unique(near.begin(), near.end()), near.end());
@@ -147,10 +158,9 @@ std::vector<char> intersecting_faces(const meshing::Polyhedron& mesh) {
             if (joined) continue;
             for (std::uint32_t a = first[i]; a < first[i + 1]; ++a)
               for (std::uint32_t b = first[j]; b < first[j + 1]; ++b) {
-                if (apart_in_plane(triangles[a], triangles[b], u, v) ||
-                    one_side(triangles[a], triangles[b]) || one_side(triangles[b], triangles[a]))
-                  continue;
-                if (triangles_intersect(triangles[a], triangles[b])) {
+                const Triangle ta = triangle(pieces[a]), tb = triangle(pieces[b]);
+                if (apart_in_plane(ta, tb, u, v) || one_side(ta, tb) || one_side(tb, ta)) continue;
+                if (triangles_intersect(ta, tb)) {
                   found[i].store(1, std::memory_order_relaxed);
                   found[j].store(1, std::memory_order_relaxed);
                 }

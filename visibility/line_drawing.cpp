@@ -9,13 +9,6 @@
 
 namespace sightline::visibility {
 
-std::vector<WorldSegment> edge_segments(std::span<const SelectedEdge> edges) {
-  std::vector<WorldSegment> out;
-  out.reserve(edges.size());
-  for (const auto& e : edges) out.push_back({e.a, e.b, e.kind, e.face0, e.face1});
-  return out;
-}
-
 void append_polyline_segments(std::span<const glm::dvec3> polyline, EdgeKind kind,
                               std::vector<WorldSegment>& out) {
   for (std::size_t i = 1; i < polyline.size(); ++i)

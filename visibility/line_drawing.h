@@ -61,13 +61,6 @@ struct VisibilityRun {
 // runs, which cover [0, 1] in order. One per thread, holding its scratch.
 using SegmentVisibility = std::function<void(const ProjectedSegment&, std::vector<VisibilityRun>&)>;
 
-// A line to draw in world coordinates, with the faces it lies on.
-struct WorldSegment {
-  glm::dvec3 a, b;
-  EdgeKind kind = EdgeKind::smooth;
-  int face0 = -1, face1 = -1;
-};
-
 // The shared pipeline of the visible-line algorithms: each segment is clipped
 // at the near plane, projected, handed to a SegmentVisibility (in parallel,
 // one from `make_visibility()` per thread) and its runs turned into image
@@ -76,9 +69,8 @@ LineDrawing trace_segments(const View& view, std::span<const WorldSegment> segme
                            bool keep_hidden,
                            const std::function<SegmentVisibility()>& make_visibility);
 
-// The world segments of selected mesh edges, and of 3D polylines (such as
-// curves and iso-parameter lines) drawn with the kind `kind`.
-std::vector<WorldSegment> edge_segments(std::span<const SelectedEdge> edges);
+// The world segments of a 3D polyline (such as a curve, an iso-parameter line
+// or a contour line) drawn with the kind `kind`.
 void append_polyline_segments(std::span<const glm::dvec3> polyline, EdgeKind kind,
                               std::vector<WorldSegment>& out);
 

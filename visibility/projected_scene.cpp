@@ -59,6 +59,8 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
                              const SceneOptions& options) {
   ProjectedScene scene;
   scene.view = view;
+  // First, while nothing else is held: the faces that interpenetrate.
+  const std::vector<char> pierceable = intersecting_faces(mesh);
   scene.facing = face_facing(mesh, view);
   meshing::BigVector<glm::dvec3> view_points(mesh.n_vertices());
   for (auto v : mesh.vertices())
@@ -72,8 +74,12 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   // triangle's third point).
   meshing::BigVector<int> side(mesh.n_halfedges(), 0);
   meshing::BigVector<std::array<int, 3>> tags;
-  std::size_t most_triangles = 0;  // a clipped triangle becomes at most two
-  for (auto f : mesh.faces()) most_triangles += 2 * (mesh.valence(f) - 2);
+  std::size_t most_triangles = 0;  // a triangle cut by the near plane becomes at most two
+  for (auto f : mesh.faces()) {
+    bool near_cut = false;
+    for (auto w : mesh.fv_range(f)) near_cut = near_cut || -view_points[w.idx()].z < view.near;
+    most_triangles += (near_cut ? 2 : 1) * (mesh.valence(f) - 2);
+  }
   scene.triangles.reserve(most_triangles);
   tags.reserve(most_triangles);
   std::vector<glm::dvec3> world, polygon, image;
@@ -184,7 +190,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     if (cut) ++scene.clipped_faces;
   }
   // Pass 2: the coverage edges, now that both sides of every polygon edge are known.
-  meshing::BigVector<std::int64_t> halfedge_code(mesh.n_halfedges(), -1);
+  meshing::BigVector<std::int32_t> halfedge_code(mesh.n_halfedges(), -1);
   for (std::size_t k = 0; k < scene.triangles.size(); ++k) {
     ProjectedTriangle& t = scene.triangles[k];
     std::uint8_t bits = 0;
@@ -197,7 +203,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
         const auto h = mesh.halfedge_handle(tag);
         const auto o = mesh.opposite_halfedge_handle(h);
         bounds = mesh.is_boundary(o) || side[o.idx()] != side[tag];
-        halfedge_code[tag] = 4 * static_cast<std::int64_t>(k) + e;
+        halfedge_code[tag] = static_cast<std::int32_t>(4 * k + e);
       }
       if (bounds) bits |= std::uint8_t(1u << e);
     }
@@ -208,6 +214,9 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     t.plane = {-n.x / n.z, -n.y / n.z, 0.0};
     t.plane.z = t.p[0].z - t.plane.x * t.p[0].x - t.plane.y * t.p[0].y;
   }
+  // Release what pass 1 needed before the grids are built.
+  meshing::BigVector<int>().swap(side);
+  meshing::BigVector<std::array<int, 3>>().swap(tags);
   meshing::BigVector<Box2> boxes(scene.triangles.size());
   meshing::BigVector<float> nearest(scene.triangles.size());
   for (std::size_t k = 0; k < boxes.size(); ++k) {
@@ -249,9 +258,9 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
       scene.across.push_back(h.opp().is_boundary() ? -1 : halfedge_code[h.opp().idx()]);
     scene.face_start[f.idx() + 1] = static_cast<std::uint32_t>(scene.across.size());
   }
+  meshing::BigVector<std::int32_t>().swap(halfedge_code);
 
   // The triangles that pass through others, and their grid.
-  const std::vector<char> pierceable = intersecting_faces(mesh);
   for (std::size_t k = 0; k < scene.triangles.size(); ++k)
     if (pierceable[scene.triangles[k].face])
       scene.intersecting.push_back(static_cast<std::uint32_t>(k));

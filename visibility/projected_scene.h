@@ -63,7 +63,7 @@ struct ProjectedScene {
   // 4 * triangle + edge (-1 for none). A line that lies on a face leaves the
   // face out, so the edges toward it bound the coverage for that line.
   meshing::BigVector<std::uint32_t> face_start;
-  meshing::BigVector<std::int64_t> across;
+  meshing::BigVector<std::int32_t> across;
   int culled_faces = 0;
   int clipped_faces = 0;  // faces cut by the near plane
 

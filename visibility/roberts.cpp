@@ -258,8 +258,7 @@ LineDrawing draw_roberts(const Polyhedron& mesh, const View& view, const HlrOpti
   const std::vector<ConvexSolid> solids = convex_solids(mesh, view);
   const auto facing = face_facing(mesh, view);
   // Phase 1: edge selection leaves out every edge whose faces all turn away.
-  const auto edges = select_edges(mesh, facing, options.edges);
-  const auto segments = edge_segments(edges);
+  const auto segments = select_edges(mesh, facing, options.edges);
 
   std::vector<Box2> boxes;
   std::vector<std::uint32_t> unbounded;
