@@ -14,4 +14,4 @@ add_library(sightline::meshing ALIAS sightline_meshing)
 target_include_directories(sightline_meshing PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_meshing
   PUBLIC sightline::curves OpenMeshCore
-  PRIVATE sightline_warnings)
+  PRIVATE TBB::tbb sightline_warnings)

@@ -16,6 +16,8 @@
 #include <queue>
 #include <unordered_map>
 
+#include <tbb/parallel_sort.h>
+
 namespace sightline::meshing {
 
 namespace {
@@ -171,7 +173,7 @@ Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* re
                       static_cast<int>(f), a < b});
     }
   }
-  std::sort(uses.begin(), uses.end());
+  tbb::parallel_sort(uses.begin(), uses.end());
   // Calls visit(first, second) for each edge used by exactly two faces.
   auto for_each_manifold_edge = [&uses](const auto& visit) {
     for (std::size_t i = 0; i < uses.size();) {

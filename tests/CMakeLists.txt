@@ -42,6 +42,7 @@ sightline_test_suite(visibility
     visibility/curve_plot_test.cpp
     visibility/camera_test.cpp
     visibility/hlr_test.cpp
+    visibility/line_output_test.cpp
   LIBRARIES sightline::visibility)
 
 # The program itself, run as a user runs it, on tests/data.

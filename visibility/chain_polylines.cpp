@@ -1,6 +1,7 @@
 // Chaining line pieces into plotter-ready polylines.
 //  1. Merge: pieces on one line (same direction and offset, within a tolerance)
-//     whose parameter intervals overlap or touch become one piece.
+//     whose parameter intervals overlap become one piece, and so do pieces of
+//     one kind that touch.
 //  2. Drop pieces shorter than the minimum length.
 //  3. Chain: from every end point where the number of pieces is not two, then
 //     around the remaining cycles, walk from piece to piece through shared end
@@ -53,13 +54,18 @@ std::vector<LinePiece> merge_overlaps(std::span<const LinePiece> pieces, double 
     const Line& ref = group.front();
     const glm::dvec2 d(std::cos(ref.angle), std::sin(ref.angle));
     const glm::dvec2 n(-d.y, d.x);
+    // Pieces that overlap become one (of the most telling kind); pieces that
+    // only touch join when they are of one kind.
     for (std::size_t i = 0; i < group.size();) {
       double t0 = group[i].t0, t1 = group[i].t1;
       EdgeKind kind = group[i].kind;
       std::size_t j = i + 1;
-      for (; j < group.size() && group[j].t0 <= t1 + tolerance; ++j) {
+      for (; j < group.size(); ++j) {
+        const bool overlaps = group[j].t0 < t1 - tolerance;
+        const bool touches = group[j].t0 <= t1 + tolerance;
+        if (!overlaps && !(touches && group[j].kind == kind)) break;
         t1 = std::max(t1, group[j].t1);
-        kind = std::min(kind, group[j].kind);  // the most telling kind wins
+        kind = std::min(kind, group[j].kind);
       }
       out.push_back({ref.offset * n + t0 * d, ref.offset * n + t1 * d, kind, 0.0, 0.0});
       i = j;
@@ -101,6 +107,15 @@ double travel(std::span<const Polyline> polylines) {
 
 std::vector<Polyline> chain_polylines(std::span<const LinePiece> pieces_in,
                                       const ChainOptions& options, ChainReport* report) {
+  // The pen's travel over the pieces as they came, each drawn a to b.
+  double before = 0.0;
+  {
+    glm::dvec2 pen(0.0);
+    for (const LinePiece& p : pieces_in) {
+      before += glm::length(p.a - pen);
+      pen = p.b;
+    }
+  }
   // 1. Merge overlaps; 2. drop short pieces.
   std::vector<LinePiece> merged = merge_overlaps(pieces_in, options.join_distance);
   const std::size_t after_merge = merged.size();
@@ -150,7 +165,6 @@ std::vector<Polyline> chain_polylines(std::span<const LinePiece> pieces_in,
   }
   for (int i = 0; i < static_cast<int>(merged.size()); ++i)
     if (!used[i]) walk(i, true);
-  const double before = travel(polylines);
 
   // 4. Order greedily by nearest end point, through a grid of end points.
   if (options.order_for_pen && polylines.size() > 1) {

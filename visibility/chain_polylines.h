@@ -21,8 +21,9 @@ struct ChainOptions {
   bool order_for_pen = true;    // reorder (and reverse) polylines to shorten pen-up travel
 };
 
-// What chaining did: the pen-up travel (pixels) between consecutive
-// polylines in the order they came and in the order chosen.
+// What chaining did: the pen-up travel (pixels) from the origin through the
+// pieces in the order they came (each drawn from a to b), and through the
+// polylines in the order chosen.
 struct ChainReport {
   std::size_t pieces_in = 0, pieces_merged = 0, pieces_dropped = 0, polylines = 0;
   double travel_before = 0.0, travel_after = 0.0;

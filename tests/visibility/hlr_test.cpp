@@ -288,3 +288,35 @@ TEST(HiddenLines, AConcaveFaceHidesOnlyWhatItCovers) {
 
 }  // namespace
 }  // namespace sightline::visibility
+
+#include "meshing/mesh_file.h"
+
+namespace sightline::visibility {
+namespace {
+
+// Given three quads that share one edge (a "book" of three pages), read from
+// a file so that the welded mesh keeps the third page on vertices of its own,
+// Then the shared edge is one non-manifold edge, drawn once.
+TEST(EdgeSelection, AnEdgeOfThreeFacesIsOneNonManifoldEdge) {
+  const std::string obj =
+      "v 0 0 0\nv 0 0 1\nv 1 0 0\nv 1 0 1\nv 0 1 0\nv 0 1 1\nv -1 -1 0\nv -1 -1 1\n"
+      "f 1 3 4 2\nf 1 2 6 5\nf 1 7 8 2\n";
+  const Polyhedron mesh = meshing::mesh_from_bytes(obj, meshing::MeshFormat::obj, "book.obj");
+  Camera c;
+  c.eye = {3, -4, 5};
+  c.target = {0, 0, 0.5};
+  const View view = make_view(c);
+  const auto edges = select_edges(mesh, face_facing(mesh, view), {});
+  int shared = 0;
+  for (const auto& e : edges) {
+    const bool spine = std::abs(e.a.x) + std::abs(e.a.y) + std::abs(e.b.x) + std::abs(e.b.y) == 0.0;
+    if (spine) {
+      ++shared;
+      EXPECT_EQ(e.kind, EdgeKind::non_manifold);
+    }
+  }
+  EXPECT_EQ(shared, 1);
+}
+
+}  // namespace
+}  // namespace sightline::visibility
