@@ -320,3 +320,32 @@ TEST(EdgeSelection, AnEdgeOfThreeFacesIsOneNonManifoldEdge) {
 
 }  // namespace
 }  // namespace sightline::visibility
+
+namespace sightline::visibility {
+namespace {
+
+// Given a floor that reaches behind the eye, seen level from just above it,
+// Then every drawn point lies below the horizon (the middle row): the parts
+// behind the eye are clipped at the near plane, not wrapped over the top.
+TEST(HiddenLines, LinesBehindTheEyeAreClippedNotWrapped) {
+  Polyhedron mesh;
+  test::add_floor(mesh, 5.0);
+  Camera c;
+  c.eye = {0.3, 0, 1};
+  c.target = {0.3, 1, 1};
+  c.fov = 90.0;
+  c.width = c.height = 400;
+  for (bool all : {false, true}) {
+    HlrOptions options;
+    options.edges.all_edges = all;
+    const LineDrawing d = draw_appel(mesh, make_view(c), options);
+    ASSERT_FALSE(d.visible.empty());
+    for (const auto& p : d.visible) {
+      EXPECT_GE(p.a.y, 200.0 - 1e-9);
+      EXPECT_GE(p.b.y, 200.0 - 1e-9);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sightline::visibility
