@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include "meshing/triangulate_polygon.h"
@@ -127,23 +128,34 @@ std::vector<char> intersecting_faces(const meshing::Polyhedron& mesh) {
     };
     return Triangle{at(p.a), at(p.b), at(p.c)};
   };
-  const ImageGrid grid(flat, 2 * n);
+  // Cells about the size of a median face, so that a face meets a few cells
+  // and a cell a few faces, whatever the faces' sizes.
+  std::vector<double> areas(n);
+  for (std::size_t i = 0; i < n; ++i)
+    areas[i] = std::max((flat[i].hi.x - flat[i].lo.x) * (flat[i].hi.y - flat[i].lo.y), 0.0);
+  std::nth_element(areas.begin(), areas.begin() + n / 2, areas.end());
+  const double plane_area = std::max(extent[u], 1e-300) * std::max(extent[v], 1e-300);
+  const double median = std::max(areas[n / 2], plane_area / (4.0 * double(n)));
+  const ImageGrid grid(
+      flat, static_cast<std::size_t>(std::clamp(plane_area / median, 1.0, 2.0 * double(n))));
   // 3. Candidates and exact decisions, in parallel over the faces; a pair is
   // visited from its smaller index.
   meshing::BigVector<std::atomic<char>> found(n);
+  tbb::enumerable_thread_specific<std::vector<std::uint32_t>> stamps(
+      [n] { return std::vector<std::uint32_t>(n, std::uint32_t(-1)); });
   tbb::parallel_for(
       tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(n), 4096),
       [&](const tbb::blocked_range<std::uint32_t>& range) {
+        std::vector<std::uint32_t>& stamp = stamps.local();
         std::vector<std::uint32_t> near;
         for (std::uint32_t i = range.begin(); i != range.end(); ++i) {
           near.clear();
           grid.for_each_in_box(flat[i], [&](std::uint32_t j) {
-            if (j > i && flat[i].overlaps(flat[j]) && along[i].x <= along[j].y &&
-                along[j].x <= along[i].y)
+            if (j <= i || stamp[j] == i) return;
+            stamp[j] = i;
+            if (flat[i].overlaps(flat[j]) && along[i].x <= along[j].y && along[j].x <= along[i].y)
               near.push_back(j);
           });
-          std::sort(near.begin(), near.end());
-          near.erase(std::unique(near.begin(), near.end()), near.end());
           for (std::uint32_t j : near) {
             if (found[i].load(std::memory_order_relaxed) &&
                 found[j].load(std::memory_order_relaxed))
