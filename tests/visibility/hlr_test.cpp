@@ -349,3 +349,58 @@ TEST(HiddenLines, LinesBehindTheEyeAreClippedNotWrapped) {
 
 }  // namespace
 }  // namespace sightline::visibility
+
+namespace sightline::visibility {
+namespace {
+
+// Roberts' linear program against the sampling reference, edge by edge: a
+// sample is hidden when some solid's hidden interval holds it.
+TEST(Roberts, AgreesWithTheSamplingReferenceOnRandomBoxes) {
+  for (int seed = 1; seed <= 8; ++seed) {
+    SCOPED_TRACE(seed);
+    std::mt19937 rng(200 + seed);
+    Polyhedron mesh = test::random_boxes(rng, 6);
+    test::add_floor(mesh, 4.0, -2.5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Camera c;
+    c.eye = glm::dvec3(7.0 * u(rng), 7.0 * u(rng), 3.0 + 3.0 * std::abs(u(rng)));
+    c.fov = 50.0;
+    if (seed % 3 == 0) {
+      c.projection = Projection::orthographic;
+      c.ortho_height = 7.0;
+    }
+    const View view = make_view(c);
+    const auto solids = convex_solids(mesh, view);
+    const auto edges = select_edges(mesh, face_facing(mesh, view), {true, 30.0});
+    int samples = 0, disagreements = 0;
+    for (const auto& e : edges) {
+      const glm::dvec3 a = view.to_image(view.to_view(e.a)), b = view.to_image(view.to_view(e.b));
+      const glm::dvec2 a2(a), b2(b);
+      if (glm::length(b2 - a2) < 1e-6) continue;
+      std::vector<std::pair<double, double>> hidden;
+      for (const auto& s : solids)
+        if (auto h = hidden_by(s, a, b)) hidden.push_back(*h);
+      for (int k = 0; k < 25; ++k) {
+        const glm::dvec3 p = e.a + ((k + 0.5) / 25) * (e.b - e.a);
+        const bool inner = test::reference_hidden(mesh, view, p, e.face0, e.face1, 1e-7);
+        const bool outer = test::reference_hidden(mesh, view, p, e.face0, e.face1, -1e-7);
+        if (inner != outer) continue;
+        const glm::dvec2 q(view.to_image(view.to_view(p)));
+        const double t = glm::dot(q - a2, b2 - a2) / glm::dot(b2 - a2, b2 - a2);
+        bool near_end = false, roberts = false;
+        for (const auto& [lo, hi] : hidden) {
+          near_end = near_end || std::abs(t - lo) < 1e-6 || std::abs(t - hi) < 1e-6;
+          roberts = roberts || (t > lo && t < hi);
+        }
+        if (near_end) continue;
+        ++samples;
+        disagreements += roberts != inner;
+      }
+    }
+    EXPECT_GT(samples, 500);
+    EXPECT_EQ(disagreements, 0);
+  }
+}
+
+}  // namespace
+}  // namespace sightline::visibility
