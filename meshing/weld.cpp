@@ -14,6 +14,7 @@
 #include <limits>
 #include <numeric>
 #include <queue>
+#include <span>
 #include <unordered_map>
 
 #include <tbb/parallel_sort.h>
@@ -74,7 +75,44 @@ std::vector<int> merge_points(const FaceSoup& soup, double tolerance, std::vecto
   return vertex_of;
 }
 
-glm::dvec3 newell_normal(const std::vector<int>& face, const std::vector<glm::dvec3>& points) {
+// Faces as one array of corners with offsets: no allocation per face.
+class FaceList {
+ public:
+  void reserve(std::size_t faces, std::size_t corners) {
+    start_.reserve(faces + 1);
+    index_.reserve(corners);
+  }
+  void add(std::span<const int> face) {
+    index_.insert(index_.end(), face.begin(), face.end());
+    start_.push_back(index_.size());
+  }
+  std::size_t size() const { return start_.size() - 1; }
+  std::size_t corners() const { return index_.size(); }
+  std::span<int> operator[](std::size_t f) {
+    return {index_.data() + start_[f], start_[f + 1] - start_[f]};
+  }
+  std::span<const int> operator[](std::size_t f) const {
+    return {index_.data() + start_[f], start_[f + 1] - start_[f]};
+  }
+  struct Iterator {
+    const FaceList* list;
+    std::size_t f;
+    std::span<const int> operator*() const { return (*list)[f]; }
+    Iterator& operator++() {
+      ++f;
+      return *this;
+    }
+    bool operator!=(const Iterator& o) const { return f != o.f; }
+  };
+  Iterator begin() const { return {this, 0}; }
+  Iterator end() const { return {this, size()}; }
+
+ private:
+  std::vector<int> index_;
+  std::vector<std::size_t> start_{0};
+};
+
+glm::dvec3 newell_normal(std::span<const int> face, const std::vector<glm::dvec3>& points) {
   glm::dvec3 n(0.0);
   for (std::size_t i = 0; i < face.size(); ++i) {
     const glm::dvec3& a = points[face[i]];
@@ -113,40 +151,44 @@ Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* re
   // Step 2.
   double area_epsilon = 1e-14 * diagonal * diagonal;
   if (!std::isfinite(area_epsilon)) area_epsilon = std::numeric_limits<double>::max();
-  std::vector<std::vector<int>> faces;
+  FaceList faces;
   std::vector<int> groups;
   std::vector<int> source_face;
-  faces.reserve(soup.faces.size());
+  {
+    std::size_t corners = 0;
+    for (const auto& face : soup.faces) corners += face.size();
+    faces.reserve(soup.faces.size(), corners);
+  }
   groups.reserve(soup.faces.size());
   source_face.reserve(soup.faces.size());
-  std::vector<int> sorted;
+  std::vector<int> sorted, cleaned;
   for (std::size_t f = 0; f < soup.faces.size(); ++f) {
-    std::vector<int> face;
-    face.reserve(soup.faces[f].size());
+    cleaned.clear();
     for (int i : soup.faces[f]) {
       const int v = vertex_of[i];
-      if (face.empty() || face.back() != v) face.push_back(v);
+      if (cleaned.empty() || cleaned.back() != v) cleaned.push_back(v);
     }
-    while (face.size() > 1 && face.front() == face.back()) face.pop_back();
+    while (cleaned.size() > 1 && cleaned.front() == cleaned.back()) cleaned.pop_back();
     // A vertex visited twice (a pinched polygon) also makes the face unusable.
     bool repeated = false;
-    if (face.size() <= 8) {
-      for (std::size_t i = 0; i < face.size() && !repeated; ++i)
-        for (std::size_t j = i + 1; j < face.size(); ++j)
-          if (face[i] == face[j]) {
+    if (cleaned.size() <= 8) {
+      for (std::size_t i = 0; i < cleaned.size() && !repeated; ++i)
+        for (std::size_t j = i + 1; j < cleaned.size(); ++j)
+          if (cleaned[i] == cleaned[j]) {
             repeated = true;
             break;
           }
     } else {
-      sorted.assign(face.begin(), face.end());
+      sorted.assign(cleaned.begin(), cleaned.end());
       std::sort(sorted.begin(), sorted.end());
       repeated = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
     }
-    if (face.size() < 3 || repeated || glm::length(newell_normal(face, points)) <= area_epsilon) {
+    if (cleaned.size() < 3 || repeated ||
+        glm::length(newell_normal(cleaned, points)) <= area_epsilon) {
       ++r.degenerate_faces;
       continue;
     }
-    faces.push_back(std::move(face));
+    faces.add(cleaned);
     groups.push_back(soup.groups.empty() ? 0 : soup.groups[f]);
     source_face.push_back(static_cast<int>(f));
   }
@@ -159,13 +201,9 @@ Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* re
     bool operator<(const EdgeUse& o) const { return key < o.key; }
   };
   std::vector<EdgeUse> uses;
-  {
-    std::size_t corners = 0;
-    for (const auto& face : faces) corners += face.size();
-    uses.reserve(corners);
-  }
+  uses.reserve(faces.corners());
   for (std::size_t f = 0; f < faces.size(); ++f) {
-    const auto& face = faces[f];
+    const auto face = faces[f];
     for (std::size_t i = 0; i < face.size(); ++i) {
       const auto a = static_cast<std::uint32_t>(face[i]);
       const auto b = static_cast<std::uint32_t>(face[(i + 1) % face.size()]);
@@ -231,7 +269,7 @@ Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* re
     std::vector<double> volume(components, 0.0);
     for (std::size_t f = 0; f < faces.size(); ++f) {
       const int c = component[groups[f]];
-      const auto& face = faces[f];
+      const auto face = faces[f];
       const glm::dvec3 o = centroid[c];
       double v = 0.0;
       for (std::size_t i = 1; i + 1 < face.size(); ++i) {
@@ -279,7 +317,7 @@ Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* re
       return x;
     };
     auto corner = [&](int f, int v) {
-      const auto& face = faces[f];
+      const auto face = faces[f];
       return first_corner[f] +
              static_cast<int>(std::find(face.begin(), face.end(), v) - face.begin());
     };
@@ -308,11 +346,7 @@ Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* re
   Polyhedron mesh;
   mesh.request_vertex_normals();
   mesh.request_face_normals();
-  {
-    std::size_t corners = 0;
-    for (const auto& face : faces) corners += face.size();
-    mesh.reserve(points.size(), corners / 2 + corners / 8, faces.size());
-  }
+  mesh.reserve(points.size(), faces.corners() / 2 + faces.corners() / 8, faces.size());
   std::vector<char> used(points.size(), 0);
   for (const auto& face : faces) {
     for (int v : face) used[v] = 1;
