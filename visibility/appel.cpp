@@ -25,6 +25,7 @@
 #include "visibility/appel.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "visibility/predicates.h"
@@ -59,11 +60,90 @@ bool covers_left_of(const ProjectedTriangle& t, const glm::dvec2& q, const glm::
   return true;
 }
 
+bool has_corner(const ProjectedTriangle& t, int vertex) {
+  return t.vertex[0] == vertex || t.vertex[1] == vertex || t.vertex[2] == vertex;
+}
+
 }  // namespace
+
+bool AppelScratch::faces_around_hiding(const ProjectedScene& scene, int v, const glm::dvec3& at,
+                                       const glm::dvec3& toward, const ProjectedSegment& s,
+                                       int& count) {
+  // The segment leaves the vertex `at` toward `toward`; count the triangles of
+  // the faces around the vertex (other than the segment's own) that hide it
+  // there: for a triangle with the vertex as a corner, the direction lies
+  // strictly inside its corner and the segment goes behind its plane; for
+  // another triangle of such a face, as at the vertex itself. A direction
+  // along a triangle's edge, or a vertex on a triangle's outline or plane,
+  // leaves the count undecided (false).
+  if (v < 0) return false;
+  count = 0;
+  const glm::dvec2 w(toward), x(at);
+  const double tol_w = ProjectedScene::depth_tolerance(toward.z);
+  const double tol_x = ProjectedScene::depth_tolerance(at.z);
+  for (std::uint32_t k = scene.vertex_start[v]; k < scene.vertex_start[v + 1]; ++k) {
+    const int f = scene.faces_around[k];
+    if (f == s.face0 || f == s.face1) continue;
+    for (std::uint32_t i = scene.face_triangles[f]; i < scene.face_triangles[f + 1]; ++i) {
+      const ProjectedTriangle& t = scene.triangles[i];
+      int c = 0;
+      while (c < 3 && t.vertex[c] != v) ++c;
+      if (c < 3) {
+        const glm::dvec2 pv = xy(t.p[c]), pp = xy(t.p[(c + 1) % 3]), pq = xy(t.p[(c + 2) % 3]);
+        const int o1 = orient2d(pv, pp, w), o2 = orient2d(pv, w, pq);
+        if (o1 == 0 || o2 == 0) return false;
+        if (o1 > 0 && o2 > 0 && toward.z - t.depth_at(w) > tol_w) ++count;
+        continue;
+      }
+      int inside = 0, on = 0;
+      for (int e = 0; e < 3; ++e) {
+        const int o = orient2d(xy(t.p[e]), xy(t.p[(e + 1) % 3]), x);
+        inside += o > 0;
+        on += o == 0;
+      }
+      if (inside + on < 3) continue;  // outside
+      const double gap = at.z - t.depth_at(x);
+      if (on > 0 || std::abs(gap) <= tol_x) return false;
+      if (gap > tol_x) ++count;
+    }
+  }
+  return true;
+}
 
 void AppelScratch::quantitative_invisibility(const ProjectedScene& scene, const ProjectedSegment& s,
                                              std::vector<QiRun>& runs) {
+  // A segment that runs along the outline of a face's projection lies in its
+  // closed projection; the half-open rule sees it on one side of the line
+  // only, so such a segment is traced with the line moved to either side and
+  // is hidden wherever either sees it hidden.
+  trace_side(scene, s, 1, runs);
+  if (!collinear_) return;
+  const Carry carry = carry_;
+  trace_side(scene, s, -1, other_);
+  carry_ = carry;
+  carry_.valid = false;
+  std::vector<QiRun> merged;
+  std::size_t i = 0, j = 0;
+  double t = 0.0;
+  while (i < runs.size() && j < other_.size()) {
+    const double end = std::min(runs[i].t1, other_[j].t1);
+    const int qi = std::max(runs[i].qi, other_[j].qi);
+    if (!merged.empty() && merged.back().qi == qi)
+      merged.back().t1 = end;
+    else
+      merged.push_back({t, end, qi});
+    t = end;
+    if (runs[i].t1 <= end) ++i;
+    if (other_[j].t1 <= end) ++j;
+  }
+  if (!merged.empty()) merged.back().t1 = 1.0;
+  runs.swap(merged);
+}
+
+void AppelScratch::trace_side(const ProjectedScene& scene, const ProjectedSegment& s, int side,
+                              std::vector<QiRun>& runs) {
   runs.clear();
+  collinear_ = false;
   const auto& triangles = scene.triangles;
   if (triangle_stamp_.size() < triangles.size()) triangle_stamp_.assign(triangles.size(), 0);
   if (edge_stamp_.size() < scene.coverage_edges.size())
@@ -86,10 +166,33 @@ void AppelScratch::quantitative_invisibility(const ProjectedScene& scene, const 
 
   // 2a. Crossings of coverage edges (p -> q with the triangle's inside on the
   // left), counted where the segment lies behind the triangle's plane.
-  auto crossing = [&](const glm::dvec2& p, const glm::dvec2& q, double da, double db) {
-    const bool left_a = orient2d(p, q, a) > 0, left_b = orient2d(p, q, b) > 0;
-    if (left_a == left_b) return;
-    if ((orient2d(a, b, p) > 0) == (orient2d(a, b, q) > 0)) return;
+  // A coverage edge through an end of the segment, of a triangle that does
+  // not have that end's vertex as a corner, leaves the QI at that vertex
+  // undecided for the propagation between edges (it then falls back on a
+  // ray test).
+  bool undecided_a = false, undecided_b = false;
+  auto within = [](const glm::dvec2& p, const glm::dvec2& q, const glm::dvec2& x) {
+    return x.x >= std::min(p.x, q.x) && x.x <= std::max(p.x, q.x) && x.y >= std::min(p.y, q.y) &&
+           x.y <= std::max(p.y, q.y);
+  };
+  auto crossing = [&](const ProjectedTriangle& t, const glm::dvec2& p, const glm::dvec2& q,
+                      double da, double db) {
+    const int oa = orient2d(p, q, a), ob = orient2d(p, q, b);
+    if (oa == 0 && s.vertex_a >= 0 && within(p, q, a) && !has_corner(t, s.vertex_a))
+      undecided_a = true;
+    if (ob == 0 && s.vertex_b >= 0 && within(p, q, b) && !has_corner(t, s.vertex_b))
+      undecided_b = true;
+    if (oa == 0 && ob == 0) {  // along the segment's line
+      if (std::max(glm::dot(p - a, b - a), glm::dot(q - a, b - a)) > 0.0 &&
+          std::min(glm::dot(p - a, b - a), glm::dot(q - a, b - a)) < glm::dot(b - a, b - a))
+        collinear_ = true;
+      return;
+    }
+    const bool left_b = ob > 0;
+    if ((oa > 0) == left_b) return;
+    // A vertex on the segment's line counts as lying to the side the line is
+    // moved away from (right for side 1, left for side -1).
+    if ((side * orient2d(a, b, p) > 0) == (side * orient2d(a, b, q) > 0)) return;
     const double denominator = cross(b - a, q - p);
     const double tc =
         std::clamp(denominator != 0.0 ? cross(p - a, q - p) / denominator : 0.5, 0.0, 1.0);
@@ -102,11 +205,11 @@ void AppelScratch::quantitative_invisibility(const ProjectedScene& scene, const 
   scene.coverage_grid.for_each_near_segment_below(a, b, far, [&](std::uint32_t i) {
     if (edge_stamp_[i] == round_) return;
     edge_stamp_[i] = round_;
-    const CoverageEdge& e = scene.coverage_edges[i];
-    const ProjectedTriangle& t = triangles[e.triangle];
+    const CoverageEdge e = scene.coverage_edges[i];
+    const ProjectedTriangle& t = triangles[e.triangle()];
     double da, db;
     if (own(t.face) || !depth_gap(t, da, db)) return;
-    crossing(e.p, e.q, da, db);
+    crossing(t, xy(t.p[e.edge()]), xy(t.p[(e.edge() + 1) % 3]), da, db);
   });
   // The segment's own faces are left out, so the edges of the triangles
   // across their outlines bound the coverage for it as well.
@@ -119,7 +222,7 @@ void AppelScratch::quantitative_invisibility(const ProjectedScene& scene, const 
       const int e = static_cast<int>(code % 4);
       double da, db;
       if (own(t.face) || (t.coverage_edges & (1u << e)) || !depth_gap(t, da, db)) continue;
-      crossing(xy(t.p[e]), xy(t.p[(e + 1) % 3]), da, db);
+      crossing(t, xy(t.p[e]), xy(t.p[(e + 1) % 3]), da, db);
     }
   }
 
@@ -131,6 +234,11 @@ void AppelScratch::quantitative_invisibility(const ProjectedScene& scene, const 
     const ProjectedTriangle& t = triangles[k];
     double da, db;
     if (own(t.face) || !depth_gap(t, da, db)) return;
+    // An end on the face's plane inside it: the segment touches the face there.
+    if (s.vertex_a >= 0 && std::abs(da) <= tol_a && !has_corner(t, s.vertex_a) && covers(t, a))
+      undecided_a = true;
+    if (s.vertex_b >= 0 && std::abs(db) <= tol_b && !has_corner(t, s.vertex_b) && covers(t, b))
+      undecided_b = true;
     if ((da > tol_a) == (db > tol_b) || !(da > tol_a ? db < -tol_b : da < -tol_a)) return;
     const double tp = da / (da - db);
     if (covers(t, a + tp * (b - a))) events_.push_back({tp, da < db ? 1 : -1});
@@ -143,27 +251,46 @@ void AppelScratch::quantitative_invisibility(const ProjectedScene& scene, const 
   std::sort(events_.begin(), events_.end(),
             [](const Event& x, const Event& y) { return x.t < y.t; });
 
-  // 3. Ray test in the middle of the longest stretch without events.
-  double best_gap = -1.0, sample = 0.5;
-  std::size_t after = 0;  // events before the sample
-  for (std::size_t k = 0; k <= events_.size(); ++k) {
-    const double lo = k == 0 ? 0.0 : events_[k - 1].t;
-    const double hi = k == events_.size() ? 1.0 : events_[k].t;
-    if (hi - lo > best_gap) {
-      best_gap = hi - lo;
-      sample = 0.5 * (lo + hi);
-      after = k;
+  // 3. The QI at one point: carried across the vertex from the edge before,
+  // or by a ray test in the middle of the longest stretch without events.
+  // Events within kVertexWindow of a shared vertex belong to the faces around
+  // it, which the carried count accounts for.
+  int qi = 0;
+  std::size_t after = 0;  // events before the point
+  bool carried = false;
+  if (s.continues && carry_.valid && s.vertex_a == carry_.vertex && !undecided_a) {
+    int before = 0, now = 0;
+    if (faces_around_hiding(scene, carry_.vertex, carry_.segment.b, carry_.segment.a,
+                            carry_.segment, before) &&
+        faces_around_hiding(scene, s.vertex_a, s.a, s.b, s, now) && carry_.qi - before + now >= 0) {
+      qi = carry_.qi - before + now;
+      while (after < events_.size() && events_[after].t < kVertexWindow) ++after;
+      carried = true;
     }
   }
-  const glm::dvec3 point = s.a + sample * (s.b - s.a);
-  const glm::dvec2 q = xy(point), along = b - a, left(-along.y, along.x);
-  const double tol = ProjectedScene::depth_tolerance(point.z);
-  int qi = 0;
-  scene.grid.for_each_at_point_below(q, point.z, [&](std::uint32_t i) {
-    const ProjectedTriangle& t = triangles[i];
-    if (t.face == s.face0 || t.face == s.face1) return;
-    if (point.z - t.depth_at(q) > tol && covers_left_of(t, q, left, along)) ++qi;
-  });
+  if (!carried) {
+    double best_gap = -1.0, sample = 0.5;
+    for (std::size_t k = 0; k <= events_.size(); ++k) {
+      const double lo = k == 0 ? 0.0 : events_[k - 1].t;
+      const double hi = k == events_.size() ? 1.0 : events_[k].t;
+      if (hi - lo > best_gap) {
+        best_gap = hi - lo;
+        sample = lo + 0.381966011250105 *
+                          (hi - lo);  // off-centre: symmetric scenes put vertices at midpoints
+        after = k;
+      }
+    }
+    const glm::dvec3 point = s.a + sample * (s.b - s.a);
+    const glm::dvec2 q = xy(point), along = b - a;
+    const glm::dvec2 left = double(side) * glm::dvec2(-along.y, along.x);
+    const double tol = ProjectedScene::depth_tolerance(point.z);
+    scene.grid.for_each_at_point_below(q, point.z, [&](std::uint32_t i) {
+      const ProjectedTriangle& t = triangles[i];
+      if (t.face == s.face0 || t.face == s.face1) return;
+      if (point.z - t.depth_at(q) > tol && covers_left_of(t, q, left, along)) ++qi;
+    });
+    ++ray_tests_;
+  }
 
   // 4. Propagate: the QI of the stretch between event k-1 and event k.
   const std::size_t m = events_.size();
@@ -180,6 +307,15 @@ void AppelScratch::quantitative_invisibility(const ProjectedScene& scene, const 
       continue;
     }
     runs.push_back({lo, hi, values[k]});
+  }
+  // 5. What the next edge of a chain needs: the QI just before the far end.
+  carry_.valid = s.vertex_b >= 0 && !undecided_b;
+  if (carry_.valid) {
+    std::size_t k = 0;
+    while (k < m && events_[k].t < 1.0 - kVertexWindow) ++k;
+    carry_.qi = values[k];
+    carry_.vertex = s.vertex_b;
+    carry_.segment = s;
   }
 }
 

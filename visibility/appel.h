@@ -19,18 +19,38 @@ struct QiRun {
 };
 
 // Appel's method for one segment of the scene's normalized space: the QI at
-// one point of the segment by a ray test (counting the faces whose closed
-// projection holds the point and which lie strictly nearer), then propagated
-// along the segment, changing by one wherever it passes behind a coverage edge
-// of a face (a contour: silhouette, boundary or near-plane cut) and wherever
-// it pierces a face. The faces the segment lies on are skipped. `scratch`
-// belongs to the calling thread.
+// one point, then propagated along the segment, changing by one wherever it
+// passes behind a coverage edge of a face (a contour: silhouette, boundary or
+// near-plane cut) and wherever it pierces a face. The faces the segment lies
+// on are skipped. The QI comes from the segment handed over just before when
+// this one `continues` it (carried across their shared vertex with the
+// changes of the faces around it), and otherwise, or wherever that vertex is
+// degenerate, from a ray test (counting the faces whose projection holds the
+// point and which lie strictly nearer). One object per thread.
 class AppelScratch {
  public:
   void quantitative_invisibility(const ProjectedScene& scene, const ProjectedSegment& segment,
                                  std::vector<QiRun>& runs);
+  // Ray tests made so far (the other segments carried their QI across a vertex).
+  std::size_t ray_tests() const { return ray_tests_; }
 
  private:
+  // Parameter distance from a shared vertex within which events belong to it.
+  static constexpr double kVertexWindow = 1e-9;
+  void trace_side(const ProjectedScene& scene, const ProjectedSegment& s, int side,
+                  std::vector<QiRun>& runs);
+  bool collinear_ = false;
+  std::vector<QiRun> other_;
+  bool faces_around_hiding(const ProjectedScene& scene, int vertex, const glm::dvec3& at,
+                           const glm::dvec3& toward, const ProjectedSegment& s, int& count);
+  struct Carry {
+    bool valid = false;
+    int vertex = -1;
+    int qi = 0;
+    ProjectedSegment segment;
+  };
+  Carry carry_;
+  std::size_t ray_tests_ = 0;
   struct Event {
     double t;
     int delta;

@@ -33,12 +33,12 @@ void clip_polygon_near(std::span<const glm::dvec3> polygon, double near,
     const glm::dvec3& a = polygon[i];
     const glm::dvec3& b = polygon[(i + 1) % n];
     const bool a_in = -a.z >= near, b_in = -b.z >= near;
-    if (a_in) out.push_back({a, i});
+    if (a_in) out.push_back({a, i, i});
     if (a_in != b_in) {
       // The crossing of a shared edge is computed in one fixed direction
       // (from the kept end) so that neighbouring faces agree exactly.
       const glm::dvec3 p = a_in ? near_crossing(a, b, near) : near_crossing(b, a, near);
-      out.push_back({p, a_in ? -1 : i});
+      out.push_back({p, a_in ? -1 : i, -1});
     }
   }
 }

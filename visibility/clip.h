@@ -19,12 +19,14 @@ namespace sightline::visibility {
 std::optional<std::pair<double, double>> clip_segment_near(const glm::dvec3& a, const glm::dvec3& b,
                                                            double near);
 
-// One vertex of a clipped polygon: its view-space position, and the index of
-// the input edge that starts here and runs to the next vertex (edge i joins
-// input vertices i and i+1), or -1 where the edge lies on the near plane.
+// One vertex of a clipped polygon: its view-space position, the index of the
+// input edge that starts here and runs to the next vertex (edge i joins input
+// vertices i and i+1) or -1 where the edge lies on the near plane, and the
+// input vertex it is (-1 for a point made on the near plane).
 struct ClippedVertex {
   glm::dvec3 point;
   int edge = -1;
+  int corner = -1;
 };
 
 // The part of a planar polygon at distance >= near (Sutherland-Hodgman against

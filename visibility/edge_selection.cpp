@@ -54,6 +54,85 @@ EdgeKey key_of(const glm::dvec3& a, const glm::dvec3& b) {
   return less(a, b) ? EdgeKey{a, b} : EdgeKey{b, a};
 }
 
+// Orders the edges in chains through the vertices where exactly two of them
+// meet (walking from the other vertices first, then around closed loops),
+// turning edges to run along their chain.
+std::vector<WorldSegment> chain_edges(std::vector<WorldSegment> edges, std::size_t vertices) {
+  std::vector<std::uint32_t> start(vertices + 1, 0);
+  for (const auto& e : edges) {
+    ++start[e.vertex_a + 1];
+    ++start[e.vertex_b + 1];
+  }
+  for (std::size_t v = 0; v < vertices; ++v) start[v + 1] += start[v];
+  std::vector<std::uint32_t> incident(start.back());
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::uint32_t i = 0; i < edges.size(); ++i) {
+      incident[fill[edges[i].vertex_a]++] = i;
+      incident[fill[edges[i].vertex_b]++] = i;
+    }
+  }
+  auto degree = [&](int v) { return start[v + 1] - start[v]; };
+  // The chain order as positions into `edges`, with per position whether the
+  // edge runs backwards and whether it continues the one before; then the
+  // permutation is applied in place (no second copy of the edges).
+  const std::size_t n = edges.size();
+  std::vector<char> used(n, 0), reversed(n, 0), continues(n, 0);
+  std::vector<std::uint32_t> order;
+  order.reserve(n);
+  auto walk = [&](std::uint32_t first, int from) {
+    std::uint32_t i = first;
+    int v = from;
+    bool joined = false;
+    for (;;) {
+      used[i] = 1;
+      const bool back = edges[i].vertex_a != v;
+      reversed[order.size()] = back;
+      continues[order.size()] = joined;
+      order.push_back(i);
+      v = back ? edges[i].vertex_a : edges[i].vertex_b;
+      if (degree(v) != 2) return;
+      const std::uint32_t* next = &incident[start[v]];
+      const std::uint32_t j = next[0] == i ? next[1] : next[0];
+      if (used[j]) return;
+      i = j;
+      joined = true;
+    }
+  };
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (used[i]) continue;
+    if (degree(edges[i].vertex_a) != 2)
+      walk(i, edges[i].vertex_a);
+    else if (degree(edges[i].vertex_b) != 2)
+      walk(i, edges[i].vertex_b);
+  }
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (!used[i]) walk(i, edges[i].vertex_a);
+  // edges[k] = old edges[order[k]], cycle by cycle.
+  std::vector<char> placed(n, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (placed[k]) continue;
+    const WorldSegment first = edges[k];
+    std::size_t j = k;
+    while (order[j] != k) {
+      edges[j] = edges[order[j]];
+      placed[j] = 1;
+      j = order[j];
+    }
+    edges[j] = first;
+    placed[j] = 1;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    WorldSegment& e = edges[k];
+    if (reversed[k]) {
+      std::swap(e.a, e.b);
+      std::swap(e.vertex_a, e.vertex_b);
+    }
+    e.continues = continues[k];
+  }
+  return edges;
+}
+
 }  // namespace
 
 std::string_view edge_kind_name(EdgeKind kind) {
@@ -124,6 +203,7 @@ std::vector<WorldSegment> select_edges(const Polyhedron& mesh, std::span<const F
     const auto h0 = e.h0(), h1 = e.h1();
     const glm::dvec3 a = meshing::to_glm(mesh.point(h0.from()));
     const glm::dvec3 b = meshing::to_glm(mesh.point(h0.to()));
+    const int va = h0.from().idx(), vb = h0.to().idx();
     if (e.is_boundary()) {
       const auto h = h0.is_boundary() ? h1 : h0;
       const int f = h.face().idx();
@@ -133,14 +213,14 @@ std::vector<WorldSegment> select_edges(const Polyhedron& mesh, std::span<const F
         const bool front = facing[f] != Facing::back;
         if (g.first_edge < 0) {
           g.first_edge = static_cast<int>(out.size());
-          out.push_back({a, b, EdgeKind::non_manifold, f, -1});
+          out.push_back({a, b, EdgeKind::non_manifold, f, -1, va, vb, false});
         } else if (out[g.first_edge].face1 < 0) {
           out[g.first_edge].face1 = f;
         }
         g.any_front = g.any_front || front;
         continue;
       }
-      out.push_back({a, b, EdgeKind::boundary, f, -1});
+      out.push_back({a, b, EdgeKind::boundary, f, -1, va, vb, false});
       continue;
     }
     const int f0 = h0.face().idx(), f1 = h1.face().idx();
@@ -155,7 +235,7 @@ std::vector<WorldSegment> select_edges(const Polyhedron& mesh, std::span<const F
       if (c < crease_cos) kind = EdgeKind::crease;
     }
     if (kind == EdgeKind::smooth && !options.all_edges) continue;
-    out.push_back({a, b, kind, f0, f1});
+    out.push_back({a, b, kind, f0, f1, va, vb, false});
   }
   // A non-manifold edge whose faces all turn away is not drawn.
   std::vector<char> drop(out.size(), 0);
@@ -165,7 +245,7 @@ std::vector<WorldSegment> select_edges(const Polyhedron& mesh, std::span<const F
   for (std::size_t i = 0; i < out.size(); ++i)
     if (!drop[i]) out[w++] = out[i];
   out.resize(w);
-  return out;
+  return chain_edges(std::move(out), mesh.n_vertices());
 }
 
 }  // namespace sightline::visibility

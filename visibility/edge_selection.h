@@ -35,6 +35,10 @@ struct WorldSegment {
   glm::dvec3 a, b;
   EdgeKind kind = EdgeKind::smooth;
   int face0 = -1, face1 = -1;
+  int vertex_a = -1, vertex_b = -1;  // the mesh vertices at a and b (-1 for none)
+  // This segment starts where the one before it in the list ends, at a mesh
+  // vertex, so that a visibility algorithm may carry its state across.
+  bool continues = false;
 };
 
 // The facing of every face of the mesh as seen from the view (Newell normal;

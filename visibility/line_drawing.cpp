@@ -38,15 +38,20 @@ LineDrawing trace_segments(const View& view, std::span<const WorldSegment> segme
     ChunkOutput& out = outputs[c];
     std::vector<VisibilityRun> runs;
     const std::size_t end = std::min(segments.size(), (c + 1) * kChunk);
+    bool previous_whole_end = false;  // the segment before ended uncut, just handed over
     for (std::size_t i = c * kChunk; i < end; ++i) {
       const WorldSegment& s = segments[i];
       const glm::dvec3 va = view.to_view(s.a), vb = view.to_view(s.b);
       const auto kept = clip_segment_near(va, vb, view.near);
+      const bool carried = s.continues && previous_whole_end;
+      previous_whole_end = kept && kept->second == 1.0;
       if (!kept) continue;
       const glm::dvec3 a = view.to_image(va + kept->first * (vb - va));
       const glm::dvec3 b = view.to_image(va + kept->second * (vb - va));
       runs.clear();
-      visibility({a, b, s.face0, s.face1}, runs);
+      visibility({a, b, s.face0, s.face1, kept->first == 0.0 ? s.vertex_a : -1,
+                  kept->second == 1.0 ? s.vertex_b : -1, carried && kept->first == 0.0},
+                 runs);
       const glm::dvec2 a2(a), b2(b);
       for (const VisibilityRun& r : runs) {
         if (!(r.t1 > r.t0)) continue;

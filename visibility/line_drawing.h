@@ -49,6 +49,10 @@ struct HlrOptions {
 struct ProjectedSegment {
   glm::dvec3 a, b;
   int face0 = -1, face1 = -1;
+  int vertex_a = -1, vertex_b = -1;  // mesh vertices at the ends (-1: none, or cut)
+  // The segment before it, handed to the same visibility object just before,
+  // ended at a, uncut: state may be carried across the vertex.
+  bool continues = false;
 };
 
 // A part [t0, t1] of a segment, t in [0, 1], hidden or not.

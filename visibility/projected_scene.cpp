@@ -84,6 +84,10 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   tags.reserve(most_triangles);
   std::vector<glm::dvec3> world, polygon, image;
   std::vector<int> loop;  // the halfedge of polygon edge k (vertex k to k + 1)
+  std::vector<int> ids;   // the mesh vertex of polygon vertex k
+  scene.face_triangles.assign(mesh.n_faces() + 1, 0);
+  meshing::BigVector<std::pair<int, int>> corner_faces;  // (vertex, face) of faces with triangles
+  corner_faces.reserve(mesh.n_halfedges() / 2);
   std::vector<std::array<int, 3>> pieces;
   std::vector<ClippedVertex> clipped;
   struct Diagonal {
@@ -100,6 +104,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     world.clear();
     polygon.clear();
     loop.clear();
+    ids.clear();
     // From the face's first vertex as given (OpenMesh keeps the halfedge into it).
     const auto first = mesh.next_halfedge_handle(mesh.halfedge_handle(f));
     auto h = first;
@@ -107,6 +112,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
       const auto v = mesh.from_vertex_handle(h);
       world.push_back(meshing::to_glm(mesh.point(v)));
       polygon.push_back(view_points[v.idx()]);
+      ids.push_back(v.idx());
       loop.push_back(h.idx());
       h = mesh.next_halfedge_handle(h);
     } while (h != first);
@@ -125,6 +131,9 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
       if (m < 3) continue;
       image.resize(m);
       for (int i = 0; i < m; ++i) image[i] = view.to_image(clipped[i].point);
+      auto vertex_of = [&](int i) {
+        return clipped[i].corner < 0 ? -1 : ids[corner[clipped[i].corner]];
+      };
       // The tag of the clipped edge starting at vertex i: a polygon edge's
       // halfedge, a diagonal of the triangulation, or the near-plane cut.
       auto edge_tag = [&](int i, int* diagonal) {
@@ -141,6 +150,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
       for (int s = 1; s + 1 < m; ++s) {
         ProjectedTriangle t;
         t.p = {image[0], image[s], image[s + 1]};
+        t.vertex = {vertex_of(0), vertex_of(s), vertex_of(s + 1)};
         t.face = f.idx();
         const int o = orient2d(xy(t.p[0]), xy(t.p[1]), xy(t.p[2]));
         std::array<int, 3> diagonal = {-1, -1, -1};
@@ -161,6 +171,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
           if (tag[k] >= 0) side[tag[k]] = o;
         if (o < 0) {
           std::swap(t.p[1], t.p[2]);
+          std::swap(t.vertex[1], t.vertex[2]);
           tag = {tag[2], tag[1], tag[0]};
           diagonal = {diagonal[2], diagonal[1], diagonal[0]};
         }
@@ -188,7 +199,13 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
       ++i;
     }
     if (cut) ++scene.clipped_faces;
+    if (scene.triangles.size() > scene.face_triangles[f.idx()])
+      for (int v : ids) corner_faces.push_back({v, f.idx()});
+    scene.face_triangles[f.idx() + 1] = static_cast<std::uint32_t>(scene.triangles.size());
   }
+  // Faces skipped (culled) before the loop body left their end unset.
+  for (std::size_t f = 1; f <= mesh.n_faces(); ++f)
+    scene.face_triangles[f] = std::max(scene.face_triangles[f], scene.face_triangles[f - 1]);
   // Pass 2: the coverage edges, now that both sides of every polygon edge are known.
   meshing::BigVector<std::int32_t> halfedge_code(mesh.n_halfedges(), -1);
   for (std::size_t k = 0; k < scene.triangles.size(); ++k) {
@@ -234,18 +251,19 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     const ProjectedTriangle& t = scene.triangles[k];
     for (int e = 0; e < 3; ++e)
       if (t.coverage_edges & (1u << e))
-        scene.coverage_edges.push_back(
-            {xy(t.p[e]), xy(t.p[(e + 1) % 3]), static_cast<std::uint32_t>(k)});
+        scene.coverage_edges.push_back({static_cast<std::uint32_t>(4 * k + e)});
   }
   boxes.resize(scene.coverage_edges.size());
   for (std::size_t k = 0; k < boxes.size(); ++k) {
     boxes[k] = Box2{};
-    boxes[k].add(scene.coverage_edges[k].p);
-    boxes[k].add(scene.coverage_edges[k].q);
+    const CoverageEdge& c = scene.coverage_edges[k];
+    const ProjectedTriangle& t = scene.triangles[c.triangle()];
+    boxes[k].add(xy(t.p[c.edge()]));
+    boxes[k].add(xy(t.p[(c.edge() + 1) % 3]));
   }
   nearest.resize(scene.coverage_edges.size());
   for (std::size_t k = 0; k < nearest.size(); ++k) {
-    const auto& t = scene.triangles[scene.coverage_edges[k].triangle];
+    const auto& t = scene.triangles[scene.coverage_edges[k].triangle()];
     nearest[k] = nearest_float_below(std::min({t.p[0].z, t.p[1].z, t.p[2].z}));
   }
   scene.coverage_grid = ImageGrid(boxes, scene.coverage_edges.size(), nearest);
@@ -259,6 +277,20 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     scene.face_start[f.idx() + 1] = static_cast<std::uint32_t>(scene.across.size());
   }
   meshing::BigVector<std::int32_t>().swap(halfedge_code);
+
+  // The faces around each vertex (only faces with triangles can hide), by a
+  // counting sort of the (vertex, face) pairs pass 1 gathered.
+  scene.vertex_start.assign(mesh.n_vertices() + 1, 0);
+  for (const auto& [v, f] : corner_faces) ++scene.vertex_start[v + 1];
+  for (std::size_t v = 0; v < mesh.n_vertices(); ++v)
+    scene.vertex_start[v + 1] += scene.vertex_start[v];
+  scene.faces_around.resize(scene.vertex_start.back());
+  {
+    meshing::BigVector<std::uint32_t> fill(scene.vertex_start.begin(),
+                                           scene.vertex_start.end() - 1);
+    for (const auto& [v, f] : corner_faces) scene.faces_around[fill[v]++] = f;
+  }
+  meshing::BigVector<std::pair<int, int>>().swap(corner_faces);
 
   // The triangles that pass through others, and their grid.
   for (std::size_t k = 0; k < scene.triangles.size(); ++k)

@@ -27,6 +27,8 @@ struct ProjectedTriangle {
   // a line passing behind it changes its quantitative invisibility. Clear for
   // an edge shared with a neighbour that continues on the other side.
   std::uint8_t coverage_edges = 0;
+  // The mesh vertex at each corner (-1 for a point made on the near plane).
+  std::array<int, 3> vertex{-1, -1, -1};
 
   double depth_at(const glm::dvec2& q) const { return plane.x * q.x + plane.y * q.y + plane.z; }
 };
@@ -38,11 +40,13 @@ struct SceneOptions {
   bool cull_back_faces = true;
 };
 
-// An edge of a triangle that bounds the coverage (Appel's contour lines):
-// the triangle's inside lies left of p -> q (orient2d > 0).
+// An edge of a triangle that bounds the coverage (Appel's contour lines), as
+// 4 * triangle + edge: edge e runs from p[e] to p[e + 1] with the triangle's
+// inside on its left (orient2d > 0).
 struct CoverageEdge {
-  glm::dvec2 p, q;
-  std::uint32_t triangle = 0;
+  std::uint32_t code = 0;
+  std::uint32_t triangle() const { return code / 4; }
+  int edge() const { return static_cast<int>(code % 4); }
 };
 
 // The faces that can hide lines, ready for visibility queries.
@@ -64,6 +68,11 @@ struct ProjectedScene {
   // face out, so the edges toward it bound the coverage for that line.
   meshing::BigVector<std::uint32_t> face_start;
   meshing::BigVector<std::int32_t> across;
+  // The triangles of mesh face f: triangles[face_triangles[f] .. face_triangles[f + 1]).
+  meshing::BigVector<std::uint32_t> face_triangles;
+  // The faces around mesh vertex v: faces_around[vertex_start[v] .. vertex_start[v + 1]).
+  meshing::BigVector<std::uint32_t> vertex_start;
+  meshing::BigVector<std::int32_t> faces_around;
   int culled_faces = 0;
   int clipped_faces = 0;  // faces cut by the near plane
 

@@ -94,6 +94,7 @@ TEST(HiddenLines, BoxOnAFloorMatchesTheHandWorkedLengths) {
 // the image, where the closed projection decides) must agree with Appel.
 struct Agreement {
   int samples = 0, disagreements = 0;
+  std::size_t ray_tests = 0, edges = 0;
 };
 
 Agreement compare_with_reference(const Polyhedron& mesh, const View& view,
@@ -103,13 +104,18 @@ Agreement compare_with_reference(const Polyhedron& mesh, const View& view,
   AppelScratch scratch;
   std::vector<QiRun> runs;
   Agreement result;
+  bool previous_done = false;  // edges come in chains; the QI is carried along them
   for (const auto& e : edges) {
     const glm::dvec3 va = view.to_view(e.a), vb = view.to_view(e.b);
-    if (View::distance(va) < view.near || View::distance(vb) < view.near) continue;
+    const bool whole = View::distance(va) >= view.near && View::distance(vb) >= view.near;
+    const bool continues = e.continues && previous_done;
+    previous_done = whole;
+    if (!whole) continue;
     const glm::dvec3 a = view.to_image(va), b = view.to_image(vb);
     const glm::dvec2 a2(a), b2(b);
+    scratch.quantitative_invisibility(
+        scene, {a, b, e.face0, e.face1, e.vertex_a, e.vertex_b, continues}, runs);
     if (glm::length(b2 - a2) < 1e-6) continue;
-    scratch.quantitative_invisibility(scene, {a, b, e.face0, e.face1}, runs);
     for (int k = 0; k < per_edge; ++k) {
       const double s = (k + 0.5) / per_edge;
       const glm::dvec3 p = e.a + s * (e.b - e.a);
@@ -143,6 +149,8 @@ Agreement compare_with_reference(const Polyhedron& mesh, const View& view,
       }
     }
   }
+  result.ray_tests = scratch.ray_tests();
+  result.edges = edges.size();
   return result;
 }
 
@@ -205,6 +213,9 @@ TEST(HiddenLines, AppelAgreesWithTheSamplingReferenceOnTheTeapot) {
     const Agreement a = compare_with_reference(mesh, make_view(c), {false, 30.0}, 12);
     EXPECT_GT(a.samples, 1000);
     EXPECT_EQ(a.disagreements, 0);
+    // Along the silhouettes the QI is carried from edge to edge: most edges
+    // need no ray test of their own.
+    EXPECT_LT(a.ray_tests, a.edges / 2) << a.ray_tests << " of " << a.edges;
   }
 }
 
