@@ -6,22 +6,30 @@
 // The quantitative invisibility (QI) of a point is the number of faces that
 // hide it. It changes along a line only where the line passes behind the edge
 // of the region a face covers in the image (Appel's contour lines) or where the
-// line passes through a face. So:
-//  1. Gather the faces near the segment from the image grid. A face that lies
-//     wholly in front of the segment's line cannot change its QI: skip it.
-//  2. Collect the events: the segment pierces a face inside its projection
-//     (+1 going behind it, -1 coming out), or crosses a coverage edge of a
-//     face while behind the face's plane (+1 entering the face's projection,
-//     -1 leaving it). The faces the segment lies on are left out, so the
-//     edges toward them count as coverage edges too. The side tests are exact (orient2d) with a
-//     half-open rule at vertices, so that a line through a shared vertex counts one crossing.
-//  3. Ray-test one point of the segment, in the middle of the longest stretch
-//     without events: count the faces whose projection holds it and that lie
-//     strictly nearer. A point on the outline of a face's projection (a line
-//     running along an edge in the image) is decided by the same half-open
-//     rule as the crossings, so that the count and the events agree.
+// line passes through a face. So, for each segment:
+//  1. Find the contour lines near the segment in the scene's grid of coverage
+//     edges (silhouettes, boundaries, cuts at the near plane), and the
+//     interpenetrating faces near it (only those can be pierced by a mesh
+//     edge; any other line is tested against every face). Faces wholly beyond
+//     the segment, or wholly in front of its line, cannot change its QI.
+//  2. Collect the events: the segment crosses a coverage edge while behind
+//     that face's plane (+1 entering the face's projection, -1 leaving it), or
+//     pierces a face inside its projection (+1 going behind it, -1 coming out).
+//     The faces the segment lies on are left out, so the edges toward them
+//     count as coverage edges too. The side tests are exact (orient2d) with a
+//     half-open rule at vertices, so that a line through a shared vertex
+//     counts one crossing.
+//  3. The QI at one point: carried over from the edge before, when this edge
+//     continues a chain, with the change that the faces around their shared
+//     vertex make (Appel's propagation from vertex to vertex); otherwise, and
+//     wherever that vertex is degenerate, by a ray test in the longest stretch
+//     without events, counting the faces whose projection holds the point and
+//     that lie strictly nearer (a point on a face's outline decided by the
+//     same half-open rule as the crossings).
 //  4. Propagate the QI from that point forward and backward through the events.
-// The segment is visible where its QI is zero.
+// The segment is visible where its QI is zero. A segment that runs along a
+// face's outline is traced with its line moved to each side and is hidden
+// where either trace hides it: the closed projection holds it either way.
 #include "visibility/appel.h"
 
 #include <algorithm>

@@ -67,8 +67,11 @@ using SegmentVisibility = std::function<void(const ProjectedSegment&, std::vecto
 
 // The shared pipeline of the visible-line algorithms: each segment is clipped
 // at the near plane, projected, handed to a SegmentVisibility (in parallel,
-// one from `make_visibility()` per thread) and its runs turned into image
-// pieces. The output does not depend on the number of threads.
+// one from `make_visibility()` per thread, over fixed chunks of consecutive
+// segments handed over in order) and its runs turned into image pieces. A
+// segment is marked `continues` when the list says so, the segment before it
+// is in the same chunk and both were whole at their shared end. The output
+// does not depend on the number of threads.
 LineDrawing trace_segments(const View& view, std::span<const WorldSegment> segments,
                            bool keep_hidden,
                            const std::function<SegmentVisibility()>& make_visibility);
