@@ -16,10 +16,12 @@ namespace {
 
 using meshing::Polyhedron;
 
-// Tags of a triangle edge before the coverage edges are known.
-constexpr int kCut = -1;  // on the near plane
-constexpr int kDiagonalOpen =
-    -2;  // fan diagonal whose neighbour lies on the same side or is absent
+// Tags of a triangle edge before the coverage edges are known (a halfedge
+// index for a polygon edge): on the near plane; a diagonal whose neighbour is
+// absent or lies on the same side; a diagonal shared with a neighbour that
+// continues on the other side.
+constexpr int kCut = -1;
+constexpr int kDiagonalOpen = -2;
 constexpr int kDiagonalShared = -3;
 
 glm::dvec2 xy(const glm::dvec3& p) {
