@@ -17,6 +17,7 @@
 #include "curves/sampling.h"
 #include "meshing/input_file.h"
 #include "visibility/appel.h"
+#include "visibility/figure_file.h"
 #include "visibility/line_drawing_file.h"
 #include "visibility/roberts.h"
 
@@ -42,12 +43,6 @@ struct HlrCommand {
   double margin = 10.0;
   CameraOptions camera;
 };
-
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return ext;
-}
 
 // A curve of a curve file as a 3D polyline within 1e-4 of its control
 // points' extent (2D curves in the plane z = 0).
@@ -81,7 +76,7 @@ std::string fixed(double value, int digits = 1) {
 
 void run(const HlrCommand& c) {
   const auto start = std::chrono::steady_clock::now();
-  visibility::check_line_drawing_path(c.output);
+  visibility::check_figure_path(c.output);
   if (c.teapot && !c.input.empty()) throw InputError("give either INPUT or --teapot, not both");
   visibility::LineOutputOptions output;
   output.halo = c.halo;
@@ -100,11 +95,12 @@ void run(const HlrCommand& c) {
                        ": the margins must leave room on the page");
   }
 
-  // A curve file is drawn as its curves; anything else as a mesh.
+  // A curve file is drawn as its curves; anything else as a mesh. A .json
+  // file is read once and parsed as what it holds.
   std::vector<visibility::WorldSegment> curves;
   glm::dvec3 lo(1e300), hi(-1e300);
   meshing::Polyhedron mesh;
-  if (lower_extension(c.input) == ".json") {
+  if (!c.teapot && meshing::lower_extension(c.input) == ".json") {
     const std::string text = meshing::read_input_file(c.input, "curve or surface");
     if (looks_like_curve_file(text)) {
       for (const auto& entry : parse_curve_file(text, c.input)) {
@@ -115,9 +111,12 @@ void run(const HlrCommand& c) {
         }
         visibility::append_polyline_segments(points, visibility::EdgeKind::curve, curves);
       }
+    } else {
+      mesh = tessellate_surfaces(parse_surface_file(text, c.input), grid_options(c.grid));
     }
+  } else {
+    mesh = load_mesh(c.input, c.teapot, grid_options(c.grid));
   }
-  if (curves.empty()) mesh = load_mesh(c.input, c.teapot, grid_options(c.grid));
   const auto loaded = std::chrono::steady_clock::now();
   const visibility::View view =
       curves.empty() ? make_view(c.camera, mesh) : make_view(c.camera, lo, hi);

@@ -1,6 +1,5 @@
 #include "apps/mesh_input.h"
 
-#include <cctype>
 #include <filesystem>
 #include <variant>
 #include <vector>
@@ -8,18 +7,13 @@
 #include "apps/option_values.h"
 #include "apps/surface_file.h"
 #include "meshing/bezier_patch_file.h"
+#include "meshing/input_file.h"
 #include "meshing/mesh_file.h"
 #include "meshing/teapot.h"
 
 namespace sightline::apps {
 
 namespace {
-
-std::string extension_of(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
 
 // Appends the mesh of `b` to `a`, its vertices renumbered.
 void append(meshing::Polyhedron& a, const meshing::Polyhedron& b) {
@@ -51,26 +45,29 @@ meshing::Polyhedron load_mesh(const std::string& input, bool teapot,
                               const meshing::TessellationOptions& options) {
   meshing::TessellationReport report;
   if (teapot || input.empty()) return meshing::tessellate(meshing::teapot(), options, &report);
-  const std::string ext = extension_of(input);
+  const std::string ext = meshing::lower_extension(input);
   if (ext == ".bpt")
     return meshing::tessellate(meshing::read_bezier_patches(input), options, &report);
-  if (ext == ".json") {
-    const auto surfaces = read_surface_file(input);
-    std::vector<curves::BezierPatch> patches;
-    meshing::Polyhedron mesh;
-    mesh.request_vertex_normals();
-    mesh.request_face_normals();
-    for (const auto& s : surfaces) {
-      if (const auto* patch = std::get_if<curves::BezierPatch>(&s))
-        patches.push_back(*patch);
-      else
-        append(mesh, meshing::tessellate(std::get<curves::BSplineSurface>(s), options, &report));
-    }
-    if (!patches.empty()) append(mesh, meshing::tessellate(patches, options, &report));
-    mesh.update_face_normals();
-    return mesh;
-  }
+  if (ext == ".json") return tessellate_surfaces(read_surface_file(input), options);
   return meshing::read_mesh(input);  // refuses unknown extensions by name
+}
+
+meshing::Polyhedron tessellate_surfaces(const std::vector<AnySurface>& surfaces,
+                                        const meshing::TessellationOptions& options) {
+  meshing::TessellationReport report;
+  std::vector<curves::BezierPatch> patches;
+  meshing::Polyhedron mesh;
+  mesh.request_vertex_normals();
+  mesh.request_face_normals();
+  for (const auto& s : surfaces) {
+    if (const auto* patch = std::get_if<curves::BezierPatch>(&s))
+      patches.push_back(*patch);
+    else
+      append(mesh, meshing::tessellate(std::get<curves::BSplineSurface>(s), options, &report));
+  }
+  if (!patches.empty()) append(mesh, meshing::tessellate(patches, options, &report));
+  mesh.update_face_normals();
+  return mesh;
 }
 
 }  // namespace sightline::apps

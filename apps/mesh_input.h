@@ -1,7 +1,9 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "apps/surface_file.h"
 #include "meshing/polyhedron.h"
 #include "meshing/tessellate_surface.h"
 
@@ -13,6 +15,11 @@ namespace sightline::apps {
 // Throws curves::InputError as the readers do.
 meshing::Polyhedron load_mesh(const std::string& input, bool teapot,
                               const meshing::TessellationOptions& options);
+
+// The surfaces of a surface file tessellated into one polyhedron (Bezier
+// patches together, welded at shared boundaries; each B-spline surface on its own).
+meshing::Polyhedron tessellate_surfaces(const std::vector<AnySurface>& surfaces,
+                                        const meshing::TessellationOptions& options);
 
 // --grid UxV as tessellation options (empty: the defaults).
 meshing::TessellationOptions grid_options(const std::string& grid);

@@ -1,11 +1,18 @@
 #include "meshing/input_file.h"
 
+#include <cctype>
 #include <cstdio>
 #include <fstream>
 
 #include "curves/input_error.h"
 
 namespace sightline::meshing {
+
+std::string lower_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
 
 std::string read_input_file(const std::filesystem::path& path, std::string_view kind) {
   std::error_code error;

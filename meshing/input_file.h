@@ -17,4 +17,8 @@ constexpr std::uintmax_t kMaxInputBytes = std::uintmax_t{2} << 30;  // 2 GiB
 // in messages ("mesh", "curve", "surface", "Bezier patch").
 std::string read_input_file(const std::filesystem::path& path, std::string_view kind);
 
+// The path's extension in lower case, with its dot (".obj"), or "" for none:
+// how every reader and writer picks a file format.
+std::string lower_extension(const std::filesystem::path& path);
+
 }  // namespace sightline::meshing

@@ -1,5 +1,7 @@
 #include "visibility/hidden_line_svg.h"
 
+#include "visibility/svg_writer.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -7,16 +9,6 @@
 namespace sightline::visibility {
 
 namespace {
-
-std::string number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3f", value);
-  std::string text = buffer;
-  while (!text.empty() && text.back() == '0') text.pop_back();
-  if (!text.empty() && text.back() == '.') text.pop_back();
-  if (text == "-0") text = "0";
-  return text;
-}
 
 constexpr EdgeKind kLayerOrder[] = {EdgeKind::silhouette,   EdgeKind::crease, EdgeKind::boundary,
                                     EdgeKind::non_manifold, EdgeKind::smooth, EdgeKind::curve};
@@ -50,8 +42,8 @@ std::string hidden_line_svg(int width, int height, std::span<const Polyline> vis
     const glm::dvec2 room = glm::max(page - 2.0 * options.margin_mm, glm::dvec2(1e-6));
     scale = std::min(room.x / width, room.y / height);
     shift = 0.5 * (page - scale * glm::dvec2(width, height));
-    size = "width=\"" + number(page.x) + "mm\" height=\"" + number(page.y) + "mm\" viewBox=\"0 0 " +
-           number(page.x) + " " + number(page.y) + "\"";
+    size = "width=\"" + svg_number(page.x) + "mm\" height=\"" + svg_number(page.y) +
+           "mm\" viewBox=\"0 0 " + svg_number(page.x) + " " + svg_number(page.y) + "\"";
   } else {
     size = "width=\"" + std::to_string(width) + "\" height=\"" + std::to_string(height) +
            "\" viewBox=\"0 0 " + std::to_string(width) + " " + std::to_string(height) + "\"";
@@ -65,11 +57,11 @@ std::string hidden_line_svg(int width, int height, std::span<const Polyline> vis
     out += "<polyline points=\"";
     for (std::size_t i = 0; i < p.points.size(); ++i) {
       const glm::dvec2 q = shift + scale * p.points[i];
-      out += (i ? " " : "") + number(q.x) + "," + number(q.y);
+      out += (i ? " " : "") + svg_number(q.x) + "," + svg_number(q.y);
     }
     out += "\"/>\n";
   };
-  const std::string stroke = "fill=\"none\" stroke-width=\"" + number(options.stroke_width) +
+  const std::string stroke = "fill=\"none\" stroke-width=\"" + svg_number(options.stroke_width) +
                              "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"";
   out +=
       "<g id=\"visible\" inkscape:groupmode=\"layer\" inkscape:label=\"visible\" "
@@ -90,7 +82,7 @@ std::string hidden_line_svg(int width, int height, std::span<const Polyline> vis
   if (!hidden.empty()) {
     std::string dash;
     for (std::size_t i = 0; i < options.hidden_dash.size(); ++i)
-      dash += (i ? " " : "") + number(options.hidden_dash[i] * options.stroke_width);
+      dash += (i ? " " : "") + svg_number(options.hidden_dash[i] * options.stroke_width);
     out +=
         "<g id=\"hidden\" class=\"hidden\" inkscape:groupmode=\"layer\" "
         "inkscape:label=\"hidden\" stroke=\"#808080\" stroke-dasharray=\"" +

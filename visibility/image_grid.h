@@ -46,22 +46,14 @@ class ImageGrid {
   // the large ones, possibly more than once for one item.
   template <class Visit>
   void for_each_in_box(const Box2& box, Visit&& visit) const;
-  // Calls visit(item) for the items of the cell holding p, and the large ones.
-  template <class Visit>
-  void for_each_at_point(const glm::dvec2& p, Visit&& visit) const;
-  // The same, for a grid with keys, leaving out the filed items whose key is
+  // For a grid with keys: visit(item) for the items of the cell holding p,
+  // or of the cells near the segment, leaving out the filed items whose key is
   // at least `bound` (large items are always visited).
   template <class Visit>
   void for_each_at_point_below(const glm::dvec2& p, double bound, Visit&& visit) const;
   template <class Visit>
   void for_each_near_segment_below(const glm::dvec2& a, const glm::dvec2& b, double bound,
                                    Visit&& visit) const;
-
-  int columns() const { return nx_; }
-  int rows() const { return ny_; }
-  std::size_t size_in_bytes() const {
-    return (start_.size() + items_.size() + large_.size()) * sizeof(std::uint32_t);
-  }
 
  private:
   int column(double x) const;
@@ -161,14 +153,6 @@ void ImageGrid::for_each_in_box(const Box2& box, Visit&& visit) const {
   if (nx_ == 0 || !box.overlaps(box_)) return;
   for (int r = row(box.lo.y); r <= row(box.hi.y); ++r)
     visit_cells(r, column(box.lo.x), column(box.hi.x), visit);
-}
-
-template <class Visit>
-void ImageGrid::for_each_at_point(const glm::dvec2& p, Visit&& visit) const {
-  for (std::uint32_t i : large_) visit(i);
-  if (nx_ == 0) return;
-  if (p.x < box_.lo.x || p.x > box_.hi.x || p.y < box_.lo.y || p.y > box_.hi.y) return;
-  visit_cells(row(p.y), column(p.x), column(p.x), visit);
 }
 
 }  // namespace sightline::visibility

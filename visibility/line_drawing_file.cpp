@@ -1,40 +1,24 @@
 #include "visibility/line_drawing_file.h"
 
-#include <cctype>
-
 #include "curves/input_error.h"
 #include "meshing/atomic_write.h"
+#include "meshing/input_file.h"
+#include "visibility/figure_file.h"
 #include "visibility/figure_png.h"
 #include "visibility/haloed_lines.h"
 
 namespace sightline::visibility {
 
-namespace {
-
-std::string lower_extension(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
-}  // namespace
-
-void check_line_drawing_path(const std::filesystem::path& path) {
-  const std::string ext = lower_extension(path);
-  if (ext != ".svg" && ext != ".png")
-    throw curves::InputError(path.string() + ": the output must be an .svg or .png file");
-}
-
 LineOutputReport write_line_drawing(const LineDrawing& drawing, const std::filesystem::path& path,
                                     const LineOutputOptions& options) {
-  check_line_drawing_path(path);
+  check_figure_path(path);
   LineOutputReport report;
   const auto visible = options.halo > 0.0
                            ? chain_polylines(haloed_lines(drawing.visible, options.halo),
                                              options.chain, &report.visible)
                            : chain_polylines(drawing.visible, options.chain, &report.visible);
   const auto hidden = chain_polylines(drawing.hidden, options.chain, &report.hidden);
-  if (lower_extension(path) == ".svg") {
+  if (meshing::lower_extension(path) == ".svg") {
     meshing::atomic_write_text(
         path, hidden_line_svg(drawing.width, drawing.height, visible, hidden, options.svg));
   } else {

@@ -26,7 +26,4 @@ struct LineOutputReport {
 LineOutputReport write_line_drawing(const LineDrawing& drawing, const std::filesystem::path& path,
                                     const LineOutputOptions& options = {});
 
-// Throws curves::InputError unless `path` ends in .svg or .png.
-void check_line_drawing_path(const std::filesystem::path& path);
-
 }  // namespace sightline::visibility

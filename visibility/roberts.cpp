@@ -42,11 +42,13 @@ struct WorldPlane {
   double evaluate(const glm::dvec3& p) const { return glm::dot(n, p) + d; }
 };
 
-WorldPlane face_plane(const Polyhedron& mesh, Polyhedron::FaceHandle f) {
+// The face's unit plane; `area2` receives |Newell normal| (twice the area).
+WorldPlane face_plane(const Polyhedron& mesh, Polyhedron::FaceHandle f, double* area2 = nullptr) {
   std::vector<glm::dvec3> polygon;
   for (auto v : mesh.fv_range(f)) polygon.push_back(meshing::to_glm(mesh.point(v)));
   const auto plane = meshing::newell_plane(polygon);
   const double length = glm::length(plane.normal());
+  if (area2) *area2 = length;
   if (!(length > 0.0)) return {{0, 0, 0}, 0};
   return {plane.normal() / length, plane.d / length};
 }
@@ -149,13 +151,12 @@ std::vector<ConvexSolid> convex_solids(const Polyhedron& mesh, const View& view)
       // An open component must be one flat convex polygon.
       WorldPlane p{{0, 0, 0}, 0};
       double best = 0.0;
-      for (auto f : fs) {
-        std::vector<glm::dvec3> polygon;
-        for (auto v : mesh.fv_range(f)) polygon.push_back(meshing::to_glm(mesh.point(v)));
-        const auto plane = meshing::newell_plane(polygon);
-        if (glm::length(plane.normal()) > best) {
-          best = glm::length(plane.normal());
-          p = face_plane(mesh, f);
+      for (auto f : fs) {  // the plane of the largest face
+        double area2 = 0.0;
+        const WorldPlane plane = face_plane(mesh, f, &area2);
+        if (area2 > best) {
+          best = area2;
+          p = plane;
         }
       }
       for (const auto& q : points)

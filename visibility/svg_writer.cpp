@@ -6,9 +6,7 @@
 
 namespace sightline::visibility {
 
-namespace {
-
-std::string number(double value) {
+std::string svg_number(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.3f", value);
   std::string text = buffer;
@@ -17,6 +15,8 @@ std::string number(double value) {
   if (text == "-0") text = "0";
   return text;
 }
+
+namespace {
 
 std::string color(const Color& c) {
   auto channel = [](double v) {
@@ -53,14 +53,15 @@ std::string escape(const std::string& text) {
 std::string paint(const std::optional<Stroke>& stroke, const std::optional<Color>& fill,
                   double fill_opacity) {
   std::string out = " fill=\"" + (fill ? color(*fill) : std::string("none")) + "\"";
-  if (fill && fill_opacity < 1.0) out += " fill-opacity=\"" + number(fill_opacity) + "\"";
+  if (fill && fill_opacity < 1.0) out += " fill-opacity=\"" + svg_number(fill_opacity) + "\"";
   if (!stroke) return out + " stroke=\"none\"";
-  out += " stroke=\"" + color(stroke->color) + "\" stroke-width=\"" + number(stroke->width) + "\"";
-  if (stroke->opacity < 1.0) out += " stroke-opacity=\"" + number(stroke->opacity) + "\"";
+  out +=
+      " stroke=\"" + color(stroke->color) + "\" stroke-width=\"" + svg_number(stroke->width) + "\"";
+  if (stroke->opacity < 1.0) out += " stroke-opacity=\"" + svg_number(stroke->opacity) + "\"";
   if (!stroke->dash.empty()) {
     out += " stroke-dasharray=\"";
     for (std::size_t i = 0; i < stroke->dash.size(); ++i) {
-      out += (i ? " " : "") + number(stroke->dash[i]);
+      out += (i ? " " : "") + svg_number(stroke->dash[i]);
     }
     out += "\"";
   }
@@ -71,31 +72,33 @@ void write(std::string& out, const Path& path) {
   if (path.points.empty()) return;
   out += path.closed ? "<polygon points=\"" : "<polyline points=\"";
   for (std::size_t i = 0; i < path.points.size(); ++i) {
-    out += (i ? " " : "") + number(path.points[i].x) + "," + number(path.points[i].y);
+    out += (i ? " " : "") + svg_number(path.points[i].x) + "," + svg_number(path.points[i].y);
   }
   out += "\"" + paint(path.stroke, path.fill, path.fill_opacity) +
          " stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n";
 }
 
 void write(std::string& out, const Circle& circle) {
-  out += "<circle cx=\"" + number(circle.center.x) + "\" cy=\"" + number(circle.center.y) +
-         "\" r=\"" + number(circle.radius) + "\"" + paint(circle.stroke, circle.fill, 1.0) + "/>\n";
+  out += "<circle cx=\"" + svg_number(circle.center.x) + "\" cy=\"" + svg_number(circle.center.y) +
+         "\" r=\"" + svg_number(circle.radius) + "\"" + paint(circle.stroke, circle.fill, 1.0) +
+         "/>\n";
 }
 
 void write(std::string& out, const Label& label) {
   static const char* anchors[] = {"start", "middle", "end"};
-  out += "<text x=\"" + number(label.position.x) + "\" y=\"" + number(label.position.y) +
-         "\" font-size=\"" + number(label.size) + "\" text-anchor=\"" +
+  out += "<text x=\"" + svg_number(label.position.x) + "\" y=\"" + svg_number(label.position.y) +
+         "\" font-size=\"" + svg_number(label.size) + "\" text-anchor=\"" +
          anchors[static_cast<int>(label.anchor)] + "\" fill=\"" + color(label.color) + "\"";
   if (label.italic) out += " font-style=\"italic\"";
   if (label.rotation != 0.0) {
-    out += " transform=\"rotate(" + number(-label.rotation) + " " + number(label.position.x) + " " +
-           number(label.position.y) + ")\"";
+    out += " transform=\"rotate(" + svg_number(-label.rotation) + " " +
+           svg_number(label.position.x) + " " + svg_number(label.position.y) + ")\"";
   }
   out += ">" + escape(label.text);
   if (!label.subscript.empty()) {
-    out += "<tspan font-size=\"" + number(0.72 * label.size) + "\" font-style=\"normal\" dy=\"" +
-           number(0.3 * label.size) + "\">" + escape(label.subscript) + "</tspan>";
+    out += "<tspan font-size=\"" + svg_number(0.72 * label.size) +
+           "\" font-style=\"normal\" dy=\"" + svg_number(0.3 * label.size) + "\">" +
+           escape(label.subscript) + "</tspan>";
   }
   out += "</text>\n";
 }
@@ -106,8 +109,8 @@ std::string to_svg(const Figure& figure) {
   std::string out =
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" +
-      number(figure.width) + "\" height=\"" + number(figure.height) + "\" viewBox=\"0 0 " +
-      number(figure.width) + " " + number(figure.height) +
+      svg_number(figure.width) + "\" height=\"" + svg_number(figure.height) + "\" viewBox=\"0 0 " +
+      svg_number(figure.width) + " " + svg_number(figure.height) +
       "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n";
   out += "<rect width=\"100%\" height=\"100%\" fill=\"" + color(figure.background) + "\"/>\n";
   for (const auto& item : figure.items) {

@@ -11,4 +11,8 @@ namespace sightline::visibility {
 // <polygon>, circles <circle>, labels <text> with a <tspan> subscript.
 std::string to_svg(const Figure& figure);
 
+// A coordinate as SVG text: three decimals, trailing zeros dropped ("12.5",
+// "3", never "-0").
+std::string svg_number(double value);
+
 }  // namespace sightline::visibility
