@@ -16,6 +16,7 @@ add_executable(sightline
   demo.cpp
   tessellate.cpp
   hlr.cpp
+  fractal.cpp
   mesh_input.cpp
   camera_options.cpp
   option_values.cpp)

@@ -12,5 +12,6 @@ void register_curve(CLI::App& app);
 void register_plot(CLI::App& app);
 void register_tessellate(CLI::App& app);
 void register_hlr(CLI::App& app);
+void register_fractal(CLI::App& app);
 
 }  // namespace sightline::apps

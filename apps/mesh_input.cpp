@@ -7,6 +7,7 @@
 #include "apps/option_values.h"
 #include "apps/surface_file.h"
 #include "meshing/bezier_patch_file.h"
+#include "meshing/heightfield.h"
 #include "meshing/input_file.h"
 #include "meshing/mesh_file.h"
 #include "meshing/teapot.h"
@@ -49,6 +50,8 @@ meshing::Polyhedron load_mesh(const std::string& input, bool teapot,
   if (ext == ".bpt")
     return meshing::tessellate(meshing::read_bezier_patches(input), options, &report);
   if (ext == ".json") return tessellate_surfaces(read_surface_file(input), options);
+  if (ext == ".png" || ext == ".exr" || ext == ".tif" || ext == ".tiff")
+    return meshing::heightfield_mesh(meshing::read_heightfield(input));
   return meshing::read_mesh(input);  // refuses unknown extensions by name
 }
 

@@ -11,8 +11,9 @@ namespace sightline::apps {
 
 // The polyhedron of a command's INPUT: a mesh file (.obj .off .ply .stl), a
 // Bezier patch file (.bpt) or a surface file (.json) tessellated with
-// `options`, or the built-in teapot when `teapot` is set or INPUT is empty.
-// Throws curves::InputError as the readers do.
+// `options`, a heightfield image (.png .exr .tif .tiff: a terrain mesh over
+// [-1, 1]^2, see meshing/heightfield.h), or the built-in teapot when `teapot` is set or INPUT is
+// empty. Throws curves::InputError as the readers do.
 meshing::Polyhedron load_mesh(const std::string& input, bool teapot,
                               const meshing::TessellationOptions& options);
 

@@ -22,21 +22,37 @@ bool parse_exact(const std::string& text, T& value) {
 
 }  // namespace
 
-glm::dvec3 parse_vec3(const std::string& text, const std::string& option) {
-  glm::dvec3 v(0.0);
+std::vector<double> parse_numbers(const std::string& text, const std::string& option,
+                                  std::size_t count, const std::string& example) {
+  std::vector<double> values;
   std::size_t start = 0;
-  for (int i = 0; i < 3; ++i) {
+  while (true) {
     const std::size_t comma = text.find(',', start);
-    if ((i < 2) != (comma != std::string::npos) ||
-        !parse_exact(
+    double v = 0.0;
+    if (!parse_exact(
             text.substr(start, comma == std::string::npos ? std::string::npos : comma - start),
-            v[i]) ||
-        !std::isfinite(v[i]))
-      throw InputError(option + " " + text +
-                       ": expected three finite numbers separated by commas, such as 1,2.5,-3");
+            v) ||
+        !std::isfinite(v) || values.size() == count)
+      break;
+    values.push_back(v);
+    if (comma == std::string::npos) break;
     start = comma + 1;
   }
-  return v;
+  if (values.size() != count || text.empty() || text.back() == ',') {
+    throw InputError(option + " " + text + ": expected " + std::to_string(count) +
+                     " finite numbers separated by commas, such as " + example);
+  }
+  return values;
+}
+
+glm::dvec3 parse_vec3(const std::string& text, const std::string& option) {
+  const auto v = parse_numbers(text, option, 3, "1,2.5,-3");
+  return {v[0], v[1], v[2]};
+}
+
+glm::dvec2 parse_vec2(const std::string& text, const std::string& option) {
+  const auto v = parse_numbers(text, option, 2, "-0.5,0.25");
+  return {v[0], v[1]};
 }
 
 std::pair<int, int> parse_size(const std::string& text, const std::string& option, int lo, int hi,

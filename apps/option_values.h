@@ -2,6 +2,7 @@
 
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -10,6 +11,14 @@ namespace sightline::apps {
 // "x,y,z" as a point; throws curves::InputError naming the option otherwise
 // (three finite numbers are required).
 glm::dvec3 parse_vec3(const std::string& text, const std::string& option);
+
+// "x,y" as a point, likewise.
+glm::dvec2 parse_vec2(const std::string& text, const std::string& option);
+
+// Exactly `count` finite numbers separated by commas; throws
+// curves::InputError naming the option and showing `example` otherwise.
+std::vector<double> parse_numbers(const std::string& text, const std::string& option,
+                                  std::size_t count, const std::string& example);
 
 // "AxB" as two whole numbers in [lo, hi]; throws curves::InputError naming the
 // option and the rule otherwise.

@@ -34,7 +34,15 @@ sightline_test_suite(meshing
     meshing/tessellate_test.cpp
     meshing/plane_equation_test.cpp
     meshing/mesh_file_test.cpp
+    meshing/raster_test.cpp
   LIBRARIES sightline::meshing)
+
+sightline_test_suite(fractals
+  SOURCES
+    fractals/self_similar_test.cpp
+    fractals/self_affine_test.cpp
+    fractals/self_squaring_test.cpp
+  LIBRARIES sightline::fractals TBB::tbb)
 
 sightline_test_suite(visibility
   SOURCES
@@ -56,7 +64,7 @@ add_dependencies(sightline_apps_tests sightline)
 
 if(SIGHTLINE_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  foreach(folder curves meshing visibility)
+  foreach(folder curves meshing fractals visibility)
     add_executable(sightline_${folder}_bench bench/${folder}_bench.cpp)
     target_include_directories(sightline_${folder}_bench PRIVATE ${PROJECT_SOURCE_DIR})
     target_link_libraries(sightline_${folder}_bench PRIVATE sightline::${folder}

@@ -1,0 +1,489 @@
+// sightline fractal KIND [options] -o OUT: every generator of fractals/, one
+// nested subcommand each. The output kind follows the extension: a mesh (.obj
+// .off .ply .stl), an image (.png .exr .tif .tiff) or, for the 2D shapes, a
+// vector figure (.svg; .png draws the figure). Requests that would exceed the
+// memory budget are refused before any work.
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/commands.h"
+#include "apps/option_values.h"
+#include "curves/input_error.h"
+#include "fractals/clouds.h"
+#include "fractals/escape_time.h"
+#include "fractals/fbm_noise.h"
+#include "fractals/fractal_tree.h"
+#include "fractals/ifs.h"
+#include "fractals/inverse_iteration.h"
+#include "fractals/koch.h"
+#include "fractals/memory_budget.h"
+#include "fractals/midpoint_displacement.h"
+#include "fractals/point_density.h"
+#include "fractals/sierpinski.h"
+#include "meshing/heightfield.h"
+#include "meshing/input_file.h"
+#include "meshing/mesh_file.h"
+#include "meshing/mesh_stats.h"
+#include "meshing/raster.h"
+#include "visibility/figure_file.h"
+
+namespace sightline::apps {
+
+namespace {
+
+using curves::InputError;
+
+enum class Output { mesh, image, figure };
+
+// What the output path asks for, refusing kinds the generator cannot make.
+Output output_kind(const std::string& path, bool mesh, bool image, bool figure,
+                   const std::string& kind) {
+  const std::string ext = meshing::lower_extension(path);
+  if (figure && (ext == ".svg" || ext == ".png")) return Output::figure;
+  if (mesh && (ext == ".obj" || ext == ".off" || ext == ".ply" || ext == ".stl"))
+    return Output::mesh;
+  if (image && (ext == ".png" || ext == ".exr" || ext == ".tif" || ext == ".tiff"))
+    return Output::image;
+  std::string allowed;
+  if (mesh) allowed += " a mesh (.obj .off .ply .stl)";
+  if (image)
+    allowed += std::string(allowed.empty() ? "" : " or") + " an image (.png .exr .tif .tiff)";
+  if (figure) allowed += std::string(allowed.empty() ? "" : " or") + " a figure (.svg .png)";
+  throw InputError(path + ": fractal " + kind + " writes" + allowed + ", not '" +
+                   std::filesystem::path(path).extension().string() + "'");
+}
+
+// Bytes a mesh of `vertices` and `faces` takes in OpenMesh plus its file text.
+double mesh_bytes(double vertices, double faces) {
+  return 220.0 * vertices + 120.0 * faces;
+}
+
+void write_mesh_reporting(const meshing::Polyhedron& mesh, const std::string& path) {
+  meshing::write_mesh(mesh, path);
+  std::cerr << "sightline: " << meshing::format_stats(meshing::mesh_stats(mesh)) << "\n";
+}
+
+// Polygons (or an open polyline) of the plane as a figure `width` pixels wide,
+// fitted with a margin, y up.
+visibility::Figure plane_figure(const std::vector<std::vector<glm::dvec2>>& shapes, bool closed,
+                                bool filled, int width) {
+  glm::dvec2 lo(1e300), hi(-1e300);
+  for (const auto& shape : shapes)
+    for (const auto& p : shape) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  const double margin = 0.05 * width;
+  const double scale = (width - 2.0 * margin) / std::max(hi.x - lo.x, 1e-300);
+  visibility::Figure figure;
+  figure.width = width;
+  figure.height = std::ceil((hi.y - lo.y) * scale + 2.0 * margin);
+  for (const auto& shape : shapes) {
+    visibility::Path path;
+    for (const auto& p : shape)
+      path.points.push_back({margin + (p.x - lo.x) * scale, margin + (hi.y - p.y) * scale});
+    path.closed = closed;
+    if (filled) {
+      path.fill = visibility::Color{0.10, 0.22, 0.45};
+    } else {
+      path.stroke = visibility::Stroke{{0.10, 0.22, 0.45}, 1.2, {}, 1.0};
+    }
+    figure.items.push_back(std::move(path));
+  }
+  return figure;
+}
+
+struct Common {
+  std::string output;
+};
+
+CLI::App* add_kind(CLI::App* parent, const std::string& name, const std::string& help,
+                   std::shared_ptr<Common> common, const std::string& outputs) {
+  auto* cmd = parent->add_subcommand(name, help);
+  cmd->add_option("-o,--output", common->output, "Output file: " + outputs)->required();
+  return cmd;
+}
+
+std::pair<int, int> image_size(const std::string& text, const std::string& example) {
+  return parse_size(text, "--size", 1, 32768, example);
+}
+
+void register_terrain(CLI::App* fractal) {
+  struct Options {
+    Common common;
+    int size = 257;
+    double hurst = 0.8, sigma = 0.5, frequency = 0.5;
+    std::uint64_t seed = 1;
+    std::string method = "diamond-square", scale = "1,1,1", window = "-1,-1,1,1";
+    int octaves = 0;
+    bool quads = false;
+  };
+  auto o = std::make_shared<Options>();
+  auto common = std::shared_ptr<Common>(o, &o->common);
+  auto* cmd =
+      add_kind(fractal, "terrain",
+               "Fractional Brownian terrain: a mesh, or the heightfield as a 16-bit PNG/TIFF "
+               "or a float EXR",
+               common, ".obj .off .ply .stl mesh, or .png .tif .exr heightfield");
+  cmd->add_option("--size", o->size, "N x N samples (diamond-square: 2^k + 1)")
+      ->capture_default_str();
+  cmd->add_option("--hurst", o->hurst, "Hurst exponent H in (0, 1): variogram ~ lag^(2H)")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Random seed (same seed, same terrain)")
+      ->capture_default_str();
+  cmd->add_option("--method", o->method, "diamond-square or noise (octaves of gradient noise)")
+      ->capture_default_str();
+  cmd->add_option("--sigma", o->sigma, "Height difference across the terrain (std. dev.)")
+      ->capture_default_str();
+  cmd->add_option("--scale", o->scale, "Sx,Sy,Sz: terrain over [-Sx, Sx] x [-Sy, Sy], z times Sz")
+      ->capture_default_str();
+  cmd->add_option("--window", o->window, "noise: x0,y0,x1,y1, the part of the plane sampled")
+      ->capture_default_str();
+  cmd->add_option("--frequency", o->frequency, "noise: octave 0 cycles per unit")
+      ->capture_default_str();
+  cmd->add_option("--octaves", o->octaves, "noise: octaves (0: as many as the samples resolve)")
+      ->capture_default_str();
+  cmd->add_flag("--quads", o->quads, "One quad per cell instead of two triangles");
+  cmd->callback([o] {
+    const Output out = output_kind(o->common.output, true, true, false, "terrain");
+    const glm::dvec3 scale = parse_vec3(o->scale, "--scale");
+    fractals::FbmOptions fbm{o->hurst, o->sigma, o->seed};
+    fractals::check_fbm_options(fbm);
+    const std::string what = "fractal terrain --size " + std::to_string(o->size);
+    if (o->size < 2 || o->size > meshing::kMaxRasterSide) {
+      throw InputError("--size " + std::to_string(o->size) + " must be within 2..65536 samples");
+    }
+    const double samples = double(o->size) * o->size;
+    fractals::check_memory(
+        what, out == Output::mesh ? mesh_bytes(samples, 2.0 * samples) : 16.0 * samples);
+    meshing::Raster heights;
+    meshing::HeightfieldMeshOptions mesh_options;
+    mesh_options.quads = o->quads;
+    mesh_options.scale = scale;
+    if (o->method == "diamond-square") {
+      int levels = 0;
+      while (levels < 30 && (1 << levels) + 1 < o->size) ++levels;
+      if ((1 << levels) + 1 != o->size || levels < 1) {
+        throw InputError("--size " + std::to_string(o->size) +
+                         ": diamond-square needs 2^k + 1 samples a side (such as 257, 513, 1025); "
+                         "--method noise takes any size");
+      }
+      if (o->window != "-1,-1,1,1") throw InputError("--window needs --method noise");
+      heights = fractals::diamond_square(levels, fbm);
+    } else if (o->method == "noise") {
+      const auto w = parse_numbers(o->window, "--window", 4, "-1,-1,1,1");
+      fractals::NoiseOptions noise{fbm, o->frequency, o->octaves};
+      const fractals::Window window{{w[0], w[1]}, {w[2], w[3]}};
+      heights = fractals::fbm_noise_heightfield(noise, window, o->size, o->size);
+      // The mesh lies over the window, in world units.
+      mesh_options.center = 0.5 * (window.lo + window.hi);
+      mesh_options.scale.x *= 0.5 * (window.hi.x - window.lo.x);
+      mesh_options.scale.y *= 0.5 * (window.hi.y - window.lo.y);
+    } else {
+      throw InputError("--method " + o->method + ": use diamond-square or noise");
+    }
+    if (out == Output::mesh) {
+      write_mesh_reporting(meshing::heightfield_mesh(heights, mesh_options), o->common.output);
+    } else {
+      for (float& v : heights.values) v = float(v * scale.z);
+      meshing::write_heightfield(heights, o->common.output);
+    }
+  });
+}
+
+void register_clouds(CLI::App* fractal) {
+  struct Options {
+    Common common;
+    std::string size = "768x512", window = "-1.5,-1,1.5,1";
+    fractals::CloudOptions clouds;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = add_kind(fractal, "clouds", "Clouds: thresholded 2D fBm as an image",
+                       std::shared_ptr<Common>(o, &o->common), ".png .exr .tif");
+  cmd->add_option("--size", o->size, "Image WxH pixels")->capture_default_str();
+  cmd->add_option("--window", o->window, "x0,y0,x1,y1 of the plane")->capture_default_str();
+  cmd->add_option("--hurst", o->clouds.noise.fbm.hurst, "Hurst exponent in (0, 1)")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->clouds.noise.fbm.seed, "Random seed")->capture_default_str();
+  cmd->add_option("--frequency", o->clouds.noise.frequency, "Octave 0 cycles per unit")
+      ->capture_default_str();
+  cmd->add_option("--threshold", o->clouds.threshold, "Cover threshold, in standard deviations")
+      ->capture_default_str();
+  cmd->add_option("--softness", o->clouds.softness, "Half-width of the soft edge, std. dev.")
+      ->capture_default_str();
+  cmd->callback([o] {
+    output_kind(o->common.output, false, true, false, "clouds");
+    const auto [w, h] = image_size(o->size, "768x512");
+    const auto v = parse_numbers(o->window, "--window", 4, "-1.5,-1,1.5,1");
+    fractals::check_memory("fractal clouds --size " + o->size, 24.0 * w * h);
+    meshing::write_raster(fractals::clouds(o->clouds, {{v[0], v[1]}, {v[2], v[3]}}, w, h),
+                          o->common.output);
+  });
+}
+
+fractals::Palette parse_palette(const std::string& name) {
+  if (name == "ultra") return fractals::Palette::ultra;
+  if (name == "fire") return fractals::Palette::fire;
+  if (name == "gray") return fractals::Palette::gray;
+  throw InputError("--palette " + name + ": use ultra, fire or gray");
+}
+
+void register_escape(CLI::App* fractal, bool is_julia) {
+  struct Options {
+    Common common;
+    std::string size = "1024x768", center, c = "-0.8,0.156", palette = "ultra", method = "escape";
+    double scale = 3.0;
+    fractals::EscapeOptions escape;
+    bool raw = false;
+    std::size_t points = 2'000'000;
+    std::uint64_t seed = 1;
+  };
+  auto o = std::make_shared<Options>();
+  o->center = is_julia ? "0,0" : "-0.6,0";
+  o->scale = is_julia ? 2.6 : 2.6;
+  const std::string kind = is_julia ? "julia" : "mandelbrot";
+  auto* cmd = add_kind(fractal, kind,
+                       is_julia ? "The Julia set of z^2 + c: escape time or inverse iteration"
+                                : "The Mandelbrot set by escape time with smooth colouring",
+                       std::shared_ptr<Common>(o, &o->common), ".png .exr .tif");
+  cmd->add_option("--center", o->center, "Window centre re,im")->capture_default_str();
+  cmd->add_option("--scale", o->scale, "Window height in the complex plane")->capture_default_str();
+  cmd->add_option("--size", o->size, "Image WxH pixels")->capture_default_str();
+  cmd->add_option("--iterations", o->escape.max_iterations, "Escape-time iteration limit")
+      ->capture_default_str();
+  cmd->add_option("--bailout", o->escape.bailout, "Escape radius (at least 2)")
+      ->capture_default_str();
+  cmd->add_option("--palette", o->palette, "ultra, fire or gray")->capture_default_str();
+  cmd->add_flag("--raw", o->raw, "Write the smooth escape values (one channel, -1 inside)");
+  if (is_julia) {
+    cmd->add_option("--c", o->c, "The parameter c = re,im")->capture_default_str();
+    cmd->add_option("--method", o->method, "escape (time) or inverse (iteration)")
+        ->capture_default_str();
+    cmd->add_option("--points", o->points, "inverse: points of the backward orbit")
+        ->capture_default_str();
+    cmd->add_option("--seed", o->seed, "inverse: random seed")->capture_default_str();
+  }
+  cmd->callback([o, is_julia, kind] {
+    output_kind(o->common.output, false, true, false, kind);
+    const auto [w, h] = image_size(o->size, "1920x1080");
+    const fractals::PlaneView view{parse_vec2(o->center, "--center"), o->scale, w, h};
+    fractals::check_plane_view(view);
+    const glm::dvec2 c = parse_vec2(o->c, "--c");
+    const fractals::Palette palette = parse_palette(o->palette);
+    fractals::check_memory("fractal " + kind + " --size " + o->size, 32.0 * w * h);
+    if (is_julia && o->method == "inverse") {
+      if (o->raw) throw InputError("--raw needs --method escape");
+      fractals::check_memory("fractal julia --points " + std::to_string(o->points),
+                             16.0 * double(o->points));
+      const auto points = fractals::julia_inverse_iteration(c, {o->points, o->seed});
+      meshing::write_raster(
+          fractals::ink_image(fractals::point_density(points, view), {0.01, 0.03, 0.12}),
+          o->common.output);
+      return;
+    }
+    if (is_julia && o->method != "escape")
+      throw InputError("--method " + o->method + ": use escape or inverse");
+    const meshing::Raster escape =
+        is_julia ? fractals::julia(c, view, o->escape) : fractals::mandelbrot(view, o->escape);
+    if (o->raw) {
+      meshing::RasterWriteOptions raw;
+      raw.format = meshing::lower_extension(o->common.output) == ".png"
+                       ? meshing::SampleFormat::uint16
+                       : meshing::SampleFormat::float32;
+      if (raw.format == meshing::SampleFormat::uint16)
+        throw InputError(o->common.output + ": --raw writes float samples; use .exr or .tif");
+      meshing::write_raster(escape, o->common.output, raw);
+    } else {
+      meshing::write_raster(fractals::colorize_escape(escape, palette), o->common.output);
+    }
+  });
+}
+
+void register_self_similar(CLI::App* fractal) {
+  // The Sierpinski gasket: a flat mesh or a figure.
+  {
+    struct Options {
+      Common common;
+      int depth = 6;
+    };
+    auto o = std::make_shared<Options>();
+    auto* cmd = add_kind(fractal, "sierpinski", "The Sierpinski gasket: 3^depth triangles",
+                         std::shared_ptr<Common>(o, &o->common), ".obj .off .ply .stl, .svg .png");
+    cmd->add_option("--depth", o->depth, "Levels of subdivision (0..13)")->capture_default_str();
+    cmd->callback([o] {
+      const Output out = output_kind(o->common.output, true, false, true, "sierpinski");
+      const double triangles = std::pow(3.0, std::max(o->depth, 0));
+      fractals::check_memory(
+          "fractal sierpinski --depth " + std::to_string(o->depth),
+          out == Output::mesh ? mesh_bytes(3 * triangles, triangles) : 200.0 * triangles);
+      if (out == Output::mesh) {
+        write_mesh_reporting(fractals::sierpinski_gasket_mesh(o->depth), o->common.output);
+        return;
+      }
+      std::vector<std::vector<glm::dvec2>> shapes;
+      for (const auto& t : fractals::sierpinski_gasket(o->depth))
+        shapes.push_back({t[0], t[1], t[2]});
+      visibility::write_figure(plane_figure(shapes, true, true, 800), o->common.output);
+    });
+  }
+  {
+    struct Options {
+      Common common;
+      int depth = 4;
+    };
+    auto o = std::make_shared<Options>();
+    auto* cmd = add_kind(fractal, "sierpinski-tetrahedron",
+                         "The Sierpinski tetrahedron: 4^depth tetrahedra as one polyhedron",
+                         std::shared_ptr<Common>(o, &o->common), ".obj .off .ply .stl");
+    cmd->add_option("--depth", o->depth, "Levels of subdivision (0..10)")->capture_default_str();
+    cmd->callback([o] {
+      output_kind(o->common.output, true, false, false, "sierpinski-tetrahedron");
+      const double count = std::pow(4.0, std::max(o->depth, 0));
+      fractals::check_memory("fractal sierpinski-tetrahedron --depth " + std::to_string(o->depth),
+                             mesh_bytes(4 * count, 4 * count));
+      write_mesh_reporting(fractals::sierpinski_tetrahedron(o->depth), o->common.output);
+    });
+  }
+  // The Koch curve and snowflake.
+  for (const bool snowflake : {false, true}) {
+    struct Options {
+      Common common;
+      int depth = 5;
+    };
+    auto o = std::make_shared<Options>();
+    const std::string kind = snowflake ? "snowflake" : "koch";
+    auto* cmd = add_kind(fractal, kind,
+                         snowflake ? "The Koch snowflake: a closed polygon of 3 * 4^depth sides"
+                                   : "The Koch curve: 4^depth segments",
+                         std::shared_ptr<Common>(o, &o->common),
+                         snowflake ? ".svg .png, or a one-face mesh .obj .off .ply" : ".svg .png");
+    cmd->add_option("--depth", o->depth, "Levels (0..12)")->capture_default_str();
+    cmd->callback([o, snowflake, kind] {
+      const Output out = output_kind(o->common.output, snowflake, false, true, kind);
+      fractals::check_memory("fractal " + kind + " --depth " + std::to_string(o->depth),
+                             120.0 * 3.0 * std::pow(4.0, std::max(o->depth, 0)));
+      const auto points =
+          snowflake ? fractals::koch_snowflake(o->depth) : fractals::koch_curve(o->depth);
+      if (out == Output::mesh) {
+        if (meshing::lower_extension(o->common.output) == ".stl") {
+          throw InputError(o->common.output +
+                           ": STL holds triangles; write the snowflake as .obj, "
+                           ".off or .ply");
+        }
+        meshing::Polyhedron mesh;
+        std::vector<meshing::Polyhedron::VertexHandle> face;
+        for (const auto& p : points) face.push_back(mesh.add_vertex({p.x, p.y, 0.0}));
+        mesh.add_face(face);
+        mesh.update_normals();
+        write_mesh_reporting(mesh, o->common.output);
+        return;
+      }
+      visibility::write_figure(plane_figure({points}, snowflake, false, 900), o->common.output);
+    });
+  }
+  // The tree.
+  {
+    struct Options {
+      Common common;
+      fractals::TreeOptions tree;
+    };
+    auto o = std::make_shared<Options>();
+    auto* cmd = add_kind(fractal, "tree", "A 3D fractal tree of tapered prisms, one polyhedron",
+                         std::shared_ptr<Common>(o, &o->common), ".obj .off .ply .stl");
+    auto& t = o->tree;
+    cmd->add_option("--depth", t.depth, "Levels of branching")->capture_default_str();
+    cmd->add_option("--branches", t.branches, "Children per branch (1..8)")->capture_default_str();
+    cmd->add_option("--angle", t.angle, "Lean of each child, degrees")->capture_default_str();
+    cmd->add_option("--length-ratio", t.length_ratio, "Child length / parent length")
+        ->capture_default_str();
+    cmd->add_option("--radius-ratio", t.radius_ratio, "Taper of each branch")
+        ->capture_default_str();
+    cmd->add_option("--twist", t.twist, "Turn of the children per level, degrees")
+        ->capture_default_str();
+    cmd->add_option("--sides", t.sides, "Sides of each prism (3..32)")->capture_default_str();
+    cmd->callback([o] {
+      output_kind(o->common.output, true, false, false, "tree");
+      const double branches = fractals::tree_branch_count(o->tree);
+      fractals::check_memory(
+          "fractal tree --depth " + std::to_string(o->tree.depth),
+          mesh_bytes(2.0 * o->tree.sides * branches, (o->tree.sides + 2.0) * branches));
+      write_mesh_reporting(fractals::fractal_tree(o->tree), o->common.output);
+    });
+  }
+}
+
+void register_ifs(CLI::App* fractal) {
+  struct Options {
+    Common common;
+    std::vector<std::string> maps;
+    std::string method = "random", size = "600x800";
+    std::size_t points = 2'000'000;
+    int depth = 10;
+    std::uint64_t seed = 1;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd =
+      add_kind(fractal, "ifs", "An iterated function system (default: Barnsley's fern) as an image",
+               std::shared_ptr<Common>(o, &o->common), ".png .exr .tif");
+  cmd->add_option("--map", o->maps,
+                  "An affine map a,b,c,d,e,f,p: (x, y) -> (a x + b y + e, c x + d y + f) with "
+                  "probability p; repeat for each map");
+  cmd->add_option("--method", o->method, "random (the chaos game) or deterministic")
+      ->capture_default_str();
+  cmd->add_option("--points", o->points, "random: points")->capture_default_str();
+  cmd->add_option("--depth", o->depth, "deterministic: levels (maps^depth points)")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "random: seed")->capture_default_str();
+  cmd->add_option("--size", o->size, "Image WxH pixels")->capture_default_str();
+  cmd->callback([o] {
+    output_kind(o->common.output, false, true, false, "ifs");
+    const auto [w, h] = image_size(o->size, "600x800");
+    fractals::Ifs ifs = fractals::barnsley_fern();
+    if (!o->maps.empty()) {
+      ifs.maps.clear();
+      for (const auto& text : o->maps) {
+        const auto v = parse_numbers(text, "--map", 7, "0.5,0,0,0.5,0,0,0.33");
+        ifs.maps.push_back({v[0], v[1], v[2], v[3], v[4], v[5], v[6]});
+      }
+    }
+    fractals::check_ifs(ifs);
+    std::vector<glm::dvec2> points;
+    if (o->method == "random") {
+      fractals::check_memory("fractal ifs --points " + std::to_string(o->points),
+                             16.0 * double(o->points));
+      points = fractals::ifs_random(ifs, o->points, o->seed);
+    } else if (o->method == "deterministic") {
+      fractals::check_memory("fractal ifs --depth " + std::to_string(o->depth),
+                             32.0 * std::pow(double(ifs.maps.size()), std::max(o->depth, 0)));
+      points = fractals::ifs_deterministic(ifs, o->depth);
+    } else {
+      throw InputError("--method " + o->method + ": use random or deterministic");
+    }
+    // The window: the attractor's bounding box with a margin, aspect kept.
+    const auto [lo, hi] = fractals::bounding_box(points);
+    const glm::dvec2 extent = glm::max(hi - lo, glm::dvec2(1e-9));
+    const double height = 1.08 * std::max(extent.y, extent.x * h / w);
+    const fractals::PlaneView view{0.5 * (lo + hi), height, w, h};
+    meshing::write_raster(fractals::ink_image(fractals::point_density(points, view)),
+                          o->common.output);
+  });
+}
+
+}  // namespace
+
+void register_fractal(CLI::App& app) {
+  auto* fractal = app.add_subcommand("fractal", "Generate fractal meshes and images");
+  fractal->require_subcommand(1);
+  register_terrain(fractal);
+  register_clouds(fractal);
+  register_escape(fractal, false);
+  register_escape(fractal, true);
+  register_self_similar(fractal);
+  register_ifs(fractal);
+}
+
+}  // namespace sightline::apps

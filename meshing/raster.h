@@ -1,0 +1,87 @@
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sightline::meshing {
+
+// The one raster type of sightline: a grid of float samples with `channels`
+// values per pixel (1 grey or height, 3 RGB, 4 RGBA), stored row by row from
+// the top row down, as images are. Colour values (3 or 4 channels) are linear
+// light in [0, 1]; one channel holds data (heights, escape times, grey levels)
+// that is stored as it is.
+struct Raster {
+  int width = 0;
+  int height = 0;
+  int channels = 1;
+  std::vector<float> values;  // (y * width + x) * channels + c
+
+  Raster() = default;
+  Raster(int width_, int height_, int channels_, float fill = 0.0f)
+      : width(width_),
+        height(height_),
+        channels(channels_),
+        values(std::size_t(width_) * std::size_t(height_) * std::size_t(channels_), fill) {}
+
+  float& at(int x, int y, int c = 0) {
+    return values[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * std::size_t(channels) +
+                  std::size_t(c)];
+  }
+  float at(int x, int y, int c = 0) const {
+    return values[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * std::size_t(channels) +
+                  std::size_t(c)];
+  }
+};
+
+// The largest raster sightline reads or writes, per side and in pixels.
+constexpr int kMaxRasterSide = 65536;
+constexpr std::size_t kMaxRasterPixels = std::size_t{1} << 28;  // 268M pixels
+
+// How samples are stored in the file. `automatic`: 8-bit PNG/TIFF, half EXR.
+enum class SampleFormat { automatic, uint8, uint16, float32 };
+
+struct RasterWriteOptions {
+  SampleFormat format = SampleFormat::automatic;
+  std::string description;  // stored as the file's ImageDescription
+  // 3- and 4-channel rasters written to 8- or 16-bit files are encoded to sRGB
+  // (alpha stays linear) and tagged so; EXR and float TIFF stay linear.
+  bool encode_srgb = true;
+};
+
+// The image file formats, by extension: .png, .exr, .tif/.tiff. Throws
+// curves::InputError for any other extension.
+void check_raster_path(const std::filesystem::path& path);
+
+// Writes the raster through OpenImageIO, in the format of the path's extension
+// (PNG 8 or 16 bit, EXR half or float, TIFF 8, 16 bit or float), through
+// atomic_write. Values outside [0, 1] are clamped for the integer formats,
+// and colour is encoded to sRGB for them (RasterWriteOptions::encode_srgb).
+// Throws curves::InputError on an unknown extension, a format the file type
+// cannot hold (float PNG) or when the file cannot be written.
+void write_raster(const Raster& raster, const std::filesystem::path& path,
+                  const RasterWriteOptions& options = {});
+
+// A raster read back with the file's ImageDescription.
+struct RasterFile {
+  Raster raster;
+  std::string description;
+  int bits = 0;  // bits per stored sample (8, 16, 32; 16 also for half)
+};
+
+// Decodes an image file's bytes (PNG, EXR or TIFF, chosen by `extension`,
+// e.g. ".png") into float samples, integer formats scaled to [0, 1] (as stored:
+// no colour-space conversion). The
+// header is checked before any pixel is decoded: sides 1..kMaxRasterSide, at
+// most kMaxRasterPixels pixels, 1 to 4 channels; only the first subimage is
+// read. Throws curves::InputError naming `source`: not an image of that
+// format, truncated or corrupt data, a size over the limits.
+RasterFile raster_from_bytes(std::string_view bytes, std::string_view extension,
+                             std::string_view source);
+
+// read_input_file, then raster_from_bytes with the path's extension.
+RasterFile read_raster(const std::filesystem::path& path);
+
+}  // namespace sightline::meshing

@@ -1,0 +1,117 @@
+// Raster and heightfield files through OpenImageIO: round trips of 8- and
+// 16-bit PNG, EXR and TIFF, the recorded height range, and clear errors for
+// bad files.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "curves/input_error.h"
+#include "meshing/heightfield.h"
+#include "meshing/raster.h"
+
+namespace sightline::meshing {
+namespace {
+
+std::filesystem::path temp(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "sightline_raster_test";
+  std::filesystem::create_directories(dir);
+  return dir / name;
+}
+
+Raster ramp(int w, int h, float lo, float hi) {
+  Raster r(w, h, 1);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) r.at(x, y) = lo + (hi - lo) * float(x + y * w) / float(w * h - 1);
+  return r;
+}
+
+TEST(HeightfieldFile, SixteenBitPngRestoresHeightsWithinOneStep) {
+  const Raster heights = ramp(33, 17, -0.75f, 1.5f);
+  const auto path = temp("heights.png");
+  write_heightfield(heights, path);
+  const RasterFile file = read_raster(path);
+  EXPECT_EQ(file.bits, 16);
+  const Raster back = read_heightfield(path);
+  ASSERT_EQ(back.width, 33);
+  ASSERT_EQ(back.height, 17);
+  for (std::size_t i = 0; i < heights.values.size(); ++i)
+    EXPECT_NEAR(back.values[i], heights.values[i], 2.25 / 65535 * 0.5 + 1e-6);
+}
+
+TEST(HeightfieldFile, ExrAndFloatTiffAreExact) {
+  const Raster heights = ramp(9, 7, -3.0f, 1000.0f);
+  for (const char* name : {"heights.exr"}) {
+    const auto path = temp(name);
+    write_heightfield(heights, path);
+    EXPECT_EQ(read_heightfield(path).values, heights.values);
+  }
+  RasterWriteOptions options;
+  options.format = SampleFormat::float32;
+  write_raster(heights, temp("heights.tif"), options);
+  EXPECT_EQ(read_heightfield(temp("heights.tif")).values, heights.values);
+}
+
+TEST(HeightfieldFile, AnEightBitImageGivesHeightsInTheUnitInterval) {
+  Raster grey(4, 3, 3);
+  for (std::size_t i = 0; i < grey.values.size(); ++i) grey.values[i] = float(i % 3) * 0.5f;
+  RasterWriteOptions options;
+  options.encode_srgb = false;
+  write_raster(grey, temp("grey.png"), options);
+  const Raster heights = read_heightfield(temp("grey.png"));
+  ASSERT_EQ(heights.channels, 1);
+  // The mean of the colour channels: (0 + 0.5 + 1) / 3, to 8 bits.
+  for (float v : heights.values) EXPECT_NEAR(v, 0.5f, 1.0f / 255);
+}
+
+TEST(RasterFile, ColourIsEncodedToSrgbInEightBitFiles) {
+  Raster colour(1, 1, 3);
+  colour.values = {0.0f, 0.5f, 1.0f};
+  write_raster(colour, temp("colour.png"));
+  const RasterFile file = read_raster(temp("colour.png"));
+  EXPECT_NEAR(file.raster.values[0], 0.0f, 1e-6);
+  EXPECT_NEAR(file.raster.values[1], 0.7354f, 1.0f / 255);  // sRGB of linear 0.5
+  EXPECT_NEAR(file.raster.values[2], 1.0f, 1e-6);
+}
+
+TEST(RasterFile, RefusesBadFilesNamingThem) {
+  EXPECT_THROW(raster_from_bytes("not a png at all", ".png", "x.png"), curves::InputError);
+  EXPECT_THROW(raster_from_bytes("", ".exr", "x.exr"), curves::InputError);
+  EXPECT_THROW(raster_from_bytes("II*\0garbage", ".tif", "x.tif"), curves::InputError);
+  EXPECT_THROW(raster_from_bytes("\x89PNG", ".bmp", "x.bmp"), curves::InputError);
+  // A PNG cut short inside its pixels.
+  write_heightfield(ramp(64, 64, 0, 1), temp("whole.png"));
+  std::ifstream in(temp("whole.png"), std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  try {
+    raster_from_bytes(std::string_view(bytes).substr(0, bytes.size() / 2), ".png", "cut.png");
+    FAIL();
+  } catch (const curves::InputError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("cut.png: ", 0), 0u) << error.what();
+  }
+  EXPECT_THROW(write_raster(Raster(2, 2, 1), temp("x.bmp")), curves::InputError);
+}
+
+TEST(HeightfieldFile, RefusesTooSmallAndNonFiniteHeights) {
+  Raster tiny(1, 5, 1);
+  RasterWriteOptions options;
+  options.format = SampleFormat::float32;
+  write_raster(tiny, temp("tiny.exr"), options);
+  EXPECT_THROW(read_heightfield(temp("tiny.exr")), curves::InputError);
+  Raster nan(3, 3, 1);
+  nan.at(1, 2) = NAN;
+  write_raster(nan, temp("nan.exr"), options);
+  try {
+    read_heightfield(temp("nan.exr"));
+    FAIL();
+  } catch (const curves::InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("column 1, row 2 is nan"), std::string::npos)
+        << error.what();
+  }
+  EXPECT_THROW(write_heightfield(nan, temp("nan.png")), curves::InputError);
+  EXPECT_FALSE(std::filesystem::exists(temp("nan.png")));
+}
+
+}  // namespace
+}  // namespace sightline::meshing
