@@ -1,19 +1,20 @@
-// Raster files through OpenImageIO: the only source that includes it. Writing
-// goes through atomic_write; reading decodes bytes held in memory (so a file
-// is read once, with the size limit of every input, and the fuzz target drives
-// the same code), checking the header before any pixel is decoded.
+// Raster files: paths, sample types, clamping and sRGB encoding, atomic
+// writes and the size limit of every input, here; the OpenImageIO calls in the
+// raster codec module, loaded on first use (raster_codec.h).
 #include "meshing/raster.h"
+
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
-
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+#include <filesystem>
+#include <mutex>
+#include <stdexcept>
 
 #include "curves/input_error.h"
 #include "meshing/atomic_write.h"
 #include "meshing/input_file.h"
+#include "meshing/raster_codec.h"
 
 namespace sightline::meshing {
 
@@ -29,35 +30,54 @@ const char* format_name(std::string_view extension) {
   return nullptr;
 }
 
-OIIO::TypeDesc stored_type(SampleFormat format, std::string_view extension,
-                           const std::string& path) {
+StoredType stored_type(SampleFormat format, std::string_view extension, const std::string& path) {
   const bool exr = extension == ".exr";
   switch (format) {
     case SampleFormat::automatic:
-      return exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8;
+      return exr ? StoredType::half : StoredType::uint8;
     case SampleFormat::uint8:
       if (exr) break;
-      return OIIO::TypeDesc::UINT8;
+      return StoredType::uint8;
     case SampleFormat::uint16:
-      return exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT16;
+      return exr ? StoredType::half : StoredType::uint16;
     case SampleFormat::float32:
       if (extension == ".png") break;
-      return OIIO::TypeDesc::FLOAT;
+      return StoredType::float32;
   }
   throw InputError(path + ": this image format cannot store the requested sample type" +
                    std::string(exr ? " (EXR holds half or float samples)"
                                    : " (PNG holds 8- or 16-bit samples)"));
 }
 
-// OpenImageIO's message on one line, without the name it gave the file.
-std::string one_line(std::string text) {
-  for (char& ch : text)
-    if (ch == '\n' || ch == '\r') ch = ' ';
-  while (!text.empty() && text.back() == ' ') text.pop_back();
-  return text;
+// The module beside the executable, else where the build put it.
+const RasterCodec* load_codec() {
+  std::vector<std::string> candidates;
+  std::error_code error;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (!error) candidates.push_back((self.parent_path() / "libsightline_raster_codec.so").string());
+  candidates.push_back(SIGHTLINE_RASTER_CODEC_PATH);
+  std::string why;
+  for (const auto& path : candidates) {
+    if (void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL)) {
+      using Entry = const RasterCodec* (*)();
+      if (auto entry = reinterpret_cast<Entry>(dlsym(module, "sightline_raster_codec")))
+        return entry();
+    }
+    const char* message = dlerror();
+    if (message) why = message;
+  }
+  throw std::runtime_error("cannot load the image codec module " +
+                           std::string(SIGHTLINE_RASTER_CODEC_PATH) + ": " + why);
 }
 
 }  // namespace
+
+const RasterCodec& raster_codec() {
+  static std::once_flag once;
+  static const RasterCodec* codec = nullptr;
+  std::call_once(once, [] { codec = load_codec(); });
+  return *codec;
+}
 
 void check_raster_path(const std::filesystem::path& path) {
   if (!format_name(lower_extension(path))) {
@@ -70,16 +90,13 @@ void write_raster(const Raster& raster, const std::filesystem::path& path,
                   const RasterWriteOptions& options) {
   check_raster_path(path);
   const std::string extension = lower_extension(path);
-  const OIIO::TypeDesc type = stored_type(options.format, extension, path.string());
-  OIIO::ImageSpec spec(raster.width, raster.height, raster.channels, type);
-  if (!options.description.empty()) spec.attribute("ImageDescription", options.description);
-  if (raster.channels == 4) spec.alpha_channel = 3;
+  const StoredType type = stored_type(options.format, extension, path.string());
   // Integer formats hold [0, 1]; clamp here so that out-of-range values do not wrap.
   std::vector<float> clamped;
   const float* pixels = raster.values.data();
-  if (type.basetype == OIIO::TypeDesc::UINT8 || type.basetype == OIIO::TypeDesc::UINT16) {
-    const bool srgb = options.encode_srgb && raster.channels >= 3;
-    if (srgb) spec.attribute("oiio:ColorSpace", "sRGB");
+  const bool integer = type == StoredType::uint8 || type == StoredType::uint16;
+  const bool srgb = integer && options.encode_srgb && raster.channels >= 3;
+  if (integer) {
     clamped.resize(raster.values.size());
     for (std::size_t i = 0; i < clamped.size(); ++i) {
       const float v = raster.values[i];
@@ -91,14 +108,11 @@ void write_raster(const Raster& raster, const std::filesystem::path& path,
     }
     pixels = clamped.data();
   }
+  const RasterCodec& codec = raster_codec();
   atomic_write(path, [&](const std::filesystem::path& temporary) {
-    auto out = OIIO::ImageOutput::create(format_name(extension));
-    if (!out || !out->open(temporary.string(), spec) ||
-        !out->write_image(OIIO::TypeDesc::FLOAT, pixels) || !out->close()) {
-      const std::string why = one_line(out ? out->geterror() : OIIO::geterror());
-      throw InputError(path.string() + ": cannot write the image" +
-                       (why.empty() ? "" : ": " + why));
-    }
+    const std::string why = codec.write(raster, pixels, format_name(extension), type,
+                                        options.description, srgb, temporary.string());
+    if (!why.empty()) throw InputError(path.string() + ": " + why);
   });
 }
 
@@ -110,40 +124,10 @@ RasterFile raster_from_bytes(std::string_view bytes, std::string_view extension,
     throw InputError(where + ": unknown image format '" + std::string(extension) +
                      "'; use .png, .exr, .tif or .tiff");
   }
-  OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
-  OIIO::ImageSpec config;
-  auto in = OIIO::ImageInput::create(format, false, &config, &proxy);
-  if (!in) throw InputError(where + ": cannot decode " + std::string(format) + " images");
-  in->set_ioproxy(&proxy);
-  OIIO::ImageSpec spec;
-  // OpenImageIO names the file in its message; sightline names it itself.
-  const std::string name = std::string("image") + std::string(extension);
-  if (!in->open(name, spec)) {
-    std::string why = one_line(in->geterror());
-    if (why.empty()) why = "not a valid " + std::string(extension.substr(1)) + " file";
-    throw InputError(where + ": " + why);
-  }
-  if (spec.width < 1 || spec.height < 1 || spec.width > kMaxRasterSide ||
-      spec.height > kMaxRasterSide ||
-      std::size_t(spec.width) * std::size_t(spec.height) > kMaxRasterPixels) {
-    throw InputError(where + ": image size " + std::to_string(spec.width) + "x" +
-                     std::to_string(spec.height) + " is outside 1..65536 per side or over " +
-                     std::to_string(kMaxRasterPixels) + " pixels");
-  }
-  if (spec.nchannels < 1 || spec.nchannels > 4 || spec.depth != 1) {
-    throw InputError(where + ": " + std::to_string(spec.nchannels) +
-                     " channels; an image must have 1 to 4 channels (and one depth slice)");
-  }
   RasterFile file;
-  file.raster = Raster(spec.width, spec.height, spec.nchannels);
-  file.description = spec.get_string_attribute("ImageDescription");
-  file.bits = int(spec.format.size()) * 8;
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, file.raster.values.data())) {
-    const std::string why = one_line(in->geterror());
-    throw InputError(where + ": truncated or corrupt image data" +
-                     (why.empty() ? std::string() : ": " + why));
-  }
-  in->close();
+  const std::string ext(extension);
+  const std::string why = raster_codec().read(bytes, format, ext.c_str(), file);
+  if (!why.empty()) throw InputError(where + ": " + why);
   return file;
 }
 

@@ -1,0 +1,131 @@
+// The raster codec module: the only source that includes OpenImageIO (see
+// raster_codec.h for why it is loaded on demand). Reading decodes bytes held
+// in memory through an IOMemReader, so a file is read once with the size
+// limit of every input and the fuzz target drives the same code.
+#include "meshing/raster_codec.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <memory>
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+namespace sightline::meshing {
+
+namespace {
+
+// OpenImageIO's message on one line.
+std::string one_line(std::string text) {
+  for (char& ch : text)
+    if (ch == '\n' || ch == '\r') ch = ' ';
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
+// While alive, file descriptor 2 goes to /dev/null: OpenImageIO's PNG reader
+// lets libpng print its own "libpng error: ..." line on stderr, and sightline
+// reports every bad input itself, in one line.
+class QuietStderr {
+ public:
+  QuietStderr() : saved_(dup(2)) {
+    const int null = open("/dev/null", O_WRONLY);
+    if (saved_ >= 0 && null >= 0) dup2(null, 2);
+    if (null >= 0) close(null);
+  }
+  ~QuietStderr() {
+    if (saved_ >= 0) {
+      dup2(saved_, 2);
+      close(saved_);
+    }
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  int saved_;
+};
+
+OIIO::TypeDesc type_desc(StoredType type) {
+  switch (type) {
+    case StoredType::uint8:
+      return OIIO::TypeDesc::UINT8;
+    case StoredType::uint16:
+      return OIIO::TypeDesc::UINT16;
+    case StoredType::half:
+      return OIIO::TypeDesc::HALF;
+    case StoredType::float32:
+      break;
+  }
+  return OIIO::TypeDesc::FLOAT;
+}
+
+std::string write(const Raster& raster, const float* pixels, const char* format, StoredType type,
+                  const std::string& description, bool srgb, const std::string& path) {
+  OIIO::ImageSpec spec(raster.width, raster.height, raster.channels, type_desc(type));
+  if (!description.empty()) spec.attribute("ImageDescription", description);
+  if (srgb) spec.attribute("oiio:ColorSpace", "sRGB");
+  if (raster.channels == 4) spec.alpha_channel = 3;
+  auto out = OIIO::ImageOutput::create(format);
+  if (!out || !out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels) ||
+      !out->close()) {
+    const std::string why = one_line(out ? out->geterror() : OIIO::geterror());
+    return "cannot write the image" + (why.empty() ? std::string() : ": " + why);
+  }
+  return {};
+}
+
+std::string read(std::string_view bytes, const char* format, const char* extension,
+                 RasterFile& file) {
+  OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
+  const QuietStderr quiet;
+  OIIO::ImageSpec config;
+  auto in = OIIO::ImageInput::create(format, false, &config, &proxy);
+  if (!in) return "cannot decode " + std::string(format) + " images";
+  in->set_ioproxy(&proxy);
+  OIIO::ImageSpec spec;
+  if (!in->open(std::string("image") + extension, spec)) {
+    const std::string why = one_line(in->geterror());
+    return why.empty() ? "not a valid " + std::string(extension + 1) + " file" : why;
+  }
+  if (spec.width < 1 || spec.height < 1 || spec.width > kMaxRasterSide ||
+      spec.height > kMaxRasterSide ||
+      std::size_t(spec.width) * std::size_t(spec.height) > kMaxRasterPixels) {
+    return "image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+           " is outside 1..65536 per side or over " + std::to_string(kMaxRasterPixels) + " pixels";
+  }
+  if (spec.nchannels < 1 || spec.nchannels > 4 || spec.depth != 1) {
+    return std::to_string(spec.nchannels) +
+           " channels; an image must have 1 to 4 channels (and one depth slice)";
+  }
+  // No compression used by these formats expands data more than about 1032:1
+  // (deflate); a header that claims more samples than the file can hold is
+  // refused before the buffer is allocated, so a tiny file cannot claim gigabytes.
+  const double samples = double(spec.width) * spec.height * spec.nchannels;
+  if (samples * 4.0 > 64.0 * (1 << 20) && samples * 4.0 > 4200.0 * double(bytes.size())) {
+    return "the header claims " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+           "x" + std::to_string(spec.nchannels) + " samples, more than the file's " +
+           std::to_string(bytes.size()) + " bytes can hold";
+  }
+  file.raster = Raster(spec.width, spec.height, spec.nchannels);
+  file.description = spec.get_string_attribute("ImageDescription");
+  file.bits = int(spec.format.size()) * 8;
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, file.raster.values.data())) {
+    const std::string why = one_line(in->geterror());
+    return "truncated or corrupt image data" + (why.empty() ? std::string() : ": " + why);
+  }
+  in->close();
+  return {};
+}
+
+constexpr RasterCodec kCodec{write, read};
+
+}  // namespace
+
+}  // namespace sightline::meshing
+
+extern "C" __attribute__((visibility("default"))) const sightline::meshing::RasterCodec*
+sightline_raster_codec() {
+  return &sightline::meshing::kCodec;
+}
