@@ -1,7 +1,8 @@
 // sightline demo [--out DIR]: the gallery. Writes each built-in example curve
 // file and its plots (SVG and PNG) into DIR, through the same reader and
-// plotter as `sightline plot`, and hidden-line drawings of the teapot and of
-// boxes on a floor through the same code as `sightline hlr`.
+// plotter as `sightline plot`, hidden-line drawings of the teapot and of
+// boxes on a floor through the same code as `sightline hlr`, and the fractals
+// through the same generators as `sightline fractal`.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -13,14 +14,26 @@
 #include "apps/plot.h"
 #include "curves/input_error.h"
 #include "curves/sampling.h"
+#include "fractals/clouds.h"
+#include "fractals/escape_time.h"
+#include "fractals/fractal_tree.h"
+#include "fractals/ifs.h"
+#include "fractals/inverse_iteration.h"
+#include "fractals/koch.h"
+#include "fractals/midpoint_displacement.h"
+#include "fractals/point_density.h"
+#include "fractals/sierpinski.h"
 #include "meshing/atomic_write.h"
 #include "meshing/bezier_patch_file.h"
+#include "meshing/heightfield.h"
 #include "meshing/mesh_file.h"
+#include "meshing/raster.h"
 #include "meshing/teapot.h"
 #include "meshing/tessellate_surface.h"
 #include "visibility/appel.h"
 #include "visibility/figure_file.h"
 #include "visibility/line_drawing_file.h"
+#include "visibility/plane_figure.h"
 #include "visibility/roberts.h"
 
 namespace sightline::apps {
@@ -204,6 +217,94 @@ void write_hidden_line_gallery(const std::filesystem::path& dir) {
        {});
 }
 
+// The fractals: terrain, the tree and the Sierpinski tetrahedron as hidden-line
+// drawings (Appel); the escape-time sets, inverse iteration, clouds and the
+// fern as images; the gasket and the snowflake as figures.
+void write_fractal_gallery(const std::filesystem::path& dir) {
+  auto both = [&](const visibility::LineDrawing& drawing, const std::string& name) {
+    visibility::write_line_drawing(drawing, dir / (name + ".svg"), {});
+    visibility::write_line_drawing(drawing, dir / (name + ".png"), {});
+  };
+  // Diamond-square terrain, 65 x 65 quads, every grid line with hidden lines removed.
+  const auto heights = fractals::diamond_square(6, {0.75, 0.6, 7});
+  meshing::write_heightfield(fractals::diamond_square(9, {0.75, 0.6, 7}),
+                             dir / "terrain_heightfield.png");
+  meshing::HeightfieldMeshOptions grid;
+  grid.quads = true;
+  const auto terrain = meshing::heightfield_mesh(heights, grid);
+  meshing::write_mesh(terrain, dir / "terrain.obj");
+  visibility::Camera camera;
+  camera.eye = {1.9, -2.6, 2.3};
+  camera.target = {0.0, 0.05, -0.2};
+  camera.fov = 38.0;
+  camera.width = 960;
+  camera.height = 640;
+  visibility::HlrOptions all;
+  all.edges.all_edges = true;
+  both(visibility::draw_appel(terrain, visibility::make_view(camera), all), "terrain_hidden_lines");
+  // The tree and the tetrahedron: feature lines, hidden ones dashed.
+  visibility::HlrOptions feature;
+  feature.keep_hidden = false;
+  visibility::Camera tree_camera = camera;
+  tree_camera.eye = {5.5, -7.0, 3.2};
+  tree_camera.target = {0.0, 0.0, 1.55};
+  tree_camera.fov = 28.0;
+  tree_camera.width = 720;
+  tree_camera.height = 800;
+  both(
+      visibility::draw_appel(fractals::fractal_tree(), visibility::make_view(tree_camera), feature),
+      "fractal_tree");
+  visibility::Camera tetra_camera = camera;
+  tetra_camera.eye = {3.0, -1.1, 1.9};
+  tetra_camera.target = {0.0, 0.0, 0.3};
+  tetra_camera.fov = 26.0;
+  tetra_camera.width = 800;
+  tetra_camera.height = 720;
+  both(visibility::draw_appel(fractals::sierpinski_tetrahedron(4),
+                              visibility::make_view(tetra_camera), feature),
+       "sierpinski_tetrahedron");
+  // The self-squaring sets.
+  const fractals::PlaneView whole{{-0.6, 0.0}, 2.6, 960, 720};
+  meshing::write_raster(
+      fractals::colorize_escape(fractals::mandelbrot(whole), fractals::Palette::ultra),
+      dir / "mandelbrot.png");
+  const fractals::PlaneView seahorse{{-0.743, 0.131}, 0.01, 960, 540};
+  meshing::write_raster(
+      fractals::colorize_escape(fractals::mandelbrot(seahorse), fractals::Palette::ultra),
+      dir / "mandelbrot_seahorse.png");
+  const glm::dvec2 c{-0.8, 0.156};
+  const fractals::PlaneView plane{{0.0, 0.0}, 2.0, 960, 640};
+  meshing::write_raster(
+      fractals::colorize_escape(fractals::julia(c, plane), fractals::Palette::fire),
+      dir / "julia.png");
+  meshing::write_raster(
+      fractals::ink_image(
+          fractals::point_density(fractals::julia_inverse_iteration(c, {4'000'000, 1}), plane),
+          {0.01, 0.03, 0.12}),
+      dir / "julia_inverse_iteration.png");
+  // Clouds and the fern.
+  meshing::write_raster(fractals::clouds({}, {{-1.5, -1.0}, {1.5, 1.0}}, 960, 640),
+                        dir / "clouds.png");
+  const auto fern = fractals::ifs_random(fractals::barnsley_fern(), 3'000'000);
+  meshing::write_raster(
+      fractals::ink_image(fractals::point_density(fern, {{0.25, 5.0}, 10.6, 540, 960})),
+      dir / "fern.png");
+  // The gasket and the snowflake.
+  std::vector<std::vector<glm::dvec2>> triangles;
+  for (const auto& t : fractals::sierpinski_gasket(6)) triangles.push_back({t[0], t[1], t[2]});
+  visibility::PlaneFigureOptions filled;
+  filled.filled = true;
+  filled.title = "Sierpinski gasket, depth 6: 729 triangles";
+  const auto gasket = visibility::plane_figure(triangles, filled);
+  visibility::write_figure(gasket, dir / "sierpinski.svg");
+  visibility::write_figure(gasket, dir / "sierpinski.png");
+  visibility::PlaneFigureOptions outline;
+  outline.title = "Koch snowflake, depth 5: 3072 sides";
+  const auto snowflake = visibility::plane_figure({fractals::koch_snowflake(5)}, outline);
+  visibility::write_figure(snowflake, dir / "koch_snowflake.svg");
+  visibility::write_figure(snowflake, dir / "koch_snowflake.png");
+}
+
 }  // namespace
 
 void register_demo(CLI::App& app) {
@@ -246,6 +347,7 @@ void register_demo(CLI::App& app) {
     options.tolerance = 0.005;
     meshing::write_mesh(meshing::tessellate(patches, options), dir / "teapot.obj");
     write_hidden_line_gallery(dir);
+    write_fractal_gallery(dir);
   });
 }
 

@@ -33,6 +33,7 @@
 #include "meshing/mesh_stats.h"
 #include "meshing/raster.h"
 #include "visibility/figure_file.h"
+#include "visibility/plane_figure.h"
 
 namespace sightline::apps {
 
@@ -68,33 +69,6 @@ double mesh_bytes(double vertices, double faces) {
 void write_mesh_reporting(const meshing::Polyhedron& mesh, const std::string& path) {
   meshing::write_mesh(mesh, path);
   std::cerr << "sightline: " << meshing::format_stats(meshing::mesh_stats(mesh)) << "\n";
-}
-
-// Polygons (or an open polyline) of the plane as a figure `width` pixels wide,
-// fitted with a margin, y up.
-visibility::Figure plane_figure(const std::vector<std::vector<glm::dvec2>>& shapes, bool closed,
-                                bool filled, int width) {
-  glm::dvec2 lo(1e300), hi(-1e300);
-  for (const auto& shape : shapes)
-    for (const auto& p : shape) lo = glm::min(lo, p), hi = glm::max(hi, p);
-  const double margin = 0.05 * width;
-  const double scale = (width - 2.0 * margin) / std::max(hi.x - lo.x, 1e-300);
-  visibility::Figure figure;
-  figure.width = width;
-  figure.height = std::ceil((hi.y - lo.y) * scale + 2.0 * margin);
-  for (const auto& shape : shapes) {
-    visibility::Path path;
-    for (const auto& p : shape)
-      path.points.push_back({margin + (p.x - lo.x) * scale, margin + (hi.y - p.y) * scale});
-    path.closed = closed;
-    if (filled) {
-      path.fill = visibility::Color{0.10, 0.22, 0.45};
-    } else {
-      path.stroke = visibility::Stroke{{0.10, 0.22, 0.45}, 1.2, {}, 1.0};
-    }
-    figure.items.push_back(std::move(path));
-  }
-  return figure;
 }
 
 struct Common {
@@ -327,7 +301,9 @@ void register_self_similar(CLI::App* fractal) {
       std::vector<std::vector<glm::dvec2>> shapes;
       for (const auto& t : fractals::sierpinski_gasket(o->depth))
         shapes.push_back({t[0], t[1], t[2]});
-      visibility::write_figure(plane_figure(shapes, true, true, 800), o->common.output);
+      visibility::PlaneFigureOptions style;
+      style.filled = true;
+      visibility::write_figure(visibility::plane_figure(shapes, style), o->common.output);
     });
   }
   {
@@ -382,7 +358,9 @@ void register_self_similar(CLI::App* fractal) {
         write_mesh_reporting(mesh, o->common.output);
         return;
       }
-      visibility::write_figure(plane_figure({points}, snowflake, false, 900), o->common.output);
+      visibility::PlaneFigureOptions style;
+      style.closed = snowflake;
+      visibility::write_figure(visibility::plane_figure({points}, style), o->common.output);
     });
   }
   // The tree.

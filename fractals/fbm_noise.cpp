@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,18 @@ double gradient_dot(std::uint64_t bits, double x, double y) {
 std::uint64_t lattice_bits(std::uint64_t seed, std::int64_t i, std::int64_t j) {
   return mix64(seed ^ (std::uint64_t(i) * 0x9e3779b97f4a7c15ULL) ^
                (std::uint64_t(j) * 0xc2b2ae3d27d4eb4fULL));
+}
+
+// The blend of the four corner gradients at (x, y) within the cell.
+double blend(std::uint64_t b00, std::uint64_t b10, std::uint64_t b01, std::uint64_t b11, double x,
+             double y) {
+  const double n00 = gradient_dot(b00, x, y);
+  const double n10 = gradient_dot(b10, x - 1.0, y);
+  const double n01 = gradient_dot(b01, x, y - 1.0);
+  const double n11 = gradient_dot(b11, x - 1.0, y - 1.0);
+  const double u = fade(x), v = fade(y);
+  const double bottom = n00 + u * (n10 - n00), top = n01 + u * (n11 - n01);
+  return bottom + v * (top - bottom);
 }
 
 // The amplitude of octave 0 for the requested sigma (see NoiseOptions).
@@ -100,13 +113,8 @@ double gradient_noise(std::uint64_t seed, glm::dvec2 p) {
   const auto i = std::int64_t(fx), j = std::int64_t(fy);
   const double x = p.x - fx, y = p.y - fy;
   const std::uint64_t s = mix64(seed);
-  const double n00 = gradient_dot(lattice_bits(s, i, j), x, y);
-  const double n10 = gradient_dot(lattice_bits(s, i + 1, j), x - 1.0, y);
-  const double n01 = gradient_dot(lattice_bits(s, i, j + 1), x, y - 1.0);
-  const double n11 = gradient_dot(lattice_bits(s, i + 1, j + 1), x - 1.0, y - 1.0);
-  const double u = fade(x), v = fade(y);
-  const double bottom = n00 + u * (n10 - n00), top = n01 + u * (n11 - n01);
-  return bottom + v * (top - bottom);
+  return blend(lattice_bits(s, i, j), lattice_bits(s, i + 1, j), lattice_bits(s, i, j + 1),
+               lattice_bits(s, i + 1, j + 1), x, y);
 }
 
 double fbm_noise(const NoiseOptions& options, glm::dvec2 p, int octaves) {
@@ -160,13 +168,31 @@ meshing::Raster fbm_noise_heightfield(const NoiseOptions& options, const Window&
   const double dy = (window.hi.y - window.lo.y) / (rows - 1);
   const auto octaves = make_octaves(options, noise_octaves(options, std::min(dx, dy)));
   meshing::Raster heights(columns, rows, 1);
-  // 3. Sample by sample; x_i = lo.x + i dx exactly as any other window computes it.
+  // 3. Row by row, octave by octave: the same sums in the same order as
+  // fbm_noise at each sample (x_i = lo.x + i dx exactly as any other window
+  // computes it), with the four corner gradients hashed once per lattice cell.
   tbb::parallel_for(0, rows, [&](int j) {
     const double y = j == rows - 1 ? window.lo.y : window.hi.y - j * dy;
-    for (int i = 0; i < columns; ++i) {
-      const double x = i == columns - 1 ? window.hi.x : window.lo.x + i * dx;
-      heights.at(i, j) = float(sum_octaves(octaves, {x, y}));
+    std::vector<double> sum(std::size_t(columns), 0.0);
+    for (const Octave& octave : octaves) {
+      const double py = y * octave.frequency + octave.offset.y, fy = std::floor(py);
+      const auto cj = std::int64_t(fy);
+      const std::uint64_t s = mix64(octave.seed);
+      std::int64_t cell = std::numeric_limits<std::int64_t>::min();
+      std::uint64_t b00 = 0, b10 = 0, b01 = 0, b11 = 0;
+      for (int i = 0; i < columns; ++i) {
+        const double x = i == columns - 1 ? window.hi.x : window.lo.x + i * dx;
+        const double px = x * octave.frequency + octave.offset.x, fx = std::floor(px);
+        const auto ci = std::int64_t(fx);
+        if (ci != cell) {
+          cell = ci;
+          b00 = lattice_bits(s, ci, cj), b10 = lattice_bits(s, ci + 1, cj);
+          b01 = lattice_bits(s, ci, cj + 1), b11 = lattice_bits(s, ci + 1, cj + 1);
+        }
+        sum[std::size_t(i)] += octave.amplitude * blend(b00, b10, b01, b11, px - fx, py - fy);
+      }
     }
+    for (int i = 0; i < columns; ++i) heights.at(i, j) = float(sum[std::size_t(i)]);
   });
   return heights;
 }

@@ -13,6 +13,7 @@
 #include "curves/input_error.h"
 #include "fractals/counter_hash.h"
 #include "fractals/iterate.h"
+#include "meshing/big_vector.h"
 
 namespace sightline::fractals {
 
@@ -42,7 +43,7 @@ meshing::Raster diamond_square(int levels, const FbmOptions& options) {
   // variogram c r^(2H): the neighbours form a square of side d sqrt(2) and
   // diagonal 2d, so c d^(2H) (1 - 2^(H-2) - 2^(2H-3)).
   const double midpoint = std::sqrt(1.0 - std::pow(2.0, h - 2.0) - std::pow(2.0, 2.0 * h - 3.0));
-  std::vector<double> z(std::size_t(n) * n, 0.0);
+  meshing::BigVector<double> z(std::size_t(n) * n, 0.0);
   auto at = [&](int x, int y) -> double& { return z[std::size_t(y) * n + x]; };
   // The displacement's standard deviation for parents `distance` samples away
   // (two std::pow per level; the hash and bell() are exact integer and

@@ -6,6 +6,8 @@
 #include <string_view>
 #include <vector>
 
+#include "meshing/big_vector.h"
+
 namespace sightline::meshing {
 
 // The one raster type of sightline: a grid of float samples with `channels`
@@ -17,7 +19,7 @@ struct Raster {
   int width = 0;
   int height = 0;
   int channels = 1;
-  std::vector<float> values;  // (y * width + x) * channels + c
+  BigVector<float> values;  // (y * width + x) * channels + c; huge pages when large
 
   Raster() = default;
   Raster(int width_, int height_, int channels_, float fill = 0.0f)

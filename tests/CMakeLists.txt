@@ -68,6 +68,6 @@ if(SIGHTLINE_BENCHMARKS)
     add_executable(sightline_${folder}_bench bench/${folder}_bench.cpp)
     target_include_directories(sightline_${folder}_bench PRIVATE ${PROJECT_SOURCE_DIR})
     target_link_libraries(sightline_${folder}_bench PRIVATE sightline::${folder}
-                                                            benchmark::benchmark sightline_warnings)
+                                                            benchmark::benchmark TBB::tbb sightline_warnings)
   endforeach()
 endif()

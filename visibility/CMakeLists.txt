@@ -3,6 +3,7 @@ add_library(sightline_visibility STATIC
   figure_png.cpp
   figure_file.cpp
   curve_plot.cpp
+  plane_figure.cpp
   camera.cpp
   clip.cpp
   edge_selection.cpp

@@ -134,6 +134,11 @@ TEST(FbmNoise, ZoomedWindowAgreesWithTheCoarseTerrainAddingOnlyFinerOctaves) {
     }
   }
   EXPECT_EQ(coincident, 25);
+  // The heightfield holds exactly the point-wise sums of fbm_noise.
+  for (int i = 0; i < 17; ++i)
+    for (int j = 0; j < 17; j += 4)
+      EXPECT_EQ(coarse.at(i, j),
+                float(fbm_noise(options, {-1.0 + i * 0.125, 1.0 - j * 0.125}, coarse_octaves)));
   // The zoom reveals detail the coarse samples do not hold.
   EXPECT_NE(fine.values, fine_limited.values);
 }
