@@ -279,7 +279,7 @@ void write_fractal_gallery(const std::filesystem::path& dir) {
       dir / "julia.png");
   meshing::write_raster(
       fractals::ink_image(
-          fractals::point_density(fractals::julia_inverse_iteration(c, {4'000'000, 1}), plane),
+          fractals::point_density(fractals::julia_modified_inverse_iteration(c, plane, 6), plane),
           {0.01, 0.03, 0.12}),
       dir / "julia_inverse_iteration.png");
   // Clouds and the fern.

@@ -215,6 +215,7 @@ void register_escape(CLI::App* fractal, bool is_julia) {
     bool raw = false;
     std::size_t points = 2'000'000;
     std::uint64_t seed = 1;
+    int hits = 4;
   };
   auto o = std::make_shared<Options>();
   o->center = is_julia ? "0,0" : "-0.6,0";
@@ -237,9 +238,14 @@ void register_escape(CLI::App* fractal, bool is_julia) {
     cmd->add_option("--c", o->c, "The parameter c = re,im")->capture_default_str();
     cmd->add_option("--method", o->method, "escape (time) or inverse (iteration)")
         ->capture_default_str();
-    cmd->add_option("--points", o->points, "inverse: points of the backward orbit")
+    cmd->add_option("--points", o->points, "inverse: most points (the backward orbit's length)")
         ->capture_default_str();
-    cmd->add_option("--seed", o->seed, "inverse: random seed")->capture_default_str();
+    cmd->add_option("--seed", o->seed, "inverse: random seed (with --hits 0)")
+        ->capture_default_str();
+    cmd->add_option("--hits", o->hits,
+                    "inverse: points per pixel of the modified inverse iteration (0: random "
+                    "inverse iteration of --points points)")
+        ->capture_default_str();
   }
   cmd->callback([o, is_julia, kind] {
     output_kind(o->common.output, false, true, false, kind);
@@ -253,7 +259,9 @@ void register_escape(CLI::App* fractal, bool is_julia) {
       if (o->raw) throw InputError("--raw needs --method escape");
       fractals::check_memory("fractal julia --points " + std::to_string(o->points),
                              16.0 * double(o->points));
-      const auto points = fractals::julia_inverse_iteration(c, {o->points, o->seed});
+      const auto points =
+          o->hits > 0 ? fractals::julia_modified_inverse_iteration(c, view, o->hits, o->points)
+                      : fractals::julia_inverse_iteration(c, {o->points, o->seed});
       meshing::write_raster(
           fractals::ink_image(fractals::point_density(points, view), {0.01, 0.03, 0.12}),
           o->common.output);

@@ -6,6 +6,8 @@
 
 #include <glm/glm.hpp>
 
+#include "fractals/plane_view.h"
+
 namespace sightline::fractals {
 
 struct InverseIterationOptions {
@@ -26,6 +28,17 @@ constexpr std::size_t kMaxInversePoints = 100'000'000;
 // finite or a count outside 1..kMaxInversePoints.
 std::vector<glm::dvec2> julia_inverse_iteration(glm::dvec2 c,
                                                 const InverseIterationOptions& options = {});
+
+// The modified inverse iteration (Peitgen and Saupe 1988, MIIM): a depth-first
+// walk of the tree of preimages from the repelling fixed point, a branch cut
+// off once its point falls in a pixel of `view` already hit `hits_per_pixel`
+// times (or outside the view after `hits_per_pixel` steps outside). Covers the
+// Julia set evenly where random inverse iteration crowds a few parts; at most
+// `max_points` points. Throws curves::InputError as julia_inverse_iteration
+// does and for a bad view or a hits_per_pixel outside 1..1000.
+std::vector<glm::dvec2> julia_modified_inverse_iteration(glm::dvec2 c, const PlaneView& view,
+                                                         int hits_per_pixel = 4,
+                                                         std::size_t max_points = 50'000'000);
 
 // The principal square root of a complex number (real part >= 0).
 glm::dvec2 complex_sqrt(glm::dvec2 w);

@@ -88,7 +88,10 @@ TEST(JuliaInverseIteration, PointsLieOnTheEscapeTimeBoundary) {
   const EscapeOptions options{4000, 256.0};
   for (const glm::dvec2 c : {glm::dvec2(-1.0, 0.0), glm::dvec2(-0.12, 0.75)}) {
     SCOPED_TRACE(c.x);
-    const auto points = julia_inverse_iteration(c, {20000, 5});
+    const auto random = julia_inverse_iteration(c, {10000, 5});
+    const auto modified = julia_modified_inverse_iteration(c, {{0, 0}, 3.0, 200, 150}, 2);
+    std::vector<glm::dvec2> points = random;
+    points.insert(points.end(), modified.begin(), modified.end());
     int checked = 0, on_boundary = 0;
     for (std::size_t k = 0; k < points.size(); k += 100, ++checked) {
       bool escapes = false, stays = smooth_escape(points[k], c, options) < 0.0;
@@ -103,6 +106,20 @@ TEST(JuliaInverseIteration, PointsLieOnTheEscapeTimeBoundary) {
     }
     EXPECT_GE(on_boundary, checked * 98 / 100) << on_boundary << " of " << checked;
   }
+}
+
+TEST(JuliaModifiedInverseIteration, CoversThePixelsOfTheSetEvenly) {
+  // c = 0: the unit circle, which crosses about 2 pi / pixel size pixels.
+  const PlaneView view{{0, 0}, 3.0, 300, 300};
+  const auto points = julia_modified_inverse_iteration({0, 0}, view, 3);
+  const auto density = point_density(points, view);
+  int covered = 0;
+  for (float d : density.values) covered += d > 0.0f;
+  const double crossed = 2.0 * 3.141592653589793 / view.pixel_size();
+  EXPECT_GT(covered, 0.95 * crossed);
+  EXPECT_LT(covered, 1.6 * crossed);
+  for (const auto& z : points) EXPECT_NEAR(glm::length(z), 1.0, 1e-12);
+  EXPECT_LE(points.size(), std::size_t(3 * covered) + 3 * 300);
 }
 
 TEST(PointDensity, CountsPointsPerPixel) {
