@@ -14,7 +14,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <unordered_map>
 
 namespace sightline::visibility {
 
@@ -87,12 +86,6 @@ struct PointKey {
   long long x, y;
   bool operator==(const PointKey&) const = default;
 };
-struct PointKeyHash {
-  std::size_t operator()(const PointKey& k) const {
-    return std::hash<long long>()(k.x * 73856093LL ^ k.y * 19349663LL);
-  }
-};
-
 double travel(std::span<const Polyline> polylines) {
   double total = 0.0;
   glm::dvec2 pen(0.0);
@@ -127,43 +120,65 @@ std::vector<Polyline> chain_polylines(std::span<const LinePiece> pieces_in,
   auto key = [&](const glm::dvec2& p) {
     return PointKey{std::llround(p.x / snap), std::llround(p.y / snap)};
   };
-  std::unordered_map<PointKey, std::vector<int>, PointKeyHash> at;
-  at.reserve(merged.size() * 2);
-  for (int i = 0; i < static_cast<int>(merged.size()); ++i) {
-    at[key(merged[i].a)].push_back(i);
-    at[key(merged[i].b)].push_back(i);
+  // The pieces at each end point: piece ends sorted by their snapped point,
+  // one run per point (group_of names an end's run).
+  const int count = static_cast<int>(merged.size());
+  std::vector<std::pair<PointKey, int>> ends(2 * std::size_t(count));
+  for (int i = 0; i < count; ++i) {
+    ends[2 * std::size_t(i)] = {key(merged[i].a), 2 * i};
+    ends[2 * std::size_t(i) + 1] = {key(merged[i].b), 2 * i + 1};
   }
+  std::sort(ends.begin(), ends.end(), [](const auto& l, const auto& r) {
+    return l.first.x != r.first.x ? l.first.x < r.first.x
+                                  : l.first.y != r.first.y ? l.first.y < r.first.y
+                                                           : l.second < r.second;
+  });
+  std::vector<int> group_of(ends.size()), group_start{0};
+  for (std::size_t k = 0; k < ends.size(); ++k) {
+    if (k > 0 && !(ends[k].first == ends[k - 1].first)) group_start.push_back(int(k));
+    group_of[std::size_t(ends[k].second)] = int(group_start.size()) - 1;
+  }
+  group_start.push_back(int(ends.size()));
+  auto group_size = [&](int end) {
+    const int g = group_of[std::size_t(end)];
+    return group_start[g + 1] - group_start[g];
+  };
   std::vector<char> used(merged.size(), 0);
   std::vector<Polyline> polylines;
   auto walk = [&](int first, bool from_a) {
     Polyline line;
     line.kind = merged[first].kind;
-    glm::dvec2 end = from_a ? merged[first].b : merged[first].a;
-    line.points = {from_a ? merged[first].a : merged[first].b, end};
+    // `tail` is the piece end at the line's current end.
+    int tail = 2 * first + (from_a ? 1 : 0);
+    line.points = {from_a ? merged[first].a : merged[first].b,
+                   from_a ? merged[first].b : merged[first].a};
     used[first] = 1;
     for (;;) {
       int next = -1;
-      for (int j : at[key(end)])
+      const int g = group_of[std::size_t(tail)];
+      for (int k = group_start[g]; k < group_start[g + 1]; ++k) {
+        const int j = ends[std::size_t(k)].second / 2;
         if (!used[j] && merged[j].kind == line.kind) {
-          next = j;
+          next = ends[std::size_t(k)].second;
           break;
         }
+      }
       if (next < 0) break;
-      used[next] = 1;
-      const bool forward = key(merged[next].a) == key(end);
-      end = forward ? merged[next].b : merged[next].a;
-      line.points.push_back(end);
+      used[next / 2] = 1;
+      // Enter the next piece at `next`, leave through its other end.
+      tail = next ^ 1;
+      line.points.push_back(tail % 2 ? merged[next / 2].b : merged[next / 2].a);
     }
     polylines.push_back(std::move(line));
   };
-  for (int i = 0; i < static_cast<int>(merged.size()); ++i) {
+  for (int i = 0; i < count; ++i) {
     if (used[i]) continue;
-    if (at[key(merged[i].a)].size() != 2)
+    if (group_size(2 * i) != 2)
       walk(i, true);
-    else if (at[key(merged[i].b)].size() != 2)
+    else if (group_size(2 * i + 1) != 2)
       walk(i, false);
   }
-  for (int i = 0; i < static_cast<int>(merged.size()); ++i)
+  for (int i = 0; i < count; ++i)
     if (!used[i]) walk(i, true);
 
   // 4. Order greedily by nearest end point, through a grid of end points.
