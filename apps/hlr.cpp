@@ -99,24 +99,24 @@ void run(const HlrCommand& c) {
   // file is read once and parsed as what it holds.
   std::vector<visibility::WorldSegment> curves;
   glm::dvec3 lo(1e300), hi(-1e300);
-  meshing::Polyhedron mesh;
-  if (!c.teapot && meshing::lower_extension(c.input) == ".json") {
+  // (Built in place: an OpenMesh polyhedron has no move assignment, and a copy
+  // of a 2M-face mesh costs a second.)
+  const meshing::Polyhedron mesh = [&]() -> meshing::Polyhedron {
+    if (c.teapot || meshing::lower_extension(c.input) != ".json")
+      return load_mesh(c.input, c.teapot, grid_options(c.grid));
     const std::string text = meshing::read_input_file(c.input, "curve or surface");
-    if (looks_like_curve_file(text)) {
-      for (const auto& entry : parse_curve_file(text, c.input)) {
-        const auto points = sample_curve(entry);
-        for (const auto& p : points) {
-          lo = glm::min(lo, p);
-          hi = glm::max(hi, p);
-        }
-        visibility::append_polyline_segments(points, visibility::EdgeKind::curve, curves);
+    if (!looks_like_curve_file(text))
+      return tessellate_surfaces(parse_surface_file(text, c.input), grid_options(c.grid));
+    for (const auto& entry : parse_curve_file(text, c.input)) {
+      const auto points = sample_curve(entry);
+      for (const auto& p : points) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
       }
-    } else {
-      mesh = tessellate_surfaces(parse_surface_file(text, c.input), grid_options(c.grid));
+      visibility::append_polyline_segments(points, visibility::EdgeKind::curve, curves);
     }
-  } else {
-    mesh = load_mesh(c.input, c.teapot, grid_options(c.grid));
-  }
+    return {};
+  }();
   const auto loaded = std::chrono::steady_clock::now();
   const visibility::View view =
       curves.empty() ? make_view(c.camera, mesh) : make_view(c.camera, lo, hi);

@@ -70,4 +70,6 @@ if(SIGHTLINE_BENCHMARKS)
     target_link_libraries(sightline_${folder}_bench PRIVATE sightline::${folder}
                                                             benchmark::benchmark TBB::tbb sightline_warnings)
   endforeach()
+  # The hidden-line benchmarks run on fractal terrain.
+  target_link_libraries(sightline_visibility_bench PRIVATE sightline::fractals)
 endif()

@@ -129,9 +129,9 @@ std::vector<Polyline> chain_polylines(std::span<const LinePiece> pieces_in,
     ends[2 * std::size_t(i) + 1] = {key(merged[i].b), 2 * i + 1};
   }
   std::sort(ends.begin(), ends.end(), [](const auto& l, const auto& r) {
-    return l.first.x != r.first.x ? l.first.x < r.first.x
-                                  : l.first.y != r.first.y ? l.first.y < r.first.y
-                                                           : l.second < r.second;
+    return l.first.x != r.first.x   ? l.first.x < r.first.x
+           : l.first.y != r.first.y ? l.first.y < r.first.y
+                                    : l.second < r.second;
   });
   std::vector<int> group_of(ends.size()), group_start{0};
   for (std::size_t k = 0; k < ends.size(); ++k) {

@@ -31,7 +31,7 @@ visibility::View terrain_view() {
 const meshing::Polyhedron& terrain(int n) {
   static std::map<int, meshing::Polyhedron> cache;
   auto it = cache.find(n);
-  if (it == cache.end()) it = cache.emplace(n, test::sine_terrain(n)).first;
+  if (it == cache.end()) it = cache.emplace(n, test::fbm_terrain(n)).first;
   return it->second;
 }
 
