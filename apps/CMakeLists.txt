@@ -11,6 +11,7 @@ target_link_libraries(sightline_apps_io
 
 add_executable(sightline
   main.cpp
+  huge_pages.cpp
   curve_eval.cpp
   plot.cpp
   demo.cpp

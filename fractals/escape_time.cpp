@@ -47,6 +47,13 @@ template <class Escape>
 meshing::Raster escape_image(const PlaneView& view, const EscapeOptions& options, Escape escape) {
   check_plane_view(view);
   check_escape_options(options);
+  const double work = double(view.width) * view.height * options.max_iterations;
+  if (work > kMaxEscapeWork) {
+    throw curves::InputError(
+        "image size " + std::to_string(view.width) + "x" + std::to_string(view.height) + " with " +
+        std::to_string(options.max_iterations) + " iterations could take " +
+        curves::format_number(work) + " iterations; the limit is 1e13 (about an hour here)");
+  }
   meshing::Raster image(view.width, view.height, 1);
   tbb::parallel_for(0, view.height, [&](int y) {
     for (int x = 0; x < view.width; ++x)

@@ -108,6 +108,9 @@ double sum_octaves(const std::vector<Octave>& octaves, glm::dvec2 p) {
 }  // namespace
 
 double gradient_noise(std::uint64_t seed, glm::dvec2 p) {
+  // Beyond 2^52 a double holds no fraction: the noise is 0 (and the cell index
+  // below stays within 64 bits).
+  if (!(std::abs(p.x) < 0x1.0p52 && std::abs(p.y) < 0x1.0p52)) return 0.0;
   // 2. The lattice cell, the corner gradients, the faded blend.
   const double fx = std::floor(p.x), fy = std::floor(p.y);
   const auto i = std::int64_t(fx), j = std::int64_t(fy);
@@ -166,7 +169,19 @@ meshing::Raster fbm_noise_heightfield(const NoiseOptions& options, const Window&
   check_noise(options, window, columns, rows);
   const double dx = (window.hi.x - window.lo.x) / (columns - 1);
   const double dy = (window.hi.y - window.lo.y) / (rows - 1);
-  const auto octaves = make_octaves(options, noise_octaves(options, std::min(dx, dy)));
+  const int count = noise_octaves(options, std::min(dx, dy));
+  // The finest octave's lattice coordinates must keep a fraction in double.
+  const double reach = std::max(
+      {std::abs(window.lo.x), std::abs(window.hi.x), std::abs(window.lo.y), std::abs(window.hi.y)});
+  if (!((reach * options.frequency + 4096.0) * std::ldexp(1.0, count - 1) < 0x1.0p48)) {
+    throw curves::InputError("noise window " + curves::format_number(window.lo.x) + "," +
+                             curves::format_number(window.lo.y) + "," +
+                             curves::format_number(window.hi.x) + "," +
+                             curves::format_number(window.hi.y) + " with " + std::to_string(count) +
+                             " octaves is beyond double precision; use fewer octaves, a lower "
+                             "frequency or a window nearer the origin");
+  }
+  const auto octaves = make_octaves(options, count);
   meshing::Raster heights(columns, rows, 1);
   // 3. Row by row, octave by octave: the same sums in the same order as
   // fbm_noise at each sample (x_i = lo.x + i dx exactly as any other window

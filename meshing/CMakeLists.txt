@@ -1,5 +1,6 @@
 add_library(sightline_meshing STATIC
   atomic_write.cpp
+  big_vector.cpp
   teapot.cpp
   bezier_patch_file.cpp
   weld.cpp
@@ -20,7 +21,7 @@ target_link_libraries(sightline_meshing
 
 # OpenImageIO in a module loaded on first use (see raster_codec.h): commands
 # that read or write no image do not pay for its 250 libraries at start-up.
-add_library(sightline_raster_codec MODULE raster_codec.cpp)
+add_library(sightline_raster_codec MODULE raster_codec.cpp big_vector.cpp)
 target_include_directories(sightline_raster_codec PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_raster_codec PRIVATE OpenImageIO::OpenImageIO sightline_warnings)
 set_target_properties(sightline_raster_codec PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden)

@@ -33,9 +33,9 @@ std::vector<Line> lines_of(std::string_view text) {
     Line parsed{number, {}};
     std::size_t i = 0;
     while (i < line.size()) {
-      while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+      while (i < line.size() && is_space(line[i])) ++i;
       std::size_t j = i;
-      while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j]))) ++j;
+      while (j < line.size() && !is_space(line[j])) ++j;
       if (j > i) parsed.tokens.push_back(line.substr(i, j - i));
       i = j;
     }

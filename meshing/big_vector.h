@@ -1,7 +1,5 @@
 #pragma once
 
-#include <sys/mman.h>
-
 #include <cstddef>
 #include <cstdlib>
 #include <new>
@@ -9,14 +7,17 @@
 
 namespace sightline::meshing {
 
-// An allocator for the large per-triangle arrays of the visibility code: a
-// block of 4 MiB or more is aligned to 2 MiB and marked for transparent huge
-// pages (madvise), so that filling it costs one page fault per 2 MiB rather
-// than one per 4 KiB. Smaller blocks come from operator new.
+// Memory for large arrays: a block of 4 MiB or more is aligned to 2 MiB and
+// marked for transparent huge pages (madvise), so that filling it costs one
+// page fault per 2 MiB rather than one per 4 KiB (on a virtual machine a fault
+// costs microseconds); smaller blocks come from malloc. Either is released
+// with std::free. Returns nullptr when out of memory.
+void* huge_page_allocate(std::size_t bytes) noexcept;
+
+// An allocator over huge_page_allocate, for the large per-triangle arrays.
 template <class T>
 struct HugePageAllocator {
   using value_type = T;
-  static constexpr std::size_t kHuge = std::size_t{2} << 20;
 
   HugePageAllocator() = default;
   template <class U>
@@ -24,20 +25,10 @@ struct HugePageAllocator {
 
   T* allocate(std::size_t n) {
     if (n > static_cast<std::size_t>(-1) / sizeof(T)) throw std::bad_array_new_length();
-    const std::size_t bytes = n * sizeof(T);
-    if (bytes < 2 * kHuge) return static_cast<T*>(::operator new(bytes));
-    const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
-    void* p = std::aligned_alloc(kHuge, rounded);
-    if (!p) throw std::bad_alloc();
-    madvise(p, rounded, MADV_HUGEPAGE);  // advice only: failure is harmless
-    return static_cast<T*>(p);
+    if (void* p = huge_page_allocate(n * sizeof(T))) return static_cast<T*>(p);
+    throw std::bad_alloc();
   }
-  void deallocate(T* p, std::size_t n) {
-    if (n * sizeof(T) < 2 * kHuge)
-      ::operator delete(p);
-    else
-      std::free(p);
-  }
+  void deallocate(T* p, std::size_t) { std::free(p); }
   template <class U>
   bool operator==(const HugePageAllocator<U>&) const {
     return true;

@@ -17,6 +17,12 @@ constexpr std::uintmax_t kMaxInputBytes = std::uintmax_t{2} << 30;  // 2 GiB
 // in messages ("mesh", "curve", "surface", "Bezier patch").
 std::string read_input_file(const std::filesystem::path& path, std::string_view kind);
 
+// ASCII white space as the "C" locale's isspace defines it (space, \t, \n,
+// \v, \f, \r), inline: the text readers call it once per character.
+constexpr bool is_space(char c) {
+  return c == ' ' || (c >= '\t' && c <= '\r');
+}
+
 // The path's extension in lower case, with its dot (".obj"), or "" for none:
 // how every reader and writer picks a file format.
 std::string lower_extension(const std::filesystem::path& path);

@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -59,9 +58,9 @@ class Tokens {
   static void split(std::string_view line, std::vector<std::string_view>& tokens) {
     std::size_t i = 0;
     while (i < line.size()) {
-      while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+      while (i < line.size() && is_space(line[i])) ++i;
       std::size_t j = i;
-      while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j]))) ++j;
+      while (j < line.size() && !is_space(line[j])) ++j;
       if (j > i) tokens.push_back(line.substr(i, j - i));
       i = j;
     }
@@ -335,14 +334,14 @@ class PlyReader {
 
  private:
   double ascii() {
-    while (at_ < data_.size() && std::isspace(static_cast<unsigned char>(data_[at_]))) {
+    while (at_ < data_.size() && is_space(data_[at_])) {
       if (data_[at_] == '\n') ++line_;
       ++at_;
     }
     if (at_ >= data_.size())
       throw InputError(std::string(source_) + ": the data ends inside an element");
     std::size_t end = at_;
-    while (end < data_.size() && !std::isspace(static_cast<unsigned char>(data_[end]))) ++end;
+    while (end < data_.size() && !is_space(data_[end])) ++end;
     const std::string_view token = data_.substr(at_, end - at_);
     at_ = end;
     double value = 0.0;

@@ -61,6 +61,10 @@ target_compile_definitions(sightline_apps_tests PRIVATE
   SIGHTLINE_BINARY="$<TARGET_FILE:sightline>"
   SIGHTLINE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(sightline_apps_tests sightline)
+# The bad-input table's rows are tests: a new row rebuilds the binary, which
+# lists them again.
+set_property(SOURCE apps/cli_test.cpp APPEND PROPERTY OBJECT_DEPENDS
+             ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_inputs.tsv)
 
 if(SIGHTLINE_BENCHMARKS)
   find_package(benchmark REQUIRED)

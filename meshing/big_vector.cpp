@@ -1,0 +1,17 @@
+#include "meshing/big_vector.h"
+
+#include <sys/mman.h>
+
+namespace sightline::meshing {
+
+void* huge_page_allocate(std::size_t bytes) noexcept {
+  constexpr std::size_t kHuge = std::size_t{2} << 20;
+  if (bytes < 2 * kHuge) return std::malloc(bytes ? bytes : 1);
+  const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
+  if (rounded < bytes) return nullptr;
+  void* p = std::aligned_alloc(kHuge, rounded);
+  if (p) madvise(p, rounded, MADV_HUGEPAGE);  // advice only: failure is harmless
+  return p;
+}
+
+}  // namespace sightline::meshing
