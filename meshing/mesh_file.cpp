@@ -637,9 +637,11 @@ FaceSoup parse_mesh(std::string_view bytes, MeshFormat format, std::string_view 
   return soup;
 }
 
-Polyhedron mesh_from_bytes(std::string_view bytes, MeshFormat format, std::string_view source,
-                           WeldReport* report) {
-  const FaceSoup soup = parse_mesh(bytes, format, source);
+namespace {
+
+// The polyhedron of a parsed soup (see mesh_from_bytes).
+Polyhedron weld_mesh(const FaceSoup& soup, MeshFormat format, std::string_view source,
+                     WeldReport* report) {
   WeldOptions options;
   options.orient = false;
   options.merge = format == MeshFormat::stl;  // STL repeats each corner per triangle
@@ -651,9 +653,18 @@ Polyhedron mesh_from_bytes(std::string_view bytes, MeshFormat format, std::strin
   return mesh;
 }
 
+}  // namespace
+
+Polyhedron mesh_from_bytes(std::string_view bytes, MeshFormat format, std::string_view source,
+                           WeldReport* report) {
+  return weld_mesh(parse_mesh(bytes, format, source), format, source, report);
+}
+
 Polyhedron read_mesh(const std::filesystem::path& path, WeldReport* report) {
   const MeshFormat format = mesh_format(path);
-  return mesh_from_bytes(read_input_file(path, "mesh"), format, path.string(), report);
+  // The file's text is released before the weld builds the mesh.
+  const FaceSoup soup = parse_mesh(read_input_file(path, "mesh"), format, path.string());
+  return weld_mesh(soup, format, path.string(), report);
 }
 
 std::string format_mesh(const Polyhedron& mesh, MeshFormat format) {
