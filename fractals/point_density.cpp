@@ -26,9 +26,9 @@ meshing::Raster ink_image(const meshing::Raster& density, glm::dvec3 ink, glm::d
   meshing::Raster image(density.width, density.height, 3);
   for (int y = 0; y < density.height; ++y) {
     for (int x = 0; x < density.width; ++x) {
-      // A little ink shows even for one point.
+      // Mixed in linear light: even one point shows as nearly full ink.
       const double d = density.at(x, y);
-      const double t = d > 0.0 ? 0.6 + 0.4 * d : 0.0;
+      const double t = d > 0.0 ? 0.85 + 0.15 * d : 0.0;
       for (int c = 0; c < 3; ++c) image.at(x, y, c) = float(paper[c] + t * (ink[c] - paper[c]));
     }
   }

@@ -12,7 +12,7 @@ scale=${2:-1}
 bin=build/fuzz/tests/fuzz
 mkdir -p build/fuzz/artifacts
 # Leaks inside the system libraries (fontconfig, OpenImageIO) are listed there.
-export LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+export LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 status=0
 for entry in obj:400000 off:600000 ply:800000 stl:600000 bpt:100000 curve_json:500000 \
              surface_json:500000 png:200000 exr:100000 tiff:100000; do
