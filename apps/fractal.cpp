@@ -210,7 +210,7 @@ void register_escape(CLI::App* fractal, bool is_julia) {
   struct Options {
     Common common;
     std::string size = "1024x768", center, c = "-0.8,0.156", palette = "ultra", method = "escape";
-    double scale = 3.0;
+    double scale = 2.6;
     fractals::EscapeOptions escape;
     bool raw = false;
     std::size_t points = 2'000'000;
@@ -219,7 +219,6 @@ void register_escape(CLI::App* fractal, bool is_julia) {
   };
   auto o = std::make_shared<Options>();
   o->center = is_julia ? "0,0" : "-0.6,0";
-  o->scale = is_julia ? 2.6 : 2.6;
   const std::string kind = is_julia ? "julia" : "mandelbrot";
   auto* cmd = add_kind(fractal, kind,
                        is_julia ? "The Julia set of z^2 + c: escape time or inverse iteration"
@@ -249,6 +248,8 @@ void register_escape(CLI::App* fractal, bool is_julia) {
   }
   cmd->callback([o, is_julia, kind] {
     output_kind(o->common.output, false, true, false, kind);
+    if (o->raw && meshing::lower_extension(o->common.output) == ".png")
+      throw InputError(o->common.output + ": --raw writes float samples; use .exr or .tif");
     const auto [w, h] = image_size(o->size, "1920x1080");
     const fractals::PlaneView view{parse_vec2(o->center, "--center"), o->scale, w, h};
     fractals::check_plane_view(view);
@@ -273,11 +274,7 @@ void register_escape(CLI::App* fractal, bool is_julia) {
         is_julia ? fractals::julia(c, view, o->escape) : fractals::mandelbrot(view, o->escape);
     if (o->raw) {
       meshing::RasterWriteOptions raw;
-      raw.format = meshing::lower_extension(o->common.output) == ".png"
-                       ? meshing::SampleFormat::uint16
-                       : meshing::SampleFormat::float32;
-      if (raw.format == meshing::SampleFormat::uint16)
-        throw InputError(o->common.output + ": --raw writes float samples; use .exr or .tif");
+      raw.format = meshing::SampleFormat::float32;
       meshing::write_raster(escape, o->common.output, raw);
     } else {
       meshing::write_raster(fractals::colorize_escape(escape, palette), o->common.output);
