@@ -242,9 +242,8 @@ void write_fractal_gallery(const std::filesystem::path& dir) {
   visibility::HlrOptions all;
   all.edges.all_edges = true;
   both(visibility::draw_appel(terrain, visibility::make_view(camera), all), "terrain_hidden_lines");
-  // The tree and the tetrahedron: feature lines, hidden ones dashed.
-  visibility::HlrOptions feature;
-  feature.keep_hidden = false;
+  // The tree and the tetrahedron: feature lines, hidden ones removed.
+  const visibility::HlrOptions feature;
   visibility::Camera tree_camera = camera;
   tree_camera.eye = {5.5, -7.0, 3.2};
   tree_camera.target = {0.0, 0.0, 1.55};

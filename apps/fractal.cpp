@@ -48,10 +48,8 @@ Output output_kind(const std::string& path, bool mesh, bool image, bool figure,
                    const std::string& kind) {
   const std::string ext = meshing::lower_extension(path);
   if (figure && (ext == ".svg" || ext == ".png")) return Output::figure;
-  if (mesh && (ext == ".obj" || ext == ".off" || ext == ".ply" || ext == ".stl"))
-    return Output::mesh;
-  if (image && (ext == ".png" || ext == ".exr" || ext == ".tif" || ext == ".tiff"))
-    return Output::image;
+  if (mesh && meshing::is_mesh_path(path)) return Output::mesh;
+  if (image && meshing::is_raster_path(path)) return Output::image;
   std::string allowed;
   if (mesh) allowed += " a mesh (.obj .off .ply .stl)";
   if (image)

@@ -99,8 +99,8 @@ void run(const HlrCommand& c) {
   // file is read once and parsed as what it holds.
   std::vector<visibility::WorldSegment> curves;
   glm::dvec3 lo(1e300), hi(-1e300);
-  // (Built in place: an OpenMesh polyhedron has no move assignment, and a copy
-  // of a 2M-face mesh costs a second.)
+  // (Built in place: an OpenMesh polyhedron has a virtual destructor and so no
+  // move assignment; assigning would copy the whole mesh.)
   const meshing::Polyhedron mesh = [&]() -> meshing::Polyhedron {
     if (c.teapot || meshing::lower_extension(c.input) != ".json")
       return load_mesh(c.input, c.teapot, grid_options(c.grid));

@@ -50,7 +50,7 @@ meshing::Polyhedron load_mesh(const std::string& input, bool teapot,
   if (ext == ".bpt")
     return meshing::tessellate(meshing::read_bezier_patches(input), options, &report);
   if (ext == ".json") return tessellate_surfaces(read_surface_file(input), options);
-  if (ext == ".png" || ext == ".exr" || ext == ".tif" || ext == ".tiff")
+  if (meshing::is_raster_path(input))
     return meshing::heightfield_mesh(meshing::read_heightfield(input));
   return meshing::read_mesh(input);  // refuses unknown extensions by name
 }

@@ -6,6 +6,7 @@
 #include "fractals/escape_time.h"
 
 #include <cmath>
+#include <span>
 #include <string>
 
 #include <tbb/parallel_for.h>
@@ -92,8 +93,10 @@ meshing::Raster colorize_escape(const meshing::Raster& escape, Palette palette) 
   static const Key fire[] = {
       {10, 0, 0}, {180, 20, 0}, {255, 150, 0}, {255, 240, 160}, {120, 30, 0}};
   static const Key gray[] = {{20, 20, 20}, {235, 235, 235}};
-  const Key* keys = palette == Palette::ultra ? ultra : palette == Palette::fire ? fire : gray;
-  const int count = palette == Palette::gray ? 2 : 5;
+  const std::span<const Key> keys = palette == Palette::ultra  ? std::span<const Key>(ultra)
+                                    : palette == Palette::fire ? std::span<const Key>(fire)
+                                                               : std::span<const Key>(gray);
+  const int count = int(keys.size());
   auto linear = [](double srgb) {
     const double v = srgb / 255.0;
     return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);

@@ -22,7 +22,8 @@ namespace sightline::fractals {
 
 namespace {
 
-// The variance of gradient_noise over the plane, measured (10^7 samples).
+// The variance of gradient_noise over the plane, measured on a 3000 x 3000
+// grid of spacing (0.137, 0.171): 0.06978.
 constexpr double kNoiseVariance = 0.0698;
 
 double fade(double t) {

@@ -43,8 +43,8 @@ meshing::Raster diamond_square(int levels, const FbmOptions& options) {
   // variogram c r^(2H): the neighbours form a square of side d sqrt(2) and
   // diagonal 2d, so c d^(2H) (1 - 2^(H-2) - 2^(2H-3)).
   const double midpoint = std::sqrt(1.0 - std::pow(2.0, h - 2.0) - std::pow(2.0, 2.0 * h - 3.0));
-  meshing::BigVector<double> z(std::size_t(n) * n, 0.0);
-  auto at = [&](int x, int y) -> double& { return z[std::size_t(y) * n + x]; };
+  using Grid = meshing::BigVector<double>;
+  auto at = [n](Grid& z, int x, int y) -> double& { return z[std::size_t(y) * n + x]; };
   // The displacement's standard deviation for parents `distance` samples away
   // (two std::pow per level; the hash and bell() are exact integer and
   // dyadic arithmetic).
@@ -61,20 +61,20 @@ meshing::Raster diamond_square(int levels, const FbmOptions& options) {
   };
 
   // 1. Corners: independent, so that opposite edges differ with variance sigma^2.
+  Grid corners(std::size_t(n) * n, 0.0);
   for (int y : {0, n - 1})
-    for (int x : {0, n - 1})
-      at(x, y) = options.sigma * std::sqrt(0.5) *
-                 bell(counter_hash(options.seed, std::uint64_t(x), std::uint64_t(y)));
+    for (int x : {0, n - 1}) at(corners, x, y) = displacement(x, y, options.sigma * std::sqrt(0.5));
 
-  iterate(0, levels, [&](int, int level) {
+  // P_{k+1} = F(P_k): each level fills the centres and edge midpoints of its squares.
+  const Grid z = iterate(std::move(corners), levels, [&](Grid g, int level) {
     const int s = (n - 1) >> level, half = s / 2;
     const double diagonal = deviation(half * std::sqrt(2.0)), straight = deviation(half);
     // 2. Diamond step: square centres from their four corners, at distance half * sqrt(2).
     rows(half, s, [&](int y) {
       for (int x = half; x < n; x += s) {
-        at(x, y) = 0.25 * (at(x - half, y - half) + at(x + half, y - half) +
-                           at(x - half, y + half) + at(x + half, y + half)) +
-                   displacement(x, y, diagonal);
+        at(g, x, y) = 0.25 * (at(g, x - half, y - half) + at(g, x + half, y - half) +
+                              at(g, x - half, y + half) + at(g, x + half, y + half)) +
+                      displacement(x, y, diagonal);
       }
     });
     // 3. Square step: edge midpoints from the centres and corners around them.
@@ -82,14 +82,14 @@ meshing::Raster diamond_square(int levels, const FbmOptions& options) {
       for (int x = (y / half) % 2 == 0 ? half : 0; x < n; x += s) {
         double sum = 0.0;
         int count = 0;
-        if (x >= half) sum += at(x - half, y), ++count;
-        if (x + half < n) sum += at(x + half, y), ++count;
-        if (y >= half) sum += at(x, y - half), ++count;
-        if (y + half < n) sum += at(x, y + half), ++count;
-        at(x, y) = sum / count + displacement(x, y, straight);
+        if (x >= half) sum += at(g, x - half, y), ++count;
+        if (x + half < n) sum += at(g, x + half, y), ++count;
+        if (y >= half) sum += at(g, x, y - half), ++count;
+        if (y + half < n) sum += at(g, x, y + half), ++count;
+        at(g, x, y) = sum / count + displacement(x, y, straight);
       }
     });
-    return 0;
+    return g;
   });
 
   meshing::Raster heights(n, n, 1);

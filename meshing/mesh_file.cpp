@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "curves/input_error.h"
@@ -607,14 +608,27 @@ std::string number(double v) {
 
 }  // namespace
 
-MeshFormat mesh_format(const std::filesystem::path& path) {
+namespace {
+
+std::optional<MeshFormat> find_mesh_format(const std::filesystem::path& path) {
   const std::string ext = lower_extension(path);
   if (ext == ".obj") return MeshFormat::obj;
   if (ext == ".off") return MeshFormat::off;
   if (ext == ".ply") return MeshFormat::ply;
   if (ext == ".stl") return MeshFormat::stl;
-  throw InputError(path.string() + ": unknown mesh format '" + ext +
+  return std::nullopt;
+}
+
+}  // namespace
+
+MeshFormat mesh_format(const std::filesystem::path& path) {
+  if (const auto format = find_mesh_format(path)) return *format;
+  throw InputError(path.string() + ": unknown mesh format '" + lower_extension(path) +
                    "'; mesh files end in .obj, .off, .ply or .stl");
+}
+
+bool is_mesh_path(const std::filesystem::path& path) {
+  return find_mesh_format(path).has_value();
 }
 
 FaceSoup parse_mesh(std::string_view bytes, MeshFormat format, std::string_view source) {

@@ -15,6 +15,9 @@ enum class MeshFormat { obj, off, ply, stl };
 // Throws curves::InputError for any other extension.
 MeshFormat mesh_format(const std::filesystem::path& path);
 
+// Whether the path's extension names a mesh format.
+bool is_mesh_path(const std::filesystem::path& path);
+
 // Parses a mesh file's contents into faces over points: OBJ (v and f lines;
 // indices 1-based or negative), OFF (and COFF/NOFF), PLY (ascii and binary of
 // both byte orders, any property types), STL (ascii and binary). Every count,

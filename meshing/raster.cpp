@@ -49,6 +49,11 @@ StoredType stored_type(SampleFormat format, std::string_view extension, const st
                                    : " (PNG holds 8- or 16-bit samples)"));
 }
 
+InputError unknown_format(const std::string& where, const std::string& extension) {
+  return InputError(where + ": unknown image format '" + extension +
+                    "'; use .png, .exr, .tif or .tiff");
+}
+
 // The module beside the executable, else where the build put it.
 const RasterCodec* load_codec() {
   std::vector<std::string> candidates;
@@ -80,10 +85,11 @@ const RasterCodec& raster_codec() {
 }
 
 void check_raster_path(const std::filesystem::path& path) {
-  if (!format_name(lower_extension(path))) {
-    throw InputError(path.string() + ": unknown image format '" + path.extension().string() +
-                     "'; use .png, .exr, .tif or .tiff");
-  }
+  if (!is_raster_path(path)) throw unknown_format(path.string(), path.extension().string());
+}
+
+bool is_raster_path(const std::filesystem::path& path) {
+  return format_name(lower_extension(path)) != nullptr;
 }
 
 void write_raster(const Raster& raster, const std::filesystem::path& path,
@@ -120,10 +126,7 @@ RasterFile raster_from_bytes(std::string_view bytes, std::string_view extension,
                              std::string_view source) {
   const std::string where(source);
   const char* format = format_name(extension);
-  if (!format) {
-    throw InputError(where + ": unknown image format '" + std::string(extension) +
-                     "'; use .png, .exr, .tif or .tiff");
-  }
+  if (!format) throw unknown_format(where, std::string(extension));
   RasterFile file;
   const std::string ext(extension);
   const std::string why = raster_codec().read(bytes, format, ext.c_str(), file);
@@ -132,9 +135,8 @@ RasterFile raster_from_bytes(std::string_view bytes, std::string_view extension,
 }
 
 RasterFile read_raster(const std::filesystem::path& path) {
-  const std::string extension = lower_extension(path);
-  if (!format_name(extension)) check_raster_path(path);
-  return raster_from_bytes(read_input_file(path, "image"), extension, path.string());
+  check_raster_path(path);
+  return raster_from_bytes(read_input_file(path, "image"), lower_extension(path), path.string());
 }
 
 }  // namespace sightline::meshing

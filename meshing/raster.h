@@ -57,6 +57,9 @@ struct RasterWriteOptions {
 // curves::InputError for any other extension.
 void check_raster_path(const std::filesystem::path& path);
 
+// Whether the path's extension names an image format (.png .exr .tif .tiff).
+bool is_raster_path(const std::filesystem::path& path);
+
 // Writes the raster through OpenImageIO, in the format of the path's extension
 // (PNG 8 or 16 bit, EXR half or float, TIFF 8, 16 bit or float), through
 // atomic_write. Values outside [0, 1] are clamped for the integer formats,

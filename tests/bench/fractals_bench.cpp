@@ -8,6 +8,7 @@
 #include <tbb/task_arena.h>
 
 #include <complex>
+#include <memory>
 
 #include "fractals/clouds.h"
 #include "fractals/escape_time.h"
@@ -21,12 +22,17 @@ namespace {
 
 using namespace sightline;
 
+// At most `threads` threads while the result lives (0: all of them).
+std::unique_ptr<tbb::global_control> thread_limit(std::int64_t threads) {
+  return std::make_unique<tbb::global_control>(
+      tbb::global_control::max_allowed_parallelism,
+      threads ? std::size_t(threads) : std::size_t(tbb::this_task_arena::max_concurrency()));
+}
+
 // range(0): levels (1025 = 2^10 + 1, 4097 = 2^12 + 1); range(1): threads (0 all).
 void DiamondSquare(benchmark::State& state) {
   const int levels = int(state.range(0));
-  const auto threads =
-      state.range(1) ? std::size_t(state.range(1)) : tbb::this_task_arena::max_concurrency();
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  const auto limit = thread_limit(state.range(1));
   for (auto _ : state) benchmark::DoNotOptimize(fractals::diamond_square(levels).values.data());
   const double n = (1 << levels) + 1;
   state.SetItemsProcessed(std::int64_t(state.iterations() * n * n));
@@ -40,9 +46,7 @@ BENCHMARK(DiamondSquare)
 
 void FbmNoiseTerrain(benchmark::State& state) {
   const int n = int(state.range(0));
-  const auto threads =
-      state.range(1) ? std::size_t(state.range(1)) : tbb::this_task_arena::max_concurrency();
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  const auto limit = thread_limit(state.range(1));
   const fractals::NoiseOptions options{{0.8, 0.5, 1}, 0.5, 0};
   for (auto _ : state)
     benchmark::DoNotOptimize(fractals::fbm_noise_heightfield(options, {}, n, n).values.data());
@@ -65,9 +69,7 @@ BENCHMARK(TerrainMesh)->Arg(10)->Unit(benchmark::kMillisecond);
 const fractals::PlaneView kSeahorse{{-0.743, 0.131}, 0.01, 1920, 1080};
 
 void Mandelbrot(benchmark::State& state) {
-  const auto threads =
-      state.range(0) ? std::size_t(state.range(0)) : tbb::this_task_arena::max_concurrency();
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  const auto limit = thread_limit(state.range(0));
   for (auto _ : state) benchmark::DoNotOptimize(fractals::mandelbrot(kSeahorse).values.data());
   state.SetItemsProcessed(std::int64_t(state.iterations()) * kSeahorse.width * kSeahorse.height);
 }
