@@ -18,6 +18,7 @@ add_executable(sightline
   tessellate.cpp
   hlr.cpp
   fractal.cpp
+  render.cpp
   mesh_input.cpp
   camera_options.cpp
   option_values.cpp)

@@ -13,5 +13,6 @@ void register_plot(CLI::App& app);
 void register_tessellate(CLI::App& app);
 void register_hlr(CLI::App& app);
 void register_fractal(CLI::App& app);
+void register_render(CLI::App& app);
 
 }  // namespace sightline::apps

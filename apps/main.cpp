@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   sightline::apps::register_tessellate(app);
   sightline::apps::register_hlr(app);
   sightline::apps::register_fractal(app);
+  sightline::apps::register_render(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& success) {  // --help, --version

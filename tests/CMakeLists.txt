@@ -51,6 +51,7 @@ sightline_test_suite(visibility
     visibility/camera_test.cpp
     visibility/hlr_test.cpp
     visibility/line_output_test.cpp
+    visibility/hidden_surface_test.cpp
   LIBRARIES sightline::visibility)
 
 # The program itself, run as a user runs it, on tests/data.

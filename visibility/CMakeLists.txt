@@ -16,7 +16,12 @@ add_library(sightline_visibility STATIC
   chain_polylines.cpp
   haloed_lines.cpp
   hidden_line_svg.cpp
-  line_drawing_file.cpp)
+  line_drawing_file.cpp
+  shading.cpp
+  solvers.cpp
+  z_buffer.cpp
+  bvh.cpp
+  ray_casting.cpp)
 add_library(sightline::visibility ALIAS sightline_visibility)
 target_include_directories(sightline_visibility PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_visibility

@@ -32,6 +32,10 @@ glm::dvec3 View::to_image(const glm::dvec3& view_point) const {
   return glm::dvec3(h) / h.w;
 }
 
+double View::near_depth() const {
+  return to_image({0.0, 0.0, -near}).z;
+}
+
 double View::facing(const glm::dvec3& point, const glm::dvec3& normal) const {
   if (camera.projection == Projection::orthographic) return -glm::dot(forward, normal);
   return glm::dot(camera.eye - point, normal);
@@ -102,6 +106,8 @@ View make_view(const Camera& camera) {
     n[2][2] = -1.0 / scale;  // depth = -z / scale
   }
   view.normalizing = n;
+  view.image_to_view = glm::inverse(n);
+  view.view_to_world = glm::inverse(view.world_to_view);
   return view;
 }
 

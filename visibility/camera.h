@@ -41,6 +41,8 @@ struct View {
   // distance from the eye: -scale / w in perspective, w / scale in
   // orthographic, where w is the distance along the view axis.
   glm::dmat4 normalizing;
+  glm::dmat4 image_to_view;  // the inverse of `normalizing`
+  glm::dmat4 view_to_world;  // the inverse of `world_to_view`
   double near = 0.0;   // resolved near-plane distance, > 0
   double scale = 1.0;  // |target - eye|
   glm::dvec3 forward;  // unit view direction
@@ -54,6 +56,16 @@ struct View {
   // A view-space point with distance >= near as (px, py, depth) in the
   // perspective-normalized space: image coordinates in pixels and depth.
   glm::dvec3 to_image(const glm::dvec3& view_point) const;
+  // The inverse of to_image: the view-space point at image (px, py) and depth.
+  glm::dvec3 from_image(const glm::dvec3& image_point) const {
+    const glm::dvec4 h = image_to_view * glm::dvec4(image_point, 1.0);
+    return glm::dvec3(h) / h.w;
+  }
+  glm::dvec3 to_world(const glm::dvec3& view_point) const {
+    return glm::dvec3(view_to_world * glm::dvec4(view_point, 1.0));
+  }
+  // The depth (as to_image gives it) of points on the near plane.
+  double near_depth() const;
   // Positive when a face through `point` with outward `normal` turns toward
   // the eye (front-facing), negative when it turns away, zero when edge-on.
   // Both arguments in world coordinates.

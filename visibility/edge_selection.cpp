@@ -13,25 +13,6 @@ namespace {
 
 using meshing::Polyhedron;
 
-glm::dvec3 face_normal(const Polyhedron& mesh, Polyhedron::FaceHandle f, glm::dvec3* centroid) {
-  std::array<glm::dvec3, 8> small;
-  std::vector<glm::dvec3> large;
-  int n = 0;
-  glm::dvec3 sum(0.0);
-  for (auto v : mesh.fv_range(f)) {
-    const glm::dvec3 p = meshing::to_glm(mesh.point(v));
-    sum += p;
-    if (n < 8) small[n] = p;
-    if (n == 8) large.assign(small.begin(), small.end());
-    if (n >= 8) large.push_back(p);
-    ++n;
-  }
-  if (centroid) *centroid = sum / double(std::max(n, 1));
-  const auto plane =
-      n <= 8 ? meshing::newell_plane(std::span(small.data(), n)) : meshing::newell_plane(large);
-  return plane.normal();
-}
-
 // Coincident edges (the same two end points in either order) are one edge.
 struct EdgeKey {
   glm::dvec3 lo, hi;
@@ -134,6 +115,25 @@ std::vector<WorldSegment> chain_edges(std::vector<WorldSegment> edges, std::size
 }
 
 }  // namespace
+
+glm::dvec3 face_normal(const meshing::Polyhedron& mesh, meshing::Polyhedron::FaceHandle f, glm::dvec3* centroid) {
+  std::array<glm::dvec3, 8> small;
+  std::vector<glm::dvec3> large;
+  int n = 0;
+  glm::dvec3 sum(0.0);
+  for (auto v : mesh.fv_range(f)) {
+    const glm::dvec3 p = meshing::to_glm(mesh.point(v));
+    sum += p;
+    if (n < 8) small[n] = p;
+    if (n == 8) large.assign(small.begin(), small.end());
+    if (n >= 8) large.push_back(p);
+    ++n;
+  }
+  if (centroid) *centroid = sum / double(std::max(n, 1));
+  const auto plane =
+      n <= 8 ? meshing::newell_plane(std::span(small.data(), n)) : meshing::newell_plane(large);
+  return plane.normal();
+}
 
 std::string_view edge_kind_name(EdgeKind kind) {
   switch (kind) {

@@ -23,6 +23,11 @@ enum class EdgeKind : std::uint8_t { boundary, non_manifold, silhouette, crease,
 // The name of the kind as used in SVG layers and summaries ("silhouette", ...).
 std::string_view edge_kind_name(EdgeKind kind);
 
+// The normal of a face by Newell's method (not normalized: its length is twice
+// the face's area; zero for a degenerate face), and its vertices' centroid.
+glm::dvec3 face_normal(const meshing::Polyhedron& mesh, meshing::Polyhedron::FaceHandle f,
+                       glm::dvec3* centroid = nullptr);
+
 struct EdgeSelectionOptions {
   bool all_edges = false;      // every edge not between back faces, for wireframes
   double crease_angle = 30.0;  // degrees between the faces' normals

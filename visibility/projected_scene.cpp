@@ -57,12 +57,21 @@ bool covers(const ProjectedTriangle& t, const glm::dvec2& q) {
          orient2d(xy(t.p[2]), xy(t.p[0]), q) >= 0;
 }
 
+meshing::BigVector<std::array<glm::dvec3, 3>> world_triangles(const ProjectedScene& scene) {
+  meshing::BigVector<std::array<glm::dvec3, 3>> out(scene.triangles.size());
+  for (std::size_t k = 0; k < out.size(); ++k)
+    for (int i = 0; i < 3; ++i)
+      out[k][i] = scene.view.to_world(scene.view.from_image(scene.triangles[k].p[i]));
+  return out;
+}
+
 ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
                              const SceneOptions& options) {
   ProjectedScene scene;
   scene.view = view;
   // First, while nothing else is held: the faces that interpenetrate.
-  const std::vector<char> pierceable = intersecting_faces(mesh);
+  const std::vector<char> pierceable =
+      options.line_queries ? intersecting_faces(mesh) : std::vector<char>();
   scene.facing = face_facing(mesh, view);
   meshing::BigVector<glm::dvec3> view_points(mesh.n_vertices());
   for (auto v : mesh.vertices())
@@ -236,6 +245,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   // Release what pass 1 needed before the grids are built.
   meshing::BigVector<int>().swap(side);
   meshing::BigVector<std::array<int, 3>>().swap(tags);
+  if (!options.line_queries) return scene;
   meshing::BigVector<Box2> boxes(scene.triangles.size());
   meshing::BigVector<float> nearest(scene.triangles.size());
   for (std::size_t k = 0; k < boxes.size(); ++k) {

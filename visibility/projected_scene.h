@@ -38,6 +38,11 @@ struct SceneOptions {
   // near plane: such a face hides nothing that a front face does not. Open
   // meshes, and closed ones cut by the near plane, keep their back faces.
   bool cull_back_faces = true;
+  // Build what the visible-line queries need (grids over the triangles and
+  // their coverage edges, the faces that interpenetrate, the adjacency across
+  // edges and around vertices). The hidden-surface solvers need only the
+  // triangles, their planes and face_triangles.
+  bool line_queries = true;
 };
 
 // An edge of a triangle that bounds the coverage (Appel's contour lines), as
@@ -86,6 +91,10 @@ struct ProjectedScene {
 // triangles, with its coverage edges marked and an image-plane grid over them.
 ProjectedScene project_scene(const meshing::Polyhedron& mesh, const View& view,
                              const SceneOptions& options = {});
+
+// The scene's triangles back in world coordinates (the near-plane cuts
+// included), for the solvers that work in space: the BSP tree, the ray caster.
+meshing::BigVector<std::array<glm::dvec3, 3>> world_triangles(const ProjectedScene& scene);
 
 // Whether the image point q lies in the closed projection of the triangle.
 bool covers(const ProjectedTriangle& t, const glm::dvec2& q);

@@ -1,0 +1,246 @@
+// sightline render INPUT -o OUT.png: a shaded image of a mesh, a surface
+// file, a Bezier patch file, a heightfield or the teapot, by a chosen
+// hidden-surface solver, lit with ambient and diffuse light.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/camera_options.h"
+#include "apps/commands.h"
+#include "apps/mesh_input.h"
+#include "apps/option_values.h"
+#include "curves/input_error.h"
+#include "fractals/memory_budget.h"
+#include "meshing/input_file.h"
+#include "meshing/raster.h"
+#include "visibility/shading.h"
+#include "visibility/solvers.h"
+
+namespace sightline::apps {
+
+namespace {
+
+using curves::InputError;
+
+struct RenderCommand {
+  std::string input;
+  std::string output;
+  bool teapot = false;
+  std::string grid;
+  std::string solver = "zbuffer";
+  std::vector<std::string> lights, suns;
+  std::string ambient = "0.15";
+  std::string colour = "0.8,0.8,0.8";
+  std::string attenuation = "1,0,0";
+  std::string background = "1,1,1";
+  std::string shading = "gouraud";
+  std::string ids;
+  bool stats = false;
+  CameraOptions camera;
+};
+
+// Splits "a,b,c" into numbers: 1 or 3 (a grey or an RGB colour), 3 or 6 (a
+// light: position or direction, then an optional RGB intensity).
+std::vector<double> numbers(const std::string& text, const std::string& option,
+                            std::size_t fewer, std::size_t more, const std::string& example) {
+  const auto commas = static_cast<std::size_t>(std::count(text.begin(), text.end(), ','));
+  return parse_numbers(text, option, commas + 1 == more ? more : fewer, example);
+}
+
+glm::dvec3 colour_option(const std::string& text, const std::string& option) {
+  const auto v = numbers(text, option, 1, 3, "0.8 or 0.9,0.7,0.2");
+  const glm::dvec3 c = v.size() == 1 ? glm::dvec3(v[0]) : glm::dvec3(v[0], v[1], v[2]);
+  if (glm::any(glm::lessThan(c, glm::dvec3(0.0))))
+    throw InputError(option + " " + text + ": colour values must not be negative");
+  return c;
+}
+
+visibility::Light light_option(const std::string& text, const std::string& option,
+                               bool directional) {
+  const auto v = numbers(text, option, 3, 6, directional ? "1,-1,2 or 1,-1,2,1,0.9,0.8"
+                                                         : "3,-4,5 or 3,-4,5,1,0.9,0.8");
+  visibility::Light light;
+  light.directional = directional;
+  (directional ? light.direction : light.position) = glm::dvec3(v[0], v[1], v[2]);
+  if (v.size() == 6) light.intensity = glm::dvec3(v[3], v[4], v[5]);
+  if (directional && light.direction == glm::dvec3(0.0))
+    throw InputError(option + " " + text + ": the direction toward the light must not be zero");
+  if (glm::any(glm::lessThan(light.intensity, glm::dvec3(0.0))))
+    throw InputError(option + " " + text + ": light intensities must not be negative");
+  return light;
+}
+
+visibility::ShadingOptions shading_options(const RenderCommand& c, const visibility::View& view) {
+  visibility::ShadingOptions s;
+  s.ambient = colour_option(c.ambient, "--ambient");
+  s.k_a = s.k_d = colour_option(c.colour, "--color");
+  s.background = colour_option(c.background, "--background");
+  const auto a = parse_numbers(c.attenuation, "--attenuation", 3, "1,0.1,0.01");
+  s.attenuation = {a[0], a[1], a[2]};
+  if (a[0] < 0.0 || a[1] < 0.0 || a[2] < 0.0 || a[0] + a[1] + a[2] <= 0.0)
+    throw InputError("--attenuation " + c.attenuation +
+                     ": c1, c2, c3 must not be negative and not all zero");
+  s.model = c.shading == "flat" ? visibility::ShadingModel::flat : visibility::ShadingModel::gouraud;
+  for (const auto& l : c.lights) s.lights.push_back(light_option(l, "--light", false));
+  for (const auto& l : c.suns) s.lights.push_back(light_option(l, "--sun", true));
+  if (s.lights.empty()) {
+    // Over the viewer's left shoulder.
+    const glm::dvec3 right = glm::normalize(glm::cross(view.forward, view.camera.up));
+    const glm::dvec3 up = glm::cross(right, view.forward);
+    visibility::Light light;
+    light.directional = true;
+    light.direction = -view.forward + 0.7 * up - 0.5 * right;
+    light.intensity = glm::dvec3(0.85);
+    s.lights.push_back(light);
+  }
+  return s;
+}
+
+std::string fixed(double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.1f", value);
+  return buffer;
+}
+
+// The visibility buffer as a two-channel float image: the mesh face seen at
+// each pixel (-1 for none) and its distance from the eye along the view axis
+// (infinite for none).
+meshing::Raster buffer_image(const visibility::ProjectedScene& scene,
+                             const visibility::VisibilityBuffer& buffer) {
+  meshing::Raster image(buffer.width, buffer.height, 2);
+  for (int y = 0; y < buffer.height; ++y)
+    for (int x = 0; x < buffer.width; ++x) {
+      const auto k = buffer.triangle[buffer.index(x, y)];
+      image.at(x, y, 0) = k < 0 ? -1.0f : static_cast<float>(scene.triangles[k].face);
+      image.at(x, y, 1) =
+          k < 0 ? std::numeric_limits<float>::infinity()
+                : static_cast<float>(visibility::View::distance(scene.view.from_image(
+                      {x + 0.5, y + 0.5, buffer.depth[buffer.index(x, y)]})));
+    }
+  return image;
+}
+
+void run(const RenderCommand& c) {
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  meshing::check_raster_path(c.output);
+  if (!c.ids.empty()) {
+    meshing::check_raster_path(c.ids);
+    if (meshing::lower_extension(c.ids) == ".png")
+      throw InputError("--ids " + c.ids +
+                       ": face ids and depths need a float image; use .exr or .tif");
+  }
+  if (c.teapot && !c.input.empty()) throw InputError("give either INPUT or --teapot, not both");
+  const auto solver = visibility::find_solver(c.solver);
+  if (!solver) throw InputError("--solver " + c.solver + ": unknown solver");
+  const meshing::Polyhedron mesh = load_mesh(c.input, c.teapot, grid_options(c.grid));
+  if (mesh.n_faces() >= (std::size_t{1} << 24) && !c.ids.empty())
+    throw InputError("--ids: " + std::to_string(mesh.n_faces()) +
+                     " faces; a float image holds face ids exactly only below 16777216");
+  const visibility::View view = make_view(c.camera, mesh);
+  const visibility::ShadingOptions shading = shading_options(c, view);
+  const double pixels = double(view.camera.width) * view.camera.height;
+  if (pixels > double(meshing::kMaxRasterPixels))
+    throw InputError("--size " + c.camera.size + ": " + fixed(pixels / 1e6) +
+                     " megapixels; images are limited to " +
+                     std::to_string(meshing::kMaxRasterPixels) + " pixels");
+  fractals::check_memory("render --size " + c.camera.size, pixels * 36.0);
+  const auto loaded = clock::now();
+
+  visibility::SceneOptions scene_options;
+  scene_options.line_queries = false;
+  const visibility::ProjectedScene scene = visibility::project_scene(mesh, view, scene_options);
+  const auto projected = clock::now();
+  visibility::SolverStats stats;
+  const visibility::VisibilityBuffer buffer = solver->solve(scene, stats);
+  const auto solved = clock::now();
+  const meshing::Raster image = visibility::shade(mesh, scene, buffer, shading);
+  const auto shaded = clock::now();
+  if (!c.ids.empty()) {
+    meshing::RasterWriteOptions raw;
+    raw.format = meshing::SampleFormat::float32;
+    raw.encode_srgb = false;
+    raw.description = "sightline visibility buffer: channel 0 face id (-1 none), channel 1 "
+                      "distance from the eye along the view axis";
+    meshing::write_raster(buffer_image(scene, buffer), c.ids, raw);
+  }
+  meshing::write_raster(image, c.output);
+  const auto end = clock::now();
+
+  if (c.stats) {
+    auto ms = [](auto from, auto to) {
+      return std::chrono::duration<double, std::milli>(to - from).count();
+    };
+    std::ostringstream line;
+    line << "sightline render: solver=" << solver->name << " faces=" << mesh.n_faces()
+         << " triangles=" << scene.triangles.size() << " culled=" << scene.culled_faces
+         << " size=" << view.camera.width << "x" << view.camera.height;
+    std::size_t covered = 0;
+    for (auto k : buffer.triangle) covered += k >= 0;
+    line << " covered_px=" << covered;
+    for (const auto& [key, value] : stats.work) line << " " << key << "=" << value;
+    line << " load_ms=" << fixed(ms(start, loaded)) << " project_ms=" << fixed(ms(loaded, projected))
+         << " build_ms=" << fixed(stats.build_ms)
+         << " solve_ms=" << fixed(ms(projected, solved) - stats.build_ms)
+         << " shade_ms=" << fixed(ms(solved, shaded)) << " write_ms=" << fixed(ms(shaded, end))
+         << " total_ms=" << fixed(ms(start, end));
+    std::cerr << line.str() << "\n";
+  }
+}
+
+}  // namespace
+
+void register_render(CLI::App& app) {
+  auto c = std::make_shared<RenderCommand>();
+  auto* cmd = app.add_subcommand(
+      "render",
+      "Shaded image (.png 8-bit, .exr, .tif) of a mesh file (.obj .off .ply .stl), a surface "
+      "file (.json), Bezier patches (.bpt), a heightfield image or --teapot, by a chosen "
+      "hidden-surface solver");
+  cmd->add_option("INPUT", c->input, "Mesh, surface, Bezier patch or heightfield file");
+  cmd->add_option("-o,--output", c->output, "Output image: .png, .exr, .tif")->required();
+  cmd->add_flag("--teapot", c->teapot, "Render the built-in Utah teapot (the default)");
+  cmd->add_option("--grid", c->grid, "UxV cells per patch when tessellating (default 8x8)");
+  std::vector<std::string> names;
+  std::string solver_help = "Hidden-surface solver:";
+  for (const auto& s : visibility::hidden_surface_solvers()) {
+    names.emplace_back(s.name);
+    solver_help += "\n  " + std::string(s.name) + ": " + std::string(s.summary);
+  }
+  cmd->add_option("--solver", c->solver, solver_help)
+      ->check(CLI::IsMember(names))
+      ->capture_default_str();
+  cmd->add_option("--light", c->lights,
+                  "Point light x,y,z (world), optionally with an RGB intensity: x,y,z,r,g,b "
+                  "(repeatable)");
+  cmd->add_option("--sun", c->suns,
+                  "Directional light from the direction x,y,z, optionally x,y,z,r,g,b "
+                  "(repeatable; default: one from over the viewer's left shoulder)");
+  cmd->add_option("--ambient", c->ambient, "Ambient light I_a: a grey level or r,g,b")
+      ->capture_default_str();
+  cmd->add_option("--color", c->colour, "Surface reflectance k_a = k_d: grey or r,g,b")
+      ->capture_default_str();
+  cmd->add_option("--attenuation", c->attenuation,
+                  "Point-light attenuation c1,c2,c3: f = min(1, 1/(c1 + c2 d + c3 d^2))")
+      ->capture_default_str();
+  cmd->add_option("--background", c->background, "Background colour: grey or r,g,b")
+      ->capture_default_str();
+  cmd->add_option("--shading", c->shading, "flat (per face) or gouraud (per vertex)")
+      ->check(CLI::IsMember({"flat", "gouraud"}))
+      ->capture_default_str();
+  cmd->add_option("--ids", c->ids,
+                  "Also write the visibility buffer (face id, distance) as a float .exr or .tif");
+  cmd->add_flag("--stats", c->stats,
+                "Print the solver's work and timings on stderr as one line of key=value pairs");
+  add_camera_options(*cmd, c->camera);
+  cmd->callback([c] { run(*c); });
+}
+
+}  // namespace sightline::apps

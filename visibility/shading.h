@@ -1,0 +1,59 @@
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "meshing/polyhedron.h"
+#include "meshing/raster.h"
+#include "visibility/projected_scene.h"
+#include "visibility/visibility_buffer.h"
+
+namespace sightline::visibility {
+
+// A light source: a point light at `position`, or a directional light (at
+// infinity) shining from `direction` (the direction toward the light, any
+// length but zero). `intensity` is I_p per RGB channel, linear light.
+struct Light {
+  glm::dvec3 position{0.0};
+  glm::dvec3 direction{0.0};
+  bool directional = false;
+  glm::dvec3 intensity{1.0};
+};
+
+enum class ShadingModel {
+  flat,     // one intensity per face, lit at its centroid with its plane's normal
+  gouraud,  // intensities at the vertices (vertex normals), interpolated across faces
+};
+
+// The illumination model of Foley et al. 16.1, per RGB channel:
+//   I = I_a k_a + sum over lights of f_att I_p k_d max(0, N . L),
+// with f_att = min(1, 1 / (c1 + c2 d + c3 d^2)) for a point light at distance
+// d and 1 for a directional light. Colours are linear light in [0, 1].
+struct ShadingOptions {
+  glm::dvec3 ambient{0.15};  // I_a
+  glm::dvec3 k_a{0.8};       // ambient reflection coefficient
+  glm::dvec3 k_d{0.8};       // diffuse reflection coefficient
+  std::vector<Light> lights;
+  glm::dvec3 attenuation{1.0, 0.0, 0.0};  // c1, c2, c3
+  ShadingModel model = ShadingModel::gouraud;
+  glm::dvec3 background{1.0};
+  // Light the side of a face that is seen (for open surfaces seen from
+  // behind), rather than only the side its normal points to.
+  bool two_sided = true;
+};
+
+// The intensity of a surface point with unit normal `normal` (world
+// coordinates) under the options' lights.
+glm::dvec3 illuminate(const glm::dvec3& point, const glm::dvec3& normal,
+                      const ShadingOptions& options);
+
+// The shaded image of a visibility buffer: each pixel lit at the point of its
+// triangle seen through the pixel centre, the background where none is. The
+// scene must be the mesh's projection. Vertex normals are the mesh's where
+// they are set (surfaces, heightfields) and the area-weighted mean of the
+// faces' normals elsewhere. Returns an RGB raster of the buffer's size.
+meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& scene,
+                      const VisibilityBuffer& buffer, const ShadingOptions& options = {});
+
+}  // namespace sightline::visibility

@@ -1,0 +1,25 @@
+#include "visibility/solvers.h"
+
+#include <array>
+
+#include "visibility/ray_casting.h"
+#include "visibility/z_buffer.h"
+
+namespace sightline::visibility {
+
+std::span<const HiddenSurfaceSolver> hidden_surface_solvers() {
+  static constexpr std::array<HiddenSurfaceSolver, 2> solvers = {{
+      {"zbuffer", "depth buffer (Catmull 1974)", solve_z_buffer},
+      {"raycast", "a ray per pixel centre through a bounding volume hierarchy (Appel 1968)",
+       solve_ray_casting},
+  }};
+  return solvers;
+}
+
+std::optional<HiddenSurfaceSolver> find_solver(std::string_view name) {
+  for (const auto& s : hidden_surface_solvers())
+    if (s.name == name) return s;
+  return std::nullopt;
+}
+
+}  // namespace sightline::visibility
