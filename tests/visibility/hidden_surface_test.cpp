@@ -97,7 +97,9 @@ TEST_P(EverySolver, NamesTheZBuffersFaceAtEveryPixelButTies) {
   EXPECT_LE(c.ties, 2 + c.covered / 200) << "ties on shared edges should be rare";
   // Coplanar overlapping faces may go either way; elsewhere faces meet at a
   // depth only along their lines of intersection.
-  if (s.name != "coplanar_squares") EXPECT_LE(c.depth_ties, 2 + c.covered / 200);
+  if (s.name != "coplanar_squares") {
+    EXPECT_LE(c.depth_ties, 2 + c.covered / 200);
+  }
   // Where the faces agree, so do the depths.
   for (std::size_t i = 0; i < want.triangle.size(); ++i)
     if (want.triangle[i] >= 0 && want.triangle[i] == got.triangle[i]) {
