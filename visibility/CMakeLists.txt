@@ -21,7 +21,9 @@ add_library(sightline_visibility STATIC
   solvers.cpp
   z_buffer.cpp
   bvh.cpp
-  ray_casting.cpp)
+  ray_casting.cpp
+  warnock.cpp
+  watkins_scanline.cpp)
 add_library(sightline::visibility ALIAS sightline_visibility)
 target_include_directories(sightline_visibility PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_visibility

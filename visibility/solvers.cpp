@@ -3,15 +3,20 @@
 #include <array>
 
 #include "visibility/ray_casting.h"
+#include "visibility/warnock.h"
+#include "visibility/watkins_scanline.h"
 #include "visibility/z_buffer.h"
 
 namespace sightline::visibility {
 
 std::span<const HiddenSurfaceSolver> hidden_surface_solvers() {
-  static constexpr std::array<HiddenSurfaceSolver, 2> solvers = {{
+  static constexpr std::array<HiddenSurfaceSolver, 4> solvers = {{
       {"zbuffer", "depth buffer (Catmull 1974)", solve_z_buffer},
       {"raycast", "a ray per pixel centre through a bounding volume hierarchy (Appel 1968)",
        solve_ray_casting},
+      {"scanline", "Watkins' scan lines: edge tables, in/out flags, spans cut where planes cross",
+       solve_watkins_scanline},
+      {"warnock", "Warnock's area subdivision down to single pixels", solve_warnock},
   }};
   return solvers;
 }
