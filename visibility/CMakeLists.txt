@@ -23,7 +23,9 @@ add_library(sightline_visibility STATIC
   bvh.cpp
   ray_casting.cpp
   warnock.cpp
-  watkins_scanline.cpp)
+  watkins_scanline.cpp
+  polygon_piece.cpp
+  depth_sort.cpp)
 add_library(sightline::visibility ALIAS sightline_visibility)
 target_include_directories(sightline_visibility PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_visibility

@@ -89,6 +89,7 @@ TEST_P(EverySolver, NamesTheZBuffersFaceAtEveryPixelButTies) {
   SolverStats reference_stats, stats;
   const VisibilityBuffer want = solve_z_buffer(scene, reference_stats);
   const VisibilityBuffer got = solver.solve(scene, stats);
+  EXPECT_EQ(stats.get("unresolved"), 0u) << "every cycle and penetration is split";
   ASSERT_EQ(got.width, want.width);
   ASSERT_EQ(got.height, want.height);
   const Comparison c = compare(scene, want, got);
