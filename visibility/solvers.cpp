@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "visibility/bsp_tree.h"
 #include "visibility/depth_sort.h"
 #include "visibility/ray_casting.h"
 #include "visibility/warnock.h"
@@ -11,10 +12,12 @@
 namespace sightline::visibility {
 
 std::span<const HiddenSurfaceSolver> hidden_surface_solvers() {
-  static constexpr std::array<HiddenSurfaceSolver, 5> solvers = {{
+  static constexpr std::array<HiddenSurfaceSolver, 6> solvers = {{
       {"zbuffer", "depth buffer (Catmull 1974)", solve_z_buffer},
       {"depth-sort", "Newell, Newell and Sancha: sorted by depth, tested, split, painted",
        solve_depth_sort},
+      {"bsp", "a binary space-partitioning tree, built once, drawn back to front (Fuchs 1980)",
+       solve_bsp_tree},
       {"raycast", "a ray per pixel centre through a bounding volume hierarchy (Appel 1968)",
        solve_ray_casting},
       {"scanline", "Watkins' scan lines: edge tables, in/out flags, spans cut where planes cross",

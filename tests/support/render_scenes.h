@@ -29,8 +29,8 @@ inline visibility::Camera small_camera(const glm::dvec3& eye, const glm::dvec3& 
   c.eye = eye;
   c.target = target;
   c.fov = fov;
-  c.width = 128;
-  c.height = 96;
+  c.width = 160;
+  c.height = 120;
   return c;
 }
 
@@ -52,7 +52,8 @@ inline std::vector<RenderScene> render_scenes() {
   scenes.push_back({"boxes", random_boxes(rng, 12), small_camera({5, -7, 4})});
   meshing::TessellationOptions t;
   t.grid_u = t.grid_v = 4;
-  scenes.push_back({"teapot", meshing::tessellate(meshing::teapot(), t), small_camera({6, -9, 5})});
+  scenes.push_back({"teapot", meshing::tessellate(meshing::teapot(), t),
+                    small_camera({4.5, -6.5, 4.0}, {0.2, 0.0, 1.4})});
   {
     visibility::Camera c = small_camera({-5, 7, 6});
     c.projection = visibility::Projection::orthographic;
@@ -71,6 +72,18 @@ inline std::vector<RenderScene> render_scenes() {
     add_floor(m, 1.0);
     add_polygon(m, {{-0.5, -0.5, 0.0}, {1.5, -0.5, 0.0}, {1.5, 1.5, 0.0}, {-0.5, 1.5, 0.0}});
     scenes.push_back({"coplanar_squares", std::move(m), small_camera({0.5, -3, 3})});
+  }
+  {
+    // Random triangles through one another: cycles and penetrations everywhere.
+    std::mt19937 r(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    meshing::Polyhedron m;
+    for (int i = 0; i < 60; ++i) {
+      const glm::dvec3 c(u(r), u(r), u(r));
+      add_polygon(m, {c + 0.6 * glm::dvec3(u(r), u(r), u(r)), c + 0.6 * glm::dvec3(u(r), u(r), u(r)),
+                      c + 0.6 * glm::dvec3(u(r), u(r), u(r))});
+    }
+    scenes.push_back({"random_triangles", std::move(m), small_camera({2.5, -3.5, 2.0})});
   }
   {
     std::mt19937 inside(3);

@@ -119,7 +119,7 @@ std::string name_of(const testing::TestParamInfo<EverySolver::ParamType>& info) 
 INSTANTIATE_TEST_SUITE_P(Scenes, EverySolver,
                          testing::Combine(testing::ValuesIn(hidden_surface_solvers().begin(),
                                                             hidden_surface_solvers().end()),
-                                          testing::Range(0, 7)),
+                                          testing::Range(0, int(test::render_scenes().size()))),
                          name_of);
 
 TEST(ScanConvert, CoversEachPixelCentreOfASharedEdgeOnce) {

@@ -1,0 +1,261 @@
+// Binary space-partitioning trees (Fuchs, Kedem and Naylor, "On Visible
+// Surface Generation by A Priori Tree Structures", 1980; Foley et al. 15.5.2).
+// Build, per node, from a list of convex polygons:
+//   1. Choose the splitting plane: of up to kCandidates polygons spread over
+//      the list, the one whose plane crosses the fewest others.
+//   2. Classify every polygon: in the plane (kept at the node), in front,
+//      behind, or across (split into a front and a back part).
+//   3. Build the front and back lists likewise (an explicit stack: no
+//      recursion, whatever the depth).
+// Draw, from an eye:
+//   4. At each node, the subtree on the side away from the eye first, then the
+//      node's polygons, then the side of the eye (an orthographic eye lies at
+//      infinity against the view direction).
+//   5. Each polygon: to view space, clipped at the near plane, projected and
+//      painted over what was there.
+#include "visibility/bsp_tree.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "visibility/clip.h"
+#include "visibility/scan_convert.h"
+
+namespace sightline::visibility {
+
+namespace {
+
+constexpr int kCandidates = 8;
+
+enum Side : int { kOn = 0, kFront = 1, kBack = 2, kBoth = 3 };
+
+using Polygon = std::vector<glm::dvec3>;
+
+int side_of(const Polygon& polygon, const glm::dvec4& plane, double tolerance) {
+  int side = kOn;
+  for (const auto& p : polygon) {
+    const double f = glm::dot(glm::dvec3(plane), p) + plane.w;
+    if (f > tolerance) side |= kFront;
+    if (f < -tolerance) side |= kBack;
+  }
+  return side;
+}
+
+void split(const Polygon& polygon, const glm::dvec4& plane, double tolerance, Polygon& front,
+           Polygon& back) {
+  front.clear();
+  back.clear();
+  const std::size_t n = polygon.size();
+  auto offset = [&](const glm::dvec3& p) {
+    const double f = glm::dot(glm::dvec3(plane), p) + plane.w;
+    return std::abs(f) <= tolerance ? 0.0 : f;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::dvec3 &a = polygon[i], &b = polygon[(i + 1) % n];
+    const double fa = offset(a), fb = offset(b);
+    if (fa >= 0.0) front.push_back(a);
+    if (fa <= 0.0) back.push_back(a);
+    if ((fa < 0.0 && fb > 0.0) || (fa > 0.0 && fb < 0.0)) {
+      const glm::dvec3 m = a + (fa / (fa - fb)) * (b - a);
+      front.push_back(m);
+      back.push_back(m);
+    }
+  }
+}
+
+glm::dvec4 plane_of(const Polygon& polygon) {
+  // Newell's normal: robust for slivers.
+  glm::dvec3 n(0.0), c(0.0);
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const glm::dvec3 &a = polygon[i], &b = polygon[(i + 1) % polygon.size()];
+    n += glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+    c += a;
+  }
+  c /= double(polygon.size());
+  const double length = glm::length(n);
+  if (length > 0.0) n /= length;
+  return glm::dvec4(n, -glm::dot(n, c));
+}
+
+}  // namespace
+
+BspTree::BspTree(std::span<const std::array<glm::dvec3, 3>> triangles) {
+  // The polygons, and the distance below which a point counts as in a plane.
+  std::vector<Polygon> pool;
+  std::vector<std::uint32_t> ids;
+  glm::dvec3 lo(1e300), hi(-1e300);
+  for (std::size_t k = 0; k < triangles.size(); ++k) {
+    const glm::dvec4 plane = plane_of({triangles[k].begin(), triangles[k].end()});
+    if (glm::dvec3(plane) == glm::dvec3(0.0)) continue;  // degenerate: no plane, no area
+    pool.emplace_back(triangles[k].begin(), triangles[k].end());
+    ids.push_back(static_cast<std::uint32_t>(k));
+    for (const auto& p : triangles[k]) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+  }
+  const double tolerance = pool.empty() ? 0.0 : 1e-9 * glm::length(hi - lo);
+  polygon_start_.push_back(0);
+  if (pool.empty()) return;
+  struct Work {
+    std::int32_t node;
+    std::vector<std::uint32_t> list;
+    int level;
+  };
+  std::vector<Work> stack;
+  std::vector<std::uint32_t> all(pool.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<std::uint32_t>(i);
+  nodes_.emplace_back();
+  stack.push_back({0, std::move(all), 1});
+  Polygon front, back;
+  while (!stack.empty()) {
+    Work work = std::move(stack.back());
+    stack.pop_back();
+    depth_ = std::max(depth_, work.level);
+    const std::vector<std::uint32_t>& list = work.list;
+    // 1. The splitting plane.
+    std::uint32_t best = list[0];
+    std::size_t best_splits = static_cast<std::size_t>(-1);
+    const std::size_t candidates = std::min<std::size_t>(kCandidates, list.size());
+    for (std::size_t c = 0; c < candidates; ++c) {
+      const std::uint32_t candidate = list[c * list.size() / candidates];
+      const glm::dvec4 plane = plane_of(pool[candidate]);
+      std::size_t crossing = 0;
+      for (std::uint32_t i : list) crossing += side_of(pool[i], plane, tolerance) == kBoth;
+      if (crossing < best_splits) {
+        best_splits = crossing;
+        best = candidate;
+      }
+      if (crossing == 0) break;
+    }
+    const glm::dvec4 plane = plane_of(pool[best]);
+    // 2. Classification.
+    std::vector<std::uint32_t> in_front, behind;
+    Node node;
+    node.plane = plane;
+    node.first = static_cast<std::uint32_t>(polygon_id_.size());
+    for (std::uint32_t i : list) {
+      const int side = i == best ? kOn : side_of(pool[i], plane, tolerance);
+      if (side == kOn) {
+        points_.insert(points_.end(), pool[i].begin(), pool[i].end());
+        polygon_start_.push_back(static_cast<std::uint32_t>(points_.size()));
+        polygon_id_.push_back(ids[i]);
+        ++node.count;
+      } else if (side == kFront) {
+        in_front.push_back(i);
+      } else if (side == kBack) {
+        behind.push_back(i);
+      } else {
+        split(pool[i], plane, tolerance, front, back);
+        ++splits_;
+        for (Polygon* part : {&front, &back}) {
+          if (part->size() < 3) continue;
+          pool.push_back(*part);
+          ids.push_back(ids[i]);
+          (part == &front ? in_front : behind).push_back(static_cast<std::uint32_t>(pool.size() - 1));
+        }
+      }
+      if (side != kBoth) continue;
+    }
+    // 3. The children.
+    for (auto* child : {&in_front, &behind}) {
+      if (child->empty()) continue;
+      const auto index = static_cast<std::int32_t>(nodes_.size());
+      (child == &in_front ? node.front : node.back) = index;
+      nodes_.emplace_back();
+      stack.push_back({index, std::move(*child), work.level + 1});
+    }
+    nodes_[work.node] = node;
+  }
+}
+
+VisibilityBuffer BspTree::draw(const View& view, SolverStats& stats) const {
+  VisibilityBuffer buffer(view.camera.width, view.camera.height);
+  const PixelRect image{0, 0, buffer.width, buffer.height};
+  const bool perspective = view.camera.projection == Projection::perspective;
+  std::uint64_t visited = 0, drawn = 0, painted = 0;
+  std::vector<glm::dvec3> in_view;
+  std::vector<ClippedVertex> clipped;
+  std::vector<glm::dvec3> corners;
+  std::vector<glm::dvec2> outline;
+  auto paint = [&](std::uint32_t polygon) {
+    // 5. Near clip, projection, painting.
+    in_view.clear();
+    for (std::uint32_t i = polygon_start_[polygon]; i < polygon_start_[polygon + 1]; ++i)
+      in_view.push_back(view.to_view(points_[i]));
+    clip_polygon_near(in_view, view.near, clipped);
+    if (clipped.size() < 3) return;
+    corners.clear();
+    outline.clear();
+    for (const auto& v : clipped) {
+      corners.push_back(view.to_image(v.point));
+      outline.emplace_back(corners.back().x, corners.back().y);
+    }
+    // The depth plane of the piece in this view, through three of its corners.
+    const glm::dvec3 u = corners[1] - corners[0], w = corners[2] - corners[0];
+    const glm::dvec3 n = glm::cross(u, w);
+    if (n.z == 0.0) return;  // edge-on
+    const glm::dvec3 plane(-n.x / n.z, -n.y / n.z,
+                           corners[0].z + n.x / n.z * corners[0].x + n.y / n.z * corners[0].y);
+    ++drawn;
+    const auto id = static_cast<std::int32_t>(polygon_id_[polygon]);
+    scan_convert_polygon(outline, image, [&](int row, int x0, int x1) {
+      const double yc = row + 0.5;
+      for (int x = x0; x < x1; ++x) {
+        buffer.triangle[buffer.index(x, row)] = id;
+        buffer.depth[buffer.index(x, row)] = plane.x * (x + 0.5) + plane.y * yc + plane.z;
+      }
+      painted += static_cast<std::uint64_t>(x1 - x0);
+    });
+  };
+  // 4. Back to front: a stack of (node, emit) where emit paints the node's
+  //    own polygons after its far side.
+  std::vector<std::pair<std::int32_t, bool>> stack;
+  if (!nodes_.empty()) stack.emplace_back(0, false);
+  while (!stack.empty()) {
+    const auto [index, emit] = stack.back();
+    stack.pop_back();
+    const Node& node = nodes_[index];
+    if (emit) {
+      for (std::uint32_t i = node.first; i < node.first + node.count; ++i) paint(i);
+      continue;
+    }
+    ++visited;
+    const glm::dvec3 normal(node.plane);
+    const bool eye_in_front = perspective
+                                  ? glm::dot(normal, view.camera.eye) + node.plane.w >= 0.0
+                                  : glm::dot(normal, view.forward) <= 0.0;
+    const std::int32_t near = eye_in_front ? node.front : node.back;
+    const std::int32_t far = eye_in_front ? node.back : node.front;
+    if (near >= 0) stack.emplace_back(near, false);
+    stack.emplace_back(index, true);
+    if (far >= 0) stack.emplace_back(far, false);
+  }
+  stats.add("nodes_visited", visited);
+  stats.add("polygons_drawn", drawn);
+  stats.add("painted_px", painted);
+  return buffer;
+}
+
+VisibilityBuffer solve_bsp_tree(const ProjectedScene& scene, SolverStats& stats) {
+  const auto start = std::chrono::steady_clock::now();
+  const BspTree tree(world_triangles(scene));
+  stats.build_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
+                                                              start)
+                        .count();
+  stats.add("bsp_nodes", tree.node_count());
+  stats.add("bsp_polygons", tree.polygon_count());
+  stats.add("bsp_splits", tree.split_count());
+  stats.add("bsp_depth", static_cast<std::uint64_t>(tree.depth()));
+  VisibilityBuffer buffer = tree.draw(scene.view, stats);
+  for (int y = 0; y < buffer.height; ++y)
+    for (int x = 0; x < buffer.width; ++x) {
+      const std::size_t i = buffer.index(x, y);
+      if (buffer.triangle[i] >= 0)
+        buffer.depth[i] = scene.triangles[buffer.triangle[i]].depth_at({x + 0.5, y + 0.5});
+    }
+  return buffer;
+}
+
+}  // namespace sightline::visibility
