@@ -26,7 +26,8 @@ add_library(sightline_visibility STATIC
   watkins_scanline.cpp
   polygon_piece.cpp
   depth_sort.cpp
-  bsp_tree.cpp)
+  bsp_tree.cpp
+  weiler_atherton.cpp)
 add_library(sightline::visibility ALIAS sightline_visibility)
 target_include_directories(sightline_visibility PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_visibility

@@ -24,39 +24,6 @@ namespace sightline::visibility {
 
 namespace {
 
-// Whether a and b, convex and counter-clockwise or clockwise, have
-// projections that do not overlap: an edge line of one with the other wholly
-// on its outer side (touching allowed), by the separating axis theorem.
-bool projections_disjoint(const PolygonPiece& a, const PolygonPiece& b) {
-  auto separates = [](const PolygonPiece& s, const PolygonPiece& o) {
-    const std::size_t n = s.p.size();
-    // The orientation of s: the sign of its doubled area.
-    double area = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto &p = s.p[i], &q = s.p[(i + 1) % n];
-      area += p.x * q.y - p.y * q.x;
-    }
-    const double sign = area > 0.0 ? 1.0 : -1.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const glm::dvec2 p(s.p[i]), q(s.p[(i + 1) % n]);
-      const glm::dvec2 e = q - p;
-      const double tol = 1e-9 * (std::abs(e.x) + std::abs(e.y)) *
-                         (std::abs(p.x) + std::abs(p.y) + 1.0);
-      bool all_out = true;
-      for (const auto& r : o.p) {
-        const double f = sign * (e.x * (r.y - p.y) - e.y * (r.x - p.x));  // > 0: inside
-        if (f > tol) {
-          all_out = false;
-          break;
-        }
-      }
-      if (all_out) return true;
-    }
-    return false;
-  };
-  return separates(a, b) || separates(b, a);
-}
-
 struct DepthSort {
   const ProjectedScene& scene;
   std::vector<PolygonPiece> pieces;

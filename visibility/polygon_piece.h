@@ -50,6 +50,11 @@ PlaneSide plane_side(const PolygonPiece& piece, const glm::dvec3& plane);
 void split_by_plane(const PolygonPiece& piece, const glm::dvec3& plane, PolygonPiece& front,
                     PolygonPiece& back);
 
+// Whether the projections of two convex pieces do not overlap (touching
+// allowed): an edge line of one with the other wholly on its outer side, by
+// the separating axis theorem.
+bool projections_disjoint(const PolygonPiece& a, const PolygonPiece& b);
+
 // Paints a piece into the buffer with the shared fill rule, its depths from
 // its triangle's plane, over whatever was there (the painter's algorithm).
 // Returns the pixels written.

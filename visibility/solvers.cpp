@@ -7,22 +7,25 @@
 #include "visibility/ray_casting.h"
 #include "visibility/warnock.h"
 #include "visibility/watkins_scanline.h"
+#include "visibility/weiler_atherton.h"
 #include "visibility/z_buffer.h"
 
 namespace sightline::visibility {
 
 std::span<const HiddenSurfaceSolver> hidden_surface_solvers() {
-  static constexpr std::array<HiddenSurfaceSolver, 6> solvers = {{
+  static constexpr std::array<HiddenSurfaceSolver, 7> solvers = {{
       {"zbuffer", "depth buffer (Catmull 1974)", solve_z_buffer},
       {"depth-sort", "Newell, Newell and Sancha: sorted by depth, tested, split, painted",
        solve_depth_sort},
       {"bsp", "a binary space-partitioning tree, built once, drawn back to front (Fuchs 1980)",
        solve_bsp_tree},
-      {"raycast", "a ray per pixel centre through a bounding volume hierarchy (Appel 1968)",
-       solve_ray_casting},
       {"scanline", "Watkins' scan lines: edge tables, in/out flags, spans cut where planes cross",
        solve_watkins_scanline},
       {"warnock", "Warnock's area subdivision down to single pixels", solve_warnock},
+      {"weiler-atherton", "clipping by the front-most polygon into inside and outside lists",
+       solve_weiler_atherton},
+      {"raycast", "a ray per pixel centre through a bounding volume hierarchy (Appel 1968)",
+       solve_ray_casting},
   }};
   return solvers;
 }
