@@ -2,7 +2,8 @@
 // Surface Generation by A Priori Tree Structures", 1980; Foley et al. 15.5.2).
 // Build, per node, from a list of convex polygons:
 //   1. Choose the splitting plane: of up to kCandidates polygons spread over
-//      the list, the one whose plane crosses the fewest others.
+//      the list, the one whose plane crosses few others and leaves the sides
+//      balanced (kSplitWeight crossings against the difference of the sides).
 //   2. Classify every polygon: in the plane (kept at the node), in front,
 //      behind, or across (split into a front and a back part).
 //   3. Build the front and back lists likewise (an explicit stack: no
@@ -27,6 +28,9 @@ namespace sightline::visibility {
 namespace {
 
 constexpr int kCandidates = 8;
+// A split costs as much as this much imbalance between the two sides: a
+// balanced tree keeps the depth, and so the drawing's stack, logarithmic.
+constexpr double kSplitWeight = 8.0;
 
 enum Side : int { kOn = 0, kFront = 1, kBack = 2, kBoth = 3 };
 
@@ -116,18 +120,20 @@ BspTree::BspTree(std::span<const std::array<glm::dvec3, 3>> triangles) {
     const std::vector<std::uint32_t>& list = work.list;
     // 1. The splitting plane.
     std::uint32_t best = list[0];
-    std::size_t best_splits = static_cast<std::size_t>(-1);
+    double best_cost = 1e300;
     const std::size_t candidates = std::min<std::size_t>(kCandidates, list.size());
     for (std::size_t c = 0; c < candidates; ++c) {
       const std::uint32_t candidate = list[c * list.size() / candidates];
       const glm::dvec4 plane = plane_of(pool[candidate]);
-      std::size_t crossing = 0;
-      for (std::uint32_t i : list) crossing += side_of(pool[i], plane, tolerance) == kBoth;
-      if (crossing < best_splits) {
-        best_splits = crossing;
+      std::array<std::size_t, 4> count{};
+      for (std::uint32_t i : list) ++count[side_of(pool[i], plane, tolerance)];
+      const double front_count = double(count[kFront] + count[kBoth]);
+      const double back_count = double(count[kBack] + count[kBoth]);
+      const double cost = kSplitWeight * double(count[kBoth]) + std::abs(front_count - back_count);
+      if (cost < best_cost) {
+        best_cost = cost;
         best = candidate;
       }
-      if (crossing == 0) break;
     }
     const glm::dvec4 plane = plane_of(pool[best]);
     // 2. Classification.

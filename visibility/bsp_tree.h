@@ -22,8 +22,8 @@ class BspTree {
  public:
   BspTree() = default;
   // Builds the tree; each node's plane is the one of a few candidate polygons
-  // that splits the fewest others (ties: the most even). Polygon ids are the
-  // triangles' indices.
+  // that best trades the polygons it splits against the balance of its two
+  // sides. Polygon ids are the triangles' indices.
   explicit BspTree(std::span<const std::array<glm::dvec3, 3>> triangles);
 
   // The polygons back to front from the view's eye: at each node the subtree
