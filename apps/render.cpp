@@ -20,8 +20,7 @@
 #include "fractals/memory_budget.h"
 #include "meshing/input_file.h"
 #include "meshing/raster.h"
-#include "visibility/shading.h"
-#include "visibility/solvers.h"
+#include "visibility/render.h"
 
 namespace sightline::apps {
 
@@ -77,7 +76,7 @@ visibility::Light light_option(const std::string& text, const std::string& optio
   return light;
 }
 
-visibility::ShadingOptions shading_options(const RenderCommand& c, const visibility::View& view) {
+visibility::ShadingOptions shading_options(const RenderCommand& c) {
   visibility::ShadingOptions s;
   s.ambient = colour_option(c.ambient, "--ambient");
   s.k_a = s.k_d = colour_option(c.colour, "--color");
@@ -90,16 +89,6 @@ visibility::ShadingOptions shading_options(const RenderCommand& c, const visibil
   s.model = c.shading == "flat" ? visibility::ShadingModel::flat : visibility::ShadingModel::gouraud;
   for (const auto& l : c.lights) s.lights.push_back(light_option(l, "--light", false));
   for (const auto& l : c.suns) s.lights.push_back(light_option(l, "--sun", true));
-  if (s.lights.empty()) {
-    // Over the viewer's left shoulder.
-    const glm::dvec3 right = glm::normalize(glm::cross(view.forward, view.camera.up));
-    const glm::dvec3 up = glm::cross(right, view.forward);
-    visibility::Light light;
-    light.directional = true;
-    light.direction = -view.forward + 0.7 * up - 0.5 * right;
-    light.intensity = glm::dvec3(0.85);
-    s.lights.push_back(light);
-  }
   return s;
 }
 
@@ -145,7 +134,7 @@ void run(const RenderCommand& c) {
     throw InputError("--ids: " + std::to_string(mesh.n_faces()) +
                      " faces; a float image holds face ids exactly only below 16777216");
   const visibility::View view = make_view(c.camera, mesh);
-  const visibility::ShadingOptions shading = shading_options(c, view);
+  const visibility::ShadingOptions shading = shading_options(c);
   const double pixels = double(view.camera.width) * view.camera.height;
   if (pixels > double(meshing::kMaxRasterPixels))
     throw InputError("--size " + c.camera.size + ": " + fixed(pixels / 1e6) +
@@ -154,24 +143,17 @@ void run(const RenderCommand& c) {
   fractals::check_memory("render --size " + c.camera.size, pixels * 36.0);
   const auto loaded = clock::now();
 
-  visibility::SceneOptions scene_options;
-  scene_options.line_queries = false;
-  const visibility::ProjectedScene scene = visibility::project_scene(mesh, view, scene_options);
-  const auto projected = clock::now();
-  visibility::SolverStats stats;
-  const visibility::VisibilityBuffer buffer = solver->solve(scene, stats);
-  const auto solved = clock::now();
-  const meshing::Raster image = visibility::shade(mesh, scene, buffer, shading);
-  const auto shaded = clock::now();
+  const visibility::Rendering r = visibility::render(mesh, view, *solver, shading);
+  const auto rendered = clock::now();
   if (!c.ids.empty()) {
     meshing::RasterWriteOptions raw;
     raw.format = meshing::SampleFormat::float32;
     raw.encode_srgb = false;
     raw.description = "sightline visibility buffer: channel 0 face id (-1 none), channel 1 "
                       "distance from the eye along the view axis";
-    meshing::write_raster(buffer_image(scene, buffer), c.ids, raw);
+    meshing::write_raster(buffer_image(r.scene, r.buffer), c.ids, raw);
   }
-  meshing::write_raster(image, c.output);
+  meshing::write_raster(r.image, c.output);
   const auto end = clock::now();
 
   if (c.stats) {
@@ -180,16 +162,15 @@ void run(const RenderCommand& c) {
     };
     std::ostringstream line;
     line << "sightline render: solver=" << solver->name << " faces=" << mesh.n_faces()
-         << " triangles=" << scene.triangles.size() << " culled=" << scene.culled_faces
+         << " triangles=" << r.scene.triangles.size() << " culled=" << r.scene.culled_faces
          << " size=" << view.camera.width << "x" << view.camera.height;
     std::size_t covered = 0;
-    for (auto k : buffer.triangle) covered += k >= 0;
+    for (auto k : r.buffer.triangle) covered += k >= 0;
     line << " covered_px=" << covered;
-    for (const auto& [key, value] : stats.work) line << " " << key << "=" << value;
-    line << " load_ms=" << fixed(ms(start, loaded)) << " project_ms=" << fixed(ms(loaded, projected))
-         << " build_ms=" << fixed(stats.build_ms)
-         << " solve_ms=" << fixed(ms(projected, solved) - stats.build_ms)
-         << " shade_ms=" << fixed(ms(solved, shaded)) << " write_ms=" << fixed(ms(shaded, end))
+    for (const auto& [key, value] : r.stats.work) line << " " << key << "=" << value;
+    line << " load_ms=" << fixed(ms(start, loaded)) << " project_ms=" << fixed(r.project_ms)
+         << " build_ms=" << fixed(r.stats.build_ms) << " solve_ms=" << fixed(r.solve_ms)
+         << " shade_ms=" << fixed(r.shade_ms) << " write_ms=" << fixed(ms(rendered, end))
          << " total_ms=" << fixed(ms(start, end));
     std::cerr << line.str() << "\n";
   }

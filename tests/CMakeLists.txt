@@ -52,6 +52,7 @@ sightline_test_suite(visibility
     visibility/hlr_test.cpp
     visibility/line_output_test.cpp
     visibility/hidden_surface_test.cpp
+    visibility/shading_test.cpp
   LIBRARIES sightline::visibility)
 
 # The program itself, run as a user runs it, on tests/data.

@@ -27,7 +27,8 @@ add_library(sightline_visibility STATIC
   polygon_piece.cpp
   depth_sort.cpp
   bsp_tree.cpp
-  weiler_atherton.cpp)
+  weiler_atherton.cpp
+  render.cpp)
 add_library(sightline::visibility ALIAS sightline_visibility)
 target_include_directories(sightline_visibility PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_visibility

@@ -8,6 +8,9 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/render_scenes.h"
+#include "visibility/bsp_tree.h"
+#include "visibility/bvh.h"
+#include "visibility/ray_casting.h"
 #include "visibility/scan_convert.h"
 #include "visibility/solvers.h"
 #include "visibility/z_buffer.h"
@@ -121,6 +124,143 @@ INSTANTIATE_TEST_SUITE_P(Scenes, EverySolver,
                                                             hidden_surface_solvers().end()),
                                           testing::Range(0, int(test::render_scenes().size()))),
                          name_of);
+
+// The mesh's faces fanned into world triangles, and the face of each.
+std::vector<std::array<glm::dvec3, 3>> fan(const meshing::Polyhedron& mesh, std::vector<int>& face) {
+  std::vector<std::array<glm::dvec3, 3>> out;
+  face.clear();
+  for (auto f : mesh.faces()) {
+    std::vector<glm::dvec3> p;
+    for (auto v : f.vertices()) p.push_back(meshing::to_glm(mesh.point(v)));
+    for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+      out.push_back({p[0], p[i], p[i + 1]});
+      face.push_back(f.idx());
+    }
+  }
+  return out;
+}
+
+// The eyes around a scene from which the view-independent structures are drawn.
+std::vector<Camera> cameras_around() {
+  std::vector<Camera> cameras;
+  for (const glm::dvec3& eye : {glm::dvec3(5, -7, 4), glm::dvec3(-6, 2, 3), glm::dvec3(0.5, 0.7, -8),
+                                glm::dvec3(0.2, -0.3, 0.4)}) {
+    Camera c = test::small_camera(eye, {0, 0, 0}, 60.0);
+    cameras.push_back(c);
+  }
+  cameras[1].projection = Projection::orthographic;
+  cameras[1].ortho_height = 5.0;
+  return cameras;
+}
+
+// Per pixel, the mesh face a structure drawn from `view` shows, against the
+// z-buffer's; counts the pixels that differ away from ties.
+int wrong_faces(const meshing::Polyhedron& mesh, const View& view, const VisibilityBuffer& got,
+                const std::vector<int>& face_of) {
+  SceneOptions options;
+  options.line_queries = false;
+  const ProjectedScene scene = project_scene(mesh, view, options);
+  SolverStats stats;
+  const VisibilityBuffer want = solve_z_buffer(scene, stats);
+  int wrong = 0;
+  for (int y = 0; y < want.height; ++y)
+    for (int x = 0; x < want.width; ++x) {
+      const std::size_t i = want.index(x, y);
+      const int a = want.triangle[i] < 0 ? -1 : scene.triangles[want.triangle[i]].face;
+      const int b = got.triangle[i] < 0 ? -1 : face_of[got.triangle[i]];
+      if (a == b) continue;
+      const glm::dvec2 q(x + 0.5, y + 0.5);
+      if (want.triangle[i] >= 0 && edge_distance(scene.triangles[want.triangle[i]], q) < 1e-6)
+        continue;
+      ++wrong;
+    }
+  return wrong;
+}
+
+TEST(BspTree, IsBuiltOnceAndDrawnFromAnyEye) {
+  // Given one tree over interpenetrating boxes (its polygons split),
+  std::mt19937 rng(21);
+  const meshing::Polyhedron mesh = test::random_boxes(rng, 10);
+  std::vector<int> face_of;
+  const BspTree tree(fan(mesh, face_of));
+  EXPECT_GT(tree.split_count(), 0u);
+  // When it is drawn from eyes all around (one orthographic, one inside),
+  for (const Camera& c : cameras_around()) {
+    SCOPED_TRACE(glm::length(c.eye));
+    const View view = make_view(c);
+    SolverStats stats;
+    const VisibilityBuffer got = tree.draw(view, stats);
+    // Then each view shows the z-buffer's faces.
+    EXPECT_EQ(wrong_faces(mesh, view, got, face_of), 0);
+    EXPECT_EQ(stats.get("nodes_visited"), tree.node_count());
+  }
+}
+
+TEST(RayCasting, OneHierarchyServesEveryView) {
+  std::mt19937 rng(22);
+  const meshing::Polyhedron mesh = test::random_boxes(rng, 10);
+  std::vector<int> face_of;
+  const Bvh bvh(fan(mesh, face_of));
+  for (const Camera& c : cameras_around()) {
+    SCOPED_TRACE(glm::length(c.eye));
+    const View view = make_view(c);
+    SolverStats stats;
+    EXPECT_EQ(wrong_faces(mesh, view, cast_rays(bvh, view, stats), face_of), 0);
+    EXPECT_EQ(stats.get("rays"), std::uint64_t(c.width) * std::uint64_t(c.height));
+  }
+}
+
+TEST(Bvh, FindsTheNearestTriangleAsBruteForceDoes) {
+  // Given random triangles and random rays,
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<std::array<glm::dvec3, 3>> triangles;
+  for (int i = 0; i < 3000; ++i) {
+    const glm::dvec3 c(3.0 * u(rng), 3.0 * u(rng), 3.0 * u(rng));
+    triangles.push_back({c + 0.2 * glm::dvec3(u(rng), u(rng), u(rng)),
+                         c + 0.2 * glm::dvec3(u(rng), u(rng), u(rng)),
+                         c + 0.2 * glm::dvec3(u(rng), u(rng), u(rng))});
+  }
+  const Bvh bvh(triangles);
+  EXPECT_LE(bvh.depth(), 40);
+  // Then each ray's hit is the nearest of a Moller-Trumbore test of every
+  // triangle (the same t to rounding, the same triangle but for near ties).
+  RayStats stats;
+  int hits = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    SCOPED_TRACE(trial);
+    Ray ray;
+    ray.origin = {4.0 * u(rng), 4.0 * u(rng), 4.0 * u(rng)};
+    ray.direction = glm::dvec3(u(rng), u(rng), u(rng)) - 0.2 * ray.origin;
+    double best = 1e300;
+    int best_k = -1;
+    for (std::size_t k = 0; k < triangles.size(); ++k) {
+      const auto& t = triangles[k];
+      const glm::dvec3 e1 = t[1] - t[0], e2 = t[2] - t[0], p = glm::cross(ray.direction, e2);
+      const double det = glm::dot(e1, p);
+      if (std::abs(det) < 1e-14) continue;
+      const glm::dvec3 s = ray.origin - t[0], q = glm::cross(s, e1);
+      const double a = glm::dot(s, p) / det, b = glm::dot(ray.direction, q) / det;
+      const double tt = glm::dot(e2, q) / det;
+      if (a < 0 || b < 0 || a + b > 1 || tt < 0) continue;
+      if (tt < best) {
+        best = tt;
+        best_k = static_cast<int>(k);
+      }
+    }
+    const auto hit = bvh.intersect(ray, stats);
+    ASSERT_EQ(hit.has_value(), best_k >= 0);
+    if (!hit) continue;
+    ++hits;
+    EXPECT_NEAR(hit->t, best, 1e-9 * (1.0 + best));
+    if (int(hit->triangle) != best_k) {
+      EXPECT_NEAR(hit->t, best, 1e-12 * (1.0 + best)) << "a different triangle, not at a tie";
+    }
+  }
+  EXPECT_GT(hits, 200);
+  // And far fewer triangles are tested than brute force would.
+  EXPECT_LT(stats.triangles, 2000u * triangles.size() / 20);
+}
 
 TEST(ScanConvert, CoversEachPixelCentreOfASharedEdgeOnce) {
   // Given a fan of triangles around a point, with edges through pixel centres,

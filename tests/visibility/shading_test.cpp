@@ -1,0 +1,169 @@
+// Shading against closed forms: a square lit at a known angle and distance.
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include "tests/support/scenes.h"
+#include "visibility/render.h"
+#include "visibility/z_buffer.h"
+
+namespace sightline::visibility {
+namespace {
+
+// The square [-1, 1]^2 in the plane z = 0, one quad facing +z, with vertex
+// normals +z.
+meshing::Polyhedron unit_square() {
+  meshing::Polyhedron mesh;
+  test::add_floor(mesh, 1.0);
+  for (auto v : mesh.vertices()) mesh.set_normal(v, {0.0, 0.0, 1.0});
+  return mesh;
+}
+
+Camera looking_down() {
+  Camera c;
+  c.eye = {0.4, -1.1, 3.0};
+  c.target = {0.0, 0.0, 0.0};
+  c.up = {0.0, 1.0, 0.0};
+  c.fov = 60.0;
+  c.width = 64;
+  c.height = 48;
+  return c;
+}
+
+// Where the ray through the centre of pixel (x, y) meets the plane z = 0,
+// from the camera's definition (DESIGN.md) rather than the library's matrices.
+glm::dvec3 ground_point(const Camera& c, int x, int y) {
+  const double ndc_x = 2.0 * (x + 0.5) / c.width - 1.0, ndc_y = 1.0 - 2.0 * (y + 0.5) / c.height;
+  const double t = std::tan(glm::radians(c.fov) / 2.0);
+  const glm::dvec3 forward = glm::normalize(c.target - c.eye);
+  const glm::dvec3 right = glm::normalize(glm::cross(forward, c.up));
+  const glm::dvec3 up = glm::cross(right, forward);
+  const glm::dvec3 d =
+      forward + ndc_x * t * double(c.width) / c.height * right + ndc_y * t * up;
+  return c.eye - (c.eye.z / d.z) * d;
+}
+
+TEST(Shading, FlatIsTheClosedFormAtTheCentroid) {
+  // Given a point light at a known position, with attenuation,
+  const meshing::Polyhedron mesh = unit_square();
+  ShadingOptions s;
+  s.model = ShadingModel::flat;
+  s.ambient = glm::dvec3(0.1, 0.2, 0.3);
+  s.k_a = glm::dvec3(0.5);
+  s.k_d = glm::dvec3(0.9, 0.6, 0.3);
+  s.attenuation = {1.0, 0.5, 0.25};
+  Light light;
+  light.position = {0.3, -0.2, 2.0};
+  light.intensity = {1.0, 0.8, 0.5};
+  s.lights = {light};
+  // When the square is rendered,
+  const Rendering r = render(mesh, make_view(looking_down()), hidden_surface_solvers()[0], s);
+  // Then every pixel of it has I_a k_a + f_att I_p k_d (N . L) at the centroid.
+  const double d = glm::length(light.position);
+  const double f = std::min(1.0, 1.0 / (1.0 + 0.5 * d + 0.25 * d * d));
+  const glm::dvec3 want = s.ambient * s.k_a + f * light.intensity * s.k_d * (2.0 / d);
+  int covered = 0;
+  for (int y = 0; y < r.image.height; ++y)
+    for (int x = 0; x < r.image.width; ++x) {
+      if (r.buffer.triangle[r.buffer.index(x, y)] < 0) continue;
+      ++covered;
+      for (int ch = 0; ch < 3; ++ch) ASSERT_NEAR(r.image.at(x, y, ch), want[ch], 1e-6);
+    }
+  EXPECT_GT(covered, 500);
+}
+
+TEST(Shading, GouraudInterpolatesTheVertexIntensitiesInSpace) {
+  // Given a square whose vertex intensities differ (a near point light),
+  const meshing::Polyhedron mesh = unit_square();
+  ShadingOptions s;
+  s.ambient = glm::dvec3(0.05);
+  s.k_a = s.k_d = glm::dvec3(1.0);
+  Light light;
+  light.position = {-0.8, 0.6, 0.7};
+  s.lights = {light};
+  const Camera camera = looking_down();
+  const Rendering r = render(mesh, make_view(camera), hidden_surface_solvers()[0], s);
+  // Then at each pixel, the colour is the barycentric mix (in world space:
+  // perspective-correct) of the closed-form intensities at the corners of its
+  // triangle, found from the pixel's own ray.
+  auto intensity = [&](const glm::dvec3& p) {
+    const glm::dvec3 l = light.position - p;
+    return 0.05 + std::max(0.0, l.z / glm::length(l));
+  };
+  int checked = 0;
+  for (int y = 0; y < r.image.height; ++y)
+    for (int x = 0; x < r.image.width; ++x) {
+      const int k = r.buffer.triangle[r.buffer.index(x, y)];
+      if (k < 0) continue;
+      const glm::dvec3 p = ground_point(camera, x, y);
+      std::array<glm::dvec3, 3> corner;
+      for (int i = 0; i < 3; ++i)
+        corner[i] = meshing::to_glm(mesh.point(mesh.vertex_handle(r.scene.triangles[k].vertex[i])));
+      const double area = glm::cross(corner[1] - corner[0], corner[2] - corner[0]).z;
+      const double w0 = glm::cross(corner[1] - p, corner[2] - p).z / area;
+      const double w1 = glm::cross(corner[2] - p, corner[0] - p).z / area;
+      const double w2 = 1.0 - w0 - w1;
+      const double want =
+          w0 * intensity(corner[0]) + w1 * intensity(corner[1]) + w2 * intensity(corner[2]);
+      ASSERT_NEAR(r.image.at(x, y, 0), want, 1e-5) << "pixel " << x << ", " << y;
+      ++checked;
+    }
+  EXPECT_GT(checked, 500);
+}
+
+TEST(Shading, DirectionalLightsAddAndIgnoreDistance) {
+  const meshing::Polyhedron mesh = unit_square();
+  ShadingOptions s;
+  s.ambient = glm::dvec3(0.0);
+  s.attenuation = {0.0, 0.0, 5.0};  // would darken point lights; not directional ones
+  s.k_d = glm::dvec3(1.0);
+  Light a, b;
+  a.directional = b.directional = true;
+  a.direction = {0.0, 0.0, 3.0};       // straight down: N . L = 1
+  a.intensity = {0.25, 0.0, 0.0};
+  b.direction = {1.0, 0.0, 1.0};       // at 45 degrees
+  b.intensity = {0.0, 0.5, 0.0};
+  s.lights = {a, b};
+  const Rendering r = render(mesh, make_view(looking_down()), hidden_surface_solvers()[0], s);
+  const int x = r.image.width / 2, y = r.image.height / 2;
+  ASSERT_GE(r.buffer.triangle[r.buffer.index(x, y)], 0);
+  EXPECT_NEAR(r.image.at(x, y, 0), 0.25, 1e-6);
+  EXPECT_NEAR(r.image.at(x, y, 1), 0.5 / std::sqrt(2.0), 1e-6);
+  EXPECT_NEAR(r.image.at(x, y, 2), 0.0, 1e-6);
+}
+
+TEST(Shading, LightsTheSideOfAnOpenSurfaceThatIsSeen) {
+  // Given the square seen from below, with a light below it,
+  const meshing::Polyhedron mesh = unit_square();
+  Camera c = looking_down();
+  c.eye.z = -3.0;
+  ShadingOptions s;
+  s.ambient = glm::dvec3(0.0);
+  s.k_d = glm::dvec3(1.0);
+  s.model = ShadingModel::flat;
+  Light below;
+  below.directional = true;
+  below.direction = {0.0, 0.0, -1.0};
+  s.lights = {below};
+  const Rendering r = render(mesh, make_view(c), hidden_surface_solvers()[0], s);
+  const int x = r.image.width / 2, y = r.image.height / 2;
+  ASSERT_GE(r.buffer.triangle[r.buffer.index(x, y)], 0);
+  // Then two-sided lighting lights it fully; one-sided leaves it dark.
+  EXPECT_NEAR(r.image.at(x, y, 0), 1.0, 1e-6);
+  s.two_sided = false;
+  const Rendering dark = render(mesh, make_view(c), hidden_surface_solvers()[0], s);
+  EXPECT_NEAR(dark.image.at(x, y, 0), 0.0, 1e-6);
+}
+
+TEST(Shading, BackgroundWhereNothingIsSeen) {
+  const meshing::Polyhedron mesh = unit_square();
+  ShadingOptions s;
+  s.background = {0.1, 0.2, 0.3};
+  const Rendering r = render(mesh, make_view(looking_down()), hidden_surface_solvers()[0], s);
+  ASSERT_LT(r.buffer.triangle[0], 0);
+  EXPECT_NEAR(r.image.at(0, 0, 2), 0.3, 1e-7);
+}
+
+}  // namespace
+}  // namespace sightline::visibility

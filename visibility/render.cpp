@@ -1,0 +1,45 @@
+#include "visibility/render.h"
+
+#include <chrono>
+
+namespace sightline::visibility {
+
+std::vector<Light> default_lights(const View& view) {
+  const glm::dvec3 right = glm::normalize(glm::cross(view.forward, view.camera.up));
+  const glm::dvec3 up = glm::cross(right, view.forward);
+  Light light;
+  light.directional = true;
+  light.direction = -0.6 * view.forward + up - 0.8 * right;
+  light.intensity = glm::dvec3(0.85);
+  return {light};
+}
+
+Rendering render(const meshing::Polyhedron& mesh, const View& view,
+                 const HiddenSurfaceSolver& solver, const ShadingOptions& shading) {
+  using clock = std::chrono::steady_clock;
+  auto ms = [](clock::time_point from, clock::time_point to) {
+    return std::chrono::duration<double, std::milli>(to - from).count();
+  };
+  Rendering r;
+  const auto start = clock::now();
+  SceneOptions options;
+  options.line_queries = false;
+  r.scene = project_scene(mesh, view, options);
+  const auto projected = clock::now();
+  r.buffer = solver.solve(r.scene, r.stats);
+  const auto solved = clock::now();
+  if (shading.lights.empty()) {
+    ShadingOptions lit = shading;
+    lit.lights = default_lights(view);
+    r.image = shade(mesh, r.scene, r.buffer, lit);
+  } else {
+    r.image = shade(mesh, r.scene, r.buffer, shading);
+  }
+  const auto shaded = clock::now();
+  r.project_ms = ms(start, projected);
+  r.solve_ms = ms(projected, solved) - r.stats.build_ms;
+  r.shade_ms = ms(solved, shaded);
+  return r;
+}
+
+}  // namespace sightline::visibility

@@ -1,0 +1,33 @@
+#pragma once
+
+#include "meshing/polyhedron.h"
+#include "meshing/raster.h"
+#include "visibility/projected_scene.h"
+#include "visibility/shading.h"
+#include "visibility/solvers.h"
+#include "visibility/visibility_buffer.h"
+
+namespace sightline::visibility {
+
+// A shaded image and how it was made.
+struct Rendering {
+  ProjectedScene scene;
+  VisibilityBuffer buffer;
+  SolverStats stats;
+  meshing::Raster image;  // RGB, linear light
+  double project_ms = 0.0;
+  double solve_ms = 0.0;  // visibility alone: the solver's time less stats.build_ms
+  double shade_ms = 0.0;
+};
+
+// The pipeline of `sightline render`: the mesh projected for the view (back
+// faces of closed parts culled, faces cut at the near plane), the solver's
+// visibility buffer, then the shading of every pixel. Where the options have
+// no lights, default_lights(view) are used.
+Rendering render(const meshing::Polyhedron& mesh, const View& view,
+                 const HiddenSurfaceSolver& solver, const ShadingOptions& shading = {});
+
+// One white directional light from over the viewer's left shoulder.
+std::vector<Light> default_lights(const View& view);
+
+}  // namespace sightline::visibility
