@@ -26,21 +26,27 @@ std::vector<double> parse_numbers(const std::string& text, const std::string& op
                                   std::size_t count, const std::string& example) {
   std::vector<double> values;
   std::size_t start = 0;
-  while (true) {
+  bool whole = false;  // every field read, to the end of the text
+  while (values.size() < count) {
     const std::size_t comma = text.find(',', start);
     double v = 0.0;
     if (!parse_exact(
             text.substr(start, comma == std::string::npos ? std::string::npos : comma - start),
             v) ||
-        !std::isfinite(v) || values.size() == count)
+        !std::isfinite(v))
       break;
     values.push_back(v);
-    if (comma == std::string::npos) break;
+    if (comma == std::string::npos) {
+      whole = true;
+      break;
+    }
     start = comma + 1;
   }
-  if (values.size() != count || text.empty() || text.back() == ',') {
-    throw InputError(option + " " + text + ": expected " + std::to_string(count) +
-                     " finite numbers separated by commas, such as " + example);
+  if (values.size() != count || !whole) {
+    throw InputError(option + " " + text + ": expected " +
+                     (count == 1 ? std::string("a finite number")
+                                 : std::to_string(count) + " finite numbers separated by commas") +
+                     ", such as " + example);
   }
   return values;
 }

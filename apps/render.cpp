@@ -49,8 +49,11 @@ struct RenderCommand {
 // light: position or direction, then an optional RGB intensity).
 std::vector<double> numbers(const std::string& text, const std::string& option,
                             std::size_t fewer, std::size_t more, const std::string& example) {
-  const auto commas = static_cast<std::size_t>(std::count(text.begin(), text.end(), ','));
-  return parse_numbers(text, option, commas + 1 == more ? more : fewer, example);
+  const auto fields = static_cast<std::size_t>(std::count(text.begin(), text.end(), ',')) + 1;
+  if (fields != fewer && fields != more)
+    throw InputError(option + " " + text + ": expected " + std::to_string(fewer) + " or " +
+                     std::to_string(more) + " numbers separated by commas, such as " + example);
+  return parse_numbers(text, option, fields, example);
 }
 
 glm::dvec3 colour_option(const std::string& text, const std::string& option) {
