@@ -1,8 +1,9 @@
 // sightline demo [--out DIR]: the gallery. Writes each built-in example curve
 // file and its plots (SVG and PNG) into DIR, through the same reader and
 // plotter as `sightline plot`, hidden-line drawings of the teapot and of
-// boxes on a floor through the same code as `sightline hlr`, and the fractals
-// through the same generators as `sightline fractal`.
+// boxes on a floor through the same code as `sightline hlr`, the fractals
+// through the same generators as `sightline fractal`, and shaded images
+// through the same pipeline as `sightline render`.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -16,6 +17,7 @@
 #include "curves/sampling.h"
 #include "fractals/clouds.h"
 #include "fractals/escape_time.h"
+#include "fractals/fbm_noise.h"
 #include "fractals/fractal_tree.h"
 #include "fractals/ifs.h"
 #include "fractals/inverse_iteration.h"
@@ -34,6 +36,7 @@
 #include "visibility/figure_file.h"
 #include "visibility/line_drawing_file.h"
 #include "visibility/plane_figure.h"
+#include "visibility/render.h"
 #include "visibility/roberts.h"
 
 namespace sightline::apps {
@@ -304,6 +307,89 @@ void write_fractal_gallery(const std::filesystem::path& dir) {
   visibility::write_figure(snowflake, dir / "koch_snowflake.png");
 }
 
+// Shaded images through the same pipeline as `sightline render`: the teapot
+// (Gouraud and flat, a warm point light and a cool fill), diamond-square
+// terrain in low sun, and the seven hidden-surface solvers on one scene with
+// the work each did.
+void write_shaded_gallery(const std::filesystem::path& dir) {
+  meshing::TessellationOptions fine;
+  fine.grid_u = fine.grid_v = 12;
+  const auto teapot = meshing::tessellate(meshing::teapot(), fine);
+  visibility::Camera camera;
+  camera.eye = {5.2, -7.5, 5.0};
+  camera.target = {0.25, 0.0, 1.35};
+  camera.fov = 30.0;
+  camera.width = 960;
+  camera.height = 720;
+  visibility::ShadingOptions s;
+  s.ambient = glm::dvec3(0.12, 0.13, 0.16);
+  s.k_a = s.k_d = glm::dvec3(0.72, 0.26, 0.11);
+  s.background = glm::dvec3(0.93, 0.94, 0.96);
+  visibility::Light key, fill;
+  key.position = {7.0, -3.0, 9.0};
+  key.intensity = glm::dvec3(1.0, 0.93, 0.82);
+  fill.directional = true;
+  fill.direction = {-1.0, -0.6, 0.25};
+  fill.intensity = glm::dvec3(0.22, 0.3, 0.45);
+  s.lights = {key, fill};
+  const auto zbuffer = visibility::hidden_surface_solvers()[0];
+  const visibility::View view = visibility::make_view(camera);
+  meshing::write_raster(visibility::render(teapot, view, zbuffer, s).image,
+                        dir / "teapot_shaded.png");
+  s.model = visibility::ShadingModel::flat;
+  meshing::write_raster(visibility::render(teapot, view, zbuffer, s).image,
+                        dir / "teapot_flat.png");
+
+  // Terrain: fBm noise (H = 0.9) on 513 x 513 samples, 524288 triangles,
+  // as `fractal terrain --method noise --size 513 --sigma 0.3 --hurst 0.9
+  // --seed 11 --frequency 1.2 --scale 1,1,0.45`.
+  meshing::HeightfieldMeshOptions flatter;
+  flatter.scale = {1.0, 1.0, 0.45};
+  const auto terrain = meshing::heightfield_mesh(
+      fractals::fbm_noise_heightfield({{0.9, 0.3, 11}, 1.2, 0}, {}, 513, 513), flatter);
+  visibility::Camera above;
+  above.eye = {0.2, -2.2, 0.9};
+  above.target = {0.0, 0.2, -0.1};
+  above.fov = 50.0;
+  above.width = 960;
+  above.height = 640;
+  visibility::ShadingOptions sun;
+  sun.ambient = glm::dvec3(0.12, 0.14, 0.18);
+  sun.k_a = sun.k_d = glm::dvec3(0.40, 0.36, 0.27);
+  sun.background = glm::dvec3(0.62, 0.74, 0.88);
+  visibility::Light low_sun;
+  low_sun.directional = true;
+  low_sun.direction = {-0.5, -0.6, 0.6};
+  low_sun.intensity = glm::dvec3(1.0, 0.94, 0.84);
+  sun.lights = {low_sun};
+  meshing::write_raster(
+      visibility::render(terrain, visibility::make_view(above), zbuffer, sun).image,
+      dir / "terrain_shaded.png");
+
+  // The seven solvers on the teapot (its handle and spout pierce the body),
+  // each image written, with one line of work per solver.
+  const auto coarse = meshing::tessellate(meshing::teapot(), {});
+  visibility::Camera small = camera;
+  small.width = 320;
+  small.height = 240;
+  const visibility::View small_view = visibility::make_view(small);
+  s.model = visibility::ShadingModel::gouraud;
+  std::string work;
+  for (const auto& solver : visibility::hidden_surface_solvers()) {
+    const auto r = visibility::render(coarse, small_view, solver, s);
+    meshing::write_raster(r.image, dir / ("hidden_surface_" + std::string(solver.name) + ".png"));
+    work += "solver=" + std::string(solver.name) + " triangles=" +
+            std::to_string(r.scene.triangles.size());
+    for (const auto& [key_name, value] : r.stats.work)
+      work += " " + key_name + "=" + std::to_string(value);
+    work += "\n";
+    if (solver.name == "zbuffer")
+      meshing::write_raster(visibility::face_id_image(r.scene, r.buffer),
+                            dir / "hidden_surface_face_ids.png");
+  }
+  meshing::atomic_write_text(dir / "hidden_surface_solvers.txt", work);
+}
+
 }  // namespace
 
 void register_demo(CLI::App& app) {
@@ -347,6 +433,7 @@ void register_demo(CLI::App& app) {
     meshing::write_mesh(meshing::tessellate(patches, options), dir / "teapot.obj");
     write_hidden_line_gallery(dir);
     write_fractal_gallery(dir);
+    write_shaded_gallery(dir);
   });
 }
 

@@ -41,6 +41,7 @@ struct RenderCommand {
   std::string background = "1,1,1";
   std::string shading = "gouraud";
   std::string ids;
+  int bits = 0;
   bool stats = false;
   CameraOptions camera;
 };
@@ -130,6 +131,10 @@ void run(const RenderCommand& c) {
                        ": face ids and depths need a float image; use .exr or .tif");
   }
   if (c.teapot && !c.input.empty()) throw InputError("give either INPUT or --teapot, not both");
+  const std::string extension = meshing::lower_extension(c.output);
+  if ((c.bits == 32 && extension == ".png") || (c.bits == 8 && extension == ".exr"))
+    throw InputError("--bits " + std::to_string(c.bits) + ": " + extension +
+                     " files hold 8 or 16 bits (PNG) or 16 or 32 (EXR); TIFF holds all three");
   const auto solver = visibility::find_solver(c.solver);
   if (!solver) throw InputError("--solver " + c.solver + ": unknown solver");
   const meshing::Polyhedron mesh = load_mesh(c.input, c.teapot, grid_options(c.grid));
@@ -156,7 +161,14 @@ void run(const RenderCommand& c) {
                       "distance from the eye along the view axis";
     meshing::write_raster(buffer_image(r.scene, r.buffer), c.ids, raw);
   }
-  meshing::write_raster(r.image, c.output);
+  meshing::RasterWriteOptions format;
+  format.format = c.bits == 8    ? meshing::SampleFormat::uint8
+                  : c.bits == 16 ? meshing::SampleFormat::uint16
+                  : c.bits == 32 ? meshing::SampleFormat::float32
+                                 : meshing::SampleFormat::automatic;
+  if (c.bits == 16 && meshing::lower_extension(c.output) == ".exr")
+    format.format = meshing::SampleFormat::automatic;  // half
+  meshing::write_raster(r.image, c.output, format);
   const auto end = clock::now();
 
   if (c.stats) {
@@ -219,6 +231,10 @@ void register_render(CLI::App& app) {
   cmd->add_option("--shading", c->shading, "flat (per face) or gouraud (per vertex)")
       ->check(CLI::IsMember({"flat", "gouraud"}))
       ->capture_default_str();
+  cmd->add_option("--bits", c->bits,
+                  "Bits per sample: 8 or 16 (PNG, TIFF), 16 (half) or 32 (float; EXR, TIFF); "
+                  "default 8 for PNG and TIFF, 16 for EXR")
+      ->check(CLI::IsMember({8, 16, 32}));
   cmd->add_option("--ids", c->ids,
                   "Also write the visibility buffer (face id, distance) as a float .exr or .tif");
   cmd->add_flag("--stats", c->stats,

@@ -78,4 +78,20 @@ if(SIGHTLINE_BENCHMARKS)
   endforeach()
   # The hidden-line benchmarks run on fractal terrain.
   target_link_libraries(sightline_visibility_bench PRIVATE sightline::fractals)
+  add_executable(sightline_hidden_surface_bench bench/hidden_surface_bench.cpp)
+  target_include_directories(sightline_hidden_surface_bench PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(sightline_hidden_surface_bench PRIVATE sightline::visibility
+                        sightline::fractals benchmark::benchmark sightline_warnings)
+  # The peers of the hidden-surface solvers: Mesa's llvmpipe (OSMesa) and
+  # Embree 3, on the same terrain (libosmesa6-dev, libembree-dev).
+  find_package(embree 3 QUIET)
+  pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
+  if(embree_FOUND AND OSMESA_FOUND)
+    add_executable(sightline_peers_bench bench/peers_bench.cpp)
+    target_include_directories(sightline_peers_bench PRIVATE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(sightline_peers_bench PRIVATE sightline::visibility sightline::fractals
+                          embree PkgConfig::OSMESA TBB::tbb benchmark::benchmark sightline_warnings)
+  else()
+    message(STATUS "sightline_peers_bench needs libosmesa6-dev and libembree-dev; skipped")
+  endif()
 endif()

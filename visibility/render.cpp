@@ -14,6 +14,23 @@ std::vector<Light> default_lights(const View& view) {
   return {light};
 }
 
+meshing::Raster face_id_image(const ProjectedScene& scene, const VisibilityBuffer& buffer) {
+  meshing::Raster image(buffer.width, buffer.height, 3, 1.0f);
+  for (int y = 0; y < buffer.height; ++y)
+    for (int x = 0; x < buffer.width; ++x) {
+      const std::int32_t k = buffer.triangle[buffer.index(x, y)];
+      if (k < 0) continue;
+      // A 32-bit mix of the face index (the finalizer of MurmurHash3).
+      std::uint32_t h = static_cast<std::uint32_t>(scene.triangles[k].face) + 0x9e3779b9u;
+      h = (h ^ (h >> 16)) * 0x85ebca6bu;
+      h = (h ^ (h >> 13)) * 0xc2b2ae35u;
+      h ^= h >> 16;
+      for (int c = 0; c < 3; ++c)
+        image.at(x, y, c) = 0.15f + 0.7f * static_cast<float>((h >> (8 * c)) & 255u) / 255.0f;
+    }
+  return image;
+}
+
 Rendering render(const meshing::Polyhedron& mesh, const View& view,
                  const HiddenSurfaceSolver& solver, const ShadingOptions& shading) {
   using clock = std::chrono::steady_clock;

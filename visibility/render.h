@@ -27,6 +27,10 @@ struct Rendering {
 Rendering render(const meshing::Polyhedron& mesh, const View& view,
                  const HiddenSurfaceSolver& solver, const ShadingOptions& shading = {});
 
+// The visibility buffer as an image for people: each mesh face in a colour
+// of its own (a hash of its index), the background white.
+meshing::Raster face_id_image(const ProjectedScene& scene, const VisibilityBuffer& buffer);
+
 // One white directional light from over the viewer's left shoulder.
 std::vector<Light> default_lights(const View& view);
 

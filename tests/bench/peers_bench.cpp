@@ -1,0 +1,177 @@
+// The peers of sightline's z-buffer and ray caster, in the same run and on
+// the same diamond-square terrain and 1920 x 1080 perspective view as
+// sightline_hidden_surface_bench: Mesa's llvmpipe through OSMesa (2
+// threads, vertex buffer objects, fixed-function diffuse lighting, depth
+// test; a frame ends with glFinish) and Embree 3 (SAH build with 2 threads,
+// rtcIntersect1 per pixel over 2 TBB threads).
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <vector>
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <embree3/rtcore.h>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "tests/support/terrain.h"
+#include "visibility/ray_casting.h"
+
+namespace {
+
+using namespace sightline;
+
+// The terrain as flat arrays: float positions and normals, triangle indices.
+struct Arrays {
+  std::vector<float> positions, normals;
+  std::vector<unsigned> indices;
+  visibility::View view;
+};
+
+const Arrays& terrain(int level) {
+  static std::map<int, std::unique_ptr<Arrays>> cache;
+  auto& a = cache[level];
+  if (!a) {
+    a = std::make_unique<Arrays>();
+    const meshing::Polyhedron mesh = test::diamond_square_terrain(level);
+    for (auto v : mesh.vertices()) {
+      const auto p = mesh.point(v);
+      const auto n = mesh.normal(v);
+      a->positions.insert(a->positions.end(), {float(p[0]), float(p[1]), float(p[2])});
+      a->normals.insert(a->normals.end(), {float(n[0]), float(n[1]), float(n[2])});
+    }
+    for (auto f : mesh.faces())
+      for (auto v : f.vertices()) a->indices.push_back(static_cast<unsigned>(v.idx()));
+    a->view = visibility::make_view(test::terrain_camera());
+  }
+  return *a;
+}
+
+template <class F>
+F gl_function(const char* name) {
+  return reinterpret_cast<F>(OSMesaGetProcAddress(name));
+}
+
+void LlvmpipeTerrain(benchmark::State& state) {
+  const Arrays& a = terrain(static_cast<int>(state.range(0)));
+  const int w = a.view.camera.width, h = a.view.camera.height;
+  setenv("LP_NUM_THREADS", "2", 1);
+  OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  if (!context) {
+    state.SkipWithError("OSMesaCreateContextExt failed");
+    return;
+  }
+  std::vector<unsigned char> pixels(std::size_t(w) * h * 4);
+  OSMesaMakeCurrent(context, pixels.data(), GL_UNSIGNED_BYTE, w, h);
+  auto gen_buffers = gl_function<PFNGLGENBUFFERSPROC>("glGenBuffers");
+  auto bind_buffer = gl_function<PFNGLBINDBUFFERPROC>("glBindBuffer");
+  auto buffer_data = gl_function<PFNGLBUFFERDATAPROC>("glBufferData");
+  GLuint buffers[3];
+  gen_buffers(3, buffers);
+  bind_buffer(GL_ARRAY_BUFFER, buffers[0]);
+  buffer_data(GL_ARRAY_BUFFER, GLsizeiptr(a.positions.size() * 4), a.positions.data(),
+              GL_STATIC_DRAW);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, nullptr);
+  bind_buffer(GL_ARRAY_BUFFER, buffers[1]);
+  buffer_data(GL_ARRAY_BUFFER, GLsizeiptr(a.normals.size() * 4), a.normals.data(), GL_STATIC_DRAW);
+  glEnableClientState(GL_NORMAL_ARRAY);
+  glNormalPointer(GL_FLOAT, 0, nullptr);
+  bind_buffer(GL_ELEMENT_ARRAY_BUFFER, buffers[2]);
+  buffer_data(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(a.indices.size() * 4), a.indices.data(),
+              GL_STATIC_DRAW);
+  glViewport(0, 0, w, h);
+  glMatrixMode(GL_PROJECTION);
+  const glm::mat4 projection =
+      glm::perspective(glm::radians(float(a.view.camera.fov)), float(w) / h, 0.05f, 20.0f);
+  glLoadMatrixf(glm::value_ptr(projection));
+  glMatrixMode(GL_MODELVIEW);
+  const glm::mat4 model_view(a.view.world_to_view);
+  glLoadMatrixf(glm::value_ptr(model_view));
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  const GLfloat direction[4] = {-0.5f, -0.6f, 0.6f, 0.0f}, white[4] = {0.85f, 0.85f, 0.85f, 1.0f};
+  glLightfv(GL_LIGHT0, GL_POSITION, direction);
+  glLightfv(GL_LIGHT0, GL_DIFFUSE, white);
+  glShadeModel(GL_SMOOTH);
+  glClearColor(1, 1, 1, 1);
+  for (auto _ : state) {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDrawElements(GL_TRIANGLES, GLsizei(a.indices.size()), GL_UNSIGNED_INT, nullptr);
+    glFinish();
+  }
+  OSMesaDestroyContext(context);
+  state.SetItemsProcessed(state.iterations() * std::int64_t(a.indices.size() / 3));
+  state.counters["triangles"] = double(a.indices.size() / 3);
+}
+BENCHMARK(LlvmpipeTerrain)->Arg(10)->Arg(11)->ArgName("level")->Unit(benchmark::kMillisecond);
+
+RTCScene embree_scene(RTCDevice device, const Arrays& a) {
+  RTCScene scene = rtcNewScene(device);
+  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                             a.positions.data(), 0, 3 * sizeof(float), a.positions.size() / 3);
+  rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                             a.indices.data(), 0, 3 * sizeof(unsigned), a.indices.size() / 3);
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(scene, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(scene);
+  return scene;
+}
+
+void EmbreeBuildTerrain(benchmark::State& state) {
+  const Arrays& a = terrain(static_cast<int>(state.range(0)));
+  RTCDevice device = rtcNewDevice("threads=2");
+  for (auto _ : state) rtcReleaseScene(embree_scene(device, a));
+  rtcReleaseDevice(device);
+  state.SetItemsProcessed(state.iterations() * std::int64_t(a.indices.size() / 3));
+}
+BENCHMARK(EmbreeBuildTerrain)->Arg(10)->Arg(11)->ArgName("level")->Unit(benchmark::kMillisecond);
+
+void EmbreeTraceTerrain(benchmark::State& state) {
+  const Arrays& a = terrain(static_cast<int>(state.range(0)));
+  RTCDevice device = rtcNewDevice("threads=2");
+  RTCScene scene = embree_scene(device, a);
+  const int w = a.view.camera.width, h = a.view.camera.height;
+  std::vector<unsigned> hit(std::size_t(w) * h);
+  for (auto _ : state) {
+    tbb::parallel_for(tbb::blocked_range<int>(0, h, 4), [&](const auto& rows) {
+      RTCIntersectContext context;
+      rtcInitIntersectContext(&context);
+      for (int y = rows.begin(); y < rows.end(); ++y)
+        for (int x = 0; x < w; ++x) {
+          const visibility::Ray ray = visibility::pixel_ray(a.view, x + 0.5, y + 0.5);
+          RTCRayHit rh{};
+          rh.ray.org_x = float(ray.origin.x);
+          rh.ray.org_y = float(ray.origin.y);
+          rh.ray.org_z = float(ray.origin.z);
+          rh.ray.dir_x = float(ray.direction.x);
+          rh.ray.dir_y = float(ray.direction.y);
+          rh.ray.dir_z = float(ray.direction.z);
+          rh.ray.tnear = 0.0f;
+          rh.ray.tfar = 1e30f;
+          rh.ray.mask = 0xffffffffu;
+          rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+          rtcIntersect1(scene, &context, &rh);
+          hit[std::size_t(y) * w + x] = rh.hit.primID;
+        }
+    });
+  }
+  rtcReleaseScene(scene);
+  rtcReleaseDevice(device);
+  state.SetItemsProcessed(state.iterations() * std::int64_t(w) * h);
+}
+BENCHMARK(EmbreeTraceTerrain)->Arg(10)->Arg(11)->ArgName("level")->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
