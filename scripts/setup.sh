@@ -1,6 +1,8 @@
 #!/bin/sh
 # Installs every Debian 12 package sightline needs to build, test and run.
 # Idempotent: installs only what is missing. Run as root or through sudo.
+# (libosmesa6-dev and libembree-dev are the peers of the hidden-surface
+# benchmarks, sightline_peers_bench; nothing else links them.)
 set -eu
 
 packages="
@@ -11,6 +13,7 @@ packages="
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libtbb-dev libcairo2-dev
   librsvg2-bin
+  libosmesa6-dev libembree-dev
 "
 
 missing=""
