@@ -3,12 +3,13 @@
 // with the watertight ray-triangle test of Woop, Benthin and Wald
 // ("Watertight Ray/Triangle Intersection", JCGT 2013).
 // Build:
-//   1. Boxes (rounded outward to float) and centroids of the triangles.
-//   2. Per node: bin the centroids into kBins slabs along each axis, sweep the
-//      bins for the split with the least SAH cost A_L N_L + A_R N_R, and
-//      partition; ranges that cannot be split by the bins (or nodes deeper than
-//      kSahDepth) split at the median. Subtrees over many triangles build in
-//      parallel.
+//   1. A reference per triangle: its box, rounded outward to float, and index.
+//   2. Per node: bin the box centres into kBins slabs along each axis (in
+//      parallel for large nodes), sweep the bins for the split with the least
+//      SAH cost A_L N_L + A_R N_R, and partition the references, gathering
+//      each side's bounds; ranges that the bins cannot split (or nodes deeper
+//      than kSahDepth) split at the median. Subtrees over many triangles build
+//      in parallel.
 //   3. Triangles copied in leaf order.
 // Query:
 //   4. Front to back: of an interior node's children the nearer is visited
@@ -21,8 +22,10 @@
 #include <cmath>
 #include <limits>
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
+#include <tbb/parallel_reduce.h>
 
 namespace sightline::visibility {
 
@@ -32,6 +35,7 @@ constexpr int kBins = 16;
 constexpr int kSahDepth = 48;        // deeper nodes split at the median: depth stays O(log n)
 constexpr std::uint32_t kParallel = 4096;  // subtrees at least this large build in parallel
 constexpr int kStack = 128;
+constexpr std::uint32_t kAllAxes = 1u << 12;  // nodes this large are binned along all three axes
 
 float round_down(double x) {
   const float f = static_cast<float>(x);
@@ -61,22 +65,66 @@ struct Box {
 
 }  // namespace
 
+// A triangle's box and index, moved as one while the tree is built.
+struct PrimRef {
+  glm::vec3 lo;
+  std::uint32_t id;
+  glm::vec3 hi;
+  float pad;
+  glm::vec3 centre2() const { return lo + hi; }  // twice the box centre
+};
+
+// Bins of one node over the three axes.
+struct Bins {
+  std::array<std::array<Box, kBins>, 3> box;
+  std::array<std::array<std::uint32_t, kBins>, 3> count{};
+  void merge(const Bins& o) {
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < kBins; ++b) {
+        box[a][b].add(o.box[a][b]);
+        count[a][b] += o.count[a][b];
+      }
+  }
+};
+
 struct Bvh::Builder {
-  meshing::BigVector<Box> boxes;
-  meshing::BigVector<glm::vec3> centroids;
-  meshing::BigVector<std::uint32_t> ids;
-  meshing::BigVector<Node>& nodes;
+  meshing::BigVector<PrimRef> refs;
+  Node* nodes;
   std::atomic<std::uint32_t> next{1};
   std::atomic<int> depth{0};
 
-  explicit Builder(meshing::BigVector<Node>& nodes_) : nodes(nodes_) {}
+  explicit Builder(Node* nodes_) : nodes(nodes_) {}
 
-  void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end, int level) {
-    Box box, centres;
-    for (std::uint32_t i = begin; i < end; ++i) {
-      box.add(boxes[ids[i]]);
-      centres.add(centroids[ids[i]]);
+  // The bin of a reference along each axis, for centre bounds [lo, lo + 1/k).
+  static std::array<int, 3> bin_of(const PrimRef& r, const glm::vec3& lo, const glm::vec3& k) {
+    const glm::vec3 c = r.centre2();
+    std::array<int, 3> b;
+    for (int a = 0; a < 3; ++a)
+      b[a] = std::clamp(static_cast<int>((c[a] - lo[a]) * k[a]), 0, kBins - 1);
+    return b;
+  }
+
+  // Bins the references along the axes whose k is not zero.
+  void bin(std::uint32_t begin, std::uint32_t end, const glm::vec3& lo, const glm::vec3& k,
+           Bins& bins) const {
+    for (int a = 0; a < 3; ++a) {
+      if (k[a] == 0.0f) continue;
+      auto& box = bins.box[a];
+      auto& count = bins.count[a];
+      for (std::uint32_t i = begin; i < end; ++i) {
+        const PrimRef& r = refs[i];
+        const int b = std::clamp(static_cast<int>((r.centre2()[a] - lo[a]) * k[a]), 0, kBins - 1);
+        box[b].lo = glm::min(box[b].lo, r.lo);
+        box[b].hi = glm::max(box[b].hi, r.hi);
+        ++count[b];
+      }
     }
+  }
+
+  // Builds the subtree of `node` over refs[begin, end), whose boxes span
+  // `box` and whose doubled centres span `centres`.
+  void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end, const Box& box,
+             const Box& centres, int level) {
     Node& n = nodes[node];
     for (int a = 0; a < 3; ++a) {
       n.lo[a] = box.lo[a];
@@ -91,35 +139,47 @@ struct Bvh::Builder {
       }
       return;
     }
-    // 2. The best binned split.
-    std::uint32_t middle = begin;
+    // 2. Bin along the three axes (in parallel for large nodes) and sweep.
     const glm::vec3 extent = centres.hi - centres.lo;
+    glm::vec3 k(0.0f);
+    // Small nodes are binned along the widest axis only, large ones along all three.
+    const int widest = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
+    for (int a = 0; a < 3; ++a)
+      if (extent[a] > 0.0f && (count >= kAllAxes || a == widest))
+        k[a] = kBins * (1.0f - 1e-6f) / extent[a];
+    int best_axis = -1, best_bin = 0;
     if (level < kSahDepth) {
+      Bins bins;
+      if (count >= kParallel * 16) {
+        bins = tbb::parallel_reduce(
+            tbb::blocked_range<std::uint32_t>(begin, end, kParallel), Bins{},
+            [&](const tbb::blocked_range<std::uint32_t>& r, Bins local) {
+              bin(r.begin(), r.end(), centres.lo, k, local);
+              return local;
+            },
+            [](Bins x, const Bins& y) {
+              x.merge(y);
+              return x;
+            });
+      } else {
+        bin(begin, end, centres.lo, k, bins);
+      }
       float best = std::numeric_limits<float>::infinity();
-      int best_axis = -1, best_bin = 0;
       for (int a = 0; a < 3; ++a) {
-        if (!(extent[a] > 0.0f)) continue;
-        const float k = kBins * (1.0f - 1e-6f) / extent[a];
-        std::array<Box, kBins> bin_box;
-        std::array<std::uint32_t, kBins> bin_count{};
-        for (std::uint32_t i = begin; i < end; ++i) {
-          const int b = std::min(kBins - 1, static_cast<int>((centroids[ids[i]][a] - centres.lo[a]) * k));
-          bin_box[b].add(boxes[ids[i]]);
-          ++bin_count[b];
-        }
+        if (k[a] == 0.0f) continue;
         std::array<float, kBins> right_cost{};
         Box right;
         std::uint32_t right_count = 0;
         for (int b = kBins - 1; b > 0; --b) {
-          right.add(bin_box[b]);
-          right_count += bin_count[b];
+          right.add(bins.box[a][b]);
+          right_count += bins.count[a][b];
           right_cost[b] = right.half_area() * right_count;
         }
         Box left;
         std::uint32_t left_count = 0;
         for (int b = 0; b + 1 < kBins; ++b) {
-          left.add(bin_box[b]);
-          left_count += bin_count[b];
+          left.add(bins.box[a][b]);
+          left_count += bins.count[a][b];
           if (left_count == 0 || left_count == count) continue;
           const float cost = left.half_area() * left_count + right_cost[b + 1];
           if (cost < best) {
@@ -129,36 +189,53 @@ struct Bvh::Builder {
           }
         }
       }
-      if (best_axis >= 0) {
-        const int a = best_axis;
-        const float k = kBins * (1.0f - 1e-6f) / extent[a];
-        middle = static_cast<std::uint32_t>(
-            std::partition(ids.begin() + begin, ids.begin() + end,
-                           [&](std::uint32_t id) {
-                             return std::min(kBins - 1, static_cast<int>((centroids[id][a] -
-                                                                           centres.lo[a]) *
-                                                                          k)) < best_bin;
-                           }) -
-            ids.begin());
+    }
+    // Partition, gathering the bounds of both sides as it goes.
+    std::uint32_t middle = begin;
+    Box left_box, right_box, left_centres, right_centres;
+    auto add = [&](const PrimRef& r, Box& b, Box& c) {
+      b.lo = glm::min(b.lo, r.lo);
+      b.hi = glm::max(b.hi, r.hi);
+      c.add(r.centre2());
+    };
+    if (best_axis >= 0) {
+      const int a = best_axis;
+      const float lo = centres.lo[a], ka = k[a];
+      auto goes_left = [&](const PrimRef& r) {
+        return std::clamp(static_cast<int>((r.centre2()[a] - lo) * ka), 0, kBins - 1) < best_bin;
+      };
+      std::uint32_t i = begin, j = end;
+      while (true) {
+        while (i < j && goes_left(refs[i])) add(refs[i++], left_box, left_centres);
+        while (i < j && !goes_left(refs[j - 1])) add(refs[--j], right_box, right_centres);
+        if (i >= j) break;
+        std::swap(refs[i], refs[j - 1]);
+        add(refs[i++], left_box, left_centres);
+        add(refs[--j], right_box, right_centres);
       }
+      middle = i;
     }
     if (middle == begin || middle == end) {  // the median along the widest axis
       const int a = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
       middle = begin + count / 2;
-      std::nth_element(ids.begin() + begin, ids.begin() + middle, ids.begin() + end,
-                       [&](std::uint32_t x, std::uint32_t y) {
-                         return centroids[x][a] < centroids[y][a];
+      std::nth_element(refs.begin() + begin, refs.begin() + middle, refs.begin() + end,
+                       [&](const PrimRef& x, const PrimRef& y) {
+                         return x.centre2()[a] < y.centre2()[a];
                        });
+      left_box = right_box = left_centres = right_centres = Box{};
+      for (std::uint32_t i = begin; i < middle; ++i) add(refs[i], left_box, left_centres);
+      for (std::uint32_t i = middle; i < end; ++i) add(refs[i], right_box, right_centres);
     }
     const std::uint32_t left = next.fetch_add(2);
     n.first = left;
     n.count = 0;
     if (count >= kParallel)
-      tbb::parallel_invoke([&] { build(left, begin, middle, level + 1); },
-                           [&] { build(left + 1, middle, end, level + 1); });
+      tbb::parallel_invoke(
+          [&] { build(left, begin, middle, left_box, left_centres, level + 1); },
+          [&] { build(left + 1, middle, end, right_box, right_centres, level + 1); });
     else {
-      build(left, begin, middle, level + 1);
-      build(left + 1, middle, end, level + 1);
+      build(left, begin, middle, left_box, left_centres, level + 1);
+      build(left + 1, middle, end, right_box, right_centres, level + 1);
     }
   }
 };
@@ -168,35 +245,41 @@ Bvh::Bvh(std::span<const std::array<glm::dvec3, 3>> triangles) {
   if (n == 0) return;
   if (n >= std::numeric_limits<std::uint32_t>::max() / 2)
     throw std::length_error("Bvh: too many triangles");
-  nodes_.resize(2 * n - 1);
-  Builder builder(nodes_);
-  // 1. Boxes and centroids.
-  builder.boxes.resize(n);
-  builder.centroids.resize(n);
-  builder.ids.resize(n);
+  nodes_.reset(static_cast<Node*>(meshing::huge_page_allocate(sizeof(Node) * (2 * n - 1))));
+  if (!nodes_) throw std::bad_alloc();
+  Builder builder(nodes_.get());
+  // 1. Boxes, rounded outward to float.
+  builder.refs.resize(n);
   tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
     Box b;
-    glm::dvec3 sum(0.0);
     for (const auto& p : triangles[i]) {
       b.add(glm::vec3(round_down(p.x), round_down(p.y), round_down(p.z)));
       b.add(glm::vec3(round_up(p.x), round_up(p.y), round_up(p.z)));
-      sum += p;
     }
-    builder.boxes[i] = b;
-    builder.centroids[i] = glm::vec3(sum / 3.0);
-    builder.ids[i] = static_cast<std::uint32_t>(i);
+    builder.refs[i] = {b.lo, static_cast<std::uint32_t>(i), b.hi, 0.0f};
   });
-  builder.build(0, 0, static_cast<std::uint32_t>(n), 1);
-  nodes_.resize(builder.next.load());
+  Box box, centres;
+  for (const PrimRef& r : builder.refs) {
+    Box b;
+    b.lo = r.lo;
+    b.hi = r.hi;
+    box.add(b);
+    centres.add(r.centre2());
+  }
+  builder.build(0, 0, static_cast<std::uint32_t>(n), box, centres, 1);
+  node_count_ = builder.next.load();
   depth_ = builder.depth.load();
   // 3. Triangles in leaf order.
-  index_ = std::move(builder.ids);
+  index_.resize(n);
   triangles_.resize(n);
-  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) { triangles_[i] = triangles[index_[i]]; });
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+    index_[i] = builder.refs[i].id;
+    triangles_[i] = triangles[index_[i]];
+  });
 }
 
 std::optional<RayHit> Bvh::intersect(const Ray& ray, RayStats& stats) const {
-  if (nodes_.empty()) return std::nullopt;
+  if (node_count_ == 0) return std::nullopt;
   // The slab test's reciprocal direction (a zero component as a tiny one).
   glm::dvec3 inverse;
   for (int a = 0; a < 3; ++a) {

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <array>
+#include <cstdlib>
+#include <memory>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -53,19 +55,26 @@ class Bvh {
   // index. Either side of a triangle counts.
   std::optional<RayHit> intersect(const Ray& ray, RayStats& stats) const;
 
-  std::size_t node_count() const { return nodes_.size(); }
+  std::size_t node_count() const { return node_count_; }
   std::size_t triangle_count() const { return triangles_.size(); }
   int depth() const { return depth_; }
 
  private:
   struct Node {
     std::array<float, 3> lo, hi;  // rounded outward
-    std::uint32_t first = 0;      // leaf: first triangle; interior: the left child (right = +1)
-    std::uint32_t count = 0;      // triangles in a leaf; 0 for an interior node
+    std::uint32_t first;          // leaf: first triangle; interior: the left child (right = +1)
+    std::uint32_t count;          // triangles in a leaf; 0 for an interior node
   };
   struct Builder;
+  struct Free {
+    void operator()(Node* p) const { std::free(p); }
+  };
 
-  meshing::BigVector<Node> nodes_;
+  // Room for the most nodes a tree over n triangles can have (2n - 1),
+  // allocated but untouched beyond the node_count_ used: pages never written
+  // are never mapped.
+  std::unique_ptr<Node[], Free> nodes_;
+  std::size_t node_count_ = 0;
   meshing::BigVector<std::array<glm::dvec3, 3>> triangles_;  // in leaf order
   meshing::BigVector<std::uint32_t> index_;                  // leaf order -> input index
   int depth_ = 0;
