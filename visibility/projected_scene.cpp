@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <tbb/parallel_for.h>
+
 #include "meshing/mesh_stats.h"
 #include "meshing/triangulate_polygon.h"
 #include "visibility/clip.h"
@@ -50,6 +52,14 @@ std::vector<char> cullable_faces(const Polyhedron& mesh, std::span<const glm::dv
   return out;
 }
 
+// The depth plane through the triangle's three points.
+void set_plane(ProjectedTriangle& t) {
+  const glm::dvec3 u = t.p[1] - t.p[0], v = t.p[2] - t.p[0];
+  const glm::dvec3 n = glm::cross(u, v);  // n.z > 0: positive area
+  t.plane = {-n.x / n.z, -n.y / n.z, 0.0};
+  t.plane.z = t.p[0].z - t.plane.x * t.p[0].x - t.plane.y * t.p[0].y;
+}
+
 }  // namespace
 
 bool covers(const ProjectedTriangle& t, const glm::dvec2& q) {
@@ -79,6 +89,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   std::vector<char> cullable;
   if (options.cull_back_faces) cullable = cullable_faces(mesh, view_points, view.near);
 
+  const bool lean = !options.line_queries;
   // Pass 1: triangulate every face (ear clipping where it is concave), clip
   // each triangle at the near plane and fan what is left; remember which side
   // of each polygon edge its triangle lies on (orient2d of the edge and the
@@ -92,7 +103,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     most_triangles += (near_cut ? 2 : 1) * (mesh.valence(f) - 2);
   }
   scene.triangles.reserve(most_triangles);
-  tags.reserve(most_triangles);
+  if (!lean) tags.reserve(most_triangles);
   std::vector<glm::dvec3> world, polygon, image;
   std::vector<int> loop;  // the halfedge of polygon edge k (vertex k to k + 1)
   std::vector<int> ids;   // the mesh vertex of polygon vertex k
@@ -107,10 +118,42 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     int edge, orientation;
   };
   std::vector<Diagonal> diagonals;
+  // Without line queries, a triangle wholly beyond the near plane needs no
+  // triangulation, clipping or edge tags: its corners' images, each vertex
+  // projected once, are what the general path below would make of it.
+  meshing::BigVector<glm::dvec3> vertex_image(lean ? mesh.n_vertices() : 0);
+  if (lean)
+    tbb::parallel_for(std::size_t{0}, vertex_image.size(), [&](std::size_t v) {
+      if (-view_points[v].z >= view.near) vertex_image[v] = view.to_image(view_points[v]);
+    });
   for (auto f : mesh.faces()) {
     if (!cullable.empty() && cullable[f.idx()] && scene.facing[f.idx()] == Facing::back) {
       ++scene.culled_faces;
       continue;
+    }
+    if (lean && mesh.valence(f) == 3) {
+      const auto first = mesh.next_halfedge_handle(mesh.halfedge_handle(f));
+      const std::array<int, 3> c = {
+          mesh.from_vertex_handle(first).idx(),
+          mesh.from_vertex_handle(mesh.next_halfedge_handle(first)).idx(),
+          mesh.to_vertex_handle(mesh.next_halfedge_handle(first)).idx()};
+      if (-view_points[c[0]].z >= view.near && -view_points[c[1]].z >= view.near &&
+          -view_points[c[2]].z >= view.near) {
+        ProjectedTriangle t;
+        t.p = {vertex_image[c[0]], vertex_image[c[1]], vertex_image[c[2]]};
+        t.vertex = c;
+        t.face = f.idx();
+        const int o = orient2d(xy(t.p[0]), xy(t.p[1]), xy(t.p[2]));
+        if (o != 0) {
+          if (o < 0) {
+            std::swap(t.p[1], t.p[2]);
+            std::swap(t.vertex[1], t.vertex[2]);
+          }
+          scene.triangles.push_back(t);
+        }
+        scene.face_triangles[f.idx() + 1] = static_cast<std::uint32_t>(scene.triangles.size());
+        continue;
+      }
     }
     world.clear();
     polygon.clear();
@@ -173,7 +216,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
         // continues on the other side.
         if (s > 1 && o != 0 && o == previous_orientation) {
           tag[0] = kDiagonalShared;
-          tags.back()[previous_diagonal] = kDiagonalShared;  // its edge s -> 0 likewise
+          if (!lean) tags.back()[previous_diagonal] = kDiagonalShared;  // its edge s -> 0 likewise
         }
         previous_orientation = o;
         previous_diagonal = o < 0 ? 0 : 2;
@@ -192,7 +235,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
           diagonals.push_back({std::min(a, b), std::max(a, b), scene.triangles.size(), k, o});
         }
         scene.triangles.push_back(t);
-        tags.push_back(tag);
+        if (!lean) tags.push_back(tag);
       }
     }
     // A diagonal of the triangulation is shared by the two triangles on its
@@ -200,7 +243,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     std::sort(diagonals.begin(), diagonals.end(), [](const Diagonal& x, const Diagonal& y) {
       return std::pair(x.lo, x.hi) < std::pair(y.lo, y.hi);
     });
-    for (std::size_t i = 0; i + 1 < diagonals.size(); ++i) {
+    for (std::size_t i = 0; i + 1 < (lean ? 0 : diagonals.size()); ++i) {
       const Diagonal &x = diagonals[i], &y = diagonals[i + 1];
       if (x.lo != y.lo || x.hi != y.hi) continue;
       if (x.orientation == y.orientation) {
@@ -210,7 +253,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
       ++i;
     }
     if (cut) ++scene.clipped_faces;
-    if (scene.triangles.size() > scene.face_triangles[f.idx()])
+    if (!lean && scene.triangles.size() > scene.face_triangles[f.idx()])
       for (int v : ids) corner_faces.push_back({v, f.idx()});
     scene.face_triangles[f.idx() + 1] = static_cast<std::uint32_t>(scene.triangles.size());
   }
@@ -219,7 +262,10 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     scene.face_triangles[f] = std::max(scene.face_triangles[f], scene.face_triangles[f - 1]);
   // Pass 2: the coverage edges, now that both sides of every polygon edge are known.
   meshing::BigVector<std::int32_t> halfedge_code(mesh.n_halfedges(), -1);
-  for (std::size_t k = 0; k < scene.triangles.size(); ++k) {
+  tbb::parallel_for(std::size_t{0}, lean ? scene.triangles.size() : 0, [&](std::size_t k) {
+    set_plane(scene.triangles[k]);
+  });
+  for (std::size_t k = 0; k < (lean ? 0 : scene.triangles.size()); ++k) {
     ProjectedTriangle& t = scene.triangles[k];
     std::uint8_t bits = 0;
     for (int e = 0; e < 3; ++e) {
@@ -236,11 +282,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
       if (bounds) bits |= std::uint8_t(1u << e);
     }
     t.coverage_edges = bits;
-    // The depth plane through the three points.
-    const glm::dvec3 u = t.p[1] - t.p[0], v = t.p[2] - t.p[0];
-    const glm::dvec3 n = glm::cross(u, v);  // n.z > 0: positive area
-    t.plane = {-n.x / n.z, -n.y / n.z, 0.0};
-    t.plane.z = t.p[0].z - t.plane.x * t.p[0].x - t.plane.y * t.p[0].y;
+    set_plane(t);
   }
   // Release what pass 1 needed before the grids are built.
   meshing::BigVector<int>().swap(side);
