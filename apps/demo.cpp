@@ -378,8 +378,8 @@ void write_shaded_gallery(const std::filesystem::path& dir) {
   for (const auto& solver : visibility::hidden_surface_solvers()) {
     const auto r = visibility::render(coarse, small_view, solver, s);
     meshing::write_raster(r.image, dir / ("hidden_surface_" + std::string(solver.name) + ".png"));
-    work += "solver=" + std::string(solver.name) + " triangles=" +
-            std::to_string(r.scene.triangles.size());
+    work += "solver=" + std::string(solver.name) +
+            " triangles=" + std::to_string(r.scene.triangles.size());
     for (const auto& [key_name, value] : r.stats.work)
       work += " " + key_name + "=" + std::to_string(value);
     work += "\n";

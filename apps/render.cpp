@@ -48,8 +48,8 @@ struct RenderCommand {
 
 // Splits "a,b,c" into numbers: 1 or 3 (a grey or an RGB colour), 3 or 6 (a
 // light: position or direction, then an optional RGB intensity).
-std::vector<double> numbers(const std::string& text, const std::string& option,
-                            std::size_t fewer, std::size_t more, const std::string& example) {
+std::vector<double> numbers(const std::string& text, const std::string& option, std::size_t fewer,
+                            std::size_t more, const std::string& example) {
   const auto fields = static_cast<std::size_t>(std::count(text.begin(), text.end(), ',')) + 1;
   if (fields != fewer && fields != more)
     throw InputError(option + " " + text + ": expected " + std::to_string(fewer) + " or " +
@@ -67,8 +67,8 @@ glm::dvec3 colour_option(const std::string& text, const std::string& option) {
 
 visibility::Light light_option(const std::string& text, const std::string& option,
                                bool directional) {
-  const auto v = numbers(text, option, 3, 6, directional ? "1,-1,2 or 1,-1,2,1,0.9,0.8"
-                                                         : "3,-4,5 or 3,-4,5,1,0.9,0.8");
+  const auto v = numbers(text, option, 3, 6,
+                         directional ? "1,-1,2 or 1,-1,2,1,0.9,0.8" : "3,-4,5 or 3,-4,5,1,0.9,0.8");
   visibility::Light light;
   light.directional = directional;
   (directional ? light.direction : light.position) = glm::dvec3(v[0], v[1], v[2]);
@@ -90,7 +90,8 @@ visibility::ShadingOptions shading_options(const RenderCommand& c) {
   if (a[0] < 0.0 || a[1] < 0.0 || a[2] < 0.0 || a[0] + a[1] + a[2] <= 0.0)
     throw InputError("--attenuation " + c.attenuation +
                      ": c1, c2, c3 must not be negative and not all zero");
-  s.model = c.shading == "flat" ? visibility::ShadingModel::flat : visibility::ShadingModel::gouraud;
+  s.model =
+      c.shading == "flat" ? visibility::ShadingModel::flat : visibility::ShadingModel::gouraud;
   for (const auto& l : c.lights) s.lights.push_back(light_option(l, "--light", false));
   for (const auto& l : c.suns) s.lights.push_back(light_option(l, "--sun", true));
   return s;
@@ -114,8 +115,8 @@ meshing::Raster buffer_image(const visibility::ProjectedScene& scene,
       image.at(x, y, 0) = k < 0 ? -1.0f : static_cast<float>(scene.triangles[k].face);
       image.at(x, y, 1) =
           k < 0 ? std::numeric_limits<float>::infinity()
-                : static_cast<float>(visibility::View::distance(scene.view.from_image(
-                      {x + 0.5, y + 0.5, buffer.depth[buffer.index(x, y)]})));
+                : static_cast<float>(visibility::View::distance(
+                      scene.view.from_image({x + 0.5, y + 0.5, buffer.depth[buffer.index(x, y)]})));
     }
   return image;
 }
@@ -157,8 +158,9 @@ void run(const RenderCommand& c) {
     meshing::RasterWriteOptions raw;
     raw.format = meshing::SampleFormat::float32;
     raw.encode_srgb = false;
-    raw.description = "sightline visibility buffer: channel 0 face id (-1 none), channel 1 "
-                      "distance from the eye along the view axis";
+    raw.description =
+        "sightline visibility buffer: channel 0 face id (-1 none), channel 1 "
+        "distance from the eye along the view axis";
     meshing::write_raster(buffer_image(r.scene, r.buffer), c.ids, raw);
   }
   meshing::RasterWriteOptions format;

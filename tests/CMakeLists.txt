@@ -58,7 +58,7 @@ sightline_test_suite(visibility
 # The program itself, run as a user runs it, on tests/data.
 sightline_test_suite(apps
   SOURCES apps/cli_test.cpp
-  LIBRARIES sightline::curves nlohmann_json::nlohmann_json)
+  LIBRARIES sightline::curves sightline::meshing nlohmann_json::nlohmann_json)
 target_compile_definitions(sightline_apps_tests PRIVATE
   SIGHTLINE_BINARY="$<TARGET_FILE:sightline>"
   SIGHTLINE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

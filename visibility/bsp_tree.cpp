@@ -73,7 +73,8 @@ glm::dvec4 plane_of(const Polygon& polygon) {
   glm::dvec3 n(0.0), c(0.0);
   for (std::size_t i = 0; i < polygon.size(); ++i) {
     const glm::dvec3 &a = polygon[i], &b = polygon[(i + 1) % polygon.size()];
-    n += glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+    n +=
+        glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
     c += a;
   }
   c /= double(polygon.size());
@@ -159,7 +160,8 @@ BspTree::BspTree(std::span<const std::array<glm::dvec3, 3>> triangles) {
           if (part->size() < 3) continue;
           pool.push_back(*part);
           ids.push_back(ids[i]);
-          (part == &front ? in_front : behind).push_back(static_cast<std::uint32_t>(pool.size() - 1));
+          (part == &front ? in_front : behind)
+              .push_back(static_cast<std::uint32_t>(pool.size() - 1));
         }
       }
       if (side != kBoth) continue;
@@ -229,9 +231,8 @@ VisibilityBuffer BspTree::draw(const View& view, SolverStats& stats) const {
     }
     ++visited;
     const glm::dvec3 normal(node.plane);
-    const bool eye_in_front = perspective
-                                  ? glm::dot(normal, view.camera.eye) + node.plane.w >= 0.0
-                                  : glm::dot(normal, view.forward) <= 0.0;
+    const bool eye_in_front = perspective ? glm::dot(normal, view.camera.eye) + node.plane.w >= 0.0
+                                          : glm::dot(normal, view.forward) <= 0.0;
     const std::int32_t near = eye_in_front ? node.front : node.back;
     const std::int32_t far = eye_in_front ? node.back : node.front;
     if (near >= 0) stack.emplace_back(near, false);
@@ -247,9 +248,8 @@ VisibilityBuffer BspTree::draw(const View& view, SolverStats& stats) const {
 VisibilityBuffer solve_bsp_tree(const ProjectedScene& scene, SolverStats& stats) {
   const auto start = std::chrono::steady_clock::now();
   const BspTree tree(world_triangles(scene));
-  stats.build_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
-                                                              start)
-                        .count();
+  stats.build_ms +=
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   stats.add("bsp_nodes", tree.node_count());
   stats.add("bsp_polygons", tree.polygon_count());
   stats.add("bsp_splits", tree.split_count());

@@ -35,14 +35,16 @@ class BspTree {
   VisibilityBuffer draw(const View& view, SolverStats& stats) const;
 
   std::size_t node_count() const { return nodes_.size(); }
-  std::size_t polygon_count() const { return polygon_start_.empty() ? 0 : polygon_start_.size() - 1; }
+  std::size_t polygon_count() const {
+    return polygon_start_.empty() ? 0 : polygon_start_.size() - 1;
+  }
   std::size_t split_count() const { return splits_; }
   int depth() const { return depth_; }
 
  private:
   struct Node {
-    glm::dvec4 plane;            // n . x + d = 0, n toward the front side
-    std::uint32_t first = 0;     // the node's polygons: [first, first + count)
+    glm::dvec4 plane;         // n . x + d = 0, n toward the front side
+    std::uint32_t first = 0;  // the node's polygons: [first, first + count)
     std::uint32_t count = 0;
     std::int32_t front = -1, back = -1;
   };

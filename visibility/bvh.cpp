@@ -32,18 +32,20 @@ namespace sightline::visibility {
 namespace {
 
 constexpr int kBins = 16;
-constexpr int kSahDepth = 48;        // deeper nodes split at the median: depth stays O(log n)
+constexpr int kSahDepth = 48;              // deeper nodes split at the median: depth stays O(log n)
 constexpr std::uint32_t kParallel = 4096;  // subtrees at least this large build in parallel
 constexpr int kStack = 128;
 constexpr std::uint32_t kAllAxes = 1u << 12;  // nodes this large are binned along all three axes
 
 float round_down(double x) {
   const float f = static_cast<float>(x);
-  return static_cast<double>(f) <= x ? f : std::nextafter(f, -std::numeric_limits<float>::infinity());
+  return static_cast<double>(f) <= x ? f
+                                     : std::nextafter(f, -std::numeric_limits<float>::infinity());
 }
 float round_up(double x) {
   const float f = static_cast<float>(x);
-  return static_cast<double>(f) >= x ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
+  return static_cast<double>(f) >= x ? f
+                                     : std::nextafter(f, std::numeric_limits<float>::infinity());
 }
 
 struct Box {
@@ -90,7 +92,9 @@ struct Bins {
 struct Bvh::Builder {
   meshing::BigVector<PrimRef> refs;
   Node* nodes;
-  std::atomic<std::uint32_t> next{1};
+  // Children come in pairs at even indices (the root alone at 0, 1 unused),
+  // so that a pair of 32-byte nodes shares one 64-byte cache line.
+  std::atomic<std::uint32_t> next{2};
   std::atomic<int> depth{0};
 
   explicit Builder(Node* nodes_) : nodes(nodes_) {}
@@ -143,7 +147,9 @@ struct Bvh::Builder {
     const glm::vec3 extent = centres.hi - centres.lo;
     glm::vec3 k(0.0f);
     // Small nodes are binned along the widest axis only, large ones along all three.
-    const int widest = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
+    const int widest = extent.x >= extent.y && extent.x >= extent.z ? 0
+                       : extent.y >= extent.z                       ? 1
+                                                                    : 2;
     for (int a = 0; a < 3; ++a)
       if (extent[a] > 0.0f && (count >= kAllAxes || a == widest))
         k[a] = kBins * (1.0f - 1e-6f) / extent[a];
@@ -218,10 +224,9 @@ struct Bvh::Builder {
     if (middle == begin || middle == end) {  // the median along the widest axis
       const int a = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
       middle = begin + count / 2;
-      std::nth_element(refs.begin() + begin, refs.begin() + middle, refs.begin() + end,
-                       [&](const PrimRef& x, const PrimRef& y) {
-                         return x.centre2()[a] < y.centre2()[a];
-                       });
+      std::nth_element(
+          refs.begin() + begin, refs.begin() + middle, refs.begin() + end,
+          [&](const PrimRef& x, const PrimRef& y) { return x.centre2()[a] < y.centre2()[a]; });
       left_box = right_box = left_centres = right_centres = Box{};
       for (std::uint32_t i = begin; i < middle; ++i) add(refs[i], left_box, left_centres);
       for (std::uint32_t i = middle; i < end; ++i) add(refs[i], right_box, right_centres);
@@ -245,7 +250,10 @@ Bvh::Bvh(std::span<const std::array<glm::dvec3, 3>> triangles) {
   if (n == 0) return;
   if (n >= std::numeric_limits<std::uint32_t>::max() / 2)
     throw std::length_error("Bvh: too many triangles");
-  nodes_.reset(static_cast<Node*>(meshing::huge_page_allocate(sizeof(Node) * (2 * n - 1))));
+  const std::size_t bytes = sizeof(Node) * 2 * n;
+  nodes_.reset(static_cast<Node*>(bytes >= (std::size_t{4} << 20)
+                                      ? meshing::huge_page_allocate(bytes)  // 2 MiB aligned
+                                      : std::aligned_alloc(64, (bytes + 63) / 64 * 64)));
   if (!nodes_) throw std::bad_alloc();
   Builder builder(nodes_.get());
   // 1. Boxes, rounded outward to float.
@@ -311,7 +319,10 @@ std::optional<RayHit> Bvh::intersect(const Ray& ray, RayStats& stats) const {
   RayHit best{0, ray.t_max};
   bool found = false;
   std::uint32_t best_index = std::numeric_limits<std::uint32_t>::max();
-  std::array<std::pair<std::uint32_t, double>, kStack> stack;
+  // The pushed nodes and their entry distances (left uninitialized: a ray
+  // that clears 2 KiB of stack pays for it on every pixel).
+  std::uint32_t stack_node[kStack];
+  double stack_t[kStack];
   int top = 0;
   ++stats.nodes;
   if (entry(nodes_[0], best.t) == std::numeric_limits<double>::infinity()) return std::nullopt;
@@ -322,8 +333,7 @@ std::optional<RayHit> Bvh::intersect(const Ray& ray, RayStats& stats) const {
       for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
         ++stats.triangles;
         const auto& tri = triangles_[i];
-        const glm::dvec3 a = tri[0] - ray.origin, b = tri[1] - ray.origin,
-                         c = tri[2] - ray.origin;
+        const glm::dvec3 a = tri[0] - ray.origin, b = tri[1] - ray.origin, c = tri[2] - ray.origin;
         const double ax = a[kx] - sx * a[kz], ay = a[ky] - sy * a[kz];
         const double bx = b[kx] - sx * b[kz], by = b[ky] - sy * b[kz];
         const double cx = c[kx] - sx * c[kz], cy = c[ky] - sy * c[kz];
@@ -348,15 +358,18 @@ std::optional<RayHit> Bvh::intersect(const Ray& ray, RayStats& stats) const {
         const bool left_first = tl <= tr;
         const std::uint32_t near = left_first ? l : r, far = left_first ? r : l;
         const double t_far = left_first ? tr : tl;
-        if (t_far != inf) stack[top++] = {far, t_far};
+        if (t_far != inf) {
+          stack_node[top] = far;
+          stack_t[top++] = t_far;
+        }
         current = near;
         continue;
       }
     }
     // The next pushed node that may still hold a nearer hit.
-    while (top > 0 && stack[top - 1].second > best.t) --top;
+    while (top > 0 && stack_t[top - 1] > best.t) --top;
     if (top == 0) break;
-    current = stack[--top].first;
+    current = stack_node[--top];
   }
   if (!found) return std::nullopt;
   return best;

@@ -1,9 +1,9 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <cstdlib>
 #include <memory>
-#include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
@@ -70,7 +70,8 @@ class Bvh {
     void operator()(Node* p) const { std::free(p); }
   };
 
-  // Room for the most nodes a tree over n triangles can have (2n - 1),
+  // Room for the most nodes a tree over n triangles can have (2n, the pairs
+  // of children aligned),
   // allocated but untouched beyond the node_count_ used: pages never written
   // are never mapped.
   std::unique_ptr<Node[], Free> nodes_;

@@ -43,9 +43,9 @@ struct View {
   glm::dmat4 normalizing;
   glm::dmat4 image_to_view;  // the inverse of `normalizing`
   glm::dmat4 view_to_world;  // the inverse of `world_to_view`
-  double near = 0.0;   // resolved near-plane distance, > 0
-  double scale = 1.0;  // |target - eye|
-  glm::dvec3 forward;  // unit view direction
+  double near = 0.0;         // resolved near-plane distance, > 0
+  double scale = 1.0;        // |target - eye|
+  glm::dvec3 forward;        // unit view direction
 
   // The point in view coordinates (x right, y up, looking down -z).
   glm::dvec3 to_view(const glm::dvec3& world) const {

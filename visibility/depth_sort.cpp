@@ -32,8 +32,7 @@ struct DepthSort {
   // it, the last moved on top.
   std::set<std::pair<double, std::uint32_t>> sorted;
   std::vector<std::uint32_t> moved;
-  std::uint64_t comparisons = 0, tests[5] = {0, 0, 0, 0, 0}, moves = 0, splits = 0,
-                unresolved = 0;
+  std::uint64_t comparisons = 0, tests[5] = {0, 0, 0, 0, 0}, moves = 0, splits = 0, unresolved = 0;
 
   glm::dvec3 plane(std::uint32_t i) const { return scene.triangles[pieces[i].triangle].plane; }
 

@@ -116,7 +116,8 @@ std::vector<WorldSegment> chain_edges(std::vector<WorldSegment> edges, std::size
 
 }  // namespace
 
-glm::dvec3 face_normal(const meshing::Polyhedron& mesh, meshing::Polyhedron::FaceHandle f, glm::dvec3* centroid) {
+glm::dvec3 face_normal(const meshing::Polyhedron& mesh, meshing::Polyhedron::FaceHandle f,
+                       glm::dvec3* centroid) {
   std::array<glm::dvec3, 8> small;
   std::vector<glm::dvec3> large;
   int n = 0;

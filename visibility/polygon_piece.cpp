@@ -75,8 +75,8 @@ bool projections_disjoint(const PolygonPiece& a, const PolygonPiece& b) {
     for (std::size_t i = 0; i < n; ++i) {
       const glm::dvec2 p(s.p[i]), q(s.p[(i + 1) % n]);
       const glm::dvec2 e = q - p;
-      const double tol = 1e-9 * (std::abs(e.x) + std::abs(e.y)) *
-                         (std::abs(p.x) + std::abs(p.y) + 1.0);
+      const double tol =
+          1e-9 * (std::abs(e.x) + std::abs(e.y)) * (std::abs(p.x) + std::abs(p.y) + 1.0);
       bool all_out = true;
       for (const auto& r : o.p) {
         const double f = sign * (e.x * (r.y - p.y) - e.y * (r.x - p.x));  // > 0: inside

@@ -37,8 +37,8 @@ inline double depth_offset(const glm::dvec3& plane, const glm::dvec3& p) {
 
 // The tolerance of depth_offset at p, from the rounding of its terms.
 inline double depth_tolerance(const glm::dvec3& plane, const glm::dvec3& p) {
-  return 1e-9 * (std::abs(p.z) + std::abs(plane.x * p.x) + std::abs(plane.y * p.y) +
-                 std::abs(plane.z));
+  return 1e-9 *
+         (std::abs(p.z) + std::abs(plane.x * p.x) + std::abs(plane.y * p.y) + std::abs(plane.z));
 }
 
 // Which side of a depth plane a piece lies on, within the tolerance.

@@ -133,10 +133,9 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     }
     if (lean && mesh.valence(f) == 3) {
       const auto first = mesh.next_halfedge_handle(mesh.halfedge_handle(f));
-      const std::array<int, 3> c = {
-          mesh.from_vertex_handle(first).idx(),
-          mesh.from_vertex_handle(mesh.next_halfedge_handle(first)).idx(),
-          mesh.to_vertex_handle(mesh.next_halfedge_handle(first)).idx()};
+      const std::array<int, 3> c = {mesh.from_vertex_handle(first).idx(),
+                                    mesh.from_vertex_handle(mesh.next_halfedge_handle(first)).idx(),
+                                    mesh.to_vertex_handle(mesh.next_halfedge_handle(first)).idx()};
       if (-view_points[c[0]].z >= view.near && -view_points[c[1]].z >= view.near &&
           -view_points[c[2]].z >= view.near) {
         ProjectedTriangle t;
@@ -262,9 +261,8 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     scene.face_triangles[f] = std::max(scene.face_triangles[f], scene.face_triangles[f - 1]);
   // Pass 2: the coverage edges, now that both sides of every polygon edge are known.
   meshing::BigVector<std::int32_t> halfedge_code(mesh.n_halfedges(), -1);
-  tbb::parallel_for(std::size_t{0}, lean ? scene.triangles.size() : 0, [&](std::size_t k) {
-    set_plane(scene.triangles[k]);
-  });
+  tbb::parallel_for(std::size_t{0}, lean ? scene.triangles.size() : 0,
+                    [&](std::size_t k) { set_plane(scene.triangles[k]); });
   for (std::size_t k = 0; k < (lean ? 0 : scene.triangles.size()); ++k) {
     ProjectedTriangle& t = scene.triangles[k];
     std::uint8_t bits = 0;

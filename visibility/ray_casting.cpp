@@ -5,6 +5,7 @@
 //   3. The nearest triangle the ray meets, front to back through the tree.
 #include "visibility/ray_casting.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 
@@ -16,29 +17,36 @@ namespace sightline::visibility {
 Ray pixel_ray(const View& view, double px, double py) {
   Ray ray;
   ray.origin = view.to_world(view.from_image({px, py, view.near_depth()}));
-  ray.direction = view.camera.projection == Projection::perspective
-                      ? ray.origin - view.camera.eye
-                      : view.forward;
+  ray.direction = view.camera.projection == Projection::perspective ? ray.origin - view.camera.eye
+                                                                    : view.forward;
   return ray;
 }
 
 VisibilityBuffer cast_rays(const Bvh& bvh, const View& view, SolverStats& stats) {
   VisibilityBuffer buffer(view.camera.width, view.camera.height);
   std::atomic<std::uint64_t> hits{0}, nodes{0}, tests{0};
-  tbb::parallel_for(tbb::blocked_range<int>(0, buffer.height, 4), [&](const auto& rows) {
+  // Rays in 16 x 16 tiles: neighbouring rays visit the same nodes, which
+  // stay in cache.
+  constexpr int kTile = 16;
+  const int tiles_x = (buffer.width + kTile - 1) / kTile,
+            tiles_y = (buffer.height + kTile - 1) / kTile;
+  tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 8), [&](const auto& tiles) {
     RayStats work;
     std::uint64_t found = 0;
-    for (int y = rows.begin(); y < rows.end(); ++y)
-      for (int x = 0; x < buffer.width; ++x) {
-        // 2. The pixel's ray; 3. its nearest hit.
-        const Ray ray = pixel_ray(view, x + 0.5, y + 0.5);
-        const auto hit = bvh.intersect(ray, work);
-        if (!hit) continue;
-        ++found;
-        const std::size_t i = buffer.index(x, y);
-        buffer.triangle[i] = static_cast<std::int32_t>(hit->triangle);
-        buffer.depth[i] = view.to_image(view.to_view(ray.origin + hit->t * ray.direction)).z;
-      }
+    for (int tile = tiles.begin(); tile < tiles.end(); ++tile) {
+      const int x0 = (tile % tiles_x) * kTile, y0 = (tile / tiles_x) * kTile;
+      for (int y = y0; y < std::min(y0 + kTile, buffer.height); ++y)
+        for (int x = x0; x < std::min(x0 + kTile, buffer.width); ++x) {
+          // 2. The pixel's ray; 3. its nearest hit.
+          const Ray ray = pixel_ray(view, x + 0.5, y + 0.5);
+          const auto hit = bvh.intersect(ray, work);
+          if (!hit) continue;
+          ++found;
+          const std::size_t i = buffer.index(x, y);
+          buffer.triangle[i] = static_cast<std::int32_t>(hit->triangle);
+          buffer.depth[i] = view.to_image(view.to_view(ray.origin + hit->t * ray.direction)).z;
+        }
+    }
     hits += found;
     nodes += work.nodes;
     tests += work.triangles;
@@ -54,9 +62,8 @@ VisibilityBuffer solve_ray_casting(const ProjectedScene& scene, SolverStats& sta
   // 1. The hierarchy.
   const auto start = std::chrono::steady_clock::now();
   const Bvh bvh(world_triangles(scene));
-  stats.build_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
-                                                              start)
-                        .count();
+  stats.build_ms +=
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   stats.add("bvh_nodes", bvh.node_count());
   stats.add("bvh_depth", static_cast<std::uint64_t>(bvh.depth()));
   VisibilityBuffer buffer = cast_rays(bvh, scene.view, stats);

@@ -120,8 +120,8 @@ meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& sce
               corner = behind ? vertex_back[t.vertex[i]] : vertex_front[t.vertex[i]];
             } else {  // a point made on the near plane: lit with the face's normal
               const glm::dvec3 p = view.to_world(view.from_image(t.p[i]));
-              corner = illuminate(p, behind ? -face_normals[t.face] : face_normals[t.face],
-                                  options);
+              corner =
+                  illuminate(p, behind ? -face_normals[t.face] : face_normals[t.face], options);
             }
             colour += w[i] * corner;
           }

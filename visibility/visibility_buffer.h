@@ -24,7 +24,8 @@ struct VisibilityBuffer {
       : width(width_),
         height(height_),
         triangle(std::size_t(width_) * std::size_t(height_), -1),
-        depth(std::size_t(width_) * std::size_t(height_), std::numeric_limits<double>::infinity()) {}
+        depth(std::size_t(width_) * std::size_t(height_), std::numeric_limits<double>::infinity()) {
+  }
 
   std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(width) + x; }
 };

@@ -89,8 +89,7 @@ struct Watkins {
       const double za = ta.depth_at({x0 + 0.5, yc}), zb = tb.depth_at({x0 + 0.5, yc});
       const double slope = ta.plane.x - tb.plane.x;
       const double dx = slope > 0.0 ? (zb - za) / slope : 0.0;
-      const int m =
-          x0 + 1 + static_cast<int>(std::clamp(std::floor(dx), 0.0, double(x1 - x0 - 2)));
+      const int m = x0 + 1 + static_cast<int>(std::clamp(std::floor(dx), 0.0, double(x1 - x0 - 2)));
       span(row, x0, m);
       x0 = m;
     }

@@ -3,6 +3,7 @@
 // file, the field and the rule, and no output file.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,8 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include "meshing/raster.h"
 
 namespace {
 
@@ -298,4 +301,39 @@ TEST(Hlr, CurveFilesAreDrawnAsTheirCurvesInTheirOwnLayer) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(slurp(out).find("id=\"visible-curve\""), std::string::npos);
   EXPECT_NE(r.err.find("hidden_px=0.0"), std::string::npos) << r.err;
+}
+
+TEST(Render, EverySolverGivesTheSameFacesAndOneStatsLine) {
+  // Given the teapot rendered by each solver with its visibility buffer,
+  std::vector<float> reference;
+  for (const char* solver :
+       {"zbuffer", "depth-sort", "bsp", "scanline", "warnock", "weiler-atherton", "raycast"}) {
+    SCOPED_TRACE(solver);
+    const fs::path image = scratch() / (std::string(solver) + ".png");
+    const fs::path ids = scratch() / (std::string(solver) + "_ids.exr");
+    const auto r = run(std::string("render --teapot --size 120x90 --stats --solver ") + solver +
+                       " --ids " + ids.string() + " -o " + image.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    // Then the summary is one line of key=value pairs with the keys,
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    for (const std::string& key :
+         {std::string("solver=") + solver, std::string(" triangles="), std::string(" build_ms="),
+          std::string(" solve_ms="), std::string(" shade_ms=")})
+      EXPECT_NE(r.err.find(key), std::string::npos) << key << " in " << r.err;
+    // and the faces seen are the z-buffer's (a pixel centre on an edge may
+    // go either way).
+    const auto buffer = sightline::meshing::read_raster(ids);
+    ASSERT_EQ(buffer.raster.channels, 2);
+    std::vector<float> faces;
+    for (int y = 0; y < buffer.raster.height; ++y)
+      for (int x = 0; x < buffer.raster.width; ++x) faces.push_back(buffer.raster.at(x, y, 0));
+    if (reference.empty()) {
+      reference = faces;
+      EXPECT_GT(std::count_if(faces.begin(), faces.end(), [](float f) { return f >= 0.0f; }), 500);
+      continue;
+    }
+    int differ = 0;
+    for (std::size_t i = 0; i < faces.size(); ++i) differ += faces[i] != reference[i];
+    EXPECT_LE(differ, 10);
+  }
 }

@@ -40,8 +40,8 @@ inline meshing::Polyhedron sine_terrain(int n) {
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x) {
       const double u = 2.0 * x / (n - 1) - 1.0, v = 2.0 * y / (n - 1) - 1.0;
-      heights.at(x, y) =
-          static_cast<float>(0.25 * std::sin(3.1 * u) * std::cos(2.3 * v) + 0.1 * std::sin(7 * u * v));
+      heights.at(x, y) = static_cast<float>(0.25 * std::sin(3.1 * u) * std::cos(2.3 * v) +
+                                            0.1 * std::sin(7 * u * v));
     }
   return meshing::heightfield_mesh(heights);
 }
@@ -80,14 +80,16 @@ inline std::vector<RenderScene> render_scenes() {
     meshing::Polyhedron m;
     for (int i = 0; i < 60; ++i) {
       const glm::dvec3 c(u(r), u(r), u(r));
-      add_polygon(m, {c + 0.6 * glm::dvec3(u(r), u(r), u(r)), c + 0.6 * glm::dvec3(u(r), u(r), u(r)),
-                      c + 0.6 * glm::dvec3(u(r), u(r), u(r))});
+      add_polygon(m,
+                  {c + 0.6 * glm::dvec3(u(r), u(r), u(r)), c + 0.6 * glm::dvec3(u(r), u(r), u(r)),
+                   c + 0.6 * glm::dvec3(u(r), u(r), u(r))});
     }
     scenes.push_back({"random_triangles", std::move(m), small_camera({2.5, -3.5, 2.0})});
   }
   {
     std::mt19937 inside(3);
-    scenes.push_back({"eye_inside", random_boxes(inside, 10), small_camera({0.3, -0.2, 0.1}, {2, 1, 0.5}, 70.0)});
+    scenes.push_back({"eye_inside", random_boxes(inside, 10),
+                      small_camera({0.3, -0.2, 0.1}, {2, 1, 0.5}, 70.0)});
   }
   return scenes;
 }

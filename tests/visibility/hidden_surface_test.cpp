@@ -33,10 +33,10 @@ double edge_distance(const ProjectedTriangle& t, const glm::dvec2& q) {
 }
 
 struct Comparison {
-  int covered = 0;  // pixels the reference covers
-  int ties = 0;     // pixels that differ where a pixel centre lies on an edge
+  int covered = 0;     // pixels the reference covers
+  int ties = 0;        // pixels that differ where a pixel centre lies on an edge
   int depth_ties = 0;  // pixels that differ where both faces are at one depth (coplanar)
-  int wrong = 0;    // pixels that differ otherwise
+  int wrong = 0;       // pixels that differ otherwise
   std::string first_wrong;
 };
 
@@ -49,7 +49,8 @@ Comparison compare(const ProjectedScene& scene, const VisibilityBuffer& want,
       const std::size_t i = want.index(x, y);
       const int a = want.triangle[i], b = got.triangle[i];
       c.covered += a >= 0;
-      const int fa = a < 0 ? -1 : scene.triangles[a].face, fb = b < 0 ? -1 : scene.triangles[b].face;
+      const int fa = a < 0 ? -1 : scene.triangles[a].face,
+                fb = b < 0 ? -1 : scene.triangles[b].face;
       if (fa == fb) continue;
       const glm::dvec2 q(x + 0.5, y + 0.5);
       const bool tie = (a >= 0 && edge_distance(scene.triangles[a], q) < 1e-6) ||
@@ -126,7 +127,8 @@ INSTANTIATE_TEST_SUITE_P(Scenes, EverySolver,
                          name_of);
 
 // The mesh's faces fanned into world triangles, and the face of each.
-std::vector<std::array<glm::dvec3, 3>> fan(const meshing::Polyhedron& mesh, std::vector<int>& face) {
+std::vector<std::array<glm::dvec3, 3>> fan(const meshing::Polyhedron& mesh,
+                                           std::vector<int>& face) {
   std::vector<std::array<glm::dvec3, 3>> out;
   face.clear();
   for (auto f : mesh.faces()) {
@@ -143,8 +145,8 @@ std::vector<std::array<glm::dvec3, 3>> fan(const meshing::Polyhedron& mesh, std:
 // The eyes around a scene from which the view-independent structures are drawn.
 std::vector<Camera> cameras_around() {
   std::vector<Camera> cameras;
-  for (const glm::dvec3& eye : {glm::dvec3(5, -7, 4), glm::dvec3(-6, 2, 3), glm::dvec3(0.5, 0.7, -8),
-                                glm::dvec3(0.2, -0.3, 0.4)}) {
+  for (const glm::dvec3& eye : {glm::dvec3(5, -7, 4), glm::dvec3(-6, 2, 3),
+                                glm::dvec3(0.5, 0.7, -8), glm::dvec3(0.2, -0.3, 0.4)}) {
     Camera c = test::small_camera(eye, {0, 0, 0}, 60.0);
     cameras.push_back(c);
   }
@@ -314,7 +316,9 @@ TEST(ScanConvert, PolygonsAndTrianglesGiveTheSamePixels) {
     });
     thread_local std::vector<glm::dvec2> quad;
     quad = {t[0], t[1], t[2], t[2]};  // a repeated corner: a zero-length edge
-    scan_convert_polygon(quad, clip, [&](int r, int x0, int x1) { b.insert(b.end(), {r, x0, x1}); });
+    scan_convert_polygon(quad, clip, [&](int r, int x0, int x1) {
+      b.insert(b.end(), {r, x0, x1});
+    });
     EXPECT_EQ(a, b);
   }
 }

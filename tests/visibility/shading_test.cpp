@@ -1,8 +1,8 @@
 // Shading against closed forms: a square lit at a known angle and distance.
 #include <cmath>
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "tests/support/scenes.h"
 #include "visibility/render.h"
@@ -39,8 +39,7 @@ glm::dvec3 ground_point(const Camera& c, int x, int y) {
   const glm::dvec3 forward = glm::normalize(c.target - c.eye);
   const glm::dvec3 right = glm::normalize(glm::cross(forward, c.up));
   const glm::dvec3 up = glm::cross(right, forward);
-  const glm::dvec3 d =
-      forward + ndc_x * t * double(c.width) / c.height * right + ndc_y * t * up;
+  const glm::dvec3 d = forward + ndc_x * t * double(c.width) / c.height * right + ndc_y * t * up;
   return c.eye - (c.eye.z / d.z) * d;
 }
 
@@ -120,9 +119,9 @@ TEST(Shading, DirectionalLightsAddAndIgnoreDistance) {
   s.k_d = glm::dvec3(1.0);
   Light a, b;
   a.directional = b.directional = true;
-  a.direction = {0.0, 0.0, 3.0};       // straight down: N . L = 1
+  a.direction = {0.0, 0.0, 3.0};  // straight down: N . L = 1
   a.intensity = {0.25, 0.0, 0.0};
-  b.direction = {1.0, 0.0, 1.0};       // at 45 degrees
+  b.direction = {1.0, 0.0, 1.0};  // at 45 degrees
   b.intensity = {0.0, 0.5, 0.0};
   s.lights = {a, b};
   const Rendering r = render(mesh, make_view(looking_down()), hidden_surface_solvers()[0], s);
