@@ -5,6 +5,8 @@
 #include <cmath>
 #include <unordered_map>
 
+#include <tbb/parallel_for.h>
+
 #include "meshing/plane_equation.h"
 
 namespace sightline::visibility {
@@ -156,11 +158,12 @@ std::string_view edge_kind_name(EdgeKind kind) {
 
 std::vector<Facing> face_facing(const Polyhedron& mesh, const View& view) {
   std::vector<Facing> facing(mesh.n_faces(), Facing::edge_on);
-  for (auto f : mesh.faces()) {
+  tbb::parallel_for(std::size_t{0}, mesh.n_faces(), [&](std::size_t i) {
+    const auto f = mesh.face_handle(int(i));
     glm::dvec3 c;
     const glm::dvec3 n = face_normal(mesh, f, &c);
     const double length = glm::length(n);
-    if (!(length > 0.0)) continue;
+    if (!(length > 0.0)) return;
     double cosine = view.facing(c, n) / length;
     if (view.camera.projection == Projection::perspective) {
       const double d = glm::length(view.camera.eye - c);
@@ -170,7 +173,7 @@ std::vector<Facing> face_facing(const Polyhedron& mesh, const View& view) {
       facing[f.idx()] = Facing::front;
     else if (cosine < -1e-12)
       facing[f.idx()] = Facing::back;
-  }
+  });
   return facing;
 }
 

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include "meshing/mesh_stats.h"
 #include "meshing/triangulate_polygon.h"
@@ -84,8 +86,9 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
       options.line_queries ? intersecting_faces(mesh) : std::vector<char>();
   scene.facing = face_facing(mesh, view);
   meshing::BigVector<glm::dvec3> view_points(mesh.n_vertices());
-  for (auto v : mesh.vertices())
-    view_points[v.idx()] = view.to_view(meshing::to_glm(mesh.point(v)));
+  tbb::parallel_for(std::size_t{0}, mesh.n_vertices(), [&](std::size_t v) {
+    view_points[v] = view.to_view(meshing::to_glm(mesh.point(mesh.vertex_handle(int(v)))));
+  });
   std::vector<char> cullable;
   if (options.cull_back_faces) cullable = cullable_faces(mesh, view_points, view.near);
 
@@ -94,14 +97,25 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   // each triangle at the near plane and fan what is left; remember which side
   // of each polygon edge its triangle lies on (orient2d of the edge and the
   // triangle's third point).
-  meshing::BigVector<int> side(mesh.n_halfedges(), 0);
+  meshing::BigVector<int> side(lean ? 0 : mesh.n_halfedges(), 0);
   meshing::BigVector<std::array<int, 3>> tags;
   std::size_t most_triangles = 0;  // a triangle cut by the near plane becomes at most two
-  for (auto f : mesh.faces()) {
-    bool near_cut = false;
-    for (auto w : mesh.fv_range(f)) near_cut = near_cut || -view_points[w.idx()].z < view.near;
-    most_triangles += (near_cut ? 2 : 1) * (mesh.valence(f) - 2);
-  }
+  most_triangles = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, mesh.n_faces(), 4096), std::size_t{0},
+      [&](const tbb::blocked_range<std::size_t>& r, std::size_t sum) {
+        for (std::size_t i = r.begin(); i < r.end(); ++i) {
+          const auto f = mesh.face_handle(int(i));
+          bool near_cut = false;
+          std::size_t valence = 0;
+          for (auto w : mesh.fv_range(f)) {
+            near_cut = near_cut || -view_points[w.idx()].z < view.near;
+            ++valence;
+          }
+          sum += (near_cut ? 2 : 1) * (valence - 2);
+        }
+        return sum;
+      },
+      std::plus<>());
   scene.triangles.reserve(most_triangles);
   if (!lean) tags.reserve(most_triangles);
   std::vector<glm::dvec3> world, polygon, image;
@@ -109,7 +123,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   std::vector<int> ids;   // the mesh vertex of polygon vertex k
   scene.face_triangles.assign(mesh.n_faces() + 1, 0);
   meshing::BigVector<std::pair<int, int>> corner_faces;  // (vertex, face) of faces with triangles
-  corner_faces.reserve(mesh.n_halfedges() / 2);
+  if (!lean) corner_faces.reserve(mesh.n_halfedges() / 2);
   std::vector<std::array<int, 3>> pieces;
   std::vector<ClippedVertex> clipped;
   struct Diagonal {
@@ -221,7 +235,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
         previous_diagonal = o < 0 ? 0 : 2;
         if (o == 0) continue;  // zero projected area: edge-on, hides nothing
         for (int k = 0; k < 3; ++k)
-          if (tag[k] >= 0) side[tag[k]] = o;
+          if (!lean && tag[k] >= 0) side[tag[k]] = o;
         if (o < 0) {
           std::swap(t.p[1], t.p[2]);
           std::swap(t.vertex[1], t.vertex[2]);
@@ -260,7 +274,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   for (std::size_t f = 1; f <= mesh.n_faces(); ++f)
     scene.face_triangles[f] = std::max(scene.face_triangles[f], scene.face_triangles[f - 1]);
   // Pass 2: the coverage edges, now that both sides of every polygon edge are known.
-  meshing::BigVector<std::int32_t> halfedge_code(mesh.n_halfedges(), -1);
+  meshing::BigVector<std::int32_t> halfedge_code(lean ? 0 : mesh.n_halfedges(), -1);
   tbb::parallel_for(std::size_t{0}, lean ? scene.triangles.size() : 0,
                     [&](std::size_t k) { set_plane(scene.triangles[k]); });
   for (std::size_t k = 0; k < (lean ? 0 : scene.triangles.size()); ++k) {

@@ -1,9 +1,10 @@
 // Ambient and diffuse illumination (Lambert; Foley, van Dam, Feiner, Hughes,
 // "Computer Graphics", 16.1-16.2) with flat and Gouraud (1971) shading,
 // applied to a visibility buffer so that every solver is lit alike.
-//   1. Unit face normals; vertex normals from the mesh or the faces around.
-//   2. Intensities: per face at its centroid (flat) or per vertex (Gouraud),
-//      for the side of the face the eye sees.
+//   1. The faces seen in the buffer: their unit normals, turned to the side
+//      the eye sees, and (flat) their intensities at their centroids.
+//   2. Gouraud: the intensities of the vertices seen, with the mesh's vertex
+//      normals or the faces' around them.
 //   3. Per pixel, the intensity of its triangle: the face's, or the corners'
 //      interpolated with perspective-correct barycentric weights.
 #include "visibility/shading.h"
@@ -49,44 +50,56 @@ glm::dvec3 illuminate(const glm::dvec3& point, const glm::dvec3& normal,
 
 meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& scene,
                       const VisibilityBuffer& buffer, const ShadingOptions& options) {
-  const std::size_t faces = mesh.n_faces(), vertices = mesh.n_vertices();
   const View& view = scene.view;
-  // 1. Normals. A face seen from behind (an open surface) is lit on the side
-  //    the eye sees.
-  std::vector<glm::dvec3> face_normals(faces), centroids(faces);
-  tbb::parallel_for(std::size_t{0}, faces, [&](std::size_t f) {
-    face_normals[f] = unit_or_zero(face_normal(mesh, mesh.face_handle(int(f)), &centroids[f]));
-  });
-  auto seen_from_behind = [&](std::size_t f) {
+  const bool flat = options.model == ShadingModel::flat;
+  // 1. What is seen: the faces and (for Gouraud) the vertices of the
+  //    triangles in the buffer, numbered densely. Only these are lit, so the
+  //    cost follows the image, not the mesh.
+  std::vector<std::int32_t> face_slot(mesh.n_faces(), -1), vertex_slot;
+  std::vector<int> faces, vertices;
+  if (!flat) vertex_slot.assign(mesh.n_vertices(), -1);
+  for (const std::int32_t k : buffer.triangle) {
+    if (k < 0) continue;
+    const ProjectedTriangle& t = scene.triangles[k];
+    if (face_slot[t.face] < 0) {
+      face_slot[t.face] = static_cast<std::int32_t>(faces.size());
+      faces.push_back(t.face);
+    }
+    if (flat) continue;
+    for (int v : t.vertex)
+      if (v >= 0 && vertex_slot[v] < 0) {
+        vertex_slot[v] = static_cast<std::int32_t>(vertices.size());
+        vertices.push_back(v);
+      }
+  }
+  auto seen_from_behind = [&](int f) {
     return options.two_sided && scene.facing[f] == Facing::back;
   };
-
-  // 2. Intensities per face or per vertex (both sides of a vertex, for the
-  //    faces seen from the front and from behind).
-  std::vector<glm::dvec3> face_intensity, vertex_front, vertex_back;
-  if (options.model == ShadingModel::flat) {
-    face_intensity.resize(faces);
-    tbb::parallel_for(std::size_t{0}, faces, [&](std::size_t f) {
-      const glm::dvec3 n = seen_from_behind(f) ? -face_normals[f] : face_normals[f];
-      face_intensity[f] = illuminate(centroids[f], n, options);
-    });
-  } else {
-    vertex_front.resize(vertices);
-    vertex_back.resize(vertices);
-    const bool mesh_normals = mesh.has_vertex_normals();
-    tbb::parallel_for(std::size_t{0}, vertices, [&](std::size_t i) {
-      const auto v = mesh.vertex_handle(int(i));
-      glm::dvec3 n = mesh_normals ? unit_or_zero(meshing::to_glm(mesh.normal(v))) : glm::dvec3(0.0);
-      if (n == glm::dvec3(0.0)) {
-        glm::dvec3 sum(0.0);
-        for (auto f : mesh.vf_range(v)) sum += face_normal(mesh, f);
-        n = unit_or_zero(sum);
-      }
-      const glm::dvec3 p = meshing::to_glm(mesh.point(v));
-      vertex_front[i] = illuminate(p, n, options);
-      vertex_back[i] = illuminate(p, -n, options);
-    });
-  }
+  // Unit normals of the faces seen, turned to the side the eye sees; for flat
+  // shading their intensities at the centroids.
+  std::vector<glm::dvec3> face_normals(faces.size()), face_intensity(flat ? faces.size() : 0);
+  tbb::parallel_for(std::size_t{0}, faces.size(), [&](std::size_t i) {
+    glm::dvec3 centroid;
+    const glm::dvec3 n = unit_or_zero(face_normal(mesh, mesh.face_handle(faces[i]), &centroid));
+    face_normals[i] = seen_from_behind(faces[i]) ? -n : n;
+    if (flat) face_intensity[i] = illuminate(centroid, face_normals[i], options);
+  });
+  // 2. Gouraud: both sides of each vertex seen, for the faces seen from the
+  //    front and from behind.
+  std::vector<glm::dvec3> vertex_front(vertices.size()), vertex_back(vertices.size());
+  const bool mesh_normals = mesh.has_vertex_normals();
+  tbb::parallel_for(std::size_t{0}, vertices.size(), [&](std::size_t i) {
+    const auto v = mesh.vertex_handle(vertices[i]);
+    glm::dvec3 n = mesh_normals ? unit_or_zero(meshing::to_glm(mesh.normal(v))) : glm::dvec3(0.0);
+    if (n == glm::dvec3(0.0)) {
+      glm::dvec3 sum(0.0);
+      for (auto f : mesh.vf_range(v)) sum += face_normal(mesh, f);
+      n = unit_or_zero(sum);
+    }
+    const glm::dvec3 p = meshing::to_glm(mesh.point(v));
+    vertex_front[i] = illuminate(p, n, options);
+    vertex_back[i] = illuminate(p, -n, options);
+  });
 
   // 3. Per pixel.
   meshing::Raster image(buffer.width, buffer.height, 3);
@@ -97,9 +110,9 @@ meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& sce
       glm::dvec3 colour = options.background;
       if (k >= 0) {
         const ProjectedTriangle& t = scene.triangles[k];
-        const bool behind = seen_from_behind(t.face);
-        if (options.model == ShadingModel::flat) {
-          colour = face_intensity[t.face];
+        const std::int32_t slot = face_slot[t.face];
+        if (flat) {
+          colour = face_intensity[slot];
         } else {
           // Barycentric weights of the pixel centre in the image, made
           // perspective-correct: in perspective the depth -scale / w is
@@ -113,15 +126,16 @@ meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& sce
           w /= area;
           if (perspective) w *= glm::dvec3(t.p[0].z, t.p[1].z, t.p[2].z);
           w /= w.x + w.y + w.z;
+          const bool behind = seen_from_behind(t.face);
           colour = glm::dvec3(0.0);
           for (int i = 0; i < 3; ++i) {
             glm::dvec3 corner;
             if (t.vertex[i] >= 0) {
-              corner = behind ? vertex_back[t.vertex[i]] : vertex_front[t.vertex[i]];
+              const std::int32_t v = vertex_slot[t.vertex[i]];
+              corner = behind ? vertex_back[v] : vertex_front[v];
             } else {  // a point made on the near plane: lit with the face's normal
               const glm::dvec3 p = view.to_world(view.from_image(t.p[i]));
-              corner =
-                  illuminate(p, behind ? -face_normals[t.face] : face_normals[t.face], options);
+              corner = illuminate(p, face_normals[slot], options);
             }
             colour += w[i] * corner;
           }
