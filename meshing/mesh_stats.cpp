@@ -1,5 +1,6 @@
 #include "meshing/mesh_stats.h"
 
+#include <algorithm>
 #include <queue>
 
 namespace sightline::meshing {
@@ -65,27 +66,32 @@ std::string format_stats(const MeshStats& s) {
 }
 
 std::vector<int> face_components(const Polyhedron& mesh, int* count) {
-  std::vector<int> component(mesh.n_faces(), -1);
-  std::vector<int> stack;
-  int components = 0;
-  for (auto seed : mesh.faces()) {
-    if (component[seed.idx()] >= 0) continue;
-    component[seed.idx()] = components;
-    stack.push_back(seed.idx());
-    while (!stack.empty()) {
-      const auto f = mesh.face_handle(stack.back());
-      stack.pop_back();
-      for (auto h : mesh.fh_range(f)) {
-        const auto o = h.opp();
-        if (o.is_boundary()) continue;
-        const int g = o.face().idx();
-        if (component[g] < 0) {
-          component[g] = components;
-          stack.push_back(g);
-        }
-      }
+  // Union-find over the faces, joined across every edge with a face on both
+  // sides, in edge order (a sequential scan, where a search from face to face
+  // jumps around memory); then the components numbered by their first face.
+  const int n = static_cast<int>(mesh.n_faces());
+  std::vector<int> parent(n);
+  for (int f = 0; f < n; ++f) parent[f] = f;
+  auto find = [&](int f) {
+    while (parent[f] != f) {
+      parent[f] = parent[parent[f]];  // path halving
+      f = parent[f];
     }
-    ++components;
+    return f;
+  };
+  for (auto e : mesh.edges()) {
+    const auto h0 = mesh.halfedge_handle(e, 0), h1 = mesh.halfedge_handle(e, 1);
+    const int a = mesh.face_handle(h0).idx(), b = mesh.face_handle(h1).idx();
+    if (a < 0 || b < 0) continue;
+    const int ra = find(a), rb = find(b);
+    if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);  // the root is the lowest face
+  }
+  std::vector<int> component(n, -1);
+  int components = 0;
+  for (int f = 0; f < n; ++f) {
+    const int root = find(f);
+    if (root == f) component[f] = components++;
+    component[f] = component[root];
   }
   if (count) *count = components;
   return component;

@@ -280,9 +280,15 @@ Bvh::Bvh(std::span<const std::array<glm::dvec3, 3>> triangles) {
   // 3. Triangles in leaf order.
   index_.resize(n);
   triangles_.resize(n);
-  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
-    index_[i] = builder.refs[i].id;
-    triangles_[i] = triangles[index_[i]];
+  // (A gather from all over the input: the reads are prefetched a few
+  // triangles ahead.)
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& r) {
+    constexpr std::size_t kAhead = 8;
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      if (i + kAhead < r.end()) __builtin_prefetch(&triangles[builder.refs[i + kAhead].id]);
+      index_[i] = builder.refs[i].id;
+      triangles_[i] = triangles[index_[i]];
+    }
   });
 }
 
