@@ -2,6 +2,7 @@
 // face seen at every pixel is the z-buffer's, except at ties (a pixel centre
 // within rounding of an edge of one of the two triangles, or where the two
 // faces' depths agree), which are counted and bounded.
+#include <cctype>
 #include <cmath>
 #include <string>
 
