@@ -54,7 +54,9 @@ struct DepthSort {
   // 2. Whether P can be painted before Q (P hides nothing of Q).
   bool may_paint_before(std::uint32_t p, std::uint32_t q) {
     const PolygonPiece &P = pieces[p], &Q = pieces[q];
-    ++comparisons;
+    if (++comparisons % 65536 == 0)
+      check_solver_work("depth-sort", comparisons, kMaxSolverWork, "polygon comparisons",
+                        scene.triangles.size());
     if (P.box.hi.x <= Q.box.lo.x || Q.box.hi.x <= P.box.lo.x) return ++tests[0], true;
     if (P.box.hi.y <= Q.box.lo.y || Q.box.hi.y <= P.box.lo.y) return ++tests[1], true;
     const PlaneSide p_side = plane_side(P, plane(q));
@@ -72,7 +74,8 @@ struct DepthSort {
     PolygonPiece front, back;
     split_by_plane(pieces[a], plane(b), front, back);
     remove(a);
-    ++splits;
+    check_solver_work("depth-sort", ++splits, 8 * scene.triangles.size() + 1'000'000, "splits",
+                      scene.triangles.size());
     if (front.p.size() >= 3) insert(std::move(front));
     if (back.p.size() >= 3) insert(std::move(back));
     return true;

@@ -3,9 +3,11 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
+#include "curves/input_error.h"
 #include "meshing/big_vector.h"
 
 namespace sightline::visibility {
@@ -53,5 +55,22 @@ struct SolverStats {
     return 0;
   }
 };
+
+// The most work an object-space solver may do (pair tests, clips, polygons
+// made by splitting) before it gives up: depth sort, BSP trees and
+// Weiler-Atherton are quadratic in the worst case, and a large scene must get
+// a clear answer in seconds rather than a run of hours or an exhausted memory.
+inline constexpr std::uint64_t kMaxSolverWork = 2'000'000'000;
+
+// Throws curves::InputError when `done` exceeds `limit`: "SOLVER: more than
+// LIMIT WHAT for N triangles; ...".
+inline void check_solver_work(std::string_view solver, std::uint64_t done, std::uint64_t limit,
+                              std::string_view what, std::size_t triangles) {
+  if (done <= limit) return;
+  throw curves::InputError(std::string(solver) + ": more than " + std::to_string(limit) + " " +
+                           std::string(what) + " for " + std::to_string(triangles) +
+                           " triangles; this solver is quadratic in the worst case: use zbuffer, "
+                           "scanline, warnock or raycast for a scene this large");
+}
 
 }  // namespace sightline::visibility

@@ -49,22 +49,27 @@ bool has_area(const PolygonPiece& piece) {
 struct WeilerAtherton {
   const ProjectedScene& scene;
   std::vector<PolygonPiece> visible;
-  std::uint64_t clips = 0, inside_pieces = 0, outside_pieces = 0, recursions = 0, splits = 0,
-                unresolved = 0;
+  std::uint64_t tests = 0, clips = 0, inside_pieces = 0, outside_pieces = 0, recursions = 0,
+                splits = 0, unresolved = 0;
 
   glm::dvec3 plane(const PolygonPiece& p) const { return scene.triangles[p.triangle].plane; }
 
-  // 2. Clips `p` by the projection of `c`: the part inside goes to `inside`
-  //    (when it has area), the parts outside are appended to `outside`.
-  void clip(const PolygonPiece& p, const PolygonPiece& c, std::vector<PolygonPiece>& inside,
+  // 2. Clips `p` (taken over) by the projection of `c`: the part inside goes
+  //    to `inside` (when it has area), the parts outside are appended to
+  //    `outside`.
+  void clip(PolygonPiece&& p, const PolygonPiece& c, std::vector<PolygonPiece>& inside,
             std::vector<PolygonPiece>& outside) {
+    if (++tests % 65536 == 0)
+      check_solver_work("weiler-atherton", tests, kMaxSolverWork / 4, "polygon overlap tests",
+                        scene.triangles.size());
     if (!p.box.overlaps(c.box) || projections_disjoint(p, c)) {
-      outside.push_back(p);
+      outside.push_back(std::move(p));
       return;
     }
     ++clips;
     const double sign = doubled_area(c) > 0.0 ? 1.0 : -1.0;
-    PolygonPiece rest = p, in, out;
+    const std::uint32_t triangle = p.triangle;
+    PolygonPiece rest = std::move(p), in, out;
     const std::size_t n = c.p.size();
     for (std::size_t e = 0; e < n; ++e) {
       const glm::dvec2 a(c.p[e]), b(c.p[(e + 1) % n]);
@@ -89,7 +94,7 @@ struct WeilerAtherton {
       }
       in.p.clear();
       out.p.clear();
-      in.triangle = out.triangle = p.triangle;
+      in.triangle = out.triangle = triangle;
       const std::size_t m = rest.p.size();
       for (std::size_t i = 0; i < m; ++i) {
         const glm::dvec3 &u = rest.p[i], &v = rest.p[(i + 1) % m];
@@ -105,7 +110,9 @@ struct WeilerAtherton {
       out.update();
       if (has_area(out)) {
         outside.push_back(out);
-        ++outside_pieces;
+        check_solver_work("weiler-atherton", ++outside_pieces,
+                          16 * scene.triangles.size() + 4'000'000, "outside pieces",
+                          scene.triangles.size());
       }
       in.update();
       rest = in;
@@ -132,7 +139,7 @@ struct WeilerAtherton {
       // 2. Inside and outside.
       std::vector<PolygonPiece> inside, outside;
       for (std::size_t i = 0; i < list.size(); ++i)
-        if (i != c) clip(list[i], clip_polygon, inside, outside);
+        if (i != c) clip(std::move(list[i]), clip_polygon, inside, outside);
       // 3. What lies in front of C inside it.
       std::vector<PolygonPiece> front;
       for (auto& piece : inside) {
@@ -180,6 +187,7 @@ VisibilityBuffer solve_weiler_atherton(const ProjectedScene& scene, SolverStats&
   // 6. Paint.
   std::uint64_t painted = 0;
   for (const auto& piece : w.visible) painted += paint_piece(scene, piece, buffer);
+  stats.add("tests", w.tests);
   stats.add("clips", w.clips);
   stats.add("inside_pieces", w.inside_pieces);
   stats.add("outside_pieces", w.outside_pieces);

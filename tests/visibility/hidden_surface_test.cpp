@@ -326,3 +326,22 @@ TEST(ScanConvert, PolygonsAndTrianglesGiveTheSamePixels) {
 
 }  // namespace
 }  // namespace sightline::visibility
+
+namespace sightline::visibility {
+namespace {
+
+TEST(SolverWork, RefusesPastItsLimitWithAClearMessage) {
+  EXPECT_NO_THROW(check_solver_work("depth-sort", 10, 10, "polygon comparisons", 5));
+  try {
+    check_solver_work("depth-sort", 11, 10, "polygon comparisons", 5);
+    FAIL() << "no refusal";
+  } catch (const curves::InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "depth-sort: more than 10 polygon comparisons for 5 triangles; this solver is "
+                 "quadratic in the worst case: use zbuffer, scanline, warnock or raycast for a "
+                 "scene this large");
+  }
+}
+
+}  // namespace
+}  // namespace sightline::visibility
