@@ -20,6 +20,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "meshing/plane_equation.h"
 #include "visibility/clip.h"
 #include "visibility/scan_convert.h"
 
@@ -68,19 +69,11 @@ void split(const Polygon& polygon, const glm::dvec4& plane, double tolerance, Po
   }
 }
 
+// The unit-normal plane of a polygon (Newell's normal: robust for slivers).
 glm::dvec4 plane_of(const Polygon& polygon) {
-  // Newell's normal: robust for slivers.
-  glm::dvec3 n(0.0), c(0.0);
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const glm::dvec3 &a = polygon[i], &b = polygon[(i + 1) % polygon.size()];
-    n +=
-        glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
-    c += a;
-  }
-  c /= double(polygon.size());
-  const double length = glm::length(n);
-  if (length > 0.0) n /= length;
-  return glm::dvec4(n, -glm::dot(n, c));
+  const meshing::Plane p = meshing::newell_plane(polygon);
+  const double length = glm::length(p.normal());
+  return length > 0.0 ? glm::dvec4(p.a, p.b, p.c, p.d) / length : glm::dvec4(0.0);
 }
 
 }  // namespace
@@ -165,7 +158,6 @@ BspTree::BspTree(std::span<const std::array<glm::dvec3, 3>> triangles) {
               .push_back(static_cast<std::uint32_t>(pool.size() - 1));
         }
       }
-      if (side != kBoth) continue;
     }
     // 3. The children.
     for (auto* child : {&in_front, &behind}) {
@@ -202,11 +194,8 @@ VisibilityBuffer BspTree::draw(const View& view, SolverStats& stats) const {
       outline.emplace_back(corners.back().x, corners.back().y);
     }
     // The depth plane of the piece in this view, through three of its corners.
-    const glm::dvec3 u = corners[1] - corners[0], w = corners[2] - corners[0];
-    const glm::dvec3 n = glm::cross(u, w);
-    if (n.z == 0.0) return;  // edge-on
-    const glm::dvec3 plane(-n.x / n.z, -n.y / n.z,
-                           corners[0].z + n.x / n.z * corners[0].x + n.y / n.z * corners[0].y);
+    const glm::dvec3 plane = depth_plane(corners[0], corners[1], corners[2]);
+    if (!(std::isfinite(plane.x) && std::isfinite(plane.y))) return;  // edge-on
     ++drawn;
     const auto id = static_cast<std::int32_t>(polygon_id_[polygon]);
     scan_convert_polygon(outline, image, [&](int row, int x0, int x1) {
@@ -256,12 +245,7 @@ VisibilityBuffer solve_bsp_tree(const ProjectedScene& scene, SolverStats& stats)
   stats.add("bsp_splits", tree.split_count());
   stats.add("bsp_depth", static_cast<std::uint64_t>(tree.depth()));
   VisibilityBuffer buffer = tree.draw(scene.view, stats);
-  for (int y = 0; y < buffer.height; ++y)
-    for (int x = 0; x < buffer.width; ++x) {
-      const std::size_t i = buffer.index(x, y);
-      if (buffer.triangle[i] >= 0)
-        buffer.depth[i] = scene.triangles[buffer.triangle[i]].depth_at({x + 0.5, y + 0.5});
-    }
+  depths_from_planes(scene, buffer);
   return buffer;
 }
 

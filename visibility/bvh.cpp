@@ -99,15 +99,6 @@ struct Bvh::Builder {
 
   explicit Builder(Node* nodes_) : nodes(nodes_) {}
 
-  // The bin of a reference along each axis, for centre bounds [lo, lo + 1/k).
-  static std::array<int, 3> bin_of(const PrimRef& r, const glm::vec3& lo, const glm::vec3& k) {
-    const glm::vec3 c = r.centre2();
-    std::array<int, 3> b;
-    for (int a = 0; a < 3; ++a)
-      b[a] = std::clamp(static_cast<int>((c[a] - lo[a]) * k[a]), 0, kBins - 1);
-    return b;
-  }
-
   // Bins the references along the axes whose k is not zero.
   void bin(std::uint32_t begin, std::uint32_t end, const glm::vec3& lo, const glm::vec3& k,
            Bins& bins) const {

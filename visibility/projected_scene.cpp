@@ -54,12 +54,8 @@ std::vector<char> cullable_faces(const Polyhedron& mesh, std::span<const glm::dv
   return out;
 }
 
-// The depth plane through the triangle's three points.
 void set_plane(ProjectedTriangle& t) {
-  const glm::dvec3 u = t.p[1] - t.p[0], v = t.p[2] - t.p[0];
-  const glm::dvec3 n = glm::cross(u, v);  // n.z > 0: positive area
-  t.plane = {-n.x / n.z, -n.y / n.z, 0.0};
-  t.plane.z = t.p[0].z - t.plane.x * t.p[0].x - t.plane.y * t.p[0].y;
+  t.plane = depth_plane(t.p[0], t.p[1], t.p[2]);
 }
 
 }  // namespace
@@ -67,6 +63,21 @@ void set_plane(ProjectedTriangle& t) {
 bool covers(const ProjectedTriangle& t, const glm::dvec2& q) {
   return orient2d(xy(t.p[0]), xy(t.p[1]), q) >= 0 && orient2d(xy(t.p[1]), xy(t.p[2]), q) >= 0 &&
          orient2d(xy(t.p[2]), xy(t.p[0]), q) >= 0;
+}
+
+glm::dvec3 depth_plane(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2) {
+  const glm::dvec3 n = glm::cross(p1 - p0, p2 - p0);  // n.z > 0 for a positive area
+  const glm::dvec3 plane(-n.x / n.z, -n.y / n.z, 0.0);
+  return {plane.x, plane.y, p0.z - plane.x * p0.x - plane.y * p0.y};
+}
+
+void depths_from_planes(const ProjectedScene& scene, VisibilityBuffer& buffer) {
+  for (int y = 0; y < buffer.height; ++y)
+    for (int x = 0; x < buffer.width; ++x) {
+      const std::size_t i = buffer.index(x, y);
+      if (buffer.triangle[i] >= 0)
+        buffer.depth[i] = scene.triangles[buffer.triangle[i]].depth_at({x + 0.5, y + 0.5});
+    }
 }
 
 meshing::BigVector<std::array<glm::dvec3, 3>> world_triangles(const ProjectedScene& scene) {

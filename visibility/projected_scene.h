@@ -12,6 +12,7 @@
 #include "visibility/camera.h"
 #include "visibility/edge_selection.h"
 #include "visibility/image_grid.h"
+#include "visibility/visibility_buffer.h"
 
 namespace sightline::visibility {
 
@@ -91,6 +92,15 @@ struct ProjectedScene {
 // triangles, with its coverage edges marked and an image-plane grid over them.
 ProjectedScene project_scene(const meshing::Polyhedron& mesh, const View& view,
                              const SceneOptions& options = {});
+
+// The depth plane depth = a px + b py + c through three points (px, py,
+// depth) as (a, b, c); not finite when their projection has no area.
+glm::dvec3 depth_plane(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2);
+
+// Replaces the depth of every covered pixel of the buffer by its triangle's
+// plane at the pixel centre, for the solvers that work in world space (BSP
+// tree, ray casting): all solvers then report the same depths.
+void depths_from_planes(const ProjectedScene& scene, VisibilityBuffer& buffer);
 
 // The scene's triangles back in world coordinates (the near-plane cuts
 // included), for the solvers that work in space: the BSP tree, the ray caster.

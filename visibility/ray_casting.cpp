@@ -67,12 +67,7 @@ VisibilityBuffer solve_ray_casting(const ProjectedScene& scene, SolverStats& sta
   stats.add("bvh_nodes", bvh.node_count());
   stats.add("bvh_depth", static_cast<std::uint64_t>(bvh.depth()));
   VisibilityBuffer buffer = cast_rays(bvh, scene.view, stats);
-  for (int y = 0; y < buffer.height; ++y)
-    for (int x = 0; x < buffer.width; ++x) {
-      const std::size_t i = buffer.index(x, y);
-      if (buffer.triangle[i] >= 0)
-        buffer.depth[i] = scene.triangles[buffer.triangle[i]].depth_at({x + 0.5, y + 0.5});
-    }
+  depths_from_planes(scene, buffer);
   return buffer;
 }
 

@@ -43,7 +43,8 @@ double doubled_area(const PolygonPiece& piece) {
 bool has_area(const PolygonPiece& piece) {
   if (piece.p.size() < 3) return false;
   const double scale = (piece.box.hi.x - piece.box.lo.x) * (piece.box.hi.y - piece.box.lo.y);
-  return std::abs(doubled_area(piece)) > 1e-12 * scale && std::abs(doubled_area(piece)) > 1e-18;
+  const double area = std::abs(doubled_area(piece));
+  return area > 1e-12 * scale && area > 1e-18;
 }
 
 struct WeilerAtherton {

@@ -11,6 +11,7 @@
 #include "tests/support/render_scenes.h"
 #include "visibility/bsp_tree.h"
 #include "visibility/bvh.h"
+#include "visibility/predicates.h"
 #include "visibility/ray_casting.h"
 #include "visibility/scan_convert.h"
 #include "visibility/solvers.h"
@@ -265,6 +266,55 @@ TEST(Bvh, FindsTheNearestTriangleAsBruteForceDoes) {
   EXPECT_LT(stats.triangles, 2000u * triangles.size() / 20);
 }
 
+TEST(EverySolver, GivesIdenticalPixelsWhereEdgesPassThroughPixelCentres) {
+  // Given a fan of triangles, laid out directly in image coordinates, whose
+  // shared edges run through rows, columns and diagonals of pixel centres,
+  Camera camera;
+  camera.projection = Projection::orthographic;
+  camera.ortho_height = 2.0;
+  camera.width = camera.height = 16;
+  ProjectedScene scene;
+  scene.view = make_view(camera);
+  const glm::dvec3 centre(8.5, 8.5, 1.0);
+  const std::array<glm::dvec2, 8> ring = {{{14.5, 8.5},
+                                           {14.5, 14.5},
+                                           {8.5, 14.5},
+                                           {2.5, 14.5},
+                                           {2.5, 8.5},
+                                           {2.5, 2.5},
+                                           {8.5, 2.5},
+                                           {14.5, 2.5}}};
+  for (int k = 0; k < 8; ++k) {
+    ProjectedTriangle t;
+    const glm::dvec2 a = ring[k], b = ring[(k + 1) % 8];
+    t.p = {centre, glm::dvec3(a, 1.0 + 0.01 * k), glm::dvec3(b, 1.0 + 0.01 * (k + 1))};
+    if (orient2d(glm::dvec2(t.p[0]), glm::dvec2(t.p[1]), glm::dvec2(t.p[2])) < 0)
+      std::swap(t.p[1], t.p[2]);
+    t.plane = depth_plane(t.p[0], t.p[1], t.p[2]);
+    t.face = k;
+    scene.triangles.push_back(t);
+  }
+  SolverStats reference_stats;
+  const VisibilityBuffer want = solve_z_buffer(scene, reference_stats);
+  // Then every centre inside the fan's square is covered, by exactly one triangle,
+  int covered = 0;
+  for (const std::int32_t k : want.triangle) covered += k >= 0;
+  EXPECT_EQ(covered, 12 * 12);
+  // and every solver that scan-converts the scene's own triangles with the
+  // shared fill rule names the same triangle at every pixel (the BSP tree and
+  // the ray caster work from the triangles taken back into space).
+  for (const auto& solver : hidden_surface_solvers()) {
+    if (solver.name == "bsp" || solver.name == "raycast") continue;
+    SCOPED_TRACE(solver.name);
+    SolverStats stats;
+    const VisibilityBuffer got = solver.solve(scene, stats);
+    EXPECT_TRUE(got.triangle == want.triangle);
+    if (solver.name == "warnock") {
+      EXPECT_GT(stats.get("pixel_windows"), 0u) << "centres on edges are decided pixel by pixel";
+    }
+  }
+}
+
 TEST(ScanConvert, CoversEachPixelCentreOfASharedEdgeOnce) {
   // Given a fan of triangles around a point, with edges through pixel centres,
   const glm::dvec2 centre(8.5, 8.5);
@@ -307,16 +357,14 @@ TEST(ScanConvert, PolygonsAndTrianglesGiveTheSamePixels) {
   for (int trial = 0; trial < 200; ++trial) {
     SCOPED_TRACE(trial);
     const std::vector<glm::dvec2> t = {{u(rng), u(rng)}, {u(rng), u(rng)}, {u(rng), u(rng)}};
-    // The triangle as a quad with a point inserted on an edge's midpoint
-    // row-for-row gives the same runs when the point lies on a row centre;
-    // here: the same triangle through both entry points.
+    // The same triangle through both entry points: as a triangle, and as a
+    // quad with a repeated corner (the general crossing-list path).
     std::vector<int> a, b;
     const PixelRect clip{0, 0, 32, 32};
     scan_convert_triangle(t[0], t[1], t[2], clip, [&](int r, int x0, int x1) {
       a.insert(a.end(), {r, x0, x1});
     });
-    thread_local std::vector<glm::dvec2> quad;
-    quad = {t[0], t[1], t[2], t[2]};  // a repeated corner: a zero-length edge
+    const std::vector<glm::dvec2> quad = {t[0], t[1], t[2], t[2]};
     scan_convert_polygon(quad, clip, [&](int r, int x0, int x1) {
       b.insert(b.end(), {r, x0, x1});
     });
