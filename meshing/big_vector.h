@@ -3,6 +3,8 @@
 #include <cstddef>
 #include <cstdlib>
 #include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace sightline::meshing {
@@ -38,5 +40,33 @@ struct HugePageAllocator {
 // A std::vector in huge pages once it is large.
 template <class T>
 using BigVector = std::vector<T, HugePageAllocator<T>>;
+
+// HugePageAllocator that default-initializes what it constructs without
+// arguments: `resize(n)` then leaves trivial elements indeterminate instead of
+// zeroing them (one pass over the memory on one thread, which pays its page
+// faults), for arrays that are filled in parallel right after.
+template <class T>
+struct UninitializedAllocator : HugePageAllocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitializedAllocator<U>;
+  };
+  UninitializedAllocator() = default;
+  template <class U>
+  UninitializedAllocator(const UninitializedAllocator<U>&) {}
+
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+// A BigVector whose resize(n) does not touch the new elements.
+template <class T>
+using BigBuffer = std::vector<T, UninitializedAllocator<T>>;
 
 }  // namespace sightline::meshing

@@ -1,26 +1,35 @@
 // A bounding volume hierarchy by the binned surface area heuristic (Wald,
 // "On fast Construction of SAH-based Bounding Volume Hierarchies", 2007),
+// four children to a node (Wald, Benthin and Boulos, "Getting Rid of Packets:
+// Efficient SIMD Single-Ray Traversal using Multi-branching BVHs", 2008),
 // with the watertight ray-triangle test of Woop, Benthin and Wald
 // ("Watertight Ray/Triangle Intersection", JCGT 2013).
 // Build:
 //   1. A reference per triangle: its box, rounded outward to float, and index.
-//   2. Per node: bin the box centres into kBins slabs along each axis (in
-//      parallel for large nodes), sweep the bins for the split with the least
-//      SAH cost A_L N_L + A_R N_R, and partition the references, gathering
-//      each side's bounds; ranges that the bins cannot split (or nodes deeper
-//      than kSahDepth) split at the median. Subtrees over many triangles build
-//      in parallel.
-//   3. Triangles copied in leaf order.
+//   2. Per binary split: bin the box centres into kBins slabs along each axis
+//      (in parallel for large ranges), sweep the bins for the split with the
+//      least SAH cost A_L N_L + A_R N_R, and partition the references,
+//      gathering each side's bounds; ranges that the bins cannot split (or
+//      deeper than kSahDepth splits) split at the median.
+//   3. Per node: split its range, then the child with the largest box, until
+//      it has four children (or none is larger than a leaf); the children
+//      that are not leaves become nodes in turn, in parallel when large.
+//   4. Triangles copied in leaf order.
 // Query:
-//   4. Front to back: of an interior node's children the nearer is visited
-//      first, the farther is pushed with its entry distance and skipped when a
-//      hit nearer than that has been found.
+//   5. Front to back: the four boxes of a node are tested at once; the
+//      nearest child entered is visited first, the others are pushed with
+//      their entry distances, nearest on top, and skipped when a hit nearer
+//      than that has been found.
 #include "visibility/bvh.h"
 
 #include <algorithm>
 #include <atomic>
+#include <cassert>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <tuple>
+#include <utility>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -34,7 +43,7 @@ namespace {
 constexpr int kBins = 16;
 constexpr int kSahDepth = 48;              // deeper nodes split at the median: depth stays O(log n)
 constexpr std::uint32_t kParallel = 4096;  // subtrees at least this large build in parallel
-constexpr int kStack = 128;
+constexpr int kStack = 256;                // 3 pushes per level of a tree at most 80 deep
 constexpr std::uint32_t kAllAxes = 1u << 12;  // nodes this large are binned along all three axes
 
 float round_down(double x) {
@@ -76,163 +85,236 @@ struct PrimRef {
   glm::vec3 centre2() const { return lo + hi; }  // twice the box centre
 };
 
-// Bins of one node over the three axes.
-struct Bins {
-  std::array<std::array<Box, kBins>, 3> box;
-  std::array<std::array<std::uint32_t, kBins>, 3> count{};
-  void merge(const Bins& o) {
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < kBins; ++b) {
-        box[a][b].add(o.box[a][b]);
-        count[a][b] += o.count[a][b];
-      }
+// The bins of one node along one axis.
+struct AxisBins {
+  std::array<Box, kBins> box;
+  std::array<std::uint32_t, kBins> count{};
+  void add(const PrimRef& r, int b) {
+    box[b].lo = glm::min(box[b].lo, r.lo);
+    box[b].hi = glm::max(box[b].hi, r.hi);
+    ++count[b];
+  }
+  void merge(const AxisBins& o) {
+    for (int b = 0; b < kBins; ++b) {
+      box[b].add(o.box[b]);
+      count[b] += o.count[b];
+    }
   }
 };
 
+// The bins of one node along the three axes.
+struct Bins {
+  std::array<AxisBins, 3> axis;
+  void merge(const Bins& o) {
+    for (int a = 0; a < 3; ++a) axis[a].merge(o.axis[a]);
+  }
+};
+
+// The slab of a reference's centre along axis a: lo and k map the node's
+// doubled centres onto [0, kBins).
+int slab(const PrimRef& r, int a, float lo, float k) {
+  return std::clamp(static_cast<int>((r.lo[a] + r.hi[a] - lo) * k), 0, kBins - 1);
+}
+
+// The cheapest split of a node of `count` references among the bins along
+// one axis: updates best (the SAH cost A_L N_L + A_R N_R) and best_bin (the
+// first bin of the right side) when a cheaper one is found.
+bool sweep(const AxisBins& bins, std::uint32_t count, float& best, int& best_bin) {
+  std::array<float, kBins> right_cost{};
+  Box right;
+  std::uint32_t right_count = 0;
+  for (int b = kBins - 1; b > 0; --b) {
+    right.add(bins.box[b]);
+    right_count += bins.count[b];
+    right_cost[b] = right.half_area() * right_count;
+  }
+  bool found = false;
+  Box left;
+  std::uint32_t left_count = 0;
+  for (int b = 0; b + 1 < kBins; ++b) {
+    left.add(bins.box[b]);
+    left_count += bins.count[b];
+    if (left_count == 0 || left_count == count) continue;
+    const float cost = left.half_area() * left_count + right_cost[b + 1];
+    if (cost < best) {
+      best = cost;
+      best_bin = b + 1;
+      found = true;
+    }
+  }
+  return found;
+}
+
 struct Bvh::Builder {
-  meshing::BigVector<PrimRef> refs;
+  meshing::BigBuffer<PrimRef> refs;
   Node* nodes;
-  // Children come in pairs at even indices (the root alone at 0, 1 unused),
-  // so that a pair of 32-byte nodes shares one 64-byte cache line.
-  std::atomic<std::uint32_t> next{2};
+  // Nodes in the order they are made: depth first, so that a node's first
+  // child that is a node follows it.
+  std::atomic<std::uint32_t> next{0};
   std::atomic<int> depth{0};
 
   explicit Builder(Node* nodes_) : nodes(nodes_) {}
 
-  // Bins the references along the axes whose k is not zero.
-  void bin(std::uint32_t begin, std::uint32_t end, const glm::vec3& lo, const glm::vec3& k,
-           Bins& bins) const {
-    for (int a = 0; a < 3; ++a) {
-      if (k[a] == 0.0f) continue;
-      auto& box = bins.box[a];
-      auto& count = bins.count[a];
-      for (std::uint32_t i = begin; i < end; ++i) {
-        const PrimRef& r = refs[i];
-        const int b = std::clamp(static_cast<int>((r.centre2()[a] - lo[a]) * k[a]), 0, kBins - 1);
-        box[b].lo = glm::min(box[b].lo, r.lo);
-        box[b].hi = glm::max(box[b].hi, r.hi);
-        ++count[b];
+  // Bins refs[begin, end) along the three axes in one pass. Even and odd
+  // references go to separate bins (merged at the end), so that neighbours,
+  // which often fall in one bin, do not wait on each other's updates.
+  Bins bin_all(std::uint32_t begin, std::uint32_t end, const glm::vec3& lo,
+               const glm::vec3& k) const {
+    Bins even, odd;
+    std::uint32_t i = begin;
+    for (; i + 1 < end; i += 2) {
+      const PrimRef &r = refs[i], &s = refs[i + 1];
+      for (int a = 0; a < 3; ++a) {
+        even.axis[a].add(r, slab(r, a, lo[a], k[a]));
+        odd.axis[a].add(s, slab(s, a, lo[a], k[a]));
       }
     }
+    if (i < end)
+      for (int a = 0; a < 3; ++a) even.axis[a].add(refs[i], slab(refs[i], a, lo[a], k[a]));
+    even.merge(odd);
+    return even;
   }
 
-  // Builds the subtree of `node` over refs[begin, end), whose boxes span
-  // `box` and whose doubled centres span `centres`.
-  void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end, const Box& box,
-             const Box& centres, int level) {
-    Node& n = nodes[node];
-    for (int a = 0; a < 3; ++a) {
-      n.lo[a] = box.lo[a];
-      n.hi[a] = box.hi[a];
+  // Bins refs[begin, end) along axis a alone (even and odd apart, as above).
+  AxisBins bin_one(std::uint32_t begin, std::uint32_t end, int a, float lo, float k) const {
+    AxisBins even, odd;
+    std::uint32_t i = begin;
+    for (; i + 1 < end; i += 2) {
+      even.add(refs[i], slab(refs[i], a, lo, k));
+      odd.add(refs[i + 1], slab(refs[i + 1], a, lo, k));
     }
+    if (i < end) even.add(refs[i], slab(refs[i], a, lo, k));
+    even.merge(odd);
+    return even;
+  }
+
+  // A range of references: refs[begin, end), the union of their boxes, the
+  // bounds of their doubled centres, and how many binary splits made it.
+  struct Range {
+    std::uint32_t begin, end;
+    Box box, centres;
+    int level;
+    std::uint32_t count() const { return end - begin; }
+  };
+
+  // 2. Splits a range in two by the binned SAH, or at the median.
+  std::pair<Range, Range> split(const Range& range) {
+    const auto [begin, end, box, centres, level] = range;
     const std::uint32_t count = end - begin;
-    if (count <= kLeafSize) {
-      n.first = begin;
-      n.count = count;
+    // Bin and sweep: large ranges along the three axes (in parallel when
+    // very large), small ones along the widest axis of their centres.
+    const glm::vec3 extent = centres.hi - centres.lo;
+    const int widest = extent.x >= extent.y && extent.x >= extent.z ? 0
+                       : extent.y >= extent.z                       ? 1
+                                                                    : 2;
+    glm::vec3 k(0.0f);
+    for (int a = 0; a < 3; ++a)
+      if (extent[a] > 0.0f) k[a] = kBins * (1.0f - 1e-6f) / extent[a];
+    int best_axis = -1, best_bin = 0;
+    float best = std::numeric_limits<float>::infinity();
+    if (level >= kSahDepth) {
+      // the median below
+    } else if (count >= kAllAxes) {
+      const Bins bins = count < kParallel * 16
+                            ? bin_all(begin, end, centres.lo, k)
+                            : tbb::parallel_reduce(
+                                  tbb::blocked_range<std::uint32_t>(begin, end, kParallel), Bins{},
+                                  [&](const tbb::blocked_range<std::uint32_t>& r, Bins local) {
+                                    local.merge(bin_all(r.begin(), r.end(), centres.lo, k));
+                                    return local;
+                                  },
+                                  [](Bins x, const Bins& y) {
+                                    x.merge(y);
+                                    return x;
+                                  });
+      for (int a = 0; a < 3; ++a)
+        if (k[a] != 0.0f && sweep(bins.axis[a], count, best, best_bin)) best_axis = a;
+    } else if (k[widest] != 0.0f) {
+      const AxisBins bins = bin_one(begin, end, widest, centres.lo[widest], k[widest]);
+      if (sweep(bins, count, best, best_bin)) best_axis = widest;
+    }
+    // Partition, gathering the bounds of both sides as it goes.
+    Range left{begin, begin, {}, {}, level + 1}, right{begin, end, {}, {}, level + 1};
+    auto add = [&](const PrimRef& r, Range& side) {
+      side.box.lo = glm::min(side.box.lo, r.lo);
+      side.box.hi = glm::max(side.box.hi, r.hi);
+      side.centres.add(r.centre2());
+    };
+    std::uint32_t middle = begin;
+    if (best_axis >= 0) {
+      const int a = best_axis;
+      const float lo = centres.lo[a], ka = k[a];
+      auto goes_left = [&](const PrimRef& r) { return slab(r, a, lo, ka) < best_bin; };
+      std::uint32_t i = begin, j = end;
+      PrimRef* r = refs.data();
+      while (true) {
+        while (i < j && goes_left(r[i])) add(r[i++], left);
+        while (i < j && !goes_left(r[j - 1])) add(r[--j], right);
+        if (i >= j) break;
+        std::swap(r[i], r[j - 1]);
+        add(r[i++], left);
+        add(r[--j], right);
+      }
+      middle = i;
+    }
+    if (middle == begin || middle == end) {  // the median along the widest axis
+      const int a = widest;
+      middle = begin + count / 2;
+      PrimRef* r = refs.data();
+      std::nth_element(r + begin, r + middle, r + end, [&](const PrimRef& x, const PrimRef& y) {
+        return x.centre2()[a] < y.centre2()[a];
+      });
+      left = {begin, begin, {}, {}, level + 1};
+      right = left;
+      for (std::uint32_t i = begin; i < middle; ++i) add(r[i], left);
+      for (std::uint32_t i = middle; i < end; ++i) add(r[i], right);
+    }
+    left.end = right.begin = middle;
+    return {left, right};
+  }
+
+  // 3. Builds the subtree over a range into `slot`, at depth `level`: a leaf
+  // when the range is small, else a node whose children come from splitting
+  // the range and then, again and again, the child with the largest box (a
+  // binary SAH tree collapsed as it is built).
+  void build(Child& slot, const Range& range, int level) {
+    if (range.count() <= kLeafSize) {
+      slot = {range.begin, range.count()};
       int d = depth.load();
       while (level > d && !depth.compare_exchange_weak(d, level)) {
       }
       return;
     }
-    // 2. Bin along the three axes (in parallel for large nodes) and sweep.
-    const glm::vec3 extent = centres.hi - centres.lo;
-    glm::vec3 k(0.0f);
-    // Small nodes are binned along the widest axis only, large ones along all three.
-    const int widest = extent.x >= extent.y && extent.x >= extent.z ? 0
-                       : extent.y >= extent.z                       ? 1
-                                                                    : 2;
-    for (int a = 0; a < 3; ++a)
-      if (extent[a] > 0.0f && (count >= kAllAxes || a == widest))
-        k[a] = kBins * (1.0f - 1e-6f) / extent[a];
-    int best_axis = -1, best_bin = 0;
-    if (level < kSahDepth) {
-      Bins bins;
-      if (count >= kParallel * 16) {
-        bins = tbb::parallel_reduce(
-            tbb::blocked_range<std::uint32_t>(begin, end, kParallel), Bins{},
-            [&](const tbb::blocked_range<std::uint32_t>& r, Bins local) {
-              bin(r.begin(), r.end(), centres.lo, k, local);
-              return local;
-            },
-            [](Bins x, const Bins& y) {
-              x.merge(y);
-              return x;
-            });
-      } else {
-        bin(begin, end, centres.lo, k, bins);
-      }
-      float best = std::numeric_limits<float>::infinity();
+    std::array<Range, kWidth> children;
+    children[0] = range;
+    int m = 1;
+    while (m < kWidth) {
+      int widest = -1;
+      float area = -1.0f;
+      for (int c = 0; c < m; ++c)
+        if (children[c].count() > kLeafSize && children[c].box.half_area() > area) {
+          widest = c;
+          area = children[c].box.half_area();
+        }
+      if (widest < 0) break;
+      std::tie(children[widest], children[m]) = split(children[widest]);
+      ++m;
+    }
+    const std::uint32_t index = next.fetch_add(1);
+    slot = {index, 0};
+    Node& n = nodes[index];
+    for (int c = 0; c < kWidth; ++c) {
+      const Box b = c < m ? children[c].box : Box{};  // an empty box: no ray enters it
       for (int a = 0; a < 3; ++a) {
-        if (k[a] == 0.0f) continue;
-        std::array<float, kBins> right_cost{};
-        Box right;
-        std::uint32_t right_count = 0;
-        for (int b = kBins - 1; b > 0; --b) {
-          right.add(bins.box[a][b]);
-          right_count += bins.count[a][b];
-          right_cost[b] = right.half_area() * right_count;
-        }
-        Box left;
-        std::uint32_t left_count = 0;
-        for (int b = 0; b + 1 < kBins; ++b) {
-          left.add(bins.box[a][b]);
-          left_count += bins.count[a][b];
-          if (left_count == 0 || left_count == count) continue;
-          const float cost = left.half_area() * left_count + right_cost[b + 1];
-          if (cost < best) {
-            best = cost;
-            best_axis = a;
-            best_bin = b + 1;
-          }
-        }
+        n.bounds[a][c] = b.lo[a];
+        n.bounds[3 + a][c] = b.hi[a];
       }
+      n.child[c] = {0, 0};
     }
-    // Partition, gathering the bounds of both sides as it goes.
-    std::uint32_t middle = begin;
-    Box left_box, right_box, left_centres, right_centres;
-    auto add = [&](const PrimRef& r, Box& b, Box& c) {
-      b.lo = glm::min(b.lo, r.lo);
-      b.hi = glm::max(b.hi, r.hi);
-      c.add(r.centre2());
-    };
-    if (best_axis >= 0) {
-      const int a = best_axis;
-      const float lo = centres.lo[a], ka = k[a];
-      auto goes_left = [&](const PrimRef& r) {
-        return std::clamp(static_cast<int>((r.centre2()[a] - lo) * ka), 0, kBins - 1) < best_bin;
-      };
-      std::uint32_t i = begin, j = end;
-      while (true) {
-        while (i < j && goes_left(refs[i])) add(refs[i++], left_box, left_centres);
-        while (i < j && !goes_left(refs[j - 1])) add(refs[--j], right_box, right_centres);
-        if (i >= j) break;
-        std::swap(refs[i], refs[j - 1]);
-        add(refs[i++], left_box, left_centres);
-        add(refs[--j], right_box, right_centres);
-      }
-      middle = i;
-    }
-    if (middle == begin || middle == end) {  // the median along the widest axis
-      const int a = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
-      middle = begin + count / 2;
-      std::nth_element(
-          refs.begin() + begin, refs.begin() + middle, refs.begin() + end,
-          [&](const PrimRef& x, const PrimRef& y) { return x.centre2()[a] < y.centre2()[a]; });
-      left_box = right_box = left_centres = right_centres = Box{};
-      for (std::uint32_t i = begin; i < middle; ++i) add(refs[i], left_box, left_centres);
-      for (std::uint32_t i = middle; i < end; ++i) add(refs[i], right_box, right_centres);
-    }
-    const std::uint32_t left = next.fetch_add(2);
-    n.first = left;
-    n.count = 0;
-    if (count >= kParallel)
-      tbb::parallel_invoke(
-          [&] { build(left, begin, middle, left_box, left_centres, level + 1); },
-          [&] { build(left + 1, middle, end, right_box, right_centres, level + 1); });
-    else {
-      build(left, begin, middle, left_box, left_centres, level + 1);
-      build(left + 1, middle, end, right_box, right_centres, level + 1);
-    }
+    if (range.count() >= kParallel)
+      tbb::parallel_for(0, m, [&](int c) { build(n.child[c], children[c], level + 1); });
+    else
+      for (int c = 0; c < m; ++c) build(n.child[c], children[c], level + 1);
   }
 };
 
@@ -241,34 +323,46 @@ Bvh::Bvh(std::span<const std::array<glm::dvec3, 3>> triangles) {
   if (n == 0) return;
   if (n >= std::numeric_limits<std::uint32_t>::max() / 2)
     throw std::length_error("Bvh: too many triangles");
-  const std::size_t bytes = sizeof(Node) * 2 * n;
+  const std::size_t bytes = sizeof(Node) * n;  // a node has at least two children
   nodes_.reset(static_cast<Node*>(bytes >= (std::size_t{4} << 20)
                                       ? meshing::huge_page_allocate(bytes)  // 2 MiB aligned
-                                      : std::aligned_alloc(64, (bytes + 63) / 64 * 64)));
+                                      : std::aligned_alloc(64, bytes)));
   if (!nodes_) throw std::bad_alloc();
   Builder builder(nodes_.get());
-  // 1. Boxes, rounded outward to float.
+  // 1. Boxes, rounded outward to float, and the bounds of all of them and of
+  // their centres.
   builder.refs.resize(n);
-  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
-    Box b;
-    for (const auto& p : triangles[i]) {
-      b.add(glm::vec3(round_down(p.x), round_down(p.y), round_down(p.z)));
-      b.add(glm::vec3(round_up(p.x), round_up(p.y), round_up(p.z)));
-    }
-    builder.refs[i] = {b.lo, static_cast<std::uint32_t>(i), b.hi, 0.0f};
-  });
-  Box box, centres;
-  for (const PrimRef& r : builder.refs) {
-    Box b;
-    b.lo = r.lo;
-    b.hi = r.hi;
-    box.add(b);
-    centres.add(r.centre2());
+  struct Bounds {
+    Box box, centres;
+  };
+  const Bounds all = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, n, 4096), Bounds{},
+      [&](const tbb::blocked_range<std::size_t>& r, Bounds local) {
+        for (std::size_t i = r.begin(); i < r.end(); ++i) {
+          Box b;
+          for (const auto& p : triangles[i]) {
+            b.add(glm::vec3(round_down(p.x), round_down(p.y), round_down(p.z)));
+            b.add(glm::vec3(round_up(p.x), round_up(p.y), round_up(p.z)));
+          }
+          builder.refs[i] = {b.lo, static_cast<std::uint32_t>(i), b.hi, 0.0f};
+          local.box.add(b);
+          local.centres.add(b.lo + b.hi);
+        }
+        return local;
+      },
+      [](Bounds x, const Bounds& y) {
+        x.box.add(y.box);
+        x.centres.add(y.centres);
+        return x;
+      });
+  for (int a = 0; a < 3; ++a) {
+    root_bounds_[a] = all.box.lo[a];
+    root_bounds_[3 + a] = all.box.hi[a];
   }
-  builder.build(0, 0, static_cast<std::uint32_t>(n), box, centres, 1);
+  builder.build(root_, {0, static_cast<std::uint32_t>(n), all.box, all.centres, 0}, 1);
   node_count_ = builder.next.load();
   depth_ = builder.depth.load();
-  // 3. Triangles in leaf order.
+  // 4. Triangles in leaf order.
   index_.resize(n);
   triangles_.resize(n);
   // (A gather from all over the input: the reads are prefetched a few
@@ -283,13 +377,27 @@ Bvh::Bvh(std::span<const std::array<glm::dvec3, 3>> triangles) {
   });
 }
 
+namespace {
+
+// Four doubles: the lanes of one slab test applied to the four children of a
+// node (GCC and Clang vector extensions: AVX or two SSE2 halves on x86-64,
+// NEON on ARM, scalar code elsewhere).
+using Double2 = double __attribute__((vector_size(16)));
+using Float2 = float __attribute__((vector_size(8)));
+
+}  // namespace
+
 std::optional<RayHit> Bvh::intersect(const Ray& ray, RayStats& stats) const {
-  if (node_count_ == 0) return std::nullopt;
-  // The slab test's reciprocal direction (a zero component as a tiny one).
+  if (triangles_.empty()) return std::nullopt;
+  // The slab test: the reciprocal direction (a zero component as a tiny
+  // one) and, per axis, which of a box's planes the ray meets first.
   glm::dvec3 inverse;
+  std::array<int, 3> near_plane, far_plane;
   for (int a = 0; a < 3; ++a) {
     const double d = ray.direction[a];
     inverse[a] = 1.0 / (d != 0.0 ? d : std::copysign(1e-300, d));
+    near_plane[a] = inverse[a] < 0.0 ? 3 + a : a;
+    far_plane[a] = inverse[a] < 0.0 ? a : 3 + a;
   }
   // The watertight test's shear: kz the dominant axis, kx and ky so that the
   // winding is kept.
@@ -301,33 +409,28 @@ std::optional<RayHit> Bvh::intersect(const Ray& ray, RayStats& stats) const {
   const double sy = ray.direction[ky] / ray.direction[kz];
   const double sz = 1.0 / ray.direction[kz];
 
-  auto entry = [&](const Node& node, double limit) {
-    double t0 = ray.t_min, t1 = limit;
-    for (int a = 0; a < 3; ++a) {
-      double ta = (node.lo[a] - ray.origin[a]) * inverse[a];
-      double tb = (node.hi[a] - ray.origin[a]) * inverse[a];
-      if (ta > tb) std::swap(ta, tb);
-      t0 = ta > t0 ? ta : t0;
-      t1 = tb < t1 ? tb : t1;
-    }
-    return t0 <= t1 ? t0 : std::numeric_limits<double>::infinity();
-  };
-
   RayHit best{0, ray.t_max};
   bool found = false;
   std::uint32_t best_index = std::numeric_limits<std::uint32_t>::max();
-  // The pushed nodes and their entry distances (left uninitialized: a ray
-  // that clears 2 KiB of stack pays for it on every pixel).
-  std::uint32_t stack_node[kStack];
+  // The root's box.
+  ++stats.nodes;
+  {
+    double t0 = ray.t_min, t1 = best.t;
+    for (int a = 0; a < 3; ++a) {
+      t0 = std::max(t0, (root_bounds_[near_plane[a]] - ray.origin[a]) * inverse[a]);
+      t1 = std::min(t1, (root_bounds_[far_plane[a]] - ray.origin[a]) * inverse[a]);
+    }
+    if (!(t0 <= t1)) return std::nullopt;
+  }
+  // The pushed children and their entry distances (left uninitialized: a
+  // ray that clears 4 KiB of stack pays for it on every pixel).
+  Child stack_child[kStack];
   double stack_t[kStack];
   int top = 0;
-  ++stats.nodes;
-  if (entry(nodes_[0], best.t) == std::numeric_limits<double>::infinity()) return std::nullopt;
-  std::uint32_t current = 0;
+  Child current = root_;
   while (true) {
-    const Node& node = nodes_[current];
-    if (node.count > 0) {
-      for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
+    if (current.count > 0) {
+      for (std::uint32_t i = current.first; i < current.first + current.count; ++i) {
         ++stats.triangles;
         const auto& tri = triangles_[i];
         const glm::dvec3 a = tri[0] - ray.origin, b = tri[1] - ray.origin, c = tri[2] - ray.origin;
@@ -347,26 +450,63 @@ std::optional<RayHit> Bvh::intersect(const Ray& ray, RayStats& stats) const {
         found = true;
       }
     } else {
-      const std::uint32_t l = node.first, r = node.first + 1;
-      stats.nodes += 2;
-      const double tl = entry(nodes_[l], best.t), tr = entry(nodes_[r], best.t);
-      const double inf = std::numeric_limits<double>::infinity();
-      if (tl != inf || tr != inf) {
-        const bool left_first = tl <= tr;
-        const std::uint32_t near = left_first ? l : r, far = left_first ? r : l;
-        const double t_far = left_first ? tr : tl;
-        if (t_far != inf) {
-          stack_node[top] = far;
-          stack_t[top++] = t_far;
+      // 5. The four children's boxes at once.
+      const Node& node = nodes_[current.first];
+      stats.nodes += kWidth;
+      alignas(16) std::array<double, kWidth> t0, t1;
+      for (int h = 0; h < kWidth; h += 2) {
+        Double2 n0 = {ray.t_min, ray.t_min}, n1 = {best.t, best.t};
+        for (int a = 0; a < 3; ++a) {
+          Float2 lo, hi;
+          std::memcpy(&lo, &node.bounds[near_plane[a]][h], sizeof lo);
+          std::memcpy(&hi, &node.bounds[far_plane[a]][h], sizeof hi);
+          const Double2 ta = (__builtin_convertvector(lo, Double2) - ray.origin[a]) * inverse[a];
+          const Double2 tb = (__builtin_convertvector(hi, Double2) - ray.origin[a]) * inverse[a];
+          n0 = ta > n0 ? ta : n0;
+          n1 = tb < n1 ? tb : n1;
         }
-        current = near;
+        std::memcpy(&t0[h], &n0, sizeof n0);
+        std::memcpy(&t1[h], &n1, sizeof n1);
+      }
+      // The children entered, nearest first; what they lead to is asked for
+      // at once, since the walk down is a chain of cache misses.
+      int entered = 0;
+      std::array<int, kWidth> order;
+      std::array<double, kWidth> t;
+      for (int c = 0; c < kWidth; ++c) {
+        if (!(t0[c] <= t1[c])) continue;
+        const Child& child = node.child[c];
+        if (child.count > 0) {
+          const char* p = reinterpret_cast<const char*>(&triangles_[child.first]);
+          __builtin_prefetch(p);
+          __builtin_prefetch(p + 64);
+          __builtin_prefetch(p + 128);
+        } else {
+          const char* p = reinterpret_cast<const char*>(&nodes_[child.first]);
+          for (std::size_t line = 0; line < sizeof(Node); line += 64) __builtin_prefetch(p + line);
+        }
+        int k = entered++;
+        for (; k > 0 && t[k - 1] > t0[c]; --k) {
+          t[k] = t[k - 1];
+          order[k] = order[k - 1];
+        }
+        t[k] = t0[c];
+        order[k] = c;
+      }
+      if (entered > 0) {
+        for (int k = entered - 1; k > 0; --k) {
+          assert(top < kStack);
+          stack_child[top] = node.child[order[k]];
+          stack_t[top++] = t[k];
+        }
+        current = node.child[order[0]];
         continue;
       }
     }
-    // The next pushed node that may still hold a nearer hit.
+    // The next pushed child that may still hold a nearer hit.
     while (top > 0 && stack_t[top - 1] > best.t) --top;
     if (top == 0) break;
-    current = stack_node[--top];
+    current = stack_child[--top];
   }
   if (!found) return std::nullopt;
   return best;

@@ -35,11 +35,12 @@ struct RayStats {
   std::uint64_t triangles = 0;  // triangles tested
 };
 
-// A bounding volume hierarchy over triangles in space: a binary tree of
-// axis-aligned boxes built by the surface area heuristic over binned
-// centroids (Wald 2007), with at most kLeafSize triangles per leaf. Built once
-// and queried by any number of rays, from any eye; the cost of a query grows
-// with the logarithm of the number of triangles.
+// A bounding volume hierarchy over triangles in space: a tree of
+// axis-aligned boxes, four children to a node, built by the surface area
+// heuristic over binned centroids (Wald 2007), with at most kLeafSize
+// triangles per leaf. Built once and queried by any number of rays, from any
+// eye; the cost of a query grows with the logarithm of the number of
+// triangles.
 class Bvh {
  public:
   static constexpr int kLeafSize = 4;
@@ -55,29 +56,43 @@ class Bvh {
   // index. Either side of a triangle counts.
   std::optional<RayHit> intersect(const Ray& ray, RayStats& stats) const;
 
+  // The nodes of the tree (leaves not counted) and its depth in nodes,
+  // leaves counted.
   std::size_t node_count() const { return node_count_; }
   std::size_t triangle_count() const { return triangles_.size(); }
   int depth() const { return depth_; }
 
  private:
-  struct Node {
-    std::array<float, 3> lo, hi;  // rounded outward
-    std::uint32_t first;          // leaf: first triangle; interior: the left child (right = +1)
-    std::uint32_t count;          // triangles in a leaf; 0 for an interior node
+  static constexpr int kWidth = 4;
+  // What a child slot refers to: a leaf's triangles [first, first + count),
+  // or, when count is 0, the node nodes_[first].
+  struct Child {  // no initializers: the traversal stack is left uninitialized
+    std::uint32_t first;
+    std::uint32_t count;
   };
+  // A node holds the boxes of its four children (two 64-byte cache lines per
+  // step down, tested at once): bounds[a][c] and bounds[3 + a][c] are the
+  // low and high planes along axis a of child c, rounded outward; a missing
+  // child has an empty box.
+  struct alignas(64) Node {
+    float bounds[6][kWidth];
+    Child child[kWidth];
+  };
+  static_assert(sizeof(Node) == 128);
   struct Builder;
   struct Free {
     void operator()(Node* p) const { std::free(p); }
   };
 
-  // Room for the most nodes a tree over n triangles can have (2n, the pairs
-  // of children aligned),
+  // Room for the most nodes a tree over n triangles can have (n - 1),
   // allocated but untouched beyond the node_count_ used: pages never written
   // are never mapped.
   std::unique_ptr<Node[], Free> nodes_;
   std::size_t node_count_ = 0;
-  meshing::BigVector<std::array<glm::dvec3, 3>> triangles_;  // in leaf order
-  meshing::BigVector<std::uint32_t> index_;                  // leaf order -> input index
+  std::array<float, 6> root_bounds_{};  // low x, y, z, then high x, y, z
+  Child root_{0, 0};
+  meshing::BigBuffer<std::array<glm::dvec3, 3>> triangles_;  // in leaf order
+  meshing::BigBuffer<std::uint32_t> index_;                  // leaf order -> input index
   int depth_ = 0;
 };
 

@@ -3,9 +3,13 @@
 // sightline_hidden_surface_bench: Mesa's llvmpipe through OSMesa (2
 // threads, vertex buffer objects, fixed-function diffuse lighting, depth
 // test; a frame ends with glFinish) and Embree 3 (SAH build with 2 threads,
-// rtcIntersect1 per pixel over 2 TBB threads).
+// rtcIntersect1 per pixel over 2 TBB threads). sightline's own hierarchy is
+// built and traced beside Embree's in this run (Sightline*), on the same
+// triangles and rays, so that the two can be compared pair by pair; each is
+// repeated three times and reported by its median.
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <cstdlib>
 #include <map>
 #include <memory>
@@ -21,17 +25,21 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "meshing/polyhedron.h"
 #include "tests/support/terrain.h"
+#include "visibility/bvh.h"
 #include "visibility/ray_casting.h"
 
 namespace {
 
 using namespace sightline;
 
-// The terrain as flat arrays: float positions and normals, triangle indices.
+// The terrain as flat arrays: float positions and normals, triangle indices;
+// and as the double-precision triangles sightline's hierarchy takes.
 struct Arrays {
   std::vector<float> positions, normals;
   std::vector<unsigned> indices;
+  std::vector<std::array<glm::dvec3, 3>> triangles;
   visibility::View view;
 };
 
@@ -47,8 +55,15 @@ const Arrays& terrain(int level) {
       a->positions.insert(a->positions.end(), {float(p[0]), float(p[1]), float(p[2])});
       a->normals.insert(a->normals.end(), {float(n[0]), float(n[1]), float(n[2])});
     }
-    for (auto f : mesh.faces())
-      for (auto v : f.vertices()) a->indices.push_back(static_cast<unsigned>(v.idx()));
+    for (auto f : mesh.faces()) {
+      std::array<glm::dvec3, 3> t;
+      int i = 0;
+      for (auto v : f.vertices()) {
+        a->indices.push_back(static_cast<unsigned>(v.idx()));
+        if (i < 3) t[i++] = meshing::to_glm(mesh.point(v));
+      }
+      a->triangles.push_back(t);
+    }
     a->view = visibility::make_view(test::terrain_camera());
   }
   return *a;
@@ -135,7 +150,26 @@ void EmbreeBuildTerrain(benchmark::State& state) {
   rtcReleaseDevice(device);
   state.SetItemsProcessed(state.iterations() * std::int64_t(a.indices.size() / 3));
 }
-BENCHMARK(EmbreeBuildTerrain)->Arg(10)->Arg(11)->ArgName("level")->Unit(benchmark::kMillisecond);
+BENCHMARK(EmbreeBuildTerrain)
+    ->Arg(10)
+    ->Arg(11)
+    ->ArgName("level")
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true)
+    ->Unit(benchmark::kMillisecond);
+
+void SightlineBuildTerrain(benchmark::State& state) {
+  const Arrays& a = terrain(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(visibility::Bvh(a.triangles).node_count());
+  state.SetItemsProcessed(state.iterations() * std::int64_t(a.triangles.size()));
+}
+BENCHMARK(SightlineBuildTerrain)
+    ->Arg(10)
+    ->Arg(11)
+    ->ArgName("level")
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true)
+    ->Unit(benchmark::kMillisecond);
 
 void EmbreeTraceTerrain(benchmark::State& state) {
   const Arrays& a = terrain(static_cast<int>(state.range(0)));
@@ -170,7 +204,31 @@ void EmbreeTraceTerrain(benchmark::State& state) {
   rtcReleaseDevice(device);
   state.SetItemsProcessed(state.iterations() * std::int64_t(w) * h);
 }
-BENCHMARK(EmbreeTraceTerrain)->Arg(10)->Arg(11)->ArgName("level")->Unit(benchmark::kMillisecond);
+BENCHMARK(EmbreeTraceTerrain)
+    ->Arg(10)
+    ->Arg(11)
+    ->ArgName("level")
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true)
+    ->Unit(benchmark::kMillisecond);
+
+void SightlineTraceTerrain(benchmark::State& state) {
+  const Arrays& a = terrain(static_cast<int>(state.range(0)));
+  const visibility::Bvh bvh(a.triangles);
+  for (auto _ : state) {
+    visibility::SolverStats stats;
+    benchmark::DoNotOptimize(visibility::cast_rays(bvh, a.view, stats));
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(a.view.camera.width) *
+                          a.view.camera.height);
+}
+BENCHMARK(SightlineTraceTerrain)
+    ->Arg(10)
+    ->Arg(11)
+    ->ArgName("level")
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
