@@ -41,10 +41,12 @@ struct HugePageAllocator {
 template <class T>
 using BigVector = std::vector<T, HugePageAllocator<T>>;
 
-// HugePageAllocator that default-initializes what it constructs without
-// arguments: `resize(n)` then leaves trivial elements indeterminate instead of
-// zeroing them (one pass over the memory on one thread, which pays its page
-// faults), for arrays that are filled in parallel right after.
+// HugePageAllocator that constructs nothing when asked for a value without
+// arguments: `resize(n)` then leaves new elements of a trivially copyable type
+// as the memory was (no constructor runs, not even default member
+// initializers) instead of writing each one (a pass over the memory on one
+// thread, which pays its page faults), for arrays that are filled in parallel
+// right after. Other types are default-initialized.
 template <class T>
 struct UninitializedAllocator : HugePageAllocator<T> {
   template <class U>
@@ -57,7 +59,9 @@ struct UninitializedAllocator : HugePageAllocator<T> {
 
   template <class U>
   void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
-    ::new (static_cast<void*>(p)) U;
+    // (Trivially copyable aggregates and scalars are implicit-lifetime types:
+    // the allocation itself holds them.)
+    if constexpr (!std::is_trivially_copyable_v<U>) ::new (static_cast<void*>(p)) U;
   }
   template <class U, class... Args>
   void construct(U* p, Args&&... args) {
@@ -65,7 +69,7 @@ struct UninitializedAllocator : HugePageAllocator<T> {
   }
 };
 
-// A BigVector whose resize(n) does not touch the new elements.
+// A BigVector whose resize(n) does not write the new elements.
 template <class T>
 using BigBuffer = std::vector<T, UninitializedAllocator<T>>;
 

@@ -199,7 +199,9 @@ struct Bvh::Builder {
 
   // 2. Splits a range in two by the binned SAH, or at the median.
   std::pair<Range, Range> split(const Range& range) {
-    const auto [begin, end, box, centres, level] = range;
+    const std::uint32_t begin = range.begin, end = range.end;
+    const Box& centres = range.centres;
+    const int level = range.level;
     const std::uint32_t count = end - begin;
     // Bin and sweep: large ranges along the three axes (in parallel when
     // very large), small ones along the widest axis of their centres.

@@ -96,7 +96,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   const std::vector<char> pierceable =
       options.line_queries ? intersecting_faces(mesh) : std::vector<char>();
   scene.facing = face_facing(mesh, view);
-  meshing::BigVector<glm::dvec3> view_points(mesh.n_vertices());
+  meshing::BigBuffer<glm::dvec3> view_points(mesh.n_vertices());  // filled below
   tbb::parallel_for(std::size_t{0}, mesh.n_vertices(), [&](std::size_t v) {
     view_points[v] = view.to_view(meshing::to_glm(mesh.point(mesh.vertex_handle(int(v)))));
   });
@@ -146,38 +146,88 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   // Without line queries, a triangle wholly beyond the near plane needs no
   // triangulation, clipping or edge tags: its corners' images, each vertex
   // projected once, are what the general path below would make of it.
-  meshing::BigVector<glm::dvec3> vertex_image(lean ? mesh.n_vertices() : 0);
+  meshing::BigBuffer<glm::dvec3> vertex_image(lean ? mesh.n_vertices() : 0);  // where used
   if (lean)
     tbb::parallel_for(std::size_t{0}, vertex_image.size(), [&](std::size_t v) {
       if (-view_points[v].z >= view.near) vertex_image[v] = view.to_image(view_points[v]);
     });
+  auto culled = [&](Polyhedron::FaceHandle f) {
+    return !cullable.empty() && cullable[f.idx()] && scene.facing[f.idx()] == Facing::back;
+  };
+  // A triangle wholly beyond the near plane: its corners as given, turned
+  // counter-clockwise in the image. False for other faces, or when the
+  // triangle is edge-on (it hides nothing).
+  enum class Fast { no, edge_on, yes };
+  auto fast_triangle = [&](Polyhedron::FaceHandle f, ProjectedTriangle& t) {
+    if (!lean || mesh.valence(f) != 3) return Fast::no;
+    const auto first = mesh.next_halfedge_handle(mesh.halfedge_handle(f));
+    const std::array<int, 3> c = {mesh.from_vertex_handle(first).idx(),
+                                  mesh.from_vertex_handle(mesh.next_halfedge_handle(first)).idx(),
+                                  mesh.to_vertex_handle(mesh.next_halfedge_handle(first)).idx()};
+    if (-view_points[c[0]].z < view.near || -view_points[c[1]].z < view.near ||
+        -view_points[c[2]].z < view.near)
+      return Fast::no;
+    t.p = {vertex_image[c[0]], vertex_image[c[1]], vertex_image[c[2]]};
+    t.vertex = c;
+    t.face = f.idx();
+    t.coverage_edges = 0;
+    const int o = orient2d(xy(t.p[0]), xy(t.p[1]), xy(t.p[2]));
+    if (o == 0) return Fast::edge_on;
+    if (o < 0) {
+      std::swap(t.p[1], t.p[2]);
+      std::swap(t.vertex[1], t.vertex[2]);
+    }
+    set_plane(t);
+    return Fast::yes;
+  };
+  // When every face is culled or such a triangle (a triangle mesh before the
+  // near plane, the common case of a large scene), the faces are projected
+  // in parallel: each makes one triangle or none, placed by a prefix sum.
+  struct Count {
+    bool fast = true;  // every face so far culled or a triangle beyond the near plane
+    int culled = 0;
+  };
+  const Count count = !lean ? Count{false, 0}
+                            : tbb::parallel_reduce(
+                                  tbb::blocked_range<std::size_t>(0, mesh.n_faces(), 4096), Count{},
+                                  [&](const tbb::blocked_range<std::size_t>& r, Count c) {
+                                    ProjectedTriangle t;
+                                    for (std::size_t i = r.begin(); c.fast && i < r.end(); ++i) {
+                                      const auto f = mesh.face_handle(int(i));
+                                      const bool out = culled(f);
+                                      const Fast kind = out ? Fast::no : fast_triangle(f, t);
+                                      c.fast = out || kind != Fast::no;
+                                      c.culled += out;
+                                      scene.face_triangles[i + 1] = kind == Fast::yes;
+                                    }
+                                    return c;
+                                  },
+                                  [](Count x, const Count& y) {
+                                    return Count{x.fast && y.fast, x.culled + y.culled};
+                                  });
+  if (count.fast) {
+    scene.culled_faces = count.culled;
+    for (std::size_t f = 1; f <= mesh.n_faces(); ++f)
+      scene.face_triangles[f] += scene.face_triangles[f - 1];
+    scene.triangles.resize(scene.face_triangles.back());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.n_faces(), 4096), [&](const auto& r) {
+      for (std::size_t i = r.begin(); i < r.end(); ++i)
+        if (scene.face_triangles[i + 1] > scene.face_triangles[i])
+          fast_triangle(mesh.face_handle(int(i)), scene.triangles[scene.face_triangles[i]]);
+    });
+    return scene;
+  }
+  std::fill(scene.face_triangles.begin(), scene.face_triangles.end(), 0);
   for (auto f : mesh.faces()) {
-    if (!cullable.empty() && cullable[f.idx()] && scene.facing[f.idx()] == Facing::back) {
+    if (culled(f)) {
       ++scene.culled_faces;
       continue;
     }
-    if (lean && mesh.valence(f) == 3) {
-      const auto first = mesh.next_halfedge_handle(mesh.halfedge_handle(f));
-      const std::array<int, 3> c = {mesh.from_vertex_handle(first).idx(),
-                                    mesh.from_vertex_handle(mesh.next_halfedge_handle(first)).idx(),
-                                    mesh.to_vertex_handle(mesh.next_halfedge_handle(first)).idx()};
-      if (-view_points[c[0]].z >= view.near && -view_points[c[1]].z >= view.near &&
-          -view_points[c[2]].z >= view.near) {
-        ProjectedTriangle t;
-        t.p = {vertex_image[c[0]], vertex_image[c[1]], vertex_image[c[2]]};
-        t.vertex = c;
-        t.face = f.idx();
-        const int o = orient2d(xy(t.p[0]), xy(t.p[1]), xy(t.p[2]));
-        if (o != 0) {
-          if (o < 0) {
-            std::swap(t.p[1], t.p[2]);
-            std::swap(t.vertex[1], t.vertex[2]);
-          }
-          scene.triangles.push_back(t);
-        }
-        scene.face_triangles[f.idx() + 1] = static_cast<std::uint32_t>(scene.triangles.size());
-        continue;
-      }
+    ProjectedTriangle fast;
+    if (const Fast kind = fast_triangle(f, fast); kind != Fast::no) {
+      if (kind == Fast::yes) scene.triangles.push_back(fast);
+      scene.face_triangles[f.idx() + 1] = static_cast<std::uint32_t>(scene.triangles.size());
+      continue;
     }
     world.clear();
     polygon.clear();

@@ -59,7 +59,7 @@ struct CoverageEdge {
 struct ProjectedScene {
   View view;
   std::vector<Facing> facing;                       // per mesh face
-  meshing::BigVector<ProjectedTriangle> triangles;  // faces clipped at the near plane, fanned
+  meshing::BigBuffer<ProjectedTriangle> triangles;  // faces clipped at the near plane, fanned
   ImageGrid grid;  // over the triangles' image boxes, by nearest depth
   meshing::BigVector<CoverageEdge> coverage_edges;  // every coverage edge of every triangle
   ImageGrid coverage_grid;  // over the coverage edges, by their face's nearest depth

@@ -181,6 +181,35 @@ int wrong_faces(const meshing::Polyhedron& mesh, const View& view, const Visibil
   return wrong;
 }
 
+// The solvers' lean projection (triangles beyond the near plane taken
+// directly, in parallel when that is every face) makes the triangles the
+// general path of the line queries makes, bit for bit, on every scene (the
+// eye inside one of them cuts faces at the near plane, so that its lean
+// projection goes the general way).
+TEST(ProjectedScene, LeanProjectionEqualsTheGeneralOne) {
+  for (const RenderScene& s : test::render_scenes()) {
+    SCOPED_TRACE(s.name);
+    const View view = make_view(s.camera);
+    SceneOptions lean;
+    lean.line_queries = false;
+    const ProjectedScene got = project_scene(s.mesh, view, lean);
+    const ProjectedScene want = project_scene(s.mesh, view);
+    EXPECT_EQ(got.culled_faces, want.culled_faces);
+    EXPECT_EQ(got.clipped_faces, want.clipped_faces);
+    ASSERT_EQ(got.face_triangles.size(), want.face_triangles.size());
+    EXPECT_TRUE(std::equal(got.face_triangles.begin(), got.face_triangles.end(),
+                           want.face_triangles.begin()));
+    ASSERT_EQ(got.triangles.size(), want.triangles.size());
+    for (std::size_t k = 0; k < got.triangles.size(); ++k) {
+      const ProjectedTriangle &g = got.triangles[k], &w = want.triangles[k];
+      ASSERT_EQ(g.face, w.face) << k;
+      ASSERT_EQ(g.vertex, w.vertex) << k;
+      ASSERT_EQ(g.p, w.p) << k;
+      ASSERT_EQ(g.plane, w.plane) << k;
+    }
+  }
+}
+
 TEST(BspTree, IsBuiltOnceAndDrawnFromAnyEye) {
   // Given one tree over interpenetrating boxes (its polygons split),
   std::mt19937 rng(21);
