@@ -60,6 +60,12 @@ class Bvh {
   // leaves counted.
   std::size_t node_count() const { return node_count_; }
   std::size_t triangle_count() const { return triangles_.size(); }
+  // The bytes the tree holds: its nodes, and the triangles in leaf order with
+  // their input indices.
+  std::size_t memory_bytes() const {
+    return node_count_ * sizeof(Node) +
+           triangles_.size() * (sizeof(triangles_[0]) + sizeof(index_[0]));
+  }
   int depth() const { return depth_; }
 
  private:

@@ -121,15 +121,15 @@ std::vector<std::array<glm::dvec3, 3>> mesh_triangles(const meshing::Polyhedron&
 void BvhBuildTerrain(benchmark::State& state) {
   const Prepared& p = terrain_scene(static_cast<int>(state.range(0)));
   const auto triangles = mesh_triangles(p.mesh);
-  std::size_t nodes = 0;
+  std::size_t nodes = 0, bytes = 0;
   for (auto _ : state) {
     const visibility::Bvh bvh(triangles);
     nodes = bvh.node_count();
+    bytes = bvh.memory_bytes();
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(triangles.size()));
   state.counters["nodes"] = static_cast<double>(nodes);
-  state.counters["memory_MiB"] =
-      static_cast<double>(nodes * 32 + triangles.size() * (72 + 4)) / (1024.0 * 1024.0);
+  state.counters["memory_MiB"] = static_cast<double>(bytes) / (1024.0 * 1024.0);
 }
 BENCHMARK(BvhBuildTerrain)->Arg(10)->Arg(11)->ArgName("level")->Unit(benchmark::kMillisecond);
 
