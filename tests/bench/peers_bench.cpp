@@ -143,6 +143,13 @@ RTCScene embree_scene(RTCDevice device, const Arrays& a) {
   return scene;
 }
 
+// The two terrains, each run three times and reported by its median, for
+// the pairs of Embree and sightline measurements.
+void paired(benchmark::internal::Benchmark* b) {
+  b->Arg(10)->Arg(11)->ArgName("level")->Repetitions(3)->ReportAggregatesOnly(true);
+  b->Unit(benchmark::kMillisecond);
+}
+
 void EmbreeBuildTerrain(benchmark::State& state) {
   const Arrays& a = terrain(static_cast<int>(state.range(0)));
   RTCDevice device = rtcNewDevice("threads=2");
@@ -150,26 +157,14 @@ void EmbreeBuildTerrain(benchmark::State& state) {
   rtcReleaseDevice(device);
   state.SetItemsProcessed(state.iterations() * std::int64_t(a.indices.size() / 3));
 }
-BENCHMARK(EmbreeBuildTerrain)
-    ->Arg(10)
-    ->Arg(11)
-    ->ArgName("level")
-    ->Repetitions(3)
-    ->ReportAggregatesOnly(true)
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(EmbreeBuildTerrain)->Apply(paired);
 
 void SightlineBuildTerrain(benchmark::State& state) {
   const Arrays& a = terrain(static_cast<int>(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(visibility::Bvh(a.triangles).node_count());
   state.SetItemsProcessed(state.iterations() * std::int64_t(a.triangles.size()));
 }
-BENCHMARK(SightlineBuildTerrain)
-    ->Arg(10)
-    ->Arg(11)
-    ->ArgName("level")
-    ->Repetitions(3)
-    ->ReportAggregatesOnly(true)
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(SightlineBuildTerrain)->Apply(paired);
 
 void EmbreeTraceTerrain(benchmark::State& state) {
   const Arrays& a = terrain(static_cast<int>(state.range(0)));
@@ -204,13 +199,7 @@ void EmbreeTraceTerrain(benchmark::State& state) {
   rtcReleaseDevice(device);
   state.SetItemsProcessed(state.iterations() * std::int64_t(w) * h);
 }
-BENCHMARK(EmbreeTraceTerrain)
-    ->Arg(10)
-    ->Arg(11)
-    ->ArgName("level")
-    ->Repetitions(3)
-    ->ReportAggregatesOnly(true)
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(EmbreeTraceTerrain)->Apply(paired);
 
 void SightlineTraceTerrain(benchmark::State& state) {
   const Arrays& a = terrain(static_cast<int>(state.range(0)));
@@ -222,13 +211,7 @@ void SightlineTraceTerrain(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * std::int64_t(a.view.camera.width) *
                           a.view.camera.height);
 }
-BENCHMARK(SightlineTraceTerrain)
-    ->Arg(10)
-    ->Arg(11)
-    ->ArgName("level")
-    ->Repetitions(3)
-    ->ReportAggregatesOnly(true)
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(SightlineTraceTerrain)->Apply(paired);
 
 }  // namespace
 
