@@ -33,7 +33,6 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_invoke.h>
 #include <tbb/parallel_reduce.h>
 
 namespace sightline::visibility {
@@ -41,9 +40,9 @@ namespace sightline::visibility {
 namespace {
 
 constexpr int kBins = 16;
-constexpr int kSahDepth = 48;              // deeper nodes split at the median: depth stays O(log n)
-constexpr std::uint32_t kParallel = 4096;  // subtrees at least this large build in parallel
-constexpr int kStack = 256;                // 3 pushes per level of a tree at most 80 deep
+constexpr int kSahDepth = 48;  // ranges split this often split at the median: depth stays O(log n)
+constexpr std::uint32_t kParallel = 4096;     // subtrees at least this large build in parallel
+constexpr int kStack = 256;                   // 3 pushes per level of a tree at most 80 deep
 constexpr std::uint32_t kAllAxes = 1u << 12;  // nodes this large are binned along all three axes
 
 float round_down(double x) {

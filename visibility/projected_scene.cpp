@@ -154,9 +154,10 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   auto culled = [&](Polyhedron::FaceHandle f) {
     return !cullable.empty() && cullable[f.idx()] && scene.facing[f.idx()] == Facing::back;
   };
-  // A triangle wholly beyond the near plane: its corners as given, turned
-  // counter-clockwise in the image. False for other faces, or when the
-  // triangle is edge-on (it hides nothing).
+  // A triangle wholly beyond the near plane, into t: its corners as given,
+  // turned counter-clockwise in the image, and its depth plane. Fast::no for
+  // any other face; Fast::edge_on when it has no area in the image (it hides
+  // nothing and makes no triangle).
   enum class Fast { no, edge_on, yes };
   auto fast_triangle = [&](Polyhedron::FaceHandle f, ProjectedTriangle& t) {
     if (!lean || mesh.valence(f) != 3) return Fast::no;
