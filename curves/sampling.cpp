@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <span>
 
 namespace sightline::curves {
 
@@ -24,13 +25,15 @@ double distance_to_segment(const glm::vec<N, double>& p, const glm::vec<N, doubl
 
 constexpr int kMaxDepth = 40;
 
-// The tolerance actually met: never below 1e-10 of the piece's largest
-// coordinate (about 10^6 ulp), so that a tolerance near rounding cannot split
-// a piece into millions; no drawing resolves a finer one.
+// The tolerance actually met: never below 1e-10 of the largest coordinate of
+// the whole curve (about 10^6 ulp), so that a tolerance near rounding cannot
+// split the curve into millions of pieces (measured on each piece instead, a
+// curve through 5.6e10 and 1 was cut into pieces of 1e-3 near 1); no drawing
+// resolves a finer one.
 template <glm::length_t N>
-double reachable(const BezierCurve<N>& piece, double tolerance) {
+double reachable(std::span<const glm::vec<N, double>> points, double tolerance) {
   double scale = 0.0;
-  for (const auto& p : piece.points()) {
+  for (const auto& p : points) {
     for (glm::length_t c = 0; c < N; ++c) scale = std::max(scale, std::abs(p[c]));
   }
   return std::max(tolerance, 1e-10 * scale);
@@ -42,7 +45,7 @@ template <glm::length_t N>
 void flatten(const BezierCurve<N>& piece, double start, double end, double tolerance, int depth,
              std::vector<CurveSample<N>>& out) {
   const double bound = chord_deviation_bound(piece);
-  if (depth < kMaxDepth && std::isfinite(bound) && bound > reachable(piece, tolerance)) {
+  if (depth < kMaxDepth && std::isfinite(bound) && bound > tolerance) {
     const auto [left, right] = piece.subdivide(0.5);
     const double middle = 0.5 * (start + end);
     flatten(left, start, middle, tolerance, depth + 1, out);
@@ -93,10 +96,11 @@ template <glm::length_t N>
 std::vector<CurveSample<N>> sample_adaptive(const BSplineCurve<N>& curve, double tolerance) {
   assert(tolerance > 0.0);
   const auto pieces = curve.to_bezier();  // Step 1
+  double met = tolerance;
+  for (const auto& piece : pieces) met = reachable<N>(piece.curve.points(), met);
   std::vector<CurveSample<N>> samples{
       {pieces.front().start, pieces.front().curve.points().front()}};
-  for (const auto& piece : pieces)
-    flatten(piece.curve, piece.start, piece.end, tolerance, 0, samples);
+  for (const auto& piece : pieces) flatten(piece.curve, piece.start, piece.end, met, 0, samples);
   return samples;
 }
 
@@ -104,7 +108,7 @@ template <glm::length_t N>
 std::vector<CurveSample<N>> sample_adaptive(const BezierCurve<N>& curve, double tolerance) {
   assert(tolerance > 0.0);
   std::vector<CurveSample<N>> samples{{0.0, curve.points().front()}};
-  flatten(curve, 0.0, 1.0, tolerance, 0, samples);
+  flatten(curve, 0.0, 1.0, reachable<N>(curve.points(), tolerance), 0, samples);
   return samples;
 }
 

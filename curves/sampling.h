@@ -28,9 +28,9 @@ std::vector<CurveSample<N>> sample_uniform(const BezierCurve<N>& curve, int coun
 // within the tolerance of the piece. Each Bezier piece is halved by de
 // Casteljau until all its control points lie within the tolerance of the chord
 // from its first to its last point; by the convex hull property the piece then
-// does too. A tolerance below 1e-10 of the piece's largest coordinate is
-// raised to that, and pieces are never split below 2^-40 of their parameter
-// length.
+// does too. A tolerance below 1e-10 of the curve's largest coordinate (over
+// all its control points) is raised to that, and pieces are never split below
+// 2^-40 of their parameter length.
 template <glm::length_t N>
 std::vector<CurveSample<N>> sample_adaptive(const BSplineCurve<N>& curve, double tolerance);
 template <glm::length_t N>

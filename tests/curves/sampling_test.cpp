@@ -84,5 +84,17 @@ TEST(Sampling, ToleranceBelowRoundingStillTerminates) {
   EXPECT_LT(sample_adaptive(huge, 1e-3).size(), 100000u);
 }
 
+TEST(Sampling, ToleranceIsRaisedByTheWholeCurvesExtentNotEachPieces) {
+  // Found by fuzz_curve_json: one control point at 5.6e10, the others near 1.
+  // Raised piece by piece, the tolerance stayed 1e-3 on the pieces near 1 and
+  // the subdivision ran for seconds; raised by the curve's extent, it is 5.6
+  // everywhere, which the chord meets (the inner points lie within 2 of it).
+  const BezierCurve3 curve({{5.6e10, 0, 0}, {1, 1, 0}, {2, 0, 1}, {1, 1, 1}});
+  ASSERT_LT(chord_deviation_bound(curve), 5.6);
+  const auto samples = sample_adaptive(curve, 1e-3);
+  ASSERT_EQ(samples.size(), 2u);
+  EXPECT_EQ(samples.back().u, 1.0);
+}
+
 }  // namespace
 }  // namespace sightline::curves
