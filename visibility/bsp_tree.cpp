@@ -148,7 +148,7 @@ BspTree::BspTree(std::span<const std::array<glm::dvec3, 3>> triangles) {
         behind.push_back(i);
       } else {
         split(pool[i], plane, tolerance, front, back);
-        check_solver_work("bsp", ++splits_, 8 * triangles.size() + 1'000'000, "polygon splits",
+        check_solver_work("bsp", ++splits_, max_solver_splits(triangles.size()), "polygon splits",
                           triangles.size());
         for (Polygon* part : {&front, &back}) {
           if (part->size() < 3) continue;

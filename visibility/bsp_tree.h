@@ -24,7 +24,7 @@ class BspTree {
   // Builds the tree; each node's plane is the one of a few candidate polygons
   // that best trades the polygons it splits against the balance of its two
   // sides. Polygon ids are the triangles' indices. Throws curves::InputError
-  // when the splits pass 8 n + 10^6 (check_solver_work).
+  // when the splits pass max_solver_splits(n).
   explicit BspTree(std::span<const std::array<glm::dvec3, 3>> triangles);
 
   // The polygons back to front from the view's eye: at each node the subtree

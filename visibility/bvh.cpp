@@ -82,6 +82,7 @@ struct PrimRef {
   glm::vec3 hi;
   float pad;
   glm::vec3 centre2() const { return lo + hi; }  // twice the box centre
+  Box box() const { return {lo, hi}; }
 };
 
 // The bins of one node along one axis.
@@ -89,8 +90,7 @@ struct AxisBins {
   std::array<Box, kBins> box;
   std::array<std::uint32_t, kBins> count{};
   void add(const PrimRef& r, int b) {
-    box[b].lo = glm::min(box[b].lo, r.lo);
-    box[b].hi = glm::max(box[b].hi, r.hi);
+    box[b].add(r.box());
     ++count[b];
   }
   void merge(const AxisBins& o) {
@@ -237,8 +237,7 @@ struct Bvh::Builder {
     // Partition, gathering the bounds of both sides as it goes.
     Range left{begin, begin, {}, {}, level + 1}, right{begin, end, {}, {}, level + 1};
     auto add = [&](const PrimRef& r, Range& side) {
-      side.box.lo = glm::min(side.box.lo, r.lo);
-      side.box.hi = glm::max(side.box.hi, r.hi);
+      side.box.add(r.box());
       side.centres.add(r.centre2());
     };
     std::uint32_t middle = begin;
@@ -290,15 +289,15 @@ struct Bvh::Builder {
     children[0] = range;
     int m = 1;
     while (m < kWidth) {
-      int widest = -1;
+      int largest = -1;
       float area = -1.0f;
       for (int c = 0; c < m; ++c)
         if (children[c].count() > kLeafSize && children[c].box.half_area() > area) {
-          widest = c;
+          largest = c;
           area = children[c].box.half_area();
         }
-      if (widest < 0) break;
-      std::tie(children[widest], children[m]) = split(children[widest]);
+      if (largest < 0) break;
+      std::tie(children[largest], children[m]) = split(children[largest]);
       ++m;
     }
     const std::uint32_t index = next.fetch_add(1);
@@ -380,9 +379,9 @@ Bvh::Bvh(std::span<const std::array<glm::dvec3, 3>> triangles) {
 
 namespace {
 
-// Four doubles: the lanes of one slab test applied to the four children of a
-// node (GCC and Clang vector extensions: AVX or two SSE2 halves on x86-64,
-// NEON on ARM, scalar code elsewhere).
+// Two doubles: the lanes of the slab tests of two children of a node at once
+// (GCC and Clang vector extensions: SSE2 on x86-64, NEON on ARM, scalar code
+// elsewhere; four lanes without AVX are spilled through the stack).
 using Double2 = double __attribute__((vector_size(16)));
 using Float2 = float __attribute__((vector_size(8)));
 

@@ -56,8 +56,7 @@ class Bvh {
   // index. Either side of a triangle counts.
   std::optional<RayHit> intersect(const Ray& ray, RayStats& stats) const;
 
-  // The nodes of the tree (leaves not counted) and its depth in nodes,
-  // leaves counted.
+  // The nodes of the tree, leaves not counted.
   std::size_t node_count() const { return node_count_; }
   std::size_t triangle_count() const { return triangles_.size(); }
   // The bytes the tree holds: its nodes, and the triangles in leaf order with
@@ -66,6 +65,7 @@ class Bvh {
     return node_count_ * sizeof(Node) +
            triangles_.size() * (sizeof(triangles_[0]) + sizeof(index_[0]));
   }
+  // The levels of the tree, leaves counted (1 for a tree that is one leaf).
   int depth() const { return depth_; }
 
  private:

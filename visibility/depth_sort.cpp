@@ -74,7 +74,7 @@ struct DepthSort {
     PolygonPiece front, back;
     split_by_plane(pieces[a], plane(b), front, back);
     remove(a);
-    check_solver_work("depth-sort", ++splits, 8 * scene.triangles.size() + 1'000'000, "splits",
+    check_solver_work("depth-sort", ++splits, max_solver_splits(scene.triangles.size()), "splits",
                       scene.triangles.size());
     if (front.p.size() >= 3) insert(std::move(front));
     if (back.p.size() >= 3) insert(std::move(back));

@@ -67,8 +67,8 @@ bool covers(const ProjectedTriangle& t, const glm::dvec2& q) {
 
 glm::dvec3 depth_plane(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2) {
   const glm::dvec3 n = glm::cross(p1 - p0, p2 - p0);  // n.z > 0 for a positive area
-  const glm::dvec3 plane(-n.x / n.z, -n.y / n.z, 0.0);
-  return {plane.x, plane.y, p0.z - plane.x * p0.x - plane.y * p0.y};
+  const double a = -n.x / n.z, b = -n.y / n.z;
+  return {a, b, p0.z - a * p0.x - b * p0.y};
 }
 
 void depths_from_planes(const ProjectedScene& scene, VisibilityBuffer& buffer) {
@@ -155,7 +155,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     return !cullable.empty() && cullable[f.idx()] && scene.facing[f.idx()] == Facing::back;
   };
   // A triangle wholly beyond the near plane, into t: its corners as given,
-  // turned counter-clockwise in the image, and its depth plane. Fast::no for
+  // turned counter-clockwise in the image (its plane is set later). Fast::no for
   // any other face; Fast::edge_on when it has no area in the image (it hides
   // nothing and makes no triangle).
   enum class Fast { no, edge_on, yes };
@@ -178,7 +178,6 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
       std::swap(t.p[1], t.p[2]);
       std::swap(t.vertex[1], t.vertex[2]);
     }
-    set_plane(t);
     return Fast::yes;
   };
   // When every face is culled or such a triangle (a triangle mesh before the
@@ -213,8 +212,11 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     scene.triangles.resize(scene.face_triangles.back());
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.n_faces(), 4096), [&](const auto& r) {
       for (std::size_t i = r.begin(); i < r.end(); ++i)
-        if (scene.face_triangles[i + 1] > scene.face_triangles[i])
-          fast_triangle(mesh.face_handle(int(i)), scene.triangles[scene.face_triangles[i]]);
+        if (scene.face_triangles[i + 1] > scene.face_triangles[i]) {
+          ProjectedTriangle& t = scene.triangles[scene.face_triangles[i]];
+          fast_triangle(mesh.face_handle(int(i)), t);
+          set_plane(t);
+        }
     });
     return scene;
   }

@@ -62,6 +62,11 @@ struct SolverStats {
 // a clear answer in seconds rather than a run of hours or an exhausted memory.
 inline constexpr std::uint64_t kMaxSolverWork = 2'000'000'000;
 
+// The most polygons splitting may add for n triangles (depth sort, BSP tree).
+inline constexpr std::uint64_t max_solver_splits(std::size_t n) {
+  return 8 * std::uint64_t{n} + 1'000'000;
+}
+
 // Throws curves::InputError when `done` exceeds `limit`: "SOLVER: more than
 // LIMIT WHAT for N triangles; ...".
 inline void check_solver_work(std::string_view solver, std::uint64_t done, std::uint64_t limit,

@@ -187,6 +187,7 @@ int wrong_faces(const meshing::Polyhedron& mesh, const View& view, const Visibil
 // eye inside one of them cuts faces at the near plane, so that its lean
 // projection goes the general way).
 TEST(ProjectedScene, LeanProjectionEqualsTheGeneralOne) {
+  int parallel = 0;  // scenes of triangles wholly beyond the near plane
   for (const RenderScene& s : test::render_scenes()) {
     SCOPED_TRACE(s.name);
     const View view = make_view(s.camera);
@@ -194,6 +195,9 @@ TEST(ProjectedScene, LeanProjectionEqualsTheGeneralOne) {
     lean.line_queries = false;
     const ProjectedScene got = project_scene(s.mesh, view, lean);
     const ProjectedScene want = project_scene(s.mesh, view);
+    bool triangles = true;
+    for (auto f : s.mesh.faces()) triangles = triangles && s.mesh.valence(f) == 3;
+    parallel += triangles && want.clipped_faces == 0;
     EXPECT_EQ(got.culled_faces, want.culled_faces);
     EXPECT_EQ(got.clipped_faces, want.clipped_faces);
     ASSERT_EQ(got.face_triangles.size(), want.face_triangles.size());
@@ -208,6 +212,7 @@ TEST(ProjectedScene, LeanProjectionEqualsTheGeneralOne) {
       ASSERT_EQ(g.plane, w.plane) << k;
     }
   }
+  EXPECT_GT(parallel, 0) << "some scene takes the parallel path";
 }
 
 TEST(BspTree, IsBuiltOnceAndDrawnFromAnyEye) {
@@ -400,12 +405,6 @@ TEST(ScanConvert, PolygonsAndTrianglesGiveTheSamePixels) {
     EXPECT_EQ(a, b);
   }
 }
-
-}  // namespace
-}  // namespace sightline::visibility
-
-namespace sightline::visibility {
-namespace {
 
 TEST(SolverWork, RefusesPastItsLimitWithAClearMessage) {
   EXPECT_NO_THROW(check_solver_work("depth-sort", 10, 10, "polygon comparisons", 5));
