@@ -7,7 +7,9 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <cstddef>
 #include <memory>
+#include <vector>
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
@@ -76,6 +78,28 @@ std::string write(const Raster& raster, const float* pixels, const char* format,
   return {};
 }
 
+// Converts the samples `stored` as the file holds them (interleaved, of the
+// spec's format or of one format per channel) into interleaved floats.
+bool convert_to_float(const OIIO::ImageSpec& spec, const std::byte* stored, float* out) {
+  const int channels = spec.nchannels;
+  if (spec.channelformats.empty()) {
+    return OIIO::convert_pixel_values(spec.format, stored, OIIO::TypeDesc::FLOAT, out,
+                                      int(std::size_t(spec.width) * spec.height * channels));
+  }
+  const auto pixel_bytes = OIIO::stride_t(spec.pixel_bytes(true));
+  std::size_t offset = 0;
+  for (int c = 0; c < channels; ++c) {
+    const OIIO::TypeDesc format = spec.channelformats[std::size_t(c)];
+    if (!OIIO::convert_image(1, spec.width, spec.height, 1, stored + offset, format, pixel_bytes,
+                             OIIO::AutoStride, OIIO::AutoStride, out + c, OIIO::TypeDesc::FLOAT,
+                             OIIO::stride_t(channels * sizeof(float)), OIIO::AutoStride,
+                             OIIO::AutoStride))
+      return false;
+    offset += format.size();
+  }
+  return true;
+}
+
 std::string read(std::string_view bytes, const char* format, const char* extension,
                  RasterFile& file) {
   OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
@@ -111,11 +135,16 @@ std::string read(std::string_view bytes, const char* format, const char* extensi
   file.raster = Raster(spec.width, spec.height, spec.nchannels);
   file.description = spec.get_string_attribute("ImageDescription");
   file.bits = int(spec.format.size()) * 8;
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, file.raster.values.data())) {
+  // The samples are read as stored, then converted: asked for floats, OpenImageIO
+  // would convert through a 64 MiB buffer per read whatever the image's size.
+  std::vector<std::byte> stored(spec.image_bytes(true));
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UNKNOWN, stored.data())) {
     const std::string why = one_line(in->geterror());
     return "truncated or corrupt image data" + (why.empty() ? std::string() : ": " + why);
   }
   in->close();
+  if (!convert_to_float(spec, stored.data(), file.raster.values.data()))
+    return "cannot convert " + std::string(spec.format.c_str()) + " samples to float";
   return {};
 }
 

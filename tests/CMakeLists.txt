@@ -36,6 +36,8 @@ sightline_test_suite(meshing
     meshing/mesh_file_test.cpp
     meshing/raster_test.cpp
   LIBRARIES sightline::meshing)
+target_compile_definitions(sightline_meshing_tests PRIVATE
+  SIGHTLINE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 sightline_test_suite(fractals
   SOURCES

@@ -20,6 +20,11 @@ std::filesystem::path temp(const std::string& name) {
   return dir / name;
 }
 
+// A file of tests/data/images.
+std::filesystem::path test_image(const std::string& name) {
+  return std::filesystem::path(SIGHTLINE_TEST_DATA) / "images" / name;
+}
+
 Raster ramp(int w, int h, float lo, float hi) {
   Raster r(w, h, 1);
   for (int y = 0; y < h; ++y)
@@ -51,6 +56,31 @@ TEST(HeightfieldFile, ExrAndFloatTiffAreExact) {
   options.format = SampleFormat::float32;
   write_raster(heights, temp("heights.tif"), options);
   EXPECT_EQ(read_heightfield(temp("heights.tif")).values, heights.values);
+}
+
+TEST(RasterFile, ChannelsOfDifferentTypesAreEachConvertedInPlace) {
+  // Given an EXR whose channels are half, float and half, and the same image
+  // converted to float by oiiotool (tests/data/images, made by OpenImageIO 2.4)
+  const RasterFile mixed = read_raster(test_image("mixed_channels.exr"));
+  const RasterFile floats = read_raster(test_image("mixed_channels_float.exr"));
+  // Then every sample is the one oiiotool wrote, in its channel
+  ASSERT_EQ(mixed.raster.channels, 3);
+  ASSERT_EQ(mixed.raster.width, 5);
+  ASSERT_EQ(mixed.raster.height, 4);
+  EXPECT_EQ(mixed.raster.values, floats.raster.values);
+  // and the channels differ, so a channel read from the wrong offset would show
+  EXPECT_NE(mixed.raster.values[0], mixed.raster.values[1]);
+  EXPECT_NE(mixed.raster.values[1], mixed.raster.values[2]);
+}
+
+TEST(RasterFile, ATiledImageReadsAsItsScanlineCopy) {
+  // A 20x18 half EXR in 8x8 tiles (partial tiles at the right and bottom) and
+  // its scanline copy by oiiotool.
+  const RasterFile tiled = read_raster(test_image("tiled_half.exr"));
+  const RasterFile scanlines = read_raster(test_image("scanline_half.exr"));
+  ASSERT_EQ(tiled.raster.width, 20);
+  ASSERT_EQ(tiled.raster.height, 18);
+  EXPECT_EQ(tiled.raster.values, scanlines.raster.values);
 }
 
 TEST(HeightfieldFile, AnEightBitImageGivesHeightsInTheUnitInterval) {
