@@ -7,8 +7,10 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cstddef>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include <OpenImageIO/filesystem.h>
@@ -100,6 +102,24 @@ bool convert_to_float(const OIIO::ImageSpec& spec, const std::byte* stored, floa
   return true;
 }
 
+// The file is decoded from memory under this stand-in name, which OpenImageIO
+// quotes in some messages; the caller names the real file.
+constexpr std::string_view kStandIn = "image";
+
+// OpenImageIO's message about the image read as `stand_in`, on one line and
+// without the stand-in name.
+std::string read_error(std::string text, const std::string& stand_in) {
+  text = one_line(std::move(text));
+  const std::string quoted = '"' + stand_in + '"';
+  for (const std::string& from : {" image file " + quoted, " file " + quoted}) {
+    for (auto at = text.find(from); at != std::string::npos; at = text.find(from))
+      text.replace(at, from.size(), " the file");
+  }
+  for (auto at = text.find(quoted); at != std::string::npos; at = text.find(quoted))
+    text.replace(at, quoted.size(), "this file");
+  return text;
+}
+
 std::string read(std::string_view bytes, const char* format, const char* extension,
                  RasterFile& file) {
   OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
@@ -109,9 +129,13 @@ std::string read(std::string_view bytes, const char* format, const char* extensi
   if (!in) return "cannot decode " + std::string(format) + " images";
   in->set_ioproxy(&proxy);
   OIIO::ImageSpec spec;
-  if (!in->open(std::string("image") + extension, spec)) {
-    const std::string why = one_line(in->geterror());
-    return why.empty() ? "not a valid " + std::string(extension + 1) + " file" : why;
+  const std::string stand_in = std::string(kStandIn) + extension;
+  if (!in->open(stand_in, spec)) {
+    const std::string why = read_error(in->geterror(), stand_in);
+    std::string kind(extension + 1);
+    for (char& ch : kind) ch = char(std::toupper(static_cast<unsigned char>(ch)));
+    if (kind == "TIF") kind = "TIFF";
+    return "not a readable " + kind + " image" + (why.empty() ? std::string() : ": " + why);
   }
   if (spec.width < 1 || spec.height < 1 || spec.width > kMaxRasterSide ||
       spec.height > kMaxRasterSide ||
@@ -139,7 +163,7 @@ std::string read(std::string_view bytes, const char* format, const char* extensi
   // would convert through a 64 MiB buffer per read whatever the image's size.
   std::vector<std::byte> stored(spec.image_bytes(true));
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UNKNOWN, stored.data())) {
-    const std::string why = one_line(in->geterror());
+    const std::string why = read_error(in->geterror(), stand_in);
     return "truncated or corrupt image data" + (why.empty() ? std::string() : ": " + why);
   }
   in->close();
