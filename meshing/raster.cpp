@@ -14,6 +14,7 @@
 
 #include "curves/input_error.h"
 #include "meshing/atomic_write.h"
+#include "meshing/claimed_lengths.h"
 #include "meshing/input_file.h"
 #include "meshing/raster_codec.h"
 
@@ -76,33 +77,6 @@ const RasterCodec* load_codec() {
                            std::string(SIGHTLINE_RASTER_CODEC_PATH) + ": " + why);
 }
 
-// PNG's chunks claim their own lengths, and a decoder may allocate what a
-// chunk claims before it reads it (libpng does, for text chunks): 338 bytes
-// that claim a 1.9 GB tEXt chunk cost 2 GB and seconds. So every chunk's
-// length is checked against the bytes that follow it before decoding (the
-// signature and the chunks' contents are the decoder's to judge).
-void check_png_chunks(std::string_view bytes, const std::string& where) {
-  constexpr std::string_view kSignature("\x89PNG\r\n\x1a\n", 8);
-  if (bytes.substr(0, kSignature.size()) != kSignature) return;  // not PNG: the decoder says so
-  std::size_t at = kSignature.size();
-  while (at + 8 <= bytes.size()) {
-    std::uint32_t length = 0;
-    for (int i = 0; i < 4; ++i)
-      length = (length << 8) | static_cast<unsigned char>(bytes[at + static_cast<std::size_t>(i)]);
-    std::string type(bytes.substr(at + 4, 4));
-    for (char& c : type)
-      if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = '?';
-    const std::size_t left = bytes.size() - at - 8;
-    if (length > left || left - length < 4)
-      throw InputError(where + ": PNG chunk '" + type + "' at byte " + std::to_string(at) +
-                       " claims " + std::to_string(length) + " bytes of data, but " +
-                       std::to_string(left) +
-                       " bytes follow (with its 4-byte CRC); the file is truncated or corrupt");
-    if (type == "IEND") return;
-    at += 12 + std::size_t{length};
-  }
-}
-
 }  // namespace
 
 const RasterCodec& raster_codec() {
@@ -155,7 +129,7 @@ RasterFile raster_from_bytes(std::string_view bytes, std::string_view extension,
   const std::string where(source);
   const char* format = format_name(extension);
   if (!format) throw unknown_format(where, std::string(extension));
-  if (std::string_view(format) == "png") check_png_chunks(bytes, where);
+  check_claimed_lengths(bytes, format, where);
   RasterFile file;
   const std::string ext(extension);
   const std::string why = raster_codec().read(bytes, format, ext.c_str(), file);

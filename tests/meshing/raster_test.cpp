@@ -83,6 +83,15 @@ TEST(RasterFile, ATiledImageReadsAsItsScanlineCopy) {
   EXPECT_EQ(tiled.raster.values, scanlines.raster.values);
 }
 
+TEST(RasterFile, AMultiPartExrReadsAsItsFirstPart) {
+  // Two parts (half, then float): every part's header is walked before
+  // decoding, and the image read is the first part.
+  const RasterFile both = read_raster(test_image("multipart.exr"));
+  const RasterFile first = read_raster(test_image("multipart_first.exr"));
+  EXPECT_EQ(both.bits, 16);
+  EXPECT_EQ(both.raster.values, first.raster.values);
+}
+
 TEST(HeightfieldFile, AnEightBitImageGivesHeightsInTheUnitInterval) {
   Raster grey(4, 3, 3);
   for (std::size_t i = 0; i < grey.values.size(); ++i) grey.values[i] = float(i % 3) * 0.5f;

@@ -1,0 +1,109 @@
+// The lengths an image container claims, checked against its bytes (see
+// claimed_lengths.h). Layouts: PNG, ISO/IEC 15948 section 5 (signature, then
+// chunks of a 4-byte big-endian length, a 4-byte type, the data and a 4-byte
+// CRC, up to IEND); OpenEXR, "The OpenEXR File Layout" (magic number, version
+// and flags, then per part a header of attributes, each a name, a type name,
+// a 4-byte little-endian size and the value, ended by an empty name; a
+// multi-part file ends its list of headers with one more empty name).
+#include "meshing/claimed_lengths.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+
+#include "curves/input_error.h"
+
+namespace sightline::meshing {
+
+namespace {
+
+using curves::InputError;
+
+// A name from the file, printable.
+std::string printable(std::string_view text) {
+  std::string name(text);
+  for (char& c : name)
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = '?';
+  return name;
+}
+
+std::uint32_t big_endian32(std::string_view bytes, std::size_t at) {
+  std::uint32_t value = 0;
+  for (std::size_t i = 0; i < 4; ++i)
+    value = (value << 8) | static_cast<unsigned char>(bytes[at + i]);
+  return value;
+}
+
+std::uint32_t little_endian32(std::string_view bytes, std::size_t at) {
+  std::uint32_t value = 0;
+  for (std::size_t i = 4; i-- > 0;)
+    value = (value << 8) | static_cast<unsigned char>(bytes[at + i]);
+  return value;
+}
+
+void check_png_chunks(std::string_view bytes, const std::string& where) {
+  constexpr std::string_view kSignature("\x89PNG\r\n\x1a\n", 8);
+  if (bytes.substr(0, kSignature.size()) != kSignature) return;
+  std::size_t at = kSignature.size();
+  while (at + 8 <= bytes.size()) {
+    const std::uint32_t length = big_endian32(bytes, at);
+    const std::string type = printable(bytes.substr(at + 4, 4));
+    const std::size_t left = bytes.size() - at - 8;
+    if (length > left || left - length < 4)
+      throw InputError(where + ": PNG chunk '" + type + "' at byte " + std::to_string(at) +
+                       " claims " + std::to_string(length) + " bytes of data, but " +
+                       std::to_string(left) +
+                       " bytes follow (with its 4-byte CRC); the file is truncated or corrupt");
+    if (type == "IEND") return;
+    at += 12 + std::size_t{length};
+  }
+}
+
+// The null-terminated string at `at` of at most `longest` characters, or
+// nothing when it does not end in time (the decoder's to report).
+std::optional<std::string_view> exr_name(std::string_view bytes, std::size_t at,
+                                         std::size_t longest) {
+  const std::size_t end = bytes.find('\0', at);
+  if (end == std::string_view::npos || end - at > longest) return std::nullopt;
+  return bytes.substr(at, end - at);
+}
+
+void check_exr_attributes(std::string_view bytes, const std::string& where) {
+  constexpr std::string_view kMagic("\x76\x2f\x31\x01", 4);
+  if (bytes.size() < 8 || bytes.substr(0, 4) != kMagic) return;
+  const std::uint32_t flags = little_endian32(bytes, 4);
+  const std::size_t longest = (flags & 0x400u) ? 255 : 31;  // long attribute names
+  const bool multipart = (flags & 0x1000u) != 0;
+  std::size_t at = 8;
+  for (bool first = true; at < bytes.size(); first = false) {
+    if (!first && (!multipart || bytes[at] == '\0')) return;  // the last header has ended
+    // One header: attributes up to an empty name.
+    while (at < bytes.size() && bytes[at] != '\0') {
+      const auto name = exr_name(bytes, at, longest);
+      if (!name) return;
+      const auto type = exr_name(bytes, at + name->size() + 1, longest);
+      if (!type) return;
+      const std::size_t size_at = at + name->size() + type->size() + 2;
+      if (size_at + 4 > bytes.size()) return;
+      const auto size = static_cast<std::int32_t>(little_endian32(bytes, size_at));
+      const std::size_t left = bytes.size() - size_at - 4;
+      if (size < 0 || std::size_t(size) > left)
+        throw InputError(where + ": EXR header attribute '" + printable(*name) + "' (type '" +
+                         printable(*type) + "') at byte " + std::to_string(at) + " claims " +
+                         std::to_string(size) + " bytes, but " + std::to_string(left) +
+                         " bytes follow; the file is truncated or corrupt");
+      at = size_at + 4 + std::size_t(size);
+    }
+    ++at;  // the empty name that ends the header
+  }
+}
+
+}  // namespace
+
+void check_claimed_lengths(std::string_view bytes, std::string_view format,
+                           const std::string& where) {
+  if (format == "png") check_png_chunks(bytes, where);
+  if (format == "openexr") check_exr_attributes(bytes, where);
+}
+
+}  // namespace sightline::meshing
