@@ -59,13 +59,20 @@ void check_png_chunks(std::string_view bytes, const std::string& where) {
   }
 }
 
-// The null-terminated string at `at` of at most `longest` characters, or
-// nothing when it does not end in time (the decoder's to report).
+// The null-terminated name at `at`, of at most `longest` characters, or
+// nothing when the file ends first (the decoder's to report). A longer name is
+// refused: OpenEXR would read on from the middle of it, and what it then takes
+// for sizes is not what was checked here.
 std::optional<std::string_view> exr_name(std::string_view bytes, std::size_t at,
-                                         std::size_t longest) {
+                                         std::size_t longest, const std::string& where) {
   const std::size_t end = bytes.find('\0', at);
-  if (end == std::string_view::npos || end - at > longest) return std::nullopt;
-  return bytes.substr(at, end - at);
+  if (end != std::string_view::npos && end - at <= longest) return bytes.substr(at, end - at);
+  if (bytes.size() - at <= longest) return std::nullopt;
+  throw InputError(where + ": EXR header name at byte " + std::to_string(at) + " ('" +
+                   printable(bytes.substr(at, longest)) + "...') is longer than " +
+                   std::to_string(longest) + " characters" +
+                   (longest < 255 ? " (the file does not set the long-names flag)" : "") +
+                   "; the file is corrupt");
 }
 
 void check_exr_attributes(std::string_view bytes, const std::string& where) {
@@ -79,9 +86,9 @@ void check_exr_attributes(std::string_view bytes, const std::string& where) {
     if (!first && (!multipart || bytes[at] == '\0')) return;  // the last header has ended
     // One header: attributes up to an empty name.
     while (at < bytes.size() && bytes[at] != '\0') {
-      const auto name = exr_name(bytes, at, longest);
+      const auto name = exr_name(bytes, at, longest, where);
       if (!name) return;
-      const auto type = exr_name(bytes, at + name->size() + 1, longest);
+      const auto type = exr_name(bytes, at + name->size() + 1, longest, where);
       if (!type) return;
       const std::size_t size_at = at + name->size() + type->size() + 2;
       if (size_at + 4 > bytes.size()) return;

@@ -12,8 +12,9 @@ namespace sightline::meshing {
 // read (libpng for text chunks, OpenEXR for attributes of unknown types), so a
 // few hundred bytes could claim gigabytes. `format` is "png", "openexr" or
 // another format (which has nothing checked here); a file without its format's
-// magic number is left to the decoder. Throws curves::InputError naming
-// `where`, the part, its offset and both lengths.
+// magic number is left to the decoder. An EXR attribute or type name longer
+// than the file's flags allow (31 or 255 characters) is refused too. Throws
+// curves::InputError naming `where`, the part, its offset and both lengths.
 void check_claimed_lengths(std::string_view bytes, std::string_view format,
                            const std::string& where);
 

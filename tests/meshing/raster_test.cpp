@@ -92,6 +92,13 @@ TEST(RasterFile, AMultiPartExrReadsAsItsFirstPart) {
   EXPECT_EQ(both.raster.values, first.raster.values);
 }
 
+TEST(RasterFile, LongAttributeNamesAreReadWhenTheFileSetsTheirFlag) {
+  // multipart_first.exr with a 49-character attribute: OpenEXR sets the
+  // long-names flag, and names up to 255 characters pass the header walk.
+  const RasterFile named = read_raster(test_image("long_names.exr"));
+  EXPECT_EQ(named.raster.values, read_raster(test_image("multipart_first.exr")).raster.values);
+}
+
 TEST(HeightfieldFile, AnEightBitImageGivesHeightsInTheUnitInterval) {
   Raster grey(4, 3, 3);
   for (std::size_t i = 0; i < grey.values.size(); ++i) grey.values[i] = float(i % 3) * 0.5f;
