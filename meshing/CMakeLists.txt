@@ -11,7 +11,7 @@ add_library(sightline_meshing STATIC
   polygon_tables.cpp
   mesh_file.cpp
   input_file.cpp
-  claimed_lengths.cpp
+  image_container.cpp
   raster.cpp
   heightfield.cpp)
 add_library(sightline::meshing ALIAS sightline_meshing)

@@ -14,7 +14,7 @@
 
 #include "curves/input_error.h"
 #include "meshing/atomic_write.h"
-#include "meshing/claimed_lengths.h"
+#include "meshing/image_container.h"
 #include "meshing/input_file.h"
 #include "meshing/raster_codec.h"
 
@@ -129,7 +129,7 @@ RasterFile raster_from_bytes(std::string_view bytes, std::string_view extension,
   const std::string where(source);
   const char* format = format_name(extension);
   if (!format) throw unknown_format(where, std::string(extension));
-  check_claimed_lengths(bytes, format, where);
+  check_image_container(bytes, format, where);
   RasterFile file;
   const std::string ext(extension);
   const std::string why = raster_codec().read(bytes, format, ext.c_str(), file);

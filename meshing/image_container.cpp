@@ -1,11 +1,12 @@
-// The lengths an image container claims, checked against its bytes (see
-// claimed_lengths.h). Layouts: PNG, ISO/IEC 15948 section 5 (signature, then
+// What an image container claims, checked before decoding (see
+// image_container.h). Layouts: PNG, ISO/IEC 15948 section 5 (signature, then
 // chunks of a 4-byte big-endian length, a 4-byte type, the data and a 4-byte
 // CRC, up to IEND); OpenEXR, "The OpenEXR File Layout" (magic number, version
 // and flags, then per part a header of attributes, each a name, a type name,
 // a 4-byte little-endian size and the value, ended by an empty name; a
-// multi-part file ends its list of headers with one more empty name).
-#include "meshing/claimed_lengths.h"
+// multi-part file ends its list of headers with one more empty name; a chlist
+// value lists channels, each a name and 16 bytes of type and sampling).
+#include "meshing/image_container.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -75,6 +76,23 @@ std::optional<std::string_view> exr_name(std::string_view bytes, std::size_t at,
                    "; the file is corrupt");
 }
 
+// The channels of a chlist value that starts at `at` and ends with `bytes`:
+// each a name, then a 4-byte pixel type, a linear flag, 3 reserved bytes and
+// two 4-byte sampling rates; an empty name ends the list.
+void check_exr_channels(std::string_view bytes, std::size_t at, std::size_t longest,
+                        const std::string& where) {
+  while (at < bytes.size() && bytes[at] != '\0') {
+    const auto name = exr_name(bytes, at, longest, where);
+    if (!name || at + name->size() + 1 + 16 > bytes.size()) return;  // OpenEXR reports it
+    const auto type = static_cast<std::int32_t>(little_endian32(bytes, at + name->size() + 1));
+    if (type < 0 || type > 2)
+      throw InputError(where + ": EXR channel '" + printable(*name) + "' at byte " +
+                       std::to_string(at) + " has pixel type " + std::to_string(type) +
+                       "; OpenEXR knows 0 (uint), 1 (half) and 2 (float)");
+    at += name->size() + 1 + 16;
+  }
+}
+
 void check_exr_attributes(std::string_view bytes, const std::string& where) {
   constexpr std::string_view kMagic("\x76\x2f\x31\x01", 4);
   if (bytes.size() < 8 || bytes.substr(0, 4) != kMagic) return;
@@ -99,6 +117,9 @@ void check_exr_attributes(std::string_view bytes, const std::string& where) {
                          printable(*type) + "') at byte " + std::to_string(at) + " claims " +
                          std::to_string(size) + " bytes, but " + std::to_string(left) +
                          " bytes follow; the file is truncated or corrupt");
+      if (*type == "chlist")
+        check_exr_channels(bytes.substr(0, size_at + 4 + std::size_t(size)), size_at + 4, longest,
+                           where);
       at = size_at + 4 + std::size_t(size);
     }
     ++at;  // the empty name that ends the header
@@ -107,7 +128,7 @@ void check_exr_attributes(std::string_view bytes, const std::string& where) {
 
 }  // namespace
 
-void check_claimed_lengths(std::string_view bytes, std::string_view format,
+void check_image_container(std::string_view bytes, std::string_view format,
                            const std::string& where) {
   if (format == "png") check_png_chunks(bytes, where);
   if (format == "openexr") check_exr_attributes(bytes, where);
