@@ -59,11 +59,6 @@ Output output_kind(const std::string& path, bool mesh, bool image, bool figure,
                    std::filesystem::path(path).extension().string() + "'");
 }
 
-// Bytes a mesh of `vertices` and `faces` takes in OpenMesh plus its file text.
-double mesh_bytes(double vertices, double faces) {
-  return 220.0 * vertices + 120.0 * faces;
-}
-
 void write_mesh_reporting(const meshing::Polyhedron& mesh, const std::string& path) {
   meshing::write_mesh(mesh, path);
   std::cerr << "sightline: " << meshing::format_stats(meshing::mesh_stats(mesh)) << "\n";
@@ -131,7 +126,7 @@ void register_terrain(CLI::App* fractal) {
     }
     const double samples = double(o->size) * o->size;
     fractals::check_memory(
-        what, out == Output::mesh ? mesh_bytes(samples, 2.0 * samples) : 16.0 * samples);
+        what, out == Output::mesh ? fractals::mesh_bytes(samples, 2.0 * samples) : 16.0 * samples);
     meshing::Raster heights;
     meshing::HeightfieldMeshOptions mesh_options;
     mesh_options.quads = o->quads;
@@ -296,7 +291,7 @@ void register_self_similar(CLI::App* fractal) {
       const double triangles = std::pow(3.0, std::max(o->depth, 0));
       fractals::check_memory(
           "fractal sierpinski --depth " + std::to_string(o->depth),
-          out == Output::mesh ? mesh_bytes(3 * triangles, triangles) : 200.0 * triangles);
+          out == Output::mesh ? fractals::mesh_bytes(3 * triangles, triangles) : 200.0 * triangles);
       if (out == Output::mesh) {
         write_mesh_reporting(fractals::sierpinski_gasket_mesh(o->depth), o->common.output);
         return;
@@ -323,7 +318,7 @@ void register_self_similar(CLI::App* fractal) {
       output_kind(o->common.output, true, false, false, "sierpinski-tetrahedron");
       const double count = std::pow(4.0, std::max(o->depth, 0));
       fractals::check_memory("fractal sierpinski-tetrahedron --depth " + std::to_string(o->depth),
-                             mesh_bytes(4 * count, 4 * count));
+                             fractals::mesh_bytes(4 * count, 4 * count));
       write_mesh_reporting(fractals::sierpinski_tetrahedron(o->depth), o->common.output);
     });
   }
@@ -391,7 +386,7 @@ void register_self_similar(CLI::App* fractal) {
       const double branches = fractals::tree_branch_count(o->tree);
       fractals::check_memory(
           "fractal tree --depth " + std::to_string(o->tree.depth),
-          mesh_bytes(2.0 * o->tree.sides * branches, (o->tree.sides + 2.0) * branches));
+          fractals::mesh_bytes(2.0 * o->tree.sides * branches, (o->tree.sides + 2.0) * branches));
       write_mesh_reporting(fractals::fractal_tree(o->tree), o->common.output);
     });
   }

@@ -1,11 +1,13 @@
 #include "apps/mesh_input.h"
 
 #include <filesystem>
+#include <string>
 #include <variant>
 #include <vector>
 
 #include "apps/option_values.h"
 #include "apps/surface_file.h"
+#include "fractals/memory_budget.h"
 #include "meshing/bezier_patch_file.h"
 #include "meshing/heightfield.h"
 #include "meshing/input_file.h"
@@ -50,8 +52,16 @@ meshing::Polyhedron load_mesh(const std::string& input, bool teapot,
   if (ext == ".bpt")
     return meshing::tessellate(meshing::read_bezier_patches(input), options, &report);
   if (ext == ".json") return tessellate_surfaces(read_surface_file(input), options);
-  if (meshing::is_raster_path(input))
-    return meshing::heightfield_mesh(meshing::read_heightfield(input));
+  if (meshing::is_raster_path(input)) {
+    // A compressed image may hold a far larger grid than its size suggests:
+    // its mesh is held to the budget of the fractal generators.
+    const meshing::Raster heights = meshing::read_heightfield(input);
+    const double samples = double(heights.width) * heights.height;
+    fractals::check_memory(input + ": the mesh of a " + std::to_string(heights.width) + "x" +
+                               std::to_string(heights.height) + " heightfield",
+                           fractals::mesh_bytes(samples, 2.0 * samples));
+    return meshing::heightfield_mesh(heights);
+  }
   return meshing::read_mesh(input);  // refuses unknown extensions by name
 }
 

@@ -39,4 +39,8 @@ void check_memory(std::string_view what, double bytes) {
   }
 }
 
+double mesh_bytes(double vertices, double faces) {
+  return 220.0 * vertices + 120.0 * faces;
+}
+
 }  // namespace sightline::fractals

@@ -15,4 +15,8 @@ std::uint64_t memory_budget_bytes();
 // would take and what the limit is.
 void check_memory(std::string_view what, double bytes);
 
+// Bytes a polyhedron of `vertices` and `faces` takes in OpenMesh, plus the
+// text of its file: the estimate check_memory is given for a mesh.
+double mesh_bytes(double vertices, double faces);
+
 }  // namespace sightline::fractals

@@ -10,6 +10,7 @@
 #include <cctype>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -123,7 +124,8 @@ std::string read_error(std::string text, const std::string& stand_in) {
 std::string read(std::string_view bytes, const char* format, const char* extension,
                  RasterFile& file) {
   OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
-  const QuietStderr quiet;
+  std::optional<QuietStderr> quiet;  // only libpng prints; elsewhere stderr keeps sanitizer reports
+  if (std::string_view(format) == "png") quiet.emplace();
   OIIO::ImageSpec config;
   auto in = OIIO::ImageInput::create(format, false, &config, &proxy);
   if (!in) return "cannot decode " + std::string(format) + " images";
@@ -150,11 +152,14 @@ std::string read(std::string_view bytes, const char* format, const char* extensi
   // No compression used by these formats expands data more than about 1032:1
   // (deflate); a header that claims more samples than the file can hold is
   // refused before the buffer is allocated, so a tiny file cannot claim gigabytes.
+  // Uncompressed samples are all in the file, so their bytes must be there.
   const double samples = double(spec.width) * spec.height * spec.nchannels;
-  if (samples * 4.0 > 64.0 * (1 << 20) && samples * 4.0 > 4200.0 * double(bytes.size())) {
+  const bool uncompressed = spec.get_string_attribute("compression") == "none";
+  if ((samples * 4.0 > 64.0 * (1 << 20) && samples * 4.0 > 4200.0 * double(bytes.size())) ||
+      (uncompressed && double(spec.image_bytes(true)) > double(bytes.size()))) {
     return "the header claims " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-           "x" + std::to_string(spec.nchannels) + " samples, more than the file's " +
-           std::to_string(bytes.size()) + " bytes can hold";
+           "x" + std::to_string(spec.nchannels) + (uncompressed ? " uncompressed" : "") +
+           " samples, more than the file's " + std::to_string(bytes.size()) + " bytes can hold";
   }
   file.raster = Raster(spec.width, spec.height, spec.nchannels);
   file.description = spec.get_string_attribute("ImageDescription");
