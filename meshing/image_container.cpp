@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "curves/input_error.h"
+#include "meshing/raster.h"
 
 namespace sightline::meshing {
 
@@ -117,6 +118,17 @@ void check_exr_attributes(std::string_view bytes, const std::string& where) {
                          printable(*type) + "') at byte " + std::to_string(at) + " claims " +
                          std::to_string(size) + " bytes, but " + std::to_string(left) +
                          " bytes follow; the file is truncated or corrupt");
+      if (*name == "dataWindow" && *type == "box2i" && size == 16) {
+        // The window's size, before OpenEXR sizes its buffers by it.
+        std::int64_t corner[4];
+        for (std::size_t i = 0; i < 4; ++i)
+          corner[i] = static_cast<std::int32_t>(little_endian32(bytes, size_at + 4 + 4 * i));
+        const std::string problem =
+            raster_size_problem(corner[2] - corner[0] + 1, corner[3] - corner[1] + 1);
+        if (!problem.empty())
+          throw InputError(where + ": EXR dataWindow at byte " + std::to_string(at) + ": " +
+                           problem);
+      }
       if (*type == "chlist")
         check_exr_channels(bytes.substr(0, size_at + 4 + std::size_t(size)), size_at + 4, longest,
                            where);

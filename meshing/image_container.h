@@ -13,8 +13,9 @@ namespace sightline::meshing {
 // claim gigabytes); the length of EXR attribute and type names (31 characters,
 // or 255 when the file sets its long-names flag); and the pixel type of each
 // channel of an EXR channel list (0 uint, 1 half, 2 float: OpenImageIO aborts
-// the process on any other). `format` is "png", "openexr" or another format
-// (nothing checked); a file without its format's magic number is left to the
+// the process on any other); and the size of each EXR data window, against
+// the limits of raster.h (OpenEXR sizes its line buffers by it). `format` is "png", "openexr" or
+// another format (nothing checked); a file without its format's magic number is left to the
 // decoder. Throws curves::InputError naming `where`, the part, its byte
 // offset and what it claims.
 void check_image_container(std::string_view bytes, std::string_view format,

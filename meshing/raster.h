@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -41,6 +42,15 @@ struct Raster {
 // The largest raster sightline reads or writes, per side and in pixels.
 constexpr int kMaxRasterSide = 65536;
 constexpr std::size_t kMaxRasterPixels = std::size_t{1} << 28;  // 268M pixels
+
+// Empty when a `width` x `height` image is within these limits, else what is wrong.
+inline std::string raster_size_problem(std::int64_t width, std::int64_t height) {
+  if (width >= 1 && height >= 1 && width <= kMaxRasterSide && height <= kMaxRasterSide &&
+      std::uint64_t(width) * std::uint64_t(height) <= kMaxRasterPixels)
+    return {};
+  return "image size " + std::to_string(width) + "x" + std::to_string(height) +
+         " is outside 1..65536 per side or over " + std::to_string(kMaxRasterPixels) + " pixels";
+}
 
 // How samples are stored in the file. `automatic`: 8-bit PNG/TIFF, half EXR.
 enum class SampleFormat { automatic, uint8, uint16, float32 };

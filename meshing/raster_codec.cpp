@@ -139,12 +139,7 @@ std::string read(std::string_view bytes, const char* format, const char* extensi
     if (kind == "TIF") kind = "TIFF";
     return "not a readable " + kind + " image" + (why.empty() ? std::string() : ": " + why);
   }
-  if (spec.width < 1 || spec.height < 1 || spec.width > kMaxRasterSide ||
-      spec.height > kMaxRasterSide ||
-      std::size_t(spec.width) * std::size_t(spec.height) > kMaxRasterPixels) {
-    return "image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-           " is outside 1..65536 per side or over " + std::to_string(kMaxRasterPixels) + " pixels";
-  }
+  if (std::string size = raster_size_problem(spec.width, spec.height); !size.empty()) return size;
   if (spec.nchannels < 1 || spec.nchannels > 4 || spec.depth != 1) {
     return std::to_string(spec.nchannels) +
            " channels; an image must have 1 to 4 channels (and one depth slice)";
