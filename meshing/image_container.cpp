@@ -8,6 +8,7 @@
 // value lists channels, each a name and 16 bytes of type and sampling).
 #include "meshing/image_container.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -77,20 +78,80 @@ std::optional<std::string_view> exr_name(std::string_view bytes, std::size_t at,
                    "; the file is corrupt");
 }
 
-// The channels of a chlist value that starts at `at` and ends with `bytes`:
-// each a name, then a 4-byte pixel type, a linear flag, 3 reserved bytes and
-// two 4-byte sampling rates; an empty name ends the list.
-void check_exr_channels(std::string_view bytes, std::size_t at, std::size_t longest,
-                        const std::string& where) {
-  while (at < bytes.size() && bytes[at] != '\0') {
-    const auto name = exr_name(bytes, at, longest, where);
-    if (!name || at + name->size() + 1 + 16 > bytes.size()) return;  // OpenEXR reports it
-    const auto type = static_cast<std::int32_t>(little_endian32(bytes, at + name->size() + 1));
-    if (type < 0 || type > 2)
-      throw InputError(where + ": EXR channel '" + printable(*name) + "' at byte " +
-                       std::to_string(at) + " has pixel type " + std::to_string(type) +
-                       "; OpenEXR knows 0 (uint), 1 (half) and 2 (float)");
-    at += name->size() + 1 + 16;
+// The size of a value of one of OpenEXR's fixed-size attribute types, or 0.
+// OpenEXR reads such a value by its type, whatever size the file gives it.
+std::size_t exr_fixed_size(std::string_view type) {
+  struct Fixed {
+    std::string_view type;
+    std::size_t size;
+  };
+  static constexpr Fixed kFixed[] = {{"box2i", 16},      {"box2f", 16},   {"chromaticities", 32},
+                                     {"compression", 1}, {"double", 8},   {"envmap", 1},
+                                     {"float", 4},       {"int", 4},      {"keycode", 28},
+                                     {"lineOrder", 1},   {"m33f", 36},    {"m33d", 72},
+                                     {"m44f", 64},       {"m44d", 128},   {"rational", 8},
+                                     {"tiledesc", 9},    {"timecode", 8}, {"v2i", 8},
+                                     {"v2f", 8},         {"v2d", 16},     {"v3i", 12},
+                                     {"v3f", 12},        {"v3d", 24},     {"deepImageState", 1}};
+  for (const Fixed& fixed : kFixed)
+    if (fixed.type == type) return fixed.size;
+  return 0;
+}
+
+// One attribute's value, `value` (its bytes, as its size says) at byte `at`:
+// each type read by its own layout must fill exactly that size, since OpenEXR
+// reads on from where the layout ends.
+void check_exr_value(std::string_view value, std::size_t at, std::string_view name,
+                     std::string_view type, std::size_t longest, const std::string& where) {
+  const std::string attribute = "EXR header attribute '" + printable(name) + "' (type '" +
+                                printable(type) + "') at byte " + std::to_string(at);
+  const auto refuse = [&](const std::string& why) {
+    throw InputError(where + ": " + attribute + " " + why + "; the file is corrupt");
+  };
+  if (const std::size_t fixed = exr_fixed_size(type); fixed != 0 && value.size() != fixed)
+    refuse("has size " + std::to_string(value.size()) + "; a " + std::string(type) + " value is " +
+           std::to_string(fixed) + " bytes");
+  if (name == "dataWindow" && type == "box2i") {
+    // The window's size, before OpenEXR sizes its line buffers by it.
+    std::int64_t corner[4];
+    for (std::size_t i = 0; i < 4; ++i)
+      corner[i] = static_cast<std::int32_t>(little_endian32(value, 4 * i));
+    const std::string problem =
+        raster_size_problem(corner[2] - corner[0] + 1, corner[3] - corner[1] + 1);
+    if (!problem.empty()) refuse("is a data window whose " + problem);
+  }
+  if (type == "chlist") {
+    // Channels: a name, a 4-byte pixel type, a linear flag, 3 reserved bytes
+    // and two 4-byte sampling rates each; an empty name ends the list.
+    std::size_t c = 0;
+    while (c < value.size() && value[c] != '\0') {
+      const auto channel = exr_name(value, c, longest, where);
+      if (!channel || c + channel->size() + 1 + 16 > value.size()) break;
+      const auto pixels =
+          static_cast<std::int32_t>(little_endian32(value, c + channel->size() + 1));
+      if (pixels < 0 || pixels > 2)
+        refuse("has channel '" + printable(*channel) + "' of pixel type " + std::to_string(pixels) +
+               "; OpenEXR knows 0 (uint), 1 (half) and 2 (float)");
+      c += channel->size() + 1 + 16;
+    }
+    if (c + 1 != value.size()) refuse("does not end its channel list at its size");
+  }
+  if (type == "stringvector") {
+    for (std::size_t c = 0; c < value.size();) {
+      const auto length = static_cast<std::int32_t>(
+          c + 4 <= value.size() ? little_endian32(value, c) : 0xffffffffu);
+      if (length < 0 || std::size_t(length) > value.size() - std::min(value.size(), c + 4))
+        refuse("holds a string longer than its size");
+      c += 4 + std::size_t(length);
+    }
+  }
+  if (type == "preview") {
+    // Width, height, then 4 bytes per pixel.
+    const std::uint64_t pixels =
+        value.size() < 8 ? 0 : std::uint64_t(little_endian32(value, 0)) * little_endian32(value, 4);
+    if (value.size() < 8 || 8 + 4 * pixels != value.size())
+      refuse("has size " + std::to_string(value.size()) +
+             ", not that of the preview image it describes");
   }
 }
 
@@ -118,20 +179,8 @@ void check_exr_attributes(std::string_view bytes, const std::string& where) {
                          printable(*type) + "') at byte " + std::to_string(at) + " claims " +
                          std::to_string(size) + " bytes, but " + std::to_string(left) +
                          " bytes follow; the file is truncated or corrupt");
-      if (*name == "dataWindow" && *type == "box2i" && size == 16) {
-        // The window's size, before OpenEXR sizes its buffers by it.
-        std::int64_t corner[4];
-        for (std::size_t i = 0; i < 4; ++i)
-          corner[i] = static_cast<std::int32_t>(little_endian32(bytes, size_at + 4 + 4 * i));
-        const std::string problem =
-            raster_size_problem(corner[2] - corner[0] + 1, corner[3] - corner[1] + 1);
-        if (!problem.empty())
-          throw InputError(where + ": EXR dataWindow at byte " + std::to_string(at) + ": " +
-                           problem);
-      }
-      if (*type == "chlist")
-        check_exr_channels(bytes.substr(0, size_at + 4 + std::size_t(size)), size_at + 4, longest,
-                           where);
+      check_exr_value(bytes.substr(size_at + 4, std::size_t(size)), at, *name, *type, longest,
+                      where);
       at = size_at + 4 + std::size_t(size);
     }
     ++at;  // the empty name that ends the header

@@ -6,18 +6,19 @@
 namespace sightline::meshing {
 
 // Checks what an image file's container claims before any decoder sees the
-// file, where a decoder trusts it: the length of each chunk of a PNG and of
-// each header attribute of an OpenEXR file (every part's header, for a
-// multi-part file) against the bytes that follow (libpng and OpenEXR allocate
-// what these lengths claim before they read, so a few hundred bytes could
-// claim gigabytes); the length of EXR attribute and type names (31 characters,
-// or 255 when the file sets its long-names flag); and the pixel type of each
-// channel of an EXR channel list (0 uint, 1 half, 2 float: OpenImageIO aborts
-// the process on any other); and the size of each EXR data window, against
-// the limits of raster.h (OpenEXR sizes its line buffers by it). `format` is "png", "openexr" or
-// another format (nothing checked); a file without its format's magic number is left to the
-// decoder. Throws curves::InputError naming `where`, the part, its byte
-// offset and what it claims.
+// file, where a decoder would trust it. PNG: each chunk's length against the
+// bytes that follow (libpng allocates what a text chunk claims). OpenEXR, in
+// every part's header: each attribute's size against the bytes that follow
+// (OpenEXR allocates what an attribute of unknown type claims); names no
+// longer than 31 characters (255 with the long-names flag); values of the
+// types OpenEXR reads by their own layout (fixed-size types, channel lists,
+// string vectors, previews) exactly as long as their size, since OpenEXR reads
+// on from where the layout ends; channel pixel types 0 (uint), 1 (half) or
+// 2 (float) (OpenImageIO aborts the process on any other); and each data
+// window within the limits of raster.h (OpenEXR sizes its buffers by it).
+// `format` is "png", "openexr" or another format (nothing checked); a file
+// without its format's magic number is left to the decoder. Throws
+// curves::InputError naming `where`, the part, its byte offset and what is wrong.
 void check_image_container(std::string_view bytes, std::string_view format,
                            const std::string& where);
 
