@@ -15,7 +15,8 @@ namespace sightline::meshing {
 // string vectors, previews) exactly as long as their size, since OpenEXR reads
 // on from where the layout ends; channel pixel types 0 (uint), 1 (half) or
 // 2 (float) (OpenImageIO aborts the process on any other); and each data
-// window within the limits of raster.h (OpenEXR sizes its buffers by it).
+// window within the limits of raster.h and each tile at most 65536 a side
+// and 2^22 pixels (OpenEXR and OpenImageIO size their buffers by them).
 // `format` is "png", "openexr" or another format (nothing checked); a file
 // without its format's magic number is left to the decoder. Throws
 // curves::InputError naming `where`, the part, its byte offset and what is wrong.
