@@ -7,8 +7,11 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -50,6 +53,32 @@ class QuietStderr {
 
  private:
   int saved_;
+};
+
+// OpenImageIO's memory reader, its positions checked: its own seek takes any
+// offset and its pread does not refuse one before the buffer, so an EXR whose
+// chunk offsets point outside the file made it copy from outside the bytes
+// (found by fuzz_exr under AddressSanitizer).
+class CheckedMemReader final : public OIIO::Filesystem::IOMemReader {
+ public:
+  using IOMemReader::IOMemReader;
+  bool seek(std::int64_t offset) override {
+    if (offset < 0 || offset > std::int64_t(m_buf.size())) return false;
+    m_pos = offset;
+    return true;
+  }
+  std::size_t read(void* buf, std::size_t size) override {
+    const std::size_t n = pread(buf, size, m_pos);
+    m_pos += std::int64_t(n);
+    return n;
+  }
+  std::size_t pread(void* buf, std::size_t size, std::int64_t offset) override {
+    const auto length = std::int64_t(m_buf.size());
+    if (offset < 0 || offset >= length || size == 0) return 0;
+    size = std::min(size, std::size_t(length - offset));
+    std::memcpy(buf, m_buf.data() + offset, size);
+    return size;
+  }
 };
 
 OIIO::TypeDesc type_desc(StoredType type) {
@@ -123,7 +152,7 @@ std::string read_error(std::string text, const std::string& stand_in) {
 
 std::string read(std::string_view bytes, const char* format, const char* extension,
                  RasterFile& file) {
-  OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
+  CheckedMemReader proxy(bytes.data(), bytes.size());
   std::optional<QuietStderr> quiet;  // only libpng prints; elsewhere stderr keeps sanitizer reports
   if (std::string_view(format) == "png") quiet.emplace();
   OIIO::ImageSpec config;
