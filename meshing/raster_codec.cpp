@@ -176,11 +176,13 @@ std::string read(std::string_view bytes, const char* format, const char* extensi
   // No compression used by these formats expands data more than about 1032:1
   // (deflate); a header that claims more samples than the file can hold is
   // refused before the buffer is allocated, so a tiny file cannot claim gigabytes.
-  // Uncompressed samples are all in the file, so their bytes must be there.
+  // Uncompressed samples are all in the file, so their bits must be there
+  // (1- to 16-bit TIFF samples are stored packed at their own depth).
   const double samples = double(spec.width) * spec.height * spec.nchannels;
   const bool uncompressed = spec.get_string_attribute("compression") == "none";
+  const int bits = spec.get_int_attribute("oiio:BitsPerSample", int(spec.format.size()) * 8);
   if ((samples * 4.0 > 64.0 * (1 << 20) && samples * 4.0 > 4200.0 * double(bytes.size())) ||
-      (uncompressed && double(spec.image_bytes(true)) > double(bytes.size()))) {
+      (uncompressed && samples * std::max(bits, 1) / 8.0 > double(bytes.size()))) {
     return "the header claims " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
            "x" + std::to_string(spec.nchannels) + (uncompressed ? " uncompressed" : "") +
            " samples, more than the file's " + std::to_string(bytes.size()) + " bytes can hold";
