@@ -105,10 +105,10 @@ std::size_t exr_fixed_size(std::string_view type) {
 // reads on from where the layout ends.
 void check_exr_value(std::string_view value, std::size_t at, std::string_view name,
                      std::string_view type, std::size_t longest, const std::string& where) {
-  const std::string attribute = "EXR header attribute '" + printable(name) + "' (type '" +
-                                printable(type) + "') at byte " + std::to_string(at);
   const auto refuse = [&](const std::string& why) {
-    throw InputError(where + ": " + attribute + " " + why + "; the file is corrupt");
+    throw InputError(where + ": EXR header attribute '" + printable(name) + "' (type '" +
+                     printable(type) + "') at byte " + std::to_string(at) + " " + why +
+                     "; the file is corrupt");
   };
   if (const std::size_t fixed = exr_fixed_size(type); fixed != 0 && value.size() != fixed)
     refuse("has size " + std::to_string(value.size()) + "; a " + std::string(type) + " value is " +
