@@ -1,7 +1,9 @@
 #include "meshing/input_file.h"
 
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 
 #include "curves/input_error.h"
@@ -16,11 +18,14 @@ std::string lower_extension(const std::filesystem::path& path) {
 
 std::string read_input_file(const std::filesystem::path& path, std::string_view kind) {
   std::error_code error;
-  const bool directory = std::filesystem::is_directory(path, error);
+  const auto cannot_read = [&](const std::string& why) {
+    return curves::InputError(path.string() + ": cannot read the " + std::string(kind) +
+                              " file: " + why);
+  };
+  if (std::filesystem::is_directory(path, error)) throw cannot_read("it is a directory");
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in || directory) {
-    throw curves::InputError(path.string() + ": cannot read the " + std::string(kind) + " file");
-  }
+  if (!in) throw cannot_read(errno != 0 ? std::strerror(errno) : "it cannot be opened");
   const auto size = std::filesystem::file_size(path, error);
   if (!error && size > kMaxInputBytes) {
     char buffer[64];
@@ -36,12 +41,14 @@ std::string read_input_file(const std::filesystem::path& path, std::string_view 
     bytes.resize(static_cast<std::size_t>(in.gcount()));
     if (in.peek() == std::char_traits<char>::eof()) return bytes;
   }
-  // Anything else (a pipe, a file that grew): in chunks, up to the limit.
+  // Anything else (a pipe, a device, a file that grew): in chunks, up to the
+  // limit, refused before a chunk would pass it (so /dev/zero costs 2 GiB, not 4).
   char chunk[1 << 16];
   while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-    bytes.append(chunk, static_cast<std::size_t>(in.gcount()));
-    if (bytes.size() > kMaxInputBytes)
+    const auto n = static_cast<std::size_t>(in.gcount());
+    if (bytes.size() + n > kMaxInputBytes)
       throw curves::InputError(path.string() + ": more than the 2 GiB limit for an input file");
+    bytes.append(chunk, n);
   }
   return bytes;
 }
