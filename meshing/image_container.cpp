@@ -147,7 +147,9 @@ void check_exr_value(std::string_view value, std::size_t at, std::string_view na
                "; OpenEXR knows 0 (uint), 1 (half) and 2 (float)");
       c += channel->size() + 1 + 16;
     }
-    if (c + 1 != value.size()) refuse("does not end its channel list at its size");
+    // OpenEXR reads channels up to the empty name, whatever the size says.
+    if (c + 1 != value.size() || value[c] != '\0')
+      refuse("does not end its channel list at its size");
   }
   if (type == "stringvector") {
     for (std::size_t c = 0; c < value.size();) {
