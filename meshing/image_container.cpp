@@ -151,6 +151,8 @@ void check_exr_value(std::string_view value, std::size_t at, std::string_view na
     if (c + 1 != value.size() || value[c] != '\0')
       refuse("does not end its channel list at its size");
   }
+  if (type == "floatvector" && value.size() % 4 != 0)  // OpenEXR reads size / 4 floats
+    refuse("has size " + std::to_string(value.size()) + ", not a whole number of 4-byte floats");
   if (type == "stringvector") {
     for (std::size_t c = 0; c < value.size();) {
       const auto length = static_cast<std::int32_t>(

@@ -99,6 +99,13 @@ TEST(RasterFile, LongAttributeNamesAreReadWhenTheFileSetsTheirFlag) {
   EXPECT_EQ(named.raster.values, read_raster(test_image("multipart_first.exr")).raster.values);
 }
 
+TEST(RasterFile, AFloatVectorAttributeOfWholeFloatsPasses) {
+  // multipart_first.exr with a floatvector of 5 floats (20 bytes): the header
+  // walk refuses only sizes that are not whole floats.
+  const RasterFile file = read_raster(test_image("float_vector.exr"));
+  EXPECT_EQ(file.raster.values, read_raster(test_image("multipart_first.exr")).raster.values);
+}
+
 TEST(HeightfieldFile, AnEightBitImageGivesHeightsInTheUnitInterval) {
   Raster grey(4, 3, 3);
   for (std::size_t i = 0; i < grey.values.size(); ++i) grey.values[i] = float(i % 3) * 0.5f;
