@@ -78,8 +78,6 @@ std::optional<std::string_view> exr_name(std::string_view bytes, std::size_t at,
                    "; the file is corrupt");
 }
 
-constexpr std::uint64_t kMaxTilePixels = std::uint64_t{1} << 22;
-
 // The size of a value of one of OpenEXR's fixed-size attribute types, or 0.
 // OpenEXR reads such a value by its type, whatever size the file gives it.
 std::size_t exr_fixed_size(std::string_view type) {
@@ -123,15 +121,11 @@ void check_exr_value(std::string_view value, std::size_t at, std::string_view na
     if (!problem.empty()) refuse("is a data window whose " + problem);
   }
   if (type == "tiledesc") {
-    // Tile width and height, then the level mode: OpenImageIO reads a tile
-    // into a buffer of its size, so a tile may not be larger than 2^22 pixels
-    // (2048 x 2048; writers use 32 to 256 a side).
-    const std::uint64_t width = little_endian32(value, 0), height = little_endian32(value, 4);
-    if (width < 1 || height < 1 || width > kMaxRasterSide || height > kMaxRasterSide ||
-        width * height > kMaxTilePixels)
-      refuse("describes " + std::to_string(width) + "x" + std::to_string(height) +
-             " tiles; tiles must be 1..65536 a side and at most " + std::to_string(kMaxTilePixels) +
-             " pixels");
+    // Tile width and height, then the level mode, checked before OpenImageIO
+    // sizes its tile buffer by them.
+    const std::string problem =
+        tile_size_problem(little_endian32(value, 0), little_endian32(value, 4));
+    if (!problem.empty()) refuse("describes " + problem);
   }
   if (type == "chlist") {
     // Channels: a name, a 4-byte pixel type, a linear flag, 3 reserved bytes

@@ -52,6 +52,21 @@ inline std::string raster_size_problem(std::int64_t width, std::int64_t height) 
          " is outside 1..65536 per side or over " + std::to_string(kMaxRasterPixels) + " pixels";
 }
 
+// The largest tile of a tiled image file, in pixels (2048 x 2048; writers
+// use 16 to 512 a side): a decoder reads a tile into one buffer of its size,
+// whatever the image's size.
+constexpr std::uint64_t kMaxTilePixels = std::uint64_t{1} << 22;
+
+// Empty when `width` x `height` tiles are within these limits, else what is wrong.
+inline std::string tile_size_problem(std::int64_t width, std::int64_t height) {
+  if (width >= 1 && height >= 1 && width <= kMaxRasterSide && height <= kMaxRasterSide &&
+      std::uint64_t(width) * std::uint64_t(height) <= kMaxTilePixels)
+    return {};
+  return "tiles of " + std::to_string(width) + "x" + std::to_string(height) +
+         " pixels; a tile must be 1..65536 a side and at most " + std::to_string(kMaxTilePixels) +
+         " pixels";
+}
+
 // How samples are stored in the file. `automatic`: 8-bit PNG/TIFF, half EXR.
 enum class SampleFormat { automatic, uint8, uint16, float32 };
 
@@ -90,7 +105,8 @@ struct RasterFile {
 // e.g. ".png") into float samples, integer formats scaled to [0, 1] (as stored:
 // no colour-space conversion). The
 // header is checked before any pixel is decoded: sides 1..kMaxRasterSide, at
-// most kMaxRasterPixels pixels, 1 to 4 channels; only the first subimage is
+// most kMaxRasterPixels pixels, tiles of at most kMaxTilePixels, 1 to 4
+// channels; only the first subimage is
 // read. Throws curves::InputError naming `source`: not an image of that
 // format, truncated or corrupt data, a size over the limits.
 RasterFile raster_from_bytes(std::string_view bytes, std::string_view extension,

@@ -169,6 +169,13 @@ std::string read(std::string_view bytes, const char* format, const char* extensi
     return "not a readable " + kind + " image" + (why.empty() ? std::string() : ": " + why);
   }
   if (std::string size = raster_size_problem(spec.width, spec.height); !size.empty()) return size;
+  if (spec.tile_width > 0) {  // a tiled file: each tile is decoded into a buffer of its size
+    const std::int64_t depth = std::max(spec.tile_depth, 1);
+    if (std::string tiles =
+            tile_size_problem(spec.tile_width, std::int64_t(spec.tile_height) * depth);
+        !tiles.empty())
+      return "the file has " + tiles;
+  }
   if (spec.nchannels < 1 || spec.nchannels > 4 || spec.depth != 1) {
     return std::to_string(spec.nchannels) +
            " channels; an image must have 1 to 4 channels (and one depth slice)";
