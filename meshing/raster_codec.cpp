@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstring>
 #include <memory>
+#include <new>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -199,8 +200,21 @@ std::string read(std::string_view bytes, const char* format, const char* extensi
   file.bits = int(spec.format.size()) * 8;
   // The samples are read as stored, then converted: asked for floats, OpenImageIO
   // would convert through a 64 MiB buffer per read whatever the image's size.
+  // A TIFF in strips is read one scanline at a time, through libtiff's own
+  // strip buffer: OpenImageIO's many-scanline path sizes its buffer by the
+  // RowsPerStrip tag unclamped, so a 250-byte file with 80000 rows per strip
+  // made it allocate gigabytes (or overflow and throw).
   std::vector<std::byte> stored(spec.image_bytes(true));
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UNKNOWN, stored.data())) {
+  bool decoded = true;
+  if (std::string_view(format) == "tiff" && spec.tile_width == 0) {
+    const std::size_t row = spec.scanline_bytes(true);
+    for (int y = 0; y < spec.height && decoded; ++y)
+      decoded = in->read_scanline(spec.y + y, spec.z, OIIO::TypeDesc::UNKNOWN,
+                                  stored.data() + std::size_t(y) * row);
+  } else {
+    decoded = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UNKNOWN, stored.data());
+  }
+  if (!decoded) {
     const std::string why = read_error(in->geterror(), stand_in);
     return "truncated or corrupt image data" + (why.empty() ? std::string() : ": " + why);
   }
@@ -210,7 +224,19 @@ std::string read(std::string_view bytes, const char* format, const char* extensi
   return {};
 }
 
-constexpr RasterCodec kCodec{write, read};
+// read, with a failure to allocate reported as bad input: the
+// container checks bound what a file can claim, and an allocation that still
+// fails comes from sizes the file gave a decoder.
+std::string read_guarded(std::string_view bytes, const char* format, const char* extension,
+                         RasterFile& file) {
+  try {
+    return read(bytes, format, extension, file);
+  } catch (const std::bad_alloc&) {
+    return "decoding the image needs more memory than is available";
+  }
+}
+
+constexpr RasterCodec kCodec{write, read_guarded};
 
 }  // namespace
 

@@ -99,6 +99,19 @@ TEST(RasterFile, LongAttributeNamesAreReadWhenTheFileSetsTheirFlag) {
   EXPECT_EQ(named.raster.values, read_raster(test_image("multipart_first.exr")).raster.values);
 }
 
+TEST(RasterFile, ATiffInStripsReadsAsItsFloatCopy) {
+  // Zip-compressed 16-bit strips of 5 rows, and one LZW strip whose
+  // RowsPerStrip is 2^32 - 1, each against oiiotool's uncompressed float copy.
+  for (const char* name : {"strips16", "one_strip8"}) {
+    SCOPED_TRACE(name);
+    const RasterFile strips = read_raster(test_image(std::string(name) + ".tif"));
+    const RasterFile copy = read_raster(test_image(std::string(name) + "_float.tif"));
+    ASSERT_EQ(strips.raster.width, copy.raster.width);
+    ASSERT_EQ(strips.raster.height, copy.raster.height);
+    EXPECT_EQ(strips.raster.values, copy.raster.values);
+  }
+}
+
 TEST(RasterFile, AFloatVectorAttributeOfWholeFloatsPasses) {
   // multipart_first.exr with a floatvector of 5 floats (20 bytes): the header
   // walk refuses only sizes that are not whole floats.
