@@ -4,8 +4,14 @@
 // (TeapotEvaluationOnly counts points, not triangles).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <random>
+#include <string>
 
+#include "meshing/raster.h"
 #include "meshing/teapot.h"
 #include "meshing/tessellate_surface.h"
 
@@ -88,5 +94,41 @@ void LargeBSplineAdaptive(benchmark::State& state) {
 BENCHMARK(LargeBSplineAdaptive)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// Heightfield reading: a 2049 x 2049 16-bit image decoded from memory, in
+// samples per second. TIFF strips are read a scanline at a time (OpenImageIO's
+// many-scanline path trusts RowsPerStrip); PNG, the same samples through the
+// whole-image read, is the comparison in the same run.
+std::string encoded_heights(const char* extension) {
+  constexpr int n = 2049;
+  meshing::Raster heights(n, n, 1);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x)
+      heights.values[std::size_t(y) * n + x] =
+          float(0.5 + 0.25 * std::sin(x * 0.01) * std::cos(y * 0.013));
+  const auto path =
+      std::filesystem::temp_directory_path() / ("sightline_bench_heights" + std::string(extension));
+  meshing::RasterWriteOptions options;
+  options.format = meshing::SampleFormat::uint16;
+  meshing::write_raster(heights, path, options);
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::filesystem::remove(path);
+  return bytes;
+}
+
+void ReadHeightfield(benchmark::State& state, const char* extension) {
+  const std::string bytes = encoded_heights(extension);
+  std::size_t samples = 0;
+  for (auto _ : state) {
+    const auto file = meshing::raster_from_bytes(bytes, extension, "bench");
+    samples = file.raster.values.size();
+    benchmark::DoNotOptimize(file.raster.values.data());
+  }
+  state.SetItemsProcessed(state.iterations() * samples);
+  state.counters["file_bytes"] = double(bytes.size());
+}
+BENCHMARK_CAPTURE(ReadHeightfield, tiff_strips, ".tif")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ReadHeightfield, png, ".png")->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
