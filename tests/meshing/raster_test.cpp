@@ -101,11 +101,12 @@ TEST(RasterFile, LongAttributeNamesAreReadWhenTheFileSetsTheirFlag) {
 
 TEST(RasterFile, ATiffInStripsReadsAsItsFloatCopy) {
   // Zip-compressed 16-bit strips of 5 rows, and one LZW strip whose
-  // RowsPerStrip is 2^32 - 1, each against oiiotool's uncompressed float copy.
+  // RowsPerStrip is 2^32 - 1, each against oiiotool's float EXR copy (read
+  // whole through OpenEXR, not scanline by scanline).
   for (const char* name : {"strips16", "one_strip8"}) {
     SCOPED_TRACE(name);
     const RasterFile strips = read_raster(test_image(std::string(name) + ".tif"));
-    const RasterFile copy = read_raster(test_image(std::string(name) + "_float.tif"));
+    const RasterFile copy = read_raster(test_image(std::string(name) + "_float.exr"));
     ASSERT_EQ(strips.raster.width, copy.raster.width);
     ASSERT_EQ(strips.raster.height, copy.raster.height);
     EXPECT_EQ(strips.raster.values, copy.raster.values);
