@@ -103,12 +103,11 @@ struct RasterFile {
 
 // Decodes an image file's bytes (PNG, EXR or TIFF, chosen by `extension`,
 // e.g. ".png") into float samples, integer formats scaled to [0, 1] (as stored:
-// no colour-space conversion). The
-// header is checked before any pixel is decoded: sides 1..kMaxRasterSide, at
-// most kMaxRasterPixels pixels, tiles of at most kMaxTilePixels, 1 to 4
-// channels; only the first subimage is
-// read. Throws curves::InputError naming `source`: not an image of that
-// format, truncated or corrupt data, a size over the limits.
+// no colour-space conversion). The header is checked before any pixel is
+// decoded: sides 1..kMaxRasterSide, at most kMaxRasterPixels pixels, tiles of
+// at most kMaxTilePixels, 1 to 4 channels; only the first subimage is read.
+// Throws curves::InputError naming `source`: not an image of that format,
+// truncated or corrupt data, a size over the limits.
 RasterFile raster_from_bytes(std::string_view bytes, std::string_view extension,
                              std::string_view source);
 

@@ -1,7 +1,8 @@
 // Tessellation throughput: triangles per second (items_per_second counts the
 // triangles of the result, a quad as two). Baseline in the same run: the bare
 // surface evaluations of the same grid, without normals, welding or mesh
-// (TeapotEvaluationOnly counts points, not triangles).
+// (TeapotEvaluationOnly counts points, not triangles). Heightfield reading at
+// the end.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -93,8 +94,6 @@ void LargeBSplineAdaptive(benchmark::State& state) {
 }
 BENCHMARK(LargeBSplineAdaptive)->Unit(benchmark::kMillisecond);
 
-}  // namespace
-
 // Heightfield reading: a 2049 x 2049 16-bit image decoded from memory, in
 // samples per second. TIFF strips are read a scanline at a time (OpenImageIO's
 // many-scanline path trusts RowsPerStrip); PNG, the same samples through the
@@ -130,5 +129,7 @@ void ReadHeightfield(benchmark::State& state, const char* extension) {
 }
 BENCHMARK_CAPTURE(ReadHeightfield, tiff_strips, ".tif")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(ReadHeightfield, png, ".png")->Unit(benchmark::kMillisecond);
+
+}  // namespace
 
 BENCHMARK_MAIN();
