@@ -12,9 +12,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <new>
 #include <optional>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -170,10 +172,28 @@ std::string read(std::string_view bytes, const char* format, const char* extensi
     return "not a readable " + kind + " image" + (why.empty() ? std::string() : ": " + why);
   }
   if (std::string size = raster_size_problem(spec.width, spec.height); !size.empty()) return size;
-  if (spec.tile_width > 0) {  // a tiled file: each tile is decoded into a buffer of its size
-    const std::int64_t depth = std::max(spec.tile_depth, 1);
+  // OpenImageIO addresses pixels by int coordinates from the origin, so the
+  // data window must end within int range (a TIFF's YPosition can put the
+  // origin at 2147483520, and row 128 would then overflow).
+  const std::int64_t end_x = std::int64_t(spec.x) + spec.width;
+  const std::int64_t end_y = std::int64_t(spec.y) + spec.height;
+  const std::int64_t end_z = std::int64_t(spec.z) + spec.depth;
+  constexpr std::int64_t kLastCoordinate = std::numeric_limits<int>::max();
+  if (end_x > kLastCoordinate || end_y > kLastCoordinate || end_z > kLastCoordinate) {
+    return "the pixels start at (" + std::to_string(spec.x) + ", " + std::to_string(spec.y) +
+           ") and would end past coordinate " + std::to_string(kLastCoordinate) +
+           "; the origin plus the size must stay within it";
+  }
+  // A tiled file: each tile is decoded into a buffer of its size. TIFF and EXR
+  // store tile sizes as unsigned 32-bit numbers, which OpenImageIO keeps in
+  // ints: a tile width of 4026597360 arrives as -268369936, so the sizes are
+  // read back as unsigned and any nonzero one marks the file as tiled.
+  const bool tiled = spec.tile_width != 0 || spec.tile_height != 0;
+  if (tiled) {
+    const auto as_stored = [](int size) { return std::int64_t(std::uint32_t(size)); };
+    const std::int64_t depth = std::max<std::int64_t>(as_stored(spec.tile_depth), 1);
     if (std::string tiles =
-            tile_size_problem(spec.tile_width, std::int64_t(spec.tile_height) * depth);
+            tile_size_problem(as_stored(spec.tile_width), as_stored(spec.tile_height) * depth);
         !tiles.empty())
       return "the file has " + tiles;
   }
@@ -184,16 +204,29 @@ std::string read(std::string_view bytes, const char* format, const char* extensi
   // No compression used by these formats expands data more than about 1032:1
   // (deflate); a header that claims more samples than the file can hold is
   // refused before the buffer is allocated, so a tiny file cannot claim gigabytes.
-  // Uncompressed samples are all in the file, so their bits must be there
-  // (1- to 16-bit TIFF samples are stored packed at their own depth).
+  // Uncompressed samples are all in the file, so their bits must be there: a
+  // TIFF packs 1- to 16-bit samples at their own depth, stores a palette image
+  // as one index per pixel (read as RGB), and YCbCr as at least its luma per
+  // pixel (the chroma may be subsampled).
   const double samples = double(spec.width) * spec.height * spec.nchannels;
   const bool uncompressed = spec.get_string_attribute("compression") == "none";
-  const int bits = spec.get_int_attribute("oiio:BitsPerSample", int(spec.format.size()) * 8);
-  if ((samples * 4.0 > 64.0 * (1 << 20) && samples * 4.0 > 4200.0 * double(bytes.size())) ||
-      (uncompressed && samples * std::max(bits, 1) / 8.0 > double(bytes.size()))) {
+  const int photometric = spec.get_int_attribute("tiff:PhotometricInterpretation", -1);
+  const int stored_channels = photometric == 3 || photometric == 6 ? 1 : spec.nchannels;
+  const int bits = spec.get_int_attribute(
+      "tiff:BitsPerSample",
+      spec.get_int_attribute("oiio:BitsPerSample", int(spec.format.size()) * 8));
+  const double stored_bytes =
+      double(spec.width) * spec.height * stored_channels * std::max(bits, 1) / 8.0;
+  if (samples * 4.0 > 64.0 * (1 << 20) && samples * 4.0 > 4200.0 * double(bytes.size())) {
     return "the header claims " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-           "x" + std::to_string(spec.nchannels) + (uncompressed ? " uncompressed" : "") +
-           " samples, more than the file's " + std::to_string(bytes.size()) + " bytes can hold";
+           "x" + std::to_string(spec.nchannels) + " samples, more than the file's " +
+           std::to_string(bytes.size()) + " bytes can hold";
+  }
+  if (uncompressed && stored_bytes > double(bytes.size())) {
+    return "the header claims " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+           "x" + std::to_string(stored_channels) + " uncompressed samples of " +
+           std::to_string(bits) + " bits, more than the file's " + std::to_string(bytes.size()) +
+           " bytes can hold";
   }
   file.raster = Raster(spec.width, spec.height, spec.nchannels);
   file.description = spec.get_string_attribute("ImageDescription");
@@ -206,7 +239,7 @@ std::string read(std::string_view bytes, const char* format, const char* extensi
   // made it allocate gigabytes (or overflow and throw).
   std::vector<std::byte> stored(spec.image_bytes(true));
   bool decoded = true;
-  if (std::string_view(format) == "tiff" && spec.tile_width == 0) {
+  if (std::string_view(format) == "tiff" && !tiled) {
     const std::size_t row = spec.scanline_bytes(true);
     for (int y = 0; y < spec.height && decoded; ++y)
       decoded = in->read_scanline(spec.y + y, spec.z, OIIO::TypeDesc::UNKNOWN,
@@ -224,14 +257,17 @@ std::string read(std::string_view bytes, const char* format, const char* extensi
   return {};
 }
 
-// read, with a failure to allocate reported as bad input: the
-// container checks bound what a file can claim, and an allocation that still
-// fails comes from sizes the file gave a decoder.
+// read, with a failure to allocate reported as bad input: the container checks
+// bound what a file can claim, and an allocation that still fails (std::bad_alloc,
+// or std::length_error for a size no vector can hold) comes from sizes the file
+// gave a decoder.
 std::string read_guarded(std::string_view bytes, const char* format, const char* extension,
                          RasterFile& file) {
   try {
     return read(bytes, format, extension, file);
   } catch (const std::bad_alloc&) {
+    return "decoding the image needs more memory than is available";
+  } catch (const std::length_error&) {
     return "decoding the image needs more memory than is available";
   }
 }

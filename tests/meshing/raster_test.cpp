@@ -1,9 +1,12 @@
 // Raster and heightfield files through OpenImageIO: round trips of 8- and
 // 16-bit PNG, EXR and TIFF, the recorded height range, and clear errors for
 // bad files.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -30,6 +33,56 @@ Raster ramp(int w, int h, float lo, float hi) {
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) r.at(x, y) = lo + (hi - lo) * float(x + y * w) / float(w * h - 1);
   return r;
+}
+
+// A TIFF field: tag, type (3 SHORT, 4 LONG) and values.
+struct TiffField {
+  std::uint16_t tag;
+  std::uint16_t type;
+  std::vector<std::uint32_t> values;
+};
+
+// A little-endian TIFF (TIFF 6.0, sections 2 and 3) with `samples` as one
+// uncompressed strip after the header, then the image file directory with
+// `fields` and the strip's offset and byte count, then the values that do not
+// fit in a field's 4 bytes.
+std::string tiff_file(std::vector<TiffField> fields, const std::string& samples) {
+  const auto u16 = [](std::string& out, std::uint32_t v) {
+    out += char(v & 0xff);
+    out += char(v >> 8 & 0xff);
+  };
+  const auto u32 = [&](std::string& out, std::uint32_t v) {
+    u16(out, v & 0xffff);
+    u16(out, v >> 16);
+  };
+  fields.push_back({273, 4, {8}});
+  fields.push_back({279, 4, {std::uint32_t(samples.size())}});
+  std::sort(fields.begin(), fields.end(), [](auto& a, auto& b) { return a.tag < b.tag; });
+  std::string out = "II*";
+  out += '\0';
+  const std::uint32_t ifd = std::uint32_t(8 + samples.size() + samples.size() % 2);
+  u32(out, ifd);
+  out += samples;
+  out.resize(ifd, '\0');
+  std::uint32_t extra = ifd + 2 + 12 * std::uint32_t(fields.size()) + 4;
+  std::string values;
+  u16(out, std::uint32_t(fields.size()));
+  for (const TiffField& field : fields) {
+    u16(out, field.tag);
+    u16(out, field.type);
+    u32(out, std::uint32_t(field.values.size()));
+    std::string data;
+    for (std::uint32_t v : field.values) field.type == 3 ? u16(data, v) : u32(data, v);
+    if (data.size() > 4) {
+      u32(out, extra + std::uint32_t(values.size()));
+      values += data;
+    } else {
+      data.resize(4, '\0');
+      out += data;
+    }
+  }
+  u32(out, 0);  // no next directory
+  return out + values;
 }
 
 TEST(HeightfieldFile, SixteenBitPngRestoresHeightsWithinOneStep) {
@@ -118,6 +171,92 @@ TEST(RasterFile, AFloatVectorAttributeOfWholeFloatsPasses) {
   // walk refuses only sizes that are not whole floats.
   const RasterFile file = read_raster(test_image("float_vector.exr"));
   EXPECT_EQ(file.raster.values, read_raster(test_image("multipart_first.exr")).raster.values);
+}
+
+TEST(RasterFile, AnUncompressedPaletteTiffReadsAsItsColours) {
+  // Given 40x30 palette TIFFs of 4 and 8 bits per index, uncompressed: one
+  // index per pixel, far fewer bytes than the RGB image they are read as
+  for (const int bits : {4, 8}) {
+    SCOPED_TRACE(bits);
+    const int width = 40, height = 30, entries = 1 << bits;
+    const auto index = [&](int x, int y) { return (x * 5 + y * 11) % entries; };
+    std::string samples;
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; x += 8 / bits) {
+        int byte = 0;
+        for (int k = 0; k < 8 / bits; ++k) byte = byte << bits | index(x + k, y);
+        samples += char(byte);
+      }
+    std::vector<std::uint32_t> colours(3 * entries);  // red, then green, then blue
+    for (int i = 0; i < entries; ++i) {
+      colours[i] = std::uint32_t(i * 65535 / (entries - 1));
+      colours[entries + i] = 65535 - colours[i];
+      colours[2 * entries + i] = std::uint32_t((i * 7 % entries) * 65535 / (entries - 1));
+    }
+    const std::string bytes = tiff_file({{256, 4, {std::uint32_t(width)}},
+                                         {257, 4, {std::uint32_t(height)}},
+                                         {258, 3, {std::uint32_t(bits)}},
+                                         {259, 3, {1}},  // no compression
+                                         {262, 3, {3}},  // palette colour
+                                         {277, 3, {1}},
+                                         {278, 4, {std::uint32_t(height)}},
+                                         {320, 3, colours}},
+                                        samples);
+    ASSERT_LT(bytes.size(), std::size_t(width * height * 3));
+    // When it is read
+    const RasterFile file = raster_from_bytes(bytes, ".tif", "palette.tif");
+    // Then each pixel is its index's colour, to 8 bits (OpenImageIO reads
+    // palette images as 8-bit RGB)
+    ASSERT_EQ(file.raster.channels, 3);
+    ASSERT_EQ(file.raster.width, width);
+    ASSERT_EQ(file.raster.height, height);
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x)
+        for (int c = 0; c < 3; ++c) {
+          const float expected = float(colours[c * entries + index(x, y)] / 257) / 255.0f;
+          ASSERT_NEAR(file.raster.values[(y * width + x) * 3 + c], expected, 1e-6)
+              << x << "," << y << " channel " << c;
+        }
+  }
+}
+
+TEST(RasterFile, AnUncompressedSubsampledYCbCrTiffReadsAsItsLuma) {
+  // Given a 40x30 YCbCr TIFF with 2x2 chroma subsampling, uncompressed (six
+  // bytes per 2x2 block: four lumas, Cb, Cr; TIFF 6.0 section 21) and neutral
+  // chroma, so that every pixel is grey at its luma
+  const int width = 40, height = 30;
+  const auto luma = [](int x, int y) { return (x * 6 + y * 3) % 256; };
+  std::string samples;
+  for (int by = 0; by < height; by += 2)
+    for (int bx = 0; bx < width; bx += 2) {
+      for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 2; ++i) samples += char(luma(bx + i, by + j));
+      samples += char(128);
+      samples += char(128);
+    }
+  const std::string bytes = tiff_file({{256, 4, {std::uint32_t(width)}},
+                                       {257, 4, {std::uint32_t(height)}},
+                                       {258, 3, {8, 8, 8}},
+                                       {259, 3, {1}},
+                                       {262, 3, {6}},  // YCbCr
+                                       {277, 3, {3}},
+                                       {278, 4, {std::uint32_t(height)}},
+                                       {284, 3, {1}},
+                                       {530, 3, {2, 2}}},  // YCbCrSubSampling
+                                      samples);
+  ASSERT_LT(bytes.size(), std::size_t(width * height * 3));
+  // When it is read
+  const RasterFile file = raster_from_bytes(bytes, ".tif", "ycbcr.tif");
+  // Then red, green and blue are the luma, within one 8-bit step
+  ASSERT_EQ(file.raster.channels, 3);
+  ASSERT_EQ(file.raster.width, width);
+  ASSERT_EQ(file.raster.height, height);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      for (int c = 0; c < 3; ++c)
+        ASSERT_NEAR(file.raster.values[(y * width + x) * 3 + c], luma(x, y) / 255.0f,
+                    1.0f / 255 + 1e-6)
+            << x << "," << y << " channel " << c;
 }
 
 TEST(HeightfieldFile, AnEightBitImageGivesHeightsInTheUnitInterval) {
