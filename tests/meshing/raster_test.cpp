@@ -85,6 +85,20 @@ std::string tiff_file(std::vector<TiffField> fields, const std::string& samples)
   return out + values;
 }
 
+// `file` is a width x height RGB raster whose sample (x, y, channel) is
+// expected(x, y, channel) within `tolerance`.
+template <class Expected>
+void expect_rgb(const RasterFile& file, int width, int height, Expected expected, float tolerance) {
+  ASSERT_EQ(file.raster.channels, 3);
+  ASSERT_EQ(file.raster.width, width);
+  ASSERT_EQ(file.raster.height, height);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      for (int c = 0; c < 3; ++c)
+        ASSERT_NEAR(file.raster.values[(y * width + x) * 3 + c], expected(x, y, c), tolerance)
+            << x << "," << y << " channel " << c;
+}
+
 TEST(HeightfieldFile, SixteenBitPngRestoresHeightsWithinOneStep) {
   const Raster heights = ramp(33, 17, -0.75f, 1.5f);
   const auto path = temp("heights.png");
@@ -207,16 +221,12 @@ TEST(RasterFile, AnUncompressedPaletteTiffReadsAsItsColours) {
     const RasterFile file = raster_from_bytes(bytes, ".tif", "palette.tif");
     // Then each pixel is its index's colour, to 8 bits (OpenImageIO reads
     // palette images as 8-bit RGB)
-    ASSERT_EQ(file.raster.channels, 3);
-    ASSERT_EQ(file.raster.width, width);
-    ASSERT_EQ(file.raster.height, height);
-    for (int y = 0; y < height; ++y)
-      for (int x = 0; x < width; ++x)
-        for (int c = 0; c < 3; ++c) {
-          const float expected = float(colours[c * entries + index(x, y)] / 257) / 255.0f;
-          ASSERT_NEAR(file.raster.values[(y * width + x) * 3 + c], expected, 1e-6)
-              << x << "," << y << " channel " << c;
-        }
+    expect_rgb(
+        file, width, height,
+        [&](int x, int y, int c) {
+          return float(colours[c * entries + index(x, y)] / 257) / 255.0f;
+        },
+        1e-6f);
   }
 }
 
@@ -248,15 +258,9 @@ TEST(RasterFile, AnUncompressedSubsampledYCbCrTiffReadsAsItsLuma) {
   // When it is read
   const RasterFile file = raster_from_bytes(bytes, ".tif", "ycbcr.tif");
   // Then red, green and blue are the luma, within one 8-bit step
-  ASSERT_EQ(file.raster.channels, 3);
-  ASSERT_EQ(file.raster.width, width);
-  ASSERT_EQ(file.raster.height, height);
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x)
-      for (int c = 0; c < 3; ++c)
-        ASSERT_NEAR(file.raster.values[(y * width + x) * 3 + c], luma(x, y) / 255.0f,
-                    1.0f / 255 + 1e-6)
-            << x << "," << y << " channel " << c;
+  expect_rgb(
+      file, width, height, [&](int x, int y, int) { return luma(x, y) / 255.0f; },
+      1.0f / 255 + 1e-6f);
 }
 
 TEST(HeightfieldFile, AnEightBitImageGivesHeightsInTheUnitInterval) {
