@@ -171,7 +171,13 @@ std::string read(std::string_view bytes, const char* format, const char* extensi
     if (kind == "TIF") kind = "TIFF";
     return "not a readable " + kind + " image" + (why.empty() ? std::string() : ": " + why);
   }
-  if (std::string size = raster_size_problem(spec.width, spec.height); !size.empty()) return size;
+  // TIFF and EXR store image and tile sizes as unsigned 32-bit numbers, which
+  // OpenImageIO keeps in ints: a width of 4026597360 arrives as -268369936, so
+  // sizes are read back as stored.
+  const auto as_stored = [](int size) { return std::int64_t(std::uint32_t(size)); };
+  if (std::string size = raster_size_problem(as_stored(spec.width), as_stored(spec.height));
+      !size.empty())
+    return size;
   // OpenImageIO addresses pixels by int coordinates from the origin, so the
   // data window must end within int range (a TIFF's YPosition can put the
   // origin at 2147483520, and row 128 would then overflow).
@@ -184,13 +190,10 @@ std::string read(std::string_view bytes, const char* format, const char* extensi
            ") and would end past coordinate " + std::to_string(kLastCoordinate) +
            "; the origin plus the size must stay within it";
   }
-  // A tiled file: each tile is decoded into a buffer of its size. TIFF and EXR
-  // store tile sizes as unsigned 32-bit numbers, which OpenImageIO keeps in
-  // ints: a tile width of 4026597360 arrives as -268369936, so the sizes are
-  // read back as unsigned and any nonzero one marks the file as tiled.
+  // A tiled file (any nonzero tile size: a negative one is a large one as
+  // stored): each tile is decoded into a buffer of its size.
   const bool tiled = spec.tile_width != 0 || spec.tile_height != 0;
   if (tiled) {
-    const auto as_stored = [](int size) { return std::int64_t(std::uint32_t(size)); };
     const std::int64_t depth = std::max<std::int64_t>(as_stored(spec.tile_depth), 1);
     if (std::string tiles =
             tile_size_problem(as_stored(spec.tile_width), as_stored(spec.tile_height) * depth);
