@@ -153,24 +153,14 @@ std::string read_error(std::string text, const std::string& stand_in) {
   return text;
 }
 
-std::string read(std::string_view bytes, const char* format, const char* extension,
-                 RasterFile& file) {
-  CheckedMemReader proxy(bytes.data(), bytes.size());
-  std::optional<QuietStderr> quiet;  // only libpng prints; elsewhere stderr keeps sanitizer reports
-  if (std::string_view(format) == "png") quiet.emplace();
-  OIIO::ImageSpec config;
-  auto in = OIIO::ImageInput::create(format, false, &config, &proxy);
-  if (!in) return "cannot decode " + std::string(format) + " images";
-  in->set_ioproxy(&proxy);
-  OIIO::ImageSpec spec;
-  const std::string stand_in = std::string(kStandIn) + extension;
-  if (!in->open(stand_in, spec)) {
-    const std::string why = read_error(in->geterror(), stand_in);
-    std::string kind(extension + 1);
-    for (char& ch : kind) ch = char(std::toupper(static_cast<unsigned char>(ch)));
-    if (kind == "TIF") kind = "TIFF";
-    return "not a readable " + kind + " image" + (why.empty() ? std::string() : ": " + why);
-  }
+// A tiled file has a nonzero tile size (a negative one is a large one as stored).
+bool is_tiled(const OIIO::ImageSpec& spec) {
+  return spec.tile_width != 0 || spec.tile_height != 0;
+}
+
+// What is wrong with the image `spec` describes, read from a file of
+// `file_bytes` bytes, before any buffer is allocated for it; empty if nothing.
+std::string spec_problem(const OIIO::ImageSpec& spec, std::size_t file_bytes) {
   // TIFF and EXR store image and tile sizes as unsigned 32-bit numbers, which
   // OpenImageIO keeps in ints: a width of 4026597360 arrives as -268369936, so
   // sizes are read back as stored.
@@ -190,10 +180,8 @@ std::string read(std::string_view bytes, const char* format, const char* extensi
            ") and would end past coordinate " + std::to_string(kLastCoordinate) +
            "; the origin plus the size must stay within it";
   }
-  // A tiled file (any nonzero tile size: a negative one is a large one as
-  // stored): each tile is decoded into a buffer of its size.
-  const bool tiled = spec.tile_width != 0 || spec.tile_height != 0;
-  if (tiled) {
+  // Each tile of a tiled file is decoded into a buffer of its size.
+  if (is_tiled(spec)) {
     const std::int64_t depth = std::max<std::int64_t>(as_stored(spec.tile_depth), 1);
     if (std::string tiles =
             tile_size_problem(as_stored(spec.tile_width), as_stored(spec.tile_height) * depth);
@@ -214,23 +202,46 @@ std::string read(std::string_view bytes, const char* format, const char* extensi
   const double samples = double(spec.width) * spec.height * spec.nchannels;
   const bool uncompressed = spec.get_string_attribute("compression") == "none";
   const int photometric = spec.get_int_attribute("tiff:PhotometricInterpretation", -1);
-  const int stored_channels = photometric == 3 || photometric == 6 ? 1 : spec.nchannels;
+  constexpr int kPalette = 3, kYCbCr = 6;  // TIFF 6.0 PhotometricInterpretation
+  const int stored_channels = photometric == kPalette || photometric == kYCbCr ? 1 : spec.nchannels;
   const int bits = spec.get_int_attribute(
       "tiff:BitsPerSample",
       spec.get_int_attribute("oiio:BitsPerSample", int(spec.format.size()) * 8));
   const double stored_bytes =
       double(spec.width) * spec.height * stored_channels * std::max(bits, 1) / 8.0;
-  if (samples * 4.0 > 64.0 * (1 << 20) && samples * 4.0 > 4200.0 * double(bytes.size())) {
+  if (samples * 4.0 > 64.0 * (1 << 20) && samples * 4.0 > 4200.0 * double(file_bytes)) {
     return "the header claims " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
            "x" + std::to_string(spec.nchannels) + " samples, more than the file's " +
-           std::to_string(bytes.size()) + " bytes can hold";
+           std::to_string(file_bytes) + " bytes can hold";
   }
-  if (uncompressed && stored_bytes > double(bytes.size())) {
+  if (uncompressed && stored_bytes > double(file_bytes)) {
     return "the header claims " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
            "x" + std::to_string(stored_channels) + " uncompressed samples of " +
-           std::to_string(bits) + " bits, more than the file's " + std::to_string(bytes.size()) +
+           std::to_string(bits) + " bits, more than the file's " + std::to_string(file_bytes) +
            " bytes can hold";
   }
+  return {};
+}
+
+std::string read(std::string_view bytes, const char* format, const char* extension,
+                 RasterFile& file) {
+  CheckedMemReader proxy(bytes.data(), bytes.size());
+  std::optional<QuietStderr> quiet;  // only libpng prints; elsewhere stderr keeps sanitizer reports
+  if (std::string_view(format) == "png") quiet.emplace();
+  OIIO::ImageSpec config;
+  auto in = OIIO::ImageInput::create(format, false, &config, &proxy);
+  if (!in) return "cannot decode " + std::string(format) + " images";
+  in->set_ioproxy(&proxy);
+  OIIO::ImageSpec spec;
+  const std::string stand_in = std::string(kStandIn) + extension;
+  if (!in->open(stand_in, spec)) {
+    const std::string why = read_error(in->geterror(), stand_in);
+    std::string kind(extension + 1);
+    for (char& ch : kind) ch = char(std::toupper(static_cast<unsigned char>(ch)));
+    if (kind == "TIF") kind = "TIFF";
+    return "not a readable " + kind + " image" + (why.empty() ? std::string() : ": " + why);
+  }
+  if (std::string problem = spec_problem(spec, bytes.size()); !problem.empty()) return problem;
   file.raster = Raster(spec.width, spec.height, spec.nchannels);
   file.description = spec.get_string_attribute("ImageDescription");
   file.bits = int(spec.format.size()) * 8;
@@ -242,7 +253,7 @@ std::string read(std::string_view bytes, const char* format, const char* extensi
   // made it allocate gigabytes (or overflow and throw).
   std::vector<std::byte> stored(spec.image_bytes(true));
   bool decoded = true;
-  if (std::string_view(format) == "tiff" && !tiled) {
+  if (std::string_view(format) == "tiff" && !is_tiled(spec)) {
     const std::size_t row = spec.scanline_bytes(true);
     for (int y = 0; y < spec.height && decoded; ++y)
       decoded = in->read_scanline(spec.y + y, spec.z, OIIO::TypeDesc::UNKNOWN,
