@@ -277,12 +277,13 @@ std::string read(std::string_view bytes, const char* format, const char* extensi
 // gave a decoder.
 std::string read_guarded(std::string_view bytes, const char* format, const char* extension,
                          RasterFile& file) {
+  constexpr const char* kNoMemory = "decoding the image needs more memory than is available";
   try {
     return read(bytes, format, extension, file);
   } catch (const std::bad_alloc&) {
-    return "decoding the image needs more memory than is available";
+    return kNoMemory;
   } catch (const std::length_error&) {
-    return "decoding the image needs more memory than is available";
+    return kNoMemory;
   }
 }
 

@@ -64,7 +64,7 @@ std::string tiff_file(std::vector<TiffField> fields, const std::string& samples)
   u32(out, ifd);
   out += samples;
   out.resize(ifd, '\0');
-  std::uint32_t extra = ifd + 2 + 12 * std::uint32_t(fields.size()) + 4;
+  const std::uint32_t extra = ifd + 2 + 12 * std::uint32_t(fields.size()) + 4;
   std::string values;
   u16(out, std::uint32_t(fields.size()));
   for (const TiffField& field : fields) {
