@@ -45,10 +45,12 @@ list(FILTER _oiio_inc EXCLUDE REGEX "opencv4")
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES
                                                           "${_oiio_inc}")
 
+add_subdirectory(core)
 add_subdirectory(curves)
 add_subdirectory(meshing)
 add_subdirectory(fractals)
 add_subdirectory(visibility)
+add_subdirectory(scene)
 add_subdirectory(apps)
 
 if(SIGHTLINE_FUZZ)

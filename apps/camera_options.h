@@ -2,8 +2,9 @@
 
 #include <string>
 
-#include "meshing/polyhedron.h"
+#include "core/box.h"
 #include "visibility/camera.h"
+#include "visibility/framing.h"
 
 namespace CLI {
 class App;
@@ -13,24 +14,20 @@ namespace sightline::apps {
 
 // The camera options of DESIGN.md, shared by every subcommand that takes a
 // view: --eye x,y,z --target x,y,z --up x,y,z (--fov DEG | --ortho HEIGHT)
-// --size WxH.
+// --size WxH, as given (empty: not given, left to the scene file or framing).
 struct CameraOptions {
-  std::string eye, target, up = "0,0,1";
-  double fov = 35.0;
-  double ortho = 0.0;
-  std::string size = "800x600";
+  std::string eye, target, up, fov, ortho, size;
 };
 
 void add_camera_options(CLI::App& command, CameraOptions& options);
 
-// The view the options describe, for a scene in the box [lo, hi] (or the
-// mesh's bounding box). Where --target is not given it is the box's centre; where --eye is not
-// given the eye looks at the target from the direction (4, -6, 3), far enough back for the bounding
-// sphere to fill the view.
-// Throws curves::InputError naming the option for a bad value, a target equal
-// to the eye or an up vector parallel to the view.
-visibility::View make_view(const CameraOptions& options, const glm::dvec3& lo,
-                           const glm::dvec3& hi);
-visibility::View make_view(const CameraOptions& options, const meshing::Polyhedron& mesh);
+// The options as a camera request. Throws curves::InputError naming the
+// option for a bad value.
+visibility::CameraRequest camera_request(const CameraOptions& options);
+
+// The view of the request framed on `box` (visibility::frame_camera). Throws
+// curves::InputError "camera options: ..." for a target equal to the eye or
+// an up vector parallel to the view.
+visibility::View make_view(const visibility::CameraRequest& request, const core::Box3& box);
 
 }  // namespace sightline::apps

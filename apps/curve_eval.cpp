@@ -9,10 +9,10 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.h"
-#include "apps/curve_file.h"
 #include "curves/bernstein.h"
 #include "curves/cox_de_boor.h"
 #include "curves/input_error.h"
+#include "scene/curve_file.h"
 
 namespace sightline::apps {
 
@@ -48,7 +48,7 @@ std::string list_text(const std::vector<double>& values) {
   return out + "]";
 }
 
-std::pair<double, double> domain_of(const AnyCurve& curve) {
+std::pair<double, double> domain_of(const scene::AnyCurve& curve) {
   return std::visit(
       [](const auto& c) -> std::pair<double, double> {
         if constexpr (requires { c.knots(); })
@@ -59,7 +59,7 @@ std::pair<double, double> domain_of(const AnyCurve& curve) {
       curve);
 }
 
-std::string evaluate_entry(const CurveEntry& entry, const EvalOptions& options) {
+std::string evaluate_entry(const scene::CurveEntry& entry, const EvalOptions& options) {
   const auto [start, end] = domain_of(entry.curve);
   std::vector<double> us;
   if (!options.at.empty()) {
@@ -140,7 +140,7 @@ void register_curve(CLI::App& app) {
   eval->callback([options] {
     // Evaluate everything before printing anything, so an error prints no
     // partial document.
-    const auto entries = read_curve_file(options->file);
+    const auto entries = scene::read_curve_file(options->file);
     std::string out;
     for (const auto& entry : entries) {
       try {

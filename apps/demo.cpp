@@ -11,7 +11,6 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.h"
-#include "apps/curve_file.h"
 #include "apps/plot.h"
 #include "curves/input_error.h"
 #include "curves/sampling.h"
@@ -32,6 +31,7 @@
 #include "meshing/raster.h"
 #include "meshing/teapot.h"
 #include "meshing/tessellate_surface.h"
+#include "scene/curve_file.h"
 #include "visibility/appel.h"
 #include "visibility/figure_file.h"
 #include "visibility/line_drawing_file.h"
@@ -323,7 +323,7 @@ void write_shaded_gallery(const std::filesystem::path& dir) {
   camera.height = 720;
   visibility::ShadingOptions s;
   s.ambient = glm::dvec3(0.12, 0.13, 0.16);
-  s.k_a = s.k_d = glm::dvec3(0.72, 0.26, 0.11);
+  s.material.k_a = s.material.k_d = glm::dvec3(0.72, 0.26, 0.11);
   s.background = glm::dvec3(0.93, 0.94, 0.96);
   visibility::Light key, fill;
   key.position = {7.0, -3.0, 9.0};
@@ -355,7 +355,7 @@ void write_shaded_gallery(const std::filesystem::path& dir) {
   above.height = 640;
   visibility::ShadingOptions sun;
   sun.ambient = glm::dvec3(0.12, 0.14, 0.18);
-  sun.k_a = sun.k_d = glm::dvec3(0.40, 0.36, 0.27);
+  sun.material.k_a = sun.material.k_d = glm::dvec3(0.40, 0.36, 0.27);
   sun.background = glm::dvec3(0.62, 0.74, 0.88);
   visibility::Light low_sun;
   low_sun.directional = true;
@@ -410,7 +410,7 @@ void register_demo(CLI::App& app) {
     for (const auto& example : kExamples) {
       const std::string file = std::string(example.name) + ".json";
       std::vector<visibility::PlotCurve> curves;
-      for (const auto& entry : parse_curve_file(example.json, file)) {
+      for (const auto& entry : scene::parse_curve_file(example.json, file)) {
         curves.push_back(to_plot_curve(entry));
       }
       visibility::PlotOptions options;

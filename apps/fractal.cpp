@@ -16,6 +16,7 @@
 #include "apps/commands.h"
 #include "apps/option_values.h"
 #include "curves/input_error.h"
+#include "fractals/budgeted_meshes.h"
 #include "fractals/clouds.h"
 #include "fractals/escape_time.h"
 #include "fractals/fbm_noise.h"
@@ -27,6 +28,7 @@
 #include "fractals/midpoint_displacement.h"
 #include "fractals/point_density.h"
 #include "fractals/sierpinski.h"
+#include "fractals/terrain.h"
 #include "meshing/heightfield.h"
 #include "meshing/input_file.h"
 #include "meshing/mesh_file.h"
@@ -108,57 +110,42 @@ void register_terrain(CLI::App* fractal) {
       ->capture_default_str();
   cmd->add_option("--scale", o->scale, "Sx,Sy,Sz: terrain over [-Sx, Sx] x [-Sy, Sy], z times Sz")
       ->capture_default_str();
-  cmd->add_option("--window", o->window, "noise: x0,y0,x1,y1, the part of the plane sampled")
-      ->capture_default_str();
   cmd->add_option("--frequency", o->frequency, "noise: octave 0 cycles per unit")
       ->capture_default_str();
   cmd->add_option("--octaves", o->octaves, "noise: octaves (0: as many as the samples resolve)")
       ->capture_default_str();
   cmd->add_flag("--quads", o->quads, "One quad per cell instead of two triangles");
-  cmd->callback([o] {
+  auto* window =
+      cmd->add_option("--window", o->window, "noise: x0,y0,x1,y1, the part of the plane sampled")
+          ->capture_default_str();
+  cmd->callback([o, window] {
     const Output out = output_kind(o->common.output, true, true, false, "terrain");
-    const glm::dvec3 scale = parse_vec3(o->scale, "--scale");
-    fractals::FbmOptions fbm{o->hurst, o->sigma, o->seed};
-    fractals::check_fbm_options(fbm);
-    const std::string what = "fractal terrain --size " + std::to_string(o->size);
-    if (o->size < 2 || o->size > meshing::kMaxRasterSide) {
-      throw InputError("--size " + std::to_string(o->size) + " must be within 2..65536 samples");
-    }
-    const double samples = double(o->size) * o->size;
-    fractals::check_memory(
-        what, out == Output::mesh ? fractals::mesh_bytes(samples, 2.0 * samples) : 16.0 * samples);
-    meshing::Raster heights;
-    meshing::HeightfieldMeshOptions mesh_options;
-    mesh_options.quads = o->quads;
-    mesh_options.scale = scale;
-    if (o->method == "diamond-square") {
-      int levels = 0;
-      while (levels < 30 && (1 << levels) + 1 < o->size) ++levels;
-      if ((1 << levels) + 1 != o->size || levels < 1) {
-        throw InputError("--size " + std::to_string(o->size) +
-                         ": diamond-square needs 2^k + 1 samples a side (such as 257, 513, 1025); "
-                         "--method noise takes any size");
-      }
-      if (o->window != "-1,-1,1,1") throw InputError("--window needs --method noise");
-      heights = fractals::diamond_square(levels, fbm);
-    } else if (o->method == "noise") {
-      const auto w = parse_numbers(o->window, "--window", 4, "-1,-1,1,1");
-      fractals::NoiseOptions noise{fbm, o->frequency, o->octaves};
-      const fractals::Window window{{w[0], w[1]}, {w[2], w[3]}};
-      heights = fractals::fbm_noise_heightfield(noise, window, o->size, o->size);
-      // The mesh lies over the window, in world units.
-      mesh_options.center = 0.5 * (window.lo + window.hi);
-      mesh_options.scale.x *= 0.5 * (window.hi.x - window.lo.x);
-      mesh_options.scale.y *= 0.5 * (window.hi.y - window.lo.y);
-    } else {
+    fractals::TerrainOptions t;
+    t.size = o->size;
+    t.fbm = {o->hurst, o->sigma, o->seed};
+    t.scale = parse_vec3(o->scale, "--scale");
+    t.frequency = o->frequency;
+    t.octaves = o->octaves;
+    t.quads = o->quads;
+    if (o->method == "diamond-square")
+      t.method = fractals::TerrainMethod::diamond_square;
+    else if (o->method == "noise")
+      t.method = fractals::TerrainMethod::noise;
+    else
       throw InputError("--method " + o->method + ": use diamond-square or noise");
+    if (window->count() > 0 || t.method == fractals::TerrainMethod::noise) {
+      const auto w = parse_numbers(o->window, "--window", 4, "-1,-1,1,1");
+      t.window = fractals::Window{{w[0], w[1]}, {w[2], w[3]}};
     }
+    const std::string what = "fractal terrain --size " + std::to_string(o->size);
     if (out == Output::mesh) {
-      write_mesh_reporting(meshing::heightfield_mesh(heights, mesh_options), o->common.output);
-    } else {
-      for (float& v : heights.values) v = float(v * scale.z);
-      meshing::write_heightfield(heights, o->common.output);
+      write_mesh_reporting(fractals::terrain_mesh(t, what), o->common.output);
+      return;
     }
+    fractals::check_terrain(t, what, false);
+    fractals::TerrainHeights heights = fractals::terrain_heights(t);
+    for (float& v : heights.heights.values) v = float(v * t.scale.z);
+    meshing::write_heightfield(heights.heights, o->common.output);
   });
 }
 
@@ -288,14 +275,12 @@ void register_self_similar(CLI::App* fractal) {
     cmd->add_option("--depth", o->depth, "Levels of subdivision (0..13)")->capture_default_str();
     cmd->callback([o] {
       const Output out = output_kind(o->common.output, true, false, true, "sierpinski");
-      const double triangles = std::pow(3.0, std::max(o->depth, 0));
-      fractals::check_memory(
-          "fractal sierpinski --depth " + std::to_string(o->depth),
-          out == Output::mesh ? fractals::mesh_bytes(3 * triangles, triangles) : 200.0 * triangles);
+      const std::string what = "fractal sierpinski --depth " + std::to_string(o->depth);
       if (out == Output::mesh) {
-        write_mesh_reporting(fractals::sierpinski_gasket_mesh(o->depth), o->common.output);
+        write_mesh_reporting(fractals::budgeted_gasket(o->depth, what), o->common.output);
         return;
       }
+      fractals::check_memory(what, fractals::gasket_figure_bytes(o->depth));
       std::vector<std::vector<glm::dvec2>> shapes;
       for (const auto& t : fractals::sierpinski_gasket(o->depth))
         shapes.push_back({t[0], t[1], t[2]});
@@ -316,10 +301,10 @@ void register_self_similar(CLI::App* fractal) {
     cmd->add_option("--depth", o->depth, "Levels of subdivision (0..10)")->capture_default_str();
     cmd->callback([o] {
       output_kind(o->common.output, true, false, false, "sierpinski-tetrahedron");
-      const double count = std::pow(4.0, std::max(o->depth, 0));
-      fractals::check_memory("fractal sierpinski-tetrahedron --depth " + std::to_string(o->depth),
-                             fractals::mesh_bytes(4 * count, 4 * count));
-      write_mesh_reporting(fractals::sierpinski_tetrahedron(o->depth), o->common.output);
+      write_mesh_reporting(
+          fractals::budgeted_tetrahedron(
+              o->depth, "fractal sierpinski-tetrahedron --depth " + std::to_string(o->depth)),
+          o->common.output);
     });
   }
   // The Koch curve and snowflake.
@@ -338,24 +323,19 @@ void register_self_similar(CLI::App* fractal) {
     cmd->add_option("--depth", o->depth, "Levels (0..12)")->capture_default_str();
     cmd->callback([o, snowflake, kind] {
       const Output out = output_kind(o->common.output, snowflake, false, true, kind);
-      fractals::check_memory("fractal " + kind + " --depth " + std::to_string(o->depth),
-                             120.0 * 3.0 * std::pow(4.0, std::max(o->depth, 0)));
-      const auto points =
-          snowflake ? fractals::koch_snowflake(o->depth) : fractals::koch_curve(o->depth);
+      const std::string what = "fractal " + kind + " --depth " + std::to_string(o->depth);
       if (out == Output::mesh) {
         if (meshing::lower_extension(o->common.output) == ".stl") {
           throw InputError(o->common.output +
                            ": STL holds triangles; write the snowflake as .obj, "
                            ".off or .ply");
         }
-        meshing::Polyhedron mesh;
-        std::vector<meshing::Polyhedron::VertexHandle> face;
-        for (const auto& p : points) face.push_back(mesh.add_vertex({p.x, p.y, 0.0}));
-        mesh.add_face(face);
-        mesh.update_normals();
-        write_mesh_reporting(mesh, o->common.output);
+        write_mesh_reporting(fractals::budgeted_snowflake(o->depth, what), o->common.output);
         return;
       }
+      fractals::check_memory(what, fractals::koch_bytes(o->depth));
+      const auto points =
+          snowflake ? fractals::koch_snowflake(o->depth) : fractals::koch_curve(o->depth);
       visibility::PlaneFigureOptions style;
       style.closed = snowflake;
       visibility::write_figure(visibility::plane_figure({points}, style), o->common.output);
@@ -383,11 +363,9 @@ void register_self_similar(CLI::App* fractal) {
     cmd->add_option("--sides", t.sides, "Sides of each prism (3..32)")->capture_default_str();
     cmd->callback([o] {
       output_kind(o->common.output, true, false, false, "tree");
-      const double branches = fractals::tree_branch_count(o->tree);
-      fractals::check_memory(
-          "fractal tree --depth " + std::to_string(o->tree.depth),
-          fractals::mesh_bytes(2.0 * o->tree.sides * branches, (o->tree.sides + 2.0) * branches));
-      write_mesh_reporting(fractals::fractal_tree(o->tree), o->common.output);
+      write_mesh_reporting(
+          fractals::budgeted_tree(o->tree, "fractal tree --depth " + std::to_string(o->tree.depth)),
+          o->common.output);
     });
   }
 }

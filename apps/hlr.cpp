@@ -1,25 +1,24 @@
-// sightline hlr INPUT -o OUT.svg: a hidden-line drawing of a mesh, a surface
-// file, a Bezier patch file or the teapot, by Appel's or Roberts' algorithm,
-// as plotter-ready SVG (or PNG); a summary on stderr.
+// sightline hlr INPUT -o OUT.svg: a hidden-line drawing of a scene file, a
+// mesh, a surface or curve file, a Bezier patch file or the teapot, by a
+// visible-line algorithm, as plotter-ready SVG (or PNG); a summary on stderr.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "apps/camera_options.h"
 #include "apps/commands.h"
-#include "apps/curve_file.h"
-#include "apps/mesh_input.h"
+#include "apps/option_values.h"
 #include "curves/input_error.h"
-#include "curves/sampling.h"
-#include "meshing/input_file.h"
-#include "visibility/appel.h"
+#include "scene/compose.h"
+#include "scene/input_scene.h"
 #include "visibility/figure_file.h"
 #include "visibility/line_drawing_file.h"
-#include "visibility/roberts.h"
+#include "visibility/visible_line_algorithms.h"
 
 namespace sightline::apps {
 
@@ -42,31 +41,9 @@ struct HlrCommand {
   std::string page;
   double margin = 10.0;
   CameraOptions camera;
+  // The drawing options given on the command line (they override the scene file's).
+  std::vector<CLI::Option*> given;
 };
-
-// A curve of a curve file as a 3D polyline within 1e-4 of its control
-// points' extent (2D curves in the plane z = 0).
-std::vector<glm::dvec3> sample_curve(const CurveEntry& entry) {
-  std::vector<glm::dvec3> out;
-  std::visit(
-      [&](const auto& curve) {
-        glm::dvec3 lo(1e300), hi(-1e300);
-        for (const auto& p : curve.points()) {
-          glm::dvec3 q(0.0);
-          for (int k = 0; k < static_cast<int>(p.length()); ++k) q[k] = p[k];
-          lo = glm::min(lo, q);
-          hi = glm::max(hi, q);
-        }
-        const double tolerance = std::max(1e-4 * glm::length(hi - lo), 1e-12);
-        for (const auto& s : curves::sample_adaptive(curve, tolerance)) {
-          glm::dvec3 p(0.0);
-          for (int k = 0; k < static_cast<int>(s.point.length()); ++k) p[k] = s.point[k];
-          out.push_back(p);
-        }
-      },
-      entry.curve);
-  return out;
-}
 
 std::string fixed(double value, int digits = 1) {
   char buffer[64];
@@ -74,68 +51,78 @@ std::string fixed(double value, int digits = 1) {
   return buffer;
 }
 
-void run(const HlrCommand& c) {
-  const auto start = std::chrono::steady_clock::now();
-  visibility::check_figure_path(c.output);
-  if (c.teapot && !c.input.empty()) throw InputError("give either INPUT or --teapot, not both");
+// The scene file's drawing options with the command line's over them.
+scene::DrawingOptions drawing_options(const HlrCommand& c, scene::DrawingOptions d) {
+  for (const CLI::Option* o : c.given) {
+    if (o->count() == 0) continue;
+    const std::string name = o->get_name();
+    if (name == "--algorithm") d.algorithm = c.algorithm;
+    if (name == "--edges") d.all_edges = c.edges == "all";
+    if (name == "--crease") d.crease = c.crease;
+    if (name == "--hidden") d.hidden_dashed = c.hidden == "dashed";
+    if (name == "--halo") d.halo = c.halo;
+    if (name == "--stroke") d.stroke = c.stroke;
+    if (name == "--min-length") d.min_length = c.min_length;
+    if (name == "--page") d.page = c.page;
+    if (name == "--margin") d.margin = c.margin;
+  }
+  return d;
+}
+
+visibility::LineOutputOptions output_options(const scene::DrawingOptions& d) {
   visibility::LineOutputOptions output;
-  output.halo = c.halo;
-  output.chain.min_length = c.min_length;
-  output.svg.stroke_width = c.stroke;
-  output.svg.margin_mm = c.margin;
-  if (!c.page.empty()) {
-    output.svg.page_mm = visibility::page_size_mm(c.page);
+  output.halo = d.halo.value_or(0.0);
+  output.chain.min_length = d.min_length.value_or(0.05);
+  output.svg.stroke_width = d.stroke.value_or(1.0);
+  output.svg.margin_mm = d.margin.value_or(10.0);
+  if (d.page) {
+    output.svg.page_mm = visibility::page_size_mm(*d.page);
     if (!output.svg.page_mm)
       throw InputError(
-          "--page " + c.page +
+          "--page " + *d.page +
           ": expected a4, a3, a5, letter, legal or WxH in millimetres such as 300x200");
-    if (!(c.margin >= 0.0 &&
-          2.0 * c.margin < std::min(output.svg.page_mm->x, output.svg.page_mm->y)))
-      throw InputError("--margin " + curves::format_number(c.margin) +
+    const double margin = output.svg.margin_mm;
+    if (!(margin >= 0.0 && 2.0 * margin < std::min(output.svg.page_mm->x, output.svg.page_mm->y)))
+      throw InputError("--margin " + curves::format_number(margin) +
                        ": the margins must leave room on the page");
   }
+  return output;
+}
 
-  // A curve file is drawn as its curves; anything else as a mesh. A .json
-  // file is read once and parsed as what it holds.
-  std::vector<visibility::WorldSegment> curves;
-  glm::dvec3 lo(1e300), hi(-1e300);
-  // (Built in place: an OpenMesh polyhedron has a virtual destructor and so no
-  // move assignment; assigning would copy the whole mesh.)
-  const meshing::Polyhedron mesh = [&]() -> meshing::Polyhedron {
-    if (c.teapot || meshing::lower_extension(c.input) != ".json")
-      return load_mesh(c.input, c.teapot, grid_options(c.grid));
-    const std::string text = meshing::read_input_file(c.input, "curve or surface");
-    if (!looks_like_curve_file(text))
-      return tessellate_surfaces(parse_surface_file(text, c.input), grid_options(c.grid));
-    for (const auto& entry : parse_curve_file(text, c.input)) {
-      const auto points = sample_curve(entry);
-      for (const auto& p : points) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-      }
-      visibility::append_polyline_segments(points, visibility::EdgeKind::curve, curves);
-    }
-    return {};
-  }();
-  const auto loaded = std::chrono::steady_clock::now();
-  const visibility::View view =
-      curves.empty() ? make_view(c.camera, mesh) : make_view(c.camera, lo, hi);
+void run(const HlrCommand& c) {
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  visibility::check_figure_path(c.output);
+  if (c.teapot && !c.input.empty()) throw InputError("give either INPUT or --teapot, not both");
+  auto [scene, source] = scene::input_scene(c.input);
+  if (!c.grid.empty()) scene::set_tessellation(scene, grid_options(c.grid));
+  const scene::DrawingOptions drawing_given = drawing_options(c, scene.drawing);
+  const visibility::LineOutputOptions output = output_options(drawing_given);
+  const std::string algorithm_name = drawing_given.algorithm.value_or("appel");
+  const auto algorithm = visibility::find_visible_line_algorithm(algorithm_name);
+  if (!algorithm) throw InputError("--algorithm " + algorithm_name + ": unknown algorithm");
+  const visibility::CameraRequest request =
+      visibility::overridden(scene.camera, camera_request(c.camera));
+
+  const scene::PlacedScene placed = scene::place(scene, source);
+  const visibility::View view = make_view(request, placed.box);
+  const scene::Composition composed = scene::compose(placed, &view);
+  const auto loaded = clock::now();
+
   visibility::HlrOptions options;
-  options.edges.all_edges = c.edges == "all";
-  options.edges.crease_angle = c.crease;
-  options.keep_hidden = c.hidden == "dashed";
-  const visibility::LineDrawing drawing =
-      !curves.empty() ? visibility::draw_appel(visibility::project_scene(mesh, view), curves,
-                                               options.keep_hidden)
-      : c.algorithm == "roberts" ? visibility::draw_roberts(mesh, view, options)
-                                 : visibility::draw_appel(mesh, view, options);
-  const auto drawn = std::chrono::steady_clock::now();
+  options.edges.all_edges = drawing_given.all_edges.value_or(false);
+  options.edges.crease_angle = drawing_given.crease.value_or(30.0);
+  options.keep_hidden = drawing_given.hidden_dashed.value_or(false);
+  const visibility::LineDrawing drawing = algorithm->draw(composed.world, view, options);
+  const auto drawn = clock::now();
   const auto report = visibility::write_line_drawing(drawing, c.output, output);
-  const auto end = std::chrono::steady_clock::now();
+  const auto end = clock::now();
   auto ms = [](auto from, auto to) {
     return std::chrono::duration<double, std::milli>(to - from).count();
   };
-  std::cerr << "sightline hlr: algorithm=" << c.algorithm << " faces=" << mesh.n_faces()
+  std::cerr << "sightline hlr: algorithm=" << algorithm->name << " objects=" << composed.objects
+            << " objects_culled=" << composed.objects_culled
+            << " faces=" << composed.world.mesh->n_faces()
             << " occluders=" << drawing.stats.occluders << " culled=" << drawing.stats.culled_faces
             << " edges=" << drawing.stats.edges_considered
             << " visible_px=" << fixed(drawing.stats.visible_length)
@@ -155,36 +142,52 @@ void register_hlr(CLI::App& app) {
   auto c = std::make_shared<HlrCommand>();
   auto* cmd = app.add_subcommand(
       "hlr",
-      "Hidden-line drawing (SVG for plotters, or PNG) of a mesh file (.obj .off .ply .stl), a "
-      "surface or curve file (.json), Bezier patches (.bpt) or --teapot");
-  cmd->add_option("INPUT", c->input, "Mesh, surface, curve or Bezier patch file");
+      "Hidden-line drawing (SVG for plotters, or PNG) of a scene file (.json with \"objects\"), "
+      "a mesh file (.obj .off .ply .stl), a surface or curve file (.json), Bezier patches "
+      "(.bpt), an elevation image or --teapot. Options given here override the scene file's.");
+  cmd->add_option("INPUT", c->input, "Scene, mesh, surface, curve or Bezier patch file");
   cmd->add_option("-o,--output", c->output, "Output drawing: .svg or .png")->required();
   cmd->add_flag("--teapot", c->teapot, "Draw the built-in Utah teapot (the default)");
-  cmd->add_option("--grid", c->grid, "UxV cells per patch when tessellating (default 8x8)");
-  cmd->add_option("--algorithm", c->algorithm, "appel (any mesh) or roberts (convex solids)")
-      ->check(CLI::IsMember({"appel", "roberts"}))
-      ->capture_default_str();
-  cmd->add_option("--edges", c->edges,
-                  "feature (silhouettes, creases, boundaries) or all (wireframe)")
-      ->check(CLI::IsMember({"feature", "all"}))
-      ->capture_default_str();
-  cmd->add_option("--crease", c->crease, "Crease angle between face normals, degrees")
-      ->check(CLI::Range(0.0, 180.0))
-      ->capture_default_str();
-  cmd->add_option("--hidden", c->hidden, "none, or dashed to draw hidden lines dashed")
-      ->check(CLI::IsMember({"none", "dashed"}))
-      ->capture_default_str();
-  cmd->add_option("--halo", c->halo,
-                  "Haloed lines: gap in pixels where a line passes behind another")
-      ->check(CLI::Range(0.0, 1000.0));
-  cmd->add_option("--stroke", c->stroke, "Stroke width: pixels, or millimetres with --page")
-      ->check(CLI::Range(0.0, 1000.0))
-      ->capture_default_str();
-  cmd->add_option("--min-length", c->min_length, "Drop pieces shorter than this, pixels")
-      ->check(CLI::Range(0.0, 1e6))
-      ->capture_default_str();
-  cmd->add_option("--page", c->page, "Fit on a page: a4, a3, a5, letter, legal or WxH (mm)");
-  cmd->add_option("--margin", c->margin, "Page margin in millimetres")->capture_default_str();
+  cmd->add_option("--grid", c->grid,
+                  "UxV cells per patch when tessellating (default 8x8; in a scene file, of "
+                  "every teapot and surface object)");
+  std::vector<std::string> names;
+  std::string algorithm_help = "Visible-line algorithm:";
+  for (const auto& a : visibility::visible_line_algorithms()) {
+    names.emplace_back(a.name);
+    algorithm_help += "\n  " + std::string(a.name) + ": " + std::string(a.summary);
+  }
+  auto& given = c->given;
+  given.push_back(cmd->add_option("--algorithm", c->algorithm, algorithm_help)
+                      ->check(CLI::IsMember(names))
+                      ->capture_default_str());
+  given.push_back(cmd->add_option("--edges", c->edges,
+                                  "feature (silhouettes, creases, boundaries) or all (wireframe)")
+                      ->check(CLI::IsMember({"feature", "all"}))
+                      ->capture_default_str());
+  given.push_back(
+      cmd->add_option("--crease", c->crease, "Crease angle between face normals, degrees")
+          ->check(CLI::Range(0.0, 180.0))
+          ->capture_default_str());
+  given.push_back(
+      cmd->add_option("--hidden", c->hidden, "none, or dashed to draw hidden lines dashed")
+          ->check(CLI::IsMember({"none", "dashed"}))
+          ->capture_default_str());
+  given.push_back(cmd->add_option("--halo", c->halo,
+                                  "Haloed lines: gap in pixels where a line passes behind another")
+                      ->check(CLI::Range(0.0, 1000.0)));
+  given.push_back(
+      cmd->add_option("--stroke", c->stroke, "Stroke width: pixels, or millimetres with --page")
+          ->check(CLI::Range(0.0, 1000.0))
+          ->capture_default_str());
+  given.push_back(
+      cmd->add_option("--min-length", c->min_length, "Drop pieces shorter than this, pixels")
+          ->check(CLI::Range(0.0, 1e6))
+          ->capture_default_str());
+  given.push_back(
+      cmd->add_option("--page", c->page, "Fit on a page: a4, a3, a5, letter, legal or WxH (mm)"));
+  given.push_back(
+      cmd->add_option("--margin", c->margin, "Page margin in millimetres")->capture_default_str());
   add_camera_options(*cmd, c->camera);
   cmd->callback([c] { run(*c); });
 }

@@ -74,4 +74,13 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& optio
   return {a, b};
 }
 
+meshing::TessellationOptions grid_options(const std::string& grid) {
+  meshing::TessellationOptions options;
+  if (grid.empty()) return options;
+  const auto [u, v] = parse_size(grid, "--grid", 1, 1024, "16x16");
+  options.grid_u = u;
+  options.grid_v = v;
+  return options;
+}
+
 }  // namespace sightline::apps

@@ -6,6 +6,8 @@
 
 #include <glm/glm.hpp>
 
+#include "meshing/tessellate_surface.h"
+
 namespace sightline::apps {
 
 // "x,y,z" as a point; throws curves::InputError naming the option otherwise
@@ -24,5 +26,8 @@ std::vector<double> parse_numbers(const std::string& text, const std::string& op
 // option and the rule otherwise.
 std::pair<int, int> parse_size(const std::string& text, const std::string& option, int lo, int hi,
                                const std::string& example);
+
+// --grid UxV as tessellation options (empty: the defaults).
+meshing::TessellationOptions grid_options(const std::string& grid);
 
 }  // namespace sightline::apps

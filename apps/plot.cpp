@@ -13,7 +13,7 @@
 
 namespace sightline::apps {
 
-visibility::PlotCurve to_plot_curve(const CurveEntry& entry) {
+visibility::PlotCurve to_plot_curve(const scene::CurveEntry& entry) {
   visibility::PlotCurve plot =
       std::visit([&](const auto& c) { return visibility::plot_curve(c, entry.name); }, entry.curve);
   if (!entry.data_points.empty()) {
@@ -60,7 +60,7 @@ void register_plot(CLI::App& app) {
     std::vector<visibility::PlotCurve> curves;
     std::string names;
     for (const auto& file : command->files) {
-      for (const auto& entry : read_curve_file(file)) curves.push_back(to_plot_curve(entry));
+      for (const auto& entry : scene::read_curve_file(file)) curves.push_back(to_plot_curve(entry));
       names += (names.empty() ? "" : ", ") + std::filesystem::path(file).filename().string();
     }
     auto options = command->options;

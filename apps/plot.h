@@ -1,12 +1,12 @@
 #pragma once
 
-#include "apps/curve_file.h"
+#include "scene/curve_file.h"
 #include "visibility/curve_plot.h"
 
 namespace sightline::apps {
 
 // What the plot shows of a curve-file entry: the curve and its control points,
 // or, for the interpolating types, the data points it passes through.
-visibility::PlotCurve to_plot_curve(const CurveEntry& entry);
+visibility::PlotCurve to_plot_curve(const scene::CurveEntry& entry);
 
 }  // namespace sightline::apps

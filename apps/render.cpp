@@ -15,12 +15,13 @@
 
 #include "apps/camera_options.h"
 #include "apps/commands.h"
-#include "apps/mesh_input.h"
 #include "apps/option_values.h"
 #include "curves/input_error.h"
 #include "fractals/memory_budget.h"
 #include "meshing/input_file.h"
 #include "meshing/raster.h"
+#include "scene/compose.h"
+#include "scene/input_scene.h"
 #include "visibility/render.h"
 
 namespace sightline::apps {
@@ -45,6 +46,7 @@ struct RenderCommand {
   int bits = 0;
   bool stats = false;
   CameraOptions camera;
+  CLI::Option* ambient_given = nullptr;
 };
 
 // Splits "a,b,c" into numbers: 1 or 3 (a grey or an RGB colour), 3 or 6 (a
@@ -81,20 +83,27 @@ visibility::Light light_option(const std::string& text, const std::string& optio
   return light;
 }
 
-visibility::ShadingOptions shading_options(const RenderCommand& c) {
+// The shading of the scene file's lights, with the command line's over them:
+// --ambient replaces its ambient level, any --light or --sun its lights;
+// --color is the material of the objects that have none of their own.
+visibility::ShadingOptions shading_options(const RenderCommand& c, const scene::Lights& file) {
   visibility::ShadingOptions s;
-  s.ambient = colour_option(c.ambient, "--ambient");
-  s.k_a = s.k_d = colour_option(c.colour, "--color");
+  s.ambient = c.ambient_given->count() > 0 || !file.ambient ? colour_option(c.ambient, "--ambient")
+                                                            : *file.ambient;
+  s.material.k_a = s.material.k_d = colour_option(c.colour, "--color");
   s.background = colour_option(c.background, "--background");
   const auto a = parse_numbers(c.attenuation, "--attenuation", 3, "1,0.1,0.01");
-  s.attenuation = {a[0], a[1], a[2]};
   if (a[0] < 0.0 || a[1] < 0.0 || a[2] < 0.0 || a[0] + a[1] + a[2] <= 0.0)
     throw InputError("--attenuation " + c.attenuation +
                      ": c1, c2, c3 must not be negative and not all zero");
   s.model =
       c.shading == "flat" ? visibility::ShadingModel::flat : visibility::ShadingModel::gouraud;
-  for (const auto& l : c.lights) s.lights.push_back(light_option(l, "--light", false));
+  for (const auto& l : c.lights) {
+    s.lights.push_back(light_option(l, "--light", false));
+    s.lights.back().attenuation = {a[0], a[1], a[2]};
+  }
   for (const auto& l : c.suns) s.lights.push_back(light_option(l, "--sun", true));
+  if (s.lights.empty()) s.lights = file.lights;
   return s;
 }
 
@@ -139,21 +148,30 @@ void run(const RenderCommand& c) {
                      " files hold 8 or 16 bits (PNG) or 16 or 32 (EXR); TIFF holds all three");
   const auto solver = visibility::find_solver(c.solver);
   if (!solver) throw InputError("--solver " + c.solver + ": unknown solver");
-  const meshing::Polyhedron mesh = load_mesh(c.input, c.teapot, grid_options(c.grid));
+  auto [scene, source] = scene::input_scene(c.input);
+  if (!c.grid.empty()) scene::set_tessellation(scene, grid_options(c.grid));
+  const visibility::ShadingOptions shading = shading_options(c, scene.lights);
+  const visibility::CameraRequest request =
+      visibility::overridden(scene.camera, camera_request(c.camera));
+  const scene::PlacedScene placed = scene::place(scene, source);
+  const visibility::View view = make_view(request, placed.box);
+  const double pixels = double(view.camera.width) * view.camera.height;
+  if (pixels > double(meshing::kMaxRasterPixels))
+    throw InputError("--size " + std::to_string(view.camera.width) + "x" +
+                     std::to_string(view.camera.height) + ": " + fixed(pixels / 1e6) +
+                     " megapixels; images are limited to " +
+                     std::to_string(meshing::kMaxRasterPixels) + " pixels");
+  fractals::check_memory("render --size " + std::to_string(view.camera.width) + "x" +
+                             std::to_string(view.camera.height),
+                         pixels * 36.0);
+  const scene::Composition composed = scene::compose(placed, &view);
+  const meshing::Polyhedron& mesh = *composed.world.mesh;
   if (mesh.n_faces() >= (std::size_t{1} << 24) && !c.ids.empty())
     throw InputError("--ids: " + std::to_string(mesh.n_faces()) +
                      " faces; a float image holds face ids exactly only below 16777216");
-  const visibility::View view = make_view(c.camera, mesh);
-  const visibility::ShadingOptions shading = shading_options(c);
-  const double pixels = double(view.camera.width) * view.camera.height;
-  if (pixels > double(meshing::kMaxRasterPixels))
-    throw InputError("--size " + c.camera.size + ": " + fixed(pixels / 1e6) +
-                     " megapixels; images are limited to " +
-                     std::to_string(meshing::kMaxRasterPixels) + " pixels");
-  fractals::check_memory("render --size " + c.camera.size, pixels * 36.0);
   const auto loaded = clock::now();
 
-  const visibility::Rendering r = visibility::render(mesh, view, *solver, shading);
+  const visibility::Rendering r = visibility::render(composed.world, view, *solver, shading);
   const auto rendered = clock::now();
   if (!c.ids.empty()) {
     meshing::RasterWriteOptions raw;
@@ -179,7 +197,8 @@ void run(const RenderCommand& c) {
       return std::chrono::duration<double, std::milli>(to - from).count();
     };
     std::ostringstream line;
-    line << "sightline render: solver=" << solver->name << " faces=" << mesh.n_faces()
+    line << "sightline render: solver=" << solver->name << " objects=" << composed.objects
+         << " objects_culled=" << composed.objects_culled << " faces=" << mesh.n_faces()
          << " triangles=" << r.scene.triangles.size() << " culled=" << r.scene.culled_faces
          << " size=" << view.camera.width << "x" << view.camera.height;
     std::size_t covered = 0;
@@ -200,10 +219,11 @@ void register_render(CLI::App& app) {
   auto c = std::make_shared<RenderCommand>();
   auto* cmd = app.add_subcommand(
       "render",
-      "Shaded image (.png 8-bit, .exr, .tif) of a mesh file (.obj .off .ply .stl), a surface "
-      "file (.json), Bezier patches (.bpt), a heightfield image or --teapot, by a chosen "
-      "hidden-surface solver");
-  cmd->add_option("INPUT", c->input, "Mesh, surface, Bezier patch or heightfield file");
+      "Shaded image (.png 8-bit, .exr, .tif) of a scene file (.json with \"objects\"), a mesh "
+      "file (.obj .off .ply .stl), a surface file (.json), Bezier patches (.bpt), a heightfield "
+      "image or --teapot, by a chosen hidden-surface solver. Options given here override the "
+      "scene file's.");
+  cmd->add_option("INPUT", c->input, "Scene, mesh, surface, Bezier patch or heightfield file");
   cmd->add_option("-o,--output", c->output, "Output image: .png, .exr, .tif")->required();
   cmd->add_flag("--teapot", c->teapot, "Render the built-in Utah teapot (the default)");
   cmd->add_option("--grid", c->grid, "UxV cells per patch when tessellating (default 8x8)");
@@ -222,12 +242,13 @@ void register_render(CLI::App& app) {
   cmd->add_option("--sun", c->suns,
                   "Directional light from the direction x,y,z, optionally x,y,z,r,g,b "
                   "(repeatable; default: one from over the viewer's left shoulder)");
-  cmd->add_option("--ambient", c->ambient, "Ambient light I_a: a grey level or r,g,b")
-      ->capture_default_str();
+  c->ambient_given =
+      cmd->add_option("--ambient", c->ambient, "Ambient light I_a: a grey level or r,g,b")
+          ->capture_default_str();
   cmd->add_option("--color", c->colour, "Surface reflectance k_a = k_d: grey or r,g,b")
       ->capture_default_str();
   cmd->add_option("--attenuation", c->attenuation,
-                  "Point-light attenuation c1,c2,c3: f = min(1, 1/(c1 + c2 d + c3 d^2))")
+                  "Attenuation c1,c2,c3 of the --light lights: f = min(1, 1/(c1 + c2 d + c3 d^2))")
       ->capture_default_str();
   cmd->add_option("--background", c->background, "Background colour: grey or r,g,b")
       ->capture_default_str();

@@ -8,7 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.h"
-#include "apps/mesh_input.h"
+#include "apps/option_values.h"
 #include "curves/input_error.h"
 #include "meshing/bezier_patch_file.h"
 #include "meshing/mesh_file.h"
@@ -16,6 +16,7 @@
 #include "meshing/polygon_tables.h"
 #include "meshing/teapot.h"
 #include "meshing/tessellate_surface.h"
+#include "scene/load_mesh.h"
 
 namespace sightline::apps {
 
@@ -62,7 +63,7 @@ void register_tessellate(CLI::App& app) {
     options.tolerance = c->tolerance;
     options.max_angle = c->angle;
     options.triangles = c->triangles;
-    const meshing::Polyhedron mesh = load_mesh(c->input, c->teapot, options);
+    const meshing::Polyhedron mesh = scene::load_mesh(c->input, c->teapot, options);
     if (mesh.n_faces() == 0) {
       const std::string what = c->input.empty() ? std::string("the teapot") : c->input;
       throw InputError(what + ": the tessellation has no faces (every patch is degenerate)");

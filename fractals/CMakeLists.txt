@@ -3,6 +3,8 @@
 # Julia by escape time and by inverse iteration) generators.
 add_library(sightline_fractals STATIC
   memory_budget.cpp
+  terrain.cpp
+  budgeted_meshes.cpp
   plane_view.cpp
   midpoint_displacement.cpp
   fbm_noise.cpp

@@ -17,7 +17,7 @@ add_library(sightline_meshing STATIC
 add_library(sightline::meshing ALIAS sightline_meshing)
 target_include_directories(sightline_meshing PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_meshing
-  PUBLIC sightline::curves OpenMeshCore
+  PUBLIC sightline::core sightline::curves OpenMeshCore
   PRIVATE TBB::tbb ${CMAKE_DL_LIBS} sightline_warnings)
 
 # OpenImageIO in a module loaded on first use (see raster_codec.h): commands

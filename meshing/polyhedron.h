@@ -4,6 +4,8 @@
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <glm/glm.hpp>
 
+#include "core/box.h"
+
 namespace sightline::meshing {
 
 // The one polyhedron type of sightline: OpenMesh with double-precision points
@@ -24,6 +26,14 @@ inline OpenMesh::Vec3d to_openmesh(const glm::dvec3& v) {
 }
 inline glm::dvec3 to_glm(const OpenMesh::Vec3d& v) {
   return {v[0], v[1], v[2]};
+}
+
+// The box around the mesh's vertices (empty for a mesh without vertices).
+template <class Mesh>
+core::Box3 bounding_box(const Mesh& mesh) {
+  core::Box3 box;
+  for (auto v : mesh.vertices()) box.add(to_glm(mesh.point(v)));
+  return box;
 }
 
 }  // namespace sightline::meshing

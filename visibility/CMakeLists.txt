@@ -28,11 +28,15 @@ add_library(sightline_visibility STATIC
   depth_sort.cpp
   bsp_tree.cpp
   weiler_atherton.cpp
-  render.cpp)
+  render.cpp
+  world.cpp
+  framing.cpp
+  view_culling.cpp
+  visible_line_algorithms.cpp)
 add_library(sightline::visibility ALIAS sightline_visibility)
 target_include_directories(sightline_visibility PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_visibility
-  PUBLIC sightline::meshing
+  PUBLIC sightline::meshing sightline::core
   PRIVATE PkgConfig::CAIRO TBB::tbb sightline_warnings)
 
 # CGAL stays private to the exact predicates, in their own object library, so

@@ -349,11 +349,17 @@ LineDrawing draw_appel(const ProjectedScene& scene, std::span<const WorldSegment
   return drawing;
 }
 
+LineDrawing draw_appel(const World& world, const View& view, const HlrOptions& options) {
+  const ProjectedScene scene = project_scene(*world.mesh, view, options.scene);
+  const auto segments = world_lines(world, scene.facing, options.edges);
+  LineDrawing drawing = draw_appel(scene, segments, options.keep_hidden);
+  drawing.layers = world.layers;
+  return drawing;
+}
+
 LineDrawing draw_appel(const meshing::Polyhedron& mesh, const View& view,
                        const HlrOptions& options) {
-  const ProjectedScene scene = project_scene(mesh, view, options.scene);
-  const auto segments = select_edges(mesh, scene.facing, options.edges);
-  return draw_appel(scene, segments, options.keep_hidden);
+  return draw_appel(borrow_world(mesh), view, options);
 }
 
 }  // namespace sightline::visibility

@@ -8,6 +8,7 @@
 #include "visibility/camera.h"
 #include "visibility/line_drawing.h"
 #include "visibility/projected_scene.h"
+#include "visibility/world.h"
 
 namespace sightline::visibility {
 
@@ -61,9 +62,13 @@ class AppelScratch {
   std::vector<int> value_buffer_;
 };
 
-// A hidden-line drawing of the mesh by Appel's algorithm (Appel 1967): the
-// selected edges (options.edges), each visible where its QI is zero. Works
-// for any polyhedron: open or closed, non-convex, interpenetrating.
+// A hidden-line drawing of the world by Appel's algorithm (Appel 1967): the
+// selected edges (options.edges) and the polylines, each visible where its QI
+// is zero, on their objects' layers. Works for any polyhedron: open or
+// closed, non-convex, interpenetrating.
+LineDrawing draw_appel(const World& world, const View& view, const HlrOptions& options = {});
+
+// The same for a world of one mesh.
 LineDrawing draw_appel(const meshing::Polyhedron& mesh, const View& view,
                        const HlrOptions& options = {});
 

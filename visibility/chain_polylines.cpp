@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numbers>
 
 namespace sightline::visibility {
@@ -27,6 +28,7 @@ struct Line {
 };
 
 std::vector<LinePiece> merge_overlaps(std::span<const LinePiece> pieces, double tolerance) {
+  const int layer = pieces.empty() ? -1 : pieces.front().layer;
   std::vector<Line> lines;
   lines.reserve(pieces.size());
   for (const LinePiece& p : pieces) {
@@ -66,7 +68,7 @@ std::vector<LinePiece> merge_overlaps(std::span<const LinePiece> pieces, double 
         t1 = std::max(t1, group[j].t1);
         kind = std::min(kind, group[j].kind);
       }
-      out.push_back({ref.offset * n + t0 * d, ref.offset * n + t1 * d, kind, 0.0, 0.0});
+      out.push_back({ref.offset * n + t0 * d, ref.offset * n + t1 * d, kind, 0.0, 0.0, layer});
       i = j;
     }
     group.clear();
@@ -96,10 +98,9 @@ double travel(std::span<const Polyline> polylines) {
   return total;
 }
 
-}  // namespace
-
-std::vector<Polyline> chain_polylines(std::span<const LinePiece> pieces_in,
-                                      const ChainOptions& options, ChainReport* report) {
+// Steps 1-4 for the pieces of one layer.
+std::vector<Polyline> chain_layer(std::span<const LinePiece> pieces_in, const ChainOptions& options,
+                                  ChainReport* report) {
   // The pen's travel over the pieces as they came, each drawn a to b.
   double before = 0.0;
   {
@@ -252,7 +253,49 @@ std::vector<Polyline> chain_polylines(std::span<const LinePiece> pieces_in,
     report->travel_before = before;
     report->travel_after = travel(polylines);
   }
+  for (Polyline& p : polylines) p.layer = pieces_in.empty() ? -1 : pieces_in.front().layer;
   return polylines;
+}
+
+}  // namespace
+
+std::vector<Polyline> chain_polylines(std::span<const LinePiece> pieces,
+                                      const ChainOptions& options, ChainReport* report) {
+  const bool one_layer = std::all_of(pieces.begin(), pieces.end(), [&](const LinePiece& p) {
+    return p.layer == pieces.front().layer;
+  });
+  if (one_layer) return chain_layer(pieces, options, report);
+  // Each layer (pen) on its own, in order of layer: pieces of two layers are
+  // never merged or chained together.
+  std::vector<LinePiece> sorted(pieces.begin(), pieces.end());
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const LinePiece& a, const LinePiece& b) { return a.layer < b.layer; });
+  std::vector<Polyline> out;
+  ChainReport total;
+  for (std::size_t i = 0; i < sorted.size();) {
+    std::size_t j = i;
+    while (j < sorted.size() && sorted[j].layer == sorted[i].layer) ++j;
+    ChainReport part;
+    auto lines = chain_layer(std::span(sorted).subspan(i, j - i), options, &part);
+    total.pieces_merged += part.pieces_merged;
+    total.pieces_dropped += part.pieces_dropped;
+    std::move(lines.begin(), lines.end(), std::back_inserter(out));
+    i = j;
+  }
+  if (report) {
+    double before = 0.0;
+    glm::dvec2 pen(0.0);
+    for (const LinePiece& p : pieces) {
+      before += glm::length(p.a - pen);
+      pen = p.b;
+    }
+    total.pieces_in = pieces.size();
+    total.polylines = out.size();
+    total.travel_before = before;
+    total.travel_after = travel(out);
+    *report = total;
+  }
+  return out;
 }
 
 }  // namespace sightline::visibility

@@ -13,6 +13,7 @@ namespace sightline::visibility {
 struct Polyline {
   std::vector<glm::dvec2> points;
   EdgeKind kind = EdgeKind::smooth;
+  int layer = -1;  // as LinePiece::layer
 };
 
 struct ChainOptions {

@@ -44,6 +44,7 @@ struct WorldSegment {
   // This segment starts where the one before it in the list ends, at a mesh
   // vertex, so that a visibility algorithm may carry its state across.
   bool continues = false;
+  int layer = -1;  // the drawing's layer (LineDrawing::layers); -1: by edge kind
 };
 
 // The facing of every face of the mesh as seen from the view (Newell normal;

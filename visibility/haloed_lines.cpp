@@ -69,7 +69,7 @@ std::vector<LinePiece> haloed_lines(std::span<const LinePiece> pieces, double ha
     auto keep = [&](double t0, double t1) {
       if (t1 <= t0) return;
       out.push_back({p.a + t0 * d, p.a + t1 * d, p.kind, p.depth_a + t0 * (p.depth_b - p.depth_a),
-                     p.depth_a + t1 * (p.depth_b - p.depth_a)});
+                     p.depth_a + t1 * (p.depth_b - p.depth_a), p.layer});
     };
     for (const auto& [lo, hi] : gaps) {
       if (lo > t) keep(t, std::min(lo, 1.0));

@@ -13,6 +13,38 @@ namespace {
 constexpr EdgeKind kLayerOrder[] = {EdgeKind::silhouette,   EdgeKind::crease, EdgeKind::boundary,
                                     EdgeKind::non_manifold, EdgeKind::smooth, EdgeKind::curve};
 
+// The label as an XML id: letters, digits, '-' and '_' kept, the rest '_'.
+std::string layer_id(const std::string& label) {
+  std::string id;
+  for (char c : label)
+    id += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_';
+  return id;
+}
+
+// The text for an XML attribute value.
+std::string xml_escaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::optional<glm::dvec2> page_size_mm(const std::string& name) {
@@ -32,7 +64,8 @@ std::optional<glm::dvec2> page_size_mm(const std::string& name) {
 }
 
 std::string hidden_line_svg(int width, int height, std::span<const Polyline> visible,
-                            std::span<const Polyline> hidden, const HiddenLineSvgOptions& options) {
+                            std::span<const Polyline> hidden, const HiddenLineSvgOptions& options,
+                            std::span<const std::string> layers) {
   // Image pixels to output units: identity, or fitted and centred on a page.
   double scale = 1.0;
   glm::dvec2 shift(0.0);
@@ -69,25 +102,47 @@ std::string hidden_line_svg(int width, int height, std::span<const Polyline> vis
       stroke + ">\n";
   for (EdgeKind kind : kLayerOrder) {
     if (std::none_of(visible.begin(), visible.end(),
-                     [&](const Polyline& p) { return p.kind == kind; }))
+                     [&](const Polyline& p) { return p.kind == kind && p.layer < 0; }))
       continue;
     const std::string name(edge_kind_name(kind));
     out += "<g id=\"visible-" + name + "\" inkscape:groupmode=\"layer\" inkscape:label=\"" + name +
            "\">\n";
     for (const Polyline& p : visible)
-      if (p.kind == kind) polyline(p);
+      if (p.kind == kind && p.layer < 0) polyline(p);
     out += "</g>\n";
   }
   out += "</g>\n";
-  if (!hidden.empty()) {
-    std::string dash;
-    for (std::size_t i = 0; i < options.hidden_dash.size(); ++i)
-      dash += (i ? " " : "") + svg_number(options.hidden_dash[i] * options.stroke_width);
+  std::string dash;
+  for (std::size_t i = 0; i < options.hidden_dash.size(); ++i)
+    dash += (i ? " " : "") + svg_number(options.hidden_dash[i] * options.stroke_width);
+  const std::string hidden_style = "stroke=\"#808080\" stroke-dasharray=\"" + dash + "\"";
+  auto on_layer = [](int layer) { return [layer](const Polyline& p) { return p.layer == layer; }; };
+  for (int layer = 0; layer < static_cast<int>(layers.size()); ++layer) {
+    const bool any_visible = std::any_of(visible.begin(), visible.end(), on_layer(layer));
+    const bool any_hidden = std::any_of(hidden.begin(), hidden.end(), on_layer(layer));
+    if (!any_visible && !any_hidden) continue;
+    const std::string id = "layer-" + layer_id(layers[layer]);
+    const std::string label = xml_escaped(layers[layer]);
+    out += "<g id=\"" + id + "\" inkscape:groupmode=\"layer\" inkscape:label=\"" + label +
+           "\" stroke=\"#000000\" " + stroke + ">\n";
+    for (const Polyline& p : visible)
+      if (p.layer == layer) polyline(p);
+    if (any_hidden) {
+      out += "<g id=\"" + id + "-hidden\" class=\"hidden\" inkscape:groupmode=\"layer\" " +
+             "inkscape:label=\"" + label + " hidden\" " + hidden_style + ">\n";
+      for (const Polyline& p : hidden)
+        if (p.layer == layer) polyline(p);
+      out += "</g>\n";
+    }
+    out += "</g>\n";
+  }
+  if (std::any_of(hidden.begin(), hidden.end(), on_layer(-1))) {
     out +=
         "<g id=\"hidden\" class=\"hidden\" inkscape:groupmode=\"layer\" "
-        "inkscape:label=\"hidden\" stroke=\"#808080\" stroke-dasharray=\"" +
-        dash + "\" " + stroke + ">\n";
-    for (const Polyline& p : hidden) polyline(p);
+        "inkscape:label=\"hidden\" " +
+        hidden_style + " " + stroke + ">\n";
+    for (const Polyline& p : hidden)
+      if (p.layer < 0) polyline(p);
     out += "</g>\n";
   }
   out += "</svg>\n";

@@ -27,14 +27,20 @@ struct HiddenLineSvgOptions {
 // or "WxH" in millimetres such as "300x200". Empty when the name is unknown.
 std::optional<glm::dvec2> page_size_mm(const std::string& name);
 
-// A hidden-line drawing as plotter-ready SVG: the visible polylines in the
-// group id="visible", one Inkscape layer per edge kind inside it
+// A hidden-line drawing as plotter-ready SVG, one Inkscape layer per pen.
+// Polylines without a layer of their own (layer -1): the visible ones in the
+// group id="visible", one layer per edge kind inside it
 // (id="visible-silhouette", label "silhouette", and so on); the hidden ones,
-// when given, in the layer id="hidden" class="hidden", dashed. Strokes are
-// attributes on the groups.
+// when given, in the layer id="hidden" class="hidden", dashed. Polylines on
+// layer i: the layer id="layer-NAME" labelled `layers[i]` (NAME is the label
+// with every character but letters, digits, '-' and '_' turned into '_'),
+// holding the visible ones and, in the sublayer id="layer-NAME-hidden"
+// class="hidden", the hidden ones, dashed. Strokes are attributes on the
+// groups.
 std::string hidden_line_svg(int width, int height, std::span<const Polyline> visible,
                             std::span<const Polyline> hidden,
-                            const HiddenLineSvgOptions& options = {});
+                            const HiddenLineSvgOptions& options = {},
+                            std::span<const std::string> layers = {});
 
 // The same drawing as a figure (for PNG output and the gallery): black visible
 // lines over white, hidden lines grey and dashed.

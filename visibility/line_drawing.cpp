@@ -55,8 +55,8 @@ LineDrawing trace_segments(const View& view, std::span<const WorldSegment> segme
       const glm::dvec2 a2(a), b2(b);
       for (const VisibilityRun& r : runs) {
         if (!(r.t1 > r.t0)) continue;
-        const LinePiece piece{a2 + r.t0 * (b2 - a2), a2 + r.t1 * (b2 - a2), s.kind,
-                              a.z + r.t0 * (b.z - a.z), a.z + r.t1 * (b.z - a.z)};
+        const LinePiece piece{a2 + r.t0 * (b2 - a2),    a2 + r.t1 * (b2 - a2),    s.kind,
+                              a.z + r.t0 * (b.z - a.z), a.z + r.t1 * (b.z - a.z), s.layer};
         const double length = glm::length(piece.b - piece.a);
         if (r.hidden) {
           out.hidden_length += length;

@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -16,6 +17,7 @@ struct LinePiece {
   glm::dvec2 a, b;
   EdgeKind kind = EdgeKind::smooth;
   double depth_a = 0.0, depth_b = 0.0;  // normalized depth at the ends (see View)
+  int layer = -1;                       // index into LineDrawing::layers; -1: by edge kind
 };
 
 // What a hidden-line run did, for the summary.
@@ -34,6 +36,9 @@ struct LineDrawing {
   int width = 0, height = 0;
   std::vector<LinePiece> visible;
   std::vector<LinePiece> hidden;
+  // The names of the layers (pens) the pieces are drawn on; pieces without
+  // one are drawn on layers by their edge kind.
+  std::vector<std::string> layers;
   HlrStats stats;
 };
 

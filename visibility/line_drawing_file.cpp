@@ -19,8 +19,8 @@ LineOutputReport write_line_drawing(const LineDrawing& drawing, const std::files
                            : chain_polylines(drawing.visible, options.chain, &report.visible);
   const auto hidden = chain_polylines(drawing.hidden, options.chain, &report.hidden);
   if (meshing::lower_extension(path) == ".svg") {
-    meshing::atomic_write_text(
-        path, hidden_line_svg(drawing.width, drawing.height, visible, hidden, options.svg));
+    meshing::atomic_write_text(path, hidden_line_svg(drawing.width, drawing.height, visible, hidden,
+                                                     options.svg, drawing.layers));
   } else {
     write_png(hidden_line_figure(drawing.width, drawing.height, visible, hidden,
                                  options.svg.stroke_width),

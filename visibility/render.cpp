@@ -33,6 +33,13 @@ meshing::Raster face_id_image(const ProjectedScene& scene, const VisibilityBuffe
 
 Rendering render(const meshing::Polyhedron& mesh, const View& view,
                  const HiddenSurfaceSolver& solver, const ShadingOptions& shading) {
+  return render(borrow_world(mesh), view, solver, shading);
+}
+
+Rendering render(const World& world, const View& view, const HiddenSurfaceSolver& solver,
+                 const ShadingOptions& shading) {
+  const meshing::Polyhedron& mesh = *world.mesh;
+  const std::vector<MaterialRange> materials = material_ranges(world);
   using clock = std::chrono::steady_clock;
   auto ms = [](clock::time_point from, clock::time_point to) {
     return std::chrono::duration<double, std::milli>(to - from).count();
@@ -48,9 +55,9 @@ Rendering render(const meshing::Polyhedron& mesh, const View& view,
   if (shading.lights.empty()) {
     ShadingOptions lit = shading;
     lit.lights = default_lights(view);
-    r.image = shade(mesh, r.scene, r.buffer, lit);
+    r.image = shade(mesh, r.scene, r.buffer, lit, materials);
   } else {
-    r.image = shade(mesh, r.scene, r.buffer, shading);
+    r.image = shade(mesh, r.scene, r.buffer, shading, materials);
   }
   const auto shaded = clock::now();
   r.project_ms = ms(start, projected);

@@ -6,6 +6,7 @@
 #include "visibility/shading.h"
 #include "visibility/solvers.h"
 #include "visibility/visibility_buffer.h"
+#include "visibility/world.h"
 
 namespace sightline::visibility {
 
@@ -20,10 +21,15 @@ struct Rendering {
   double shade_ms = 0.0;
 };
 
-// The pipeline of `sightline render`: the mesh projected for the view (back
-// faces of closed parts culled, faces cut at the near plane), the solver's
-// visibility buffer, then the shading of every pixel. Where the options have
-// no lights, default_lights(view) are used.
+// The pipeline of `sightline render`: the world's mesh projected for the view
+// (back faces of closed parts culled, faces cut at the near plane), the
+// solver's visibility buffer, then the shading of every pixel, each face with
+// its object's material (the options' where it has none). Where the options
+// have no lights, default_lights(view) are used.
+Rendering render(const World& world, const View& view, const HiddenSurfaceSolver& solver,
+                 const ShadingOptions& shading = {});
+
+// The same for a world of one mesh.
 Rendering render(const meshing::Polyhedron& mesh, const View& view,
                  const HiddenSurfaceSolver& solver, const ShadingOptions& shading = {});
 

@@ -256,10 +256,15 @@ std::optional<std::pair<double, double>> hidden_by(const ConvexSolid& solid, con
 }
 
 LineDrawing draw_roberts(const Polyhedron& mesh, const View& view, const HlrOptions& options) {
+  return draw_roberts(borrow_world(mesh), view, options);
+}
+
+LineDrawing draw_roberts(const World& world, const View& view, const HlrOptions& options) {
+  const Polyhedron& mesh = *world.mesh;
   const std::vector<ConvexSolid> solids = convex_solids(mesh, view);
   const auto facing = face_facing(mesh, view);
   // Phase 1: edge selection leaves out every edge whose faces all turn away.
-  const auto segments = select_edges(mesh, facing, options.edges);
+  const auto segments = world_lines(world, facing, options.edges);
 
   std::vector<Box2> boxes;
   std::vector<std::uint32_t> unbounded;
@@ -300,6 +305,7 @@ LineDrawing draw_roberts(const Polyhedron& mesh, const View& view, const HlrOpti
           if (t < 1.0) runs.push_back({t, 1.0, false});
         });
   });
+  drawing.layers = world.layers;
   return drawing;
 }
 

@@ -10,6 +10,7 @@
 #include "visibility/camera.h"
 #include "visibility/image_grid.h"
 #include "visibility/line_drawing.h"
+#include "visibility/world.h"
 
 namespace sightline::visibility {
 
@@ -41,7 +42,11 @@ std::optional<std::pair<double, double>> hidden_by(const ConvexSolid& solid, con
 // convex solids: phase 1 drops the edges between back faces; phase 2 tests
 // each remaining edge against every other solid whose image extent and depth
 // can reach it, and keeps the parts none hides. Throws curves::InputError when
-// a component is not convex.
+// a component is not convex. The world's polylines are drawn through the
+// solids too, and every line on its object's layer.
+LineDrawing draw_roberts(const World& world, const View& view, const HlrOptions& options = {});
+
+// The same for a world of one mesh.
 LineDrawing draw_roberts(const meshing::Polyhedron& mesh, const View& view,
                          const HlrOptions& options = {});
 

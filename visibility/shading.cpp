@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include <tbb/parallel_for.h>
 
@@ -27,10 +28,10 @@ glm::dvec3 unit_or_zero(const glm::dvec3& v) {
 
 }  // namespace
 
-glm::dvec3 illuminate(const glm::dvec3& point, const glm::dvec3& normal,
-                      const ShadingOptions& options) {
-  glm::dvec3 intensity = options.ambient * options.k_a;
-  for (const Light& light : options.lights) {
+glm::dvec3 diffuse_light(const glm::dvec3& point, const glm::dvec3& normal,
+                         std::span<const Light> lights) {
+  glm::dvec3 sum(0.0);
+  for (const Light& light : lights) {
     glm::dvec3 to_light;
     double attenuation = 1.0;
     if (light.directional) {
@@ -39,17 +40,24 @@ glm::dvec3 illuminate(const glm::dvec3& point, const glm::dvec3& normal,
       to_light = light.position - point;
       const double d = glm::length(to_light);
       to_light = unit_or_zero(to_light);
-      const glm::dvec3& c = options.attenuation;
+      const glm::dvec3& c = light.attenuation;
       attenuation = std::min(1.0, 1.0 / (c.x + c.y * d + c.z * d * d));
     }
     const double cosine = glm::dot(normal, to_light);
-    if (cosine > 0.0) intensity += attenuation * cosine * light.intensity * options.k_d;
+    if (cosine > 0.0) sum += attenuation * cosine * light.intensity;
   }
-  return intensity;
+  return sum;
+}
+
+glm::dvec3 illuminate(const glm::dvec3& point, const glm::dvec3& normal, const Material& material,
+                      const ShadingOptions& options) {
+  return options.ambient * material.k_a +
+         material.k_d * diffuse_light(point, normal, options.lights);
 }
 
 meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& scene,
-                      const VisibilityBuffer& buffer, const ShadingOptions& options) {
+                      const VisibilityBuffer& buffer, const ShadingOptions& options,
+                      std::span<const MaterialRange> materials) {
   const View& view = scene.view;
   const bool flat = options.model == ShadingModel::flat;
   // 1. What is seen: the faces and (for Gouraud) the vertices of the
@@ -72,6 +80,16 @@ meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& sce
         vertices.push_back(v);
       }
   }
+  // The material of each face seen.
+  std::vector<const Material*> face_material(faces.size(), &options.material);
+  if (!materials.empty())
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      const auto after = std::upper_bound(
+          materials.begin(), materials.end(), static_cast<std::uint32_t>(faces[i]),
+          [](std::uint32_t f, const MaterialRange& r) { return f < r.first_face; });
+      if (after != materials.begin() && std::prev(after)->material)
+        face_material[i] = &*std::prev(after)->material;
+    }
   auto seen_from_behind = [&](int f) {
     return options.two_sided && scene.facing[f] == Facing::back;
   };
@@ -82,10 +100,11 @@ meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& sce
     glm::dvec3 centroid;
     const glm::dvec3 n = unit_or_zero(face_normal(mesh, mesh.face_handle(faces[i]), &centroid));
     face_normals[i] = seen_from_behind(faces[i]) ? -n : n;
-    if (flat) face_intensity[i] = illuminate(centroid, face_normals[i], options);
+    if (flat) face_intensity[i] = illuminate(centroid, face_normals[i], *face_material[i], options);
   });
-  // 2. Gouraud: both sides of each vertex seen, for the faces seen from the
-  //    front and from behind.
+  // 2. Gouraud: the diffuse light on both sides of each vertex seen, for the
+  //    faces seen from the front and from behind (k_a and k_d are the face's,
+  //    applied per pixel: a vertex belongs to the faces of one object).
   std::vector<glm::dvec3> vertex_front(vertices.size()), vertex_back(vertices.size());
   const bool mesh_normals = mesh.has_vertex_normals();
   tbb::parallel_for(std::size_t{0}, vertices.size(), [&](std::size_t i) {
@@ -97,8 +116,8 @@ meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& sce
       n = unit_or_zero(sum);
     }
     const glm::dvec3 p = meshing::to_glm(mesh.point(v));
-    vertex_front[i] = illuminate(p, n, options);
-    vertex_back[i] = illuminate(p, -n, options);
+    vertex_front[i] = diffuse_light(p, n, options.lights);
+    vertex_back[i] = diffuse_light(p, -n, options.lights);
   });
 
   // 3. Per pixel.
@@ -127,7 +146,7 @@ meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& sce
           if (perspective) w *= glm::dvec3(t.p[0].z, t.p[1].z, t.p[2].z);
           w /= w.x + w.y + w.z;
           const bool behind = seen_from_behind(t.face);
-          colour = glm::dvec3(0.0);
+          glm::dvec3 light(0.0);
           for (int i = 0; i < 3; ++i) {
             glm::dvec3 corner;
             if (t.vertex[i] >= 0) {
@@ -135,10 +154,12 @@ meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& sce
               corner = behind ? vertex_back[v] : vertex_front[v];
             } else {  // a point made on the near plane: lit with the face's normal
               const glm::dvec3 p = view.to_world(view.from_image(t.p[i]));
-              corner = illuminate(p, face_normals[slot], options);
+              corner = diffuse_light(p, face_normals[slot], options.lights);
             }
-            colour += w[i] * corner;
+            light += w[i] * corner;
           }
+          const Material& m = *face_material[slot];
+          colour = options.ambient * m.k_a + m.k_d * light;
         }
       }
       for (int ch = 0; ch < 3; ++ch) image.at(x, y, ch) = static_cast<float>(colour[ch]);

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <cstdint>
+#include <optional>
+#include <span>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -13,12 +16,31 @@ namespace sightline::visibility {
 
 // A light source: a point light at `position`, or a directional light (at
 // infinity) shining from `direction` (the direction toward the light, any
-// length but zero). `intensity` is I_p per RGB channel, linear light.
+// length but zero). `intensity` is I_p per RGB channel, linear light. A point
+// light at distance d is attenuated by f_att = min(1, 1 / (c1 + c2 d + c3 d^2))
+// with (c1, c2, c3) = `attenuation`; a directional light is not.
 struct Light {
   glm::dvec3 position{0.0};
   glm::dvec3 direction{0.0};
   bool directional = false;
   glm::dvec3 intensity{1.0};
+  glm::dvec3 attenuation{1.0, 0.0, 0.0};
+};
+
+// How a surface reflects light: the ambient and diffuse reflection
+// coefficients k_a and k_d per RGB channel, each in [0, 1] for a physical
+// surface.
+struct Material {
+  glm::dvec3 k_a{0.8};
+  glm::dvec3 k_d{0.8};
+};
+
+// The material of the faces from `first_face` up to the next range's first
+// face (or the last face): objects merged into one polyhedron, in order. None:
+// the shading options' material.
+struct MaterialRange {
+  std::uint32_t first_face = 0;
+  std::optional<Material> material;
 };
 
 enum class ShadingModel {
@@ -27,15 +49,12 @@ enum class ShadingModel {
 };
 
 // The illumination model of Foley et al. 16.1, per RGB channel:
-//   I = I_a k_a + sum over lights of f_att I_p k_d max(0, N . L),
-// with f_att = min(1, 1 / (c1 + c2 d + c3 d^2)) for a point light at distance
-// d and 1 for a directional light. Colours are linear light in [0, 1].
+//   I = I_a k_a + sum over lights of f_att I_p k_d max(0, N . L).
+// Colours are linear light in [0, 1].
 struct ShadingOptions {
   glm::dvec3 ambient{0.15};  // I_a
-  glm::dvec3 k_a{0.8};       // ambient reflection coefficient
-  glm::dvec3 k_d{0.8};       // diffuse reflection coefficient
+  Material material;         // of the faces that have none of their own
   std::vector<Light> lights;
-  glm::dvec3 attenuation{1.0, 0.0, 0.0};  // c1, c2, c3
   ShadingModel model = ShadingModel::gouraud;
   glm::dvec3 background{1.0};
   // Light the side of a face that is seen (for open surfaces seen from
@@ -43,17 +62,25 @@ struct ShadingOptions {
   bool two_sided = true;
 };
 
-// The intensity of a surface point with unit normal `normal` (world
-// coordinates) under the options' lights.
-glm::dvec3 illuminate(const glm::dvec3& point, const glm::dvec3& normal,
+// The light a surface point with unit normal `normal` (world coordinates)
+// receives from the lights, before k_d: sum of f_att I_p max(0, N . L).
+glm::dvec3 diffuse_light(const glm::dvec3& point, const glm::dvec3& normal,
+                         std::span<const Light> lights);
+
+// The intensity of a surface point of `material` with unit normal `normal`
+// under the options' ambient light and lights.
+glm::dvec3 illuminate(const glm::dvec3& point, const glm::dvec3& normal, const Material& material,
                       const ShadingOptions& options);
 
 // The shaded image of a visibility buffer: each pixel lit at the point of its
 // triangle seen through the pixel centre, the background where none is. The
 // scene must be the mesh's projection. Vertex normals are the mesh's where
 // they are set (surfaces, heightfields) and the area-weighted mean of the
-// faces' normals elsewhere. Returns an RGB raster of the buffer's size.
+// faces' normals elsewhere. Faces take their material from `materials`
+// (ranges in increasing order of first face), and options.material where no
+// range holds them. Returns an RGB raster of the buffer's size.
 meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& scene,
-                      const VisibilityBuffer& buffer, const ShadingOptions& options = {});
+                      const VisibilityBuffer& buffer, const ShadingOptions& options = {},
+                      std::span<const MaterialRange> materials = {});
 
 }  // namespace sightline::visibility

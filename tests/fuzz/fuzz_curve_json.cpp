@@ -5,14 +5,14 @@
 #include <cstdint>
 #include <string_view>
 
-#include "apps/curve_file.h"
 #include "curves/input_error.h"
 #include "curves/sampling.h"
+#include "scene/curve_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace sightline;
   try {
-    const auto entries = apps::parse_curve_file(
+    const auto entries = scene::parse_curve_file(
         std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.json");
     for (const auto& entry : entries) {
       std::visit(

@@ -3,14 +3,14 @@
 #include <cstdint>
 #include <string_view>
 
-#include "apps/surface_file.h"
 #include "curves/input_error.h"
 #include "meshing/tessellate_surface.h"
+#include "scene/surface_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace sightline;
   try {
-    const auto surfaces = apps::parse_surface_file(
+    const auto surfaces = scene::parse_surface_file(
         std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.json");
     meshing::TessellationOptions options;
     options.grid_u = options.grid_v = 2;

@@ -49,10 +49,10 @@ TEST(Shading, FlatIsTheClosedFormAtTheCentroid) {
   ShadingOptions s;
   s.model = ShadingModel::flat;
   s.ambient = glm::dvec3(0.1, 0.2, 0.3);
-  s.k_a = glm::dvec3(0.5);
-  s.k_d = glm::dvec3(0.9, 0.6, 0.3);
-  s.attenuation = {1.0, 0.5, 0.25};
+  s.material.k_a = glm::dvec3(0.5);
+  s.material.k_d = glm::dvec3(0.9, 0.6, 0.3);
   Light light;
+  light.attenuation = {1.0, 0.5, 0.25};
   light.position = {0.3, -0.2, 2.0};
   light.intensity = {1.0, 0.8, 0.5};
   s.lights = {light};
@@ -61,7 +61,8 @@ TEST(Shading, FlatIsTheClosedFormAtTheCentroid) {
   // Then every pixel of it has I_a k_a + f_att I_p k_d (N . L) at the centroid.
   const double d = glm::length(light.position);
   const double f = std::min(1.0, 1.0 / (1.0 + 0.5 * d + 0.25 * d * d));
-  const glm::dvec3 want = s.ambient * s.k_a + f * light.intensity * s.k_d * (2.0 / d);
+  const glm::dvec3 want =
+      s.ambient * s.material.k_a + f * light.intensity * s.material.k_d * (2.0 / d);
   int covered = 0;
   for (int y = 0; y < r.image.height; ++y)
     for (int x = 0; x < r.image.width; ++x) {
@@ -77,7 +78,7 @@ TEST(Shading, GouraudInterpolatesTheVertexIntensitiesInSpace) {
   const meshing::Polyhedron mesh = unit_square();
   ShadingOptions s;
   s.ambient = glm::dvec3(0.05);
-  s.k_a = s.k_d = glm::dvec3(1.0);
+  s.material.k_a = s.material.k_d = glm::dvec3(1.0);
   Light light;
   light.position = {-0.8, 0.6, 0.7};
   s.lights = {light};
@@ -115,9 +116,9 @@ TEST(Shading, DirectionalLightsAddAndIgnoreDistance) {
   const meshing::Polyhedron mesh = unit_square();
   ShadingOptions s;
   s.ambient = glm::dvec3(0.0);
-  s.attenuation = {0.0, 0.0, 5.0};  // would darken point lights; not directional ones
-  s.k_d = glm::dvec3(1.0);
+  s.material.k_d = glm::dvec3(1.0);
   Light a, b;
+  a.attenuation = b.attenuation = {0.0, 0.0, 5.0};  // would darken point lights; not these
   a.directional = b.directional = true;
   a.direction = {0.0, 0.0, 3.0};  // straight down: N . L = 1
   a.intensity = {0.25, 0.0, 0.0};
@@ -139,7 +140,7 @@ TEST(Shading, LightsTheSideOfAnOpenSurfaceThatIsSeen) {
   c.eye.z = -3.0;
   ShadingOptions s;
   s.ambient = glm::dvec3(0.0);
-  s.k_d = glm::dvec3(1.0);
+  s.material.k_d = glm::dvec3(1.0);
   s.model = ShadingModel::flat;
   Light below;
   below.directional = true;

@@ -1,13 +1,15 @@
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
-#include "apps/surface_file.h"
+#include "scene/surface_file.h"
+#include "meshing/heightfield.h"
 #include "meshing/polyhedron.h"
 #include "meshing/tessellate_surface.h"
 
-namespace sightline::apps {
+namespace sightline::scene {
 
 // The polyhedron of a command's INPUT: a mesh file (.obj .off .ply .stl), a
 // Bezier patch file (.bpt) or a surface file (.json) tessellated with
@@ -17,12 +19,18 @@ namespace sightline::apps {
 meshing::Polyhedron load_mesh(const std::string& input, bool teapot,
                               const meshing::TessellationOptions& options);
 
+// A surface file (.json) or Bezier patch file (.bpt) tessellated.
+meshing::Polyhedron surface_file_mesh(const std::filesystem::path& path,
+                                      const meshing::TessellationOptions& options);
+
+// The terrain mesh of an elevation image (meshing::read_heightfield), refused
+// before it is built when it would exceed the memory budget.
+meshing::Polyhedron heightfield_file_mesh(const std::filesystem::path& path,
+                                          const meshing::HeightfieldMeshOptions& placement = {});
+
 // The surfaces of a surface file tessellated into one polyhedron (Bezier
 // patches together, welded at shared boundaries; each B-spline surface on its own).
 meshing::Polyhedron tessellate_surfaces(const std::vector<AnySurface>& surfaces,
                                         const meshing::TessellationOptions& options);
 
-// --grid UxV as tessellation options (empty: the defaults).
-meshing::TessellationOptions grid_options(const std::string& grid);
-
-}  // namespace sightline::apps
+}  // namespace sightline::scene

@@ -11,7 +11,7 @@
 #include "curves/bezier_curve.h"
 #include "curves/bspline_curve.h"
 
-namespace sightline::apps {
+namespace sightline::scene {
 
 using AnyCurve = std::variant<curves::BezierCurve2, curves::BezierCurve3, curves::BSplineCurve2,
                               curves::BSplineCurve3>;
@@ -41,4 +41,4 @@ bool looks_like_curve_file(std::string_view text);
 // Reads and parses a curve file; throws InputError if it cannot be read.
 std::vector<CurveEntry> read_curve_file(const std::filesystem::path& path);
 
-}  // namespace sightline::apps
+}  // namespace sightline::scene

@@ -1,16 +1,17 @@
-#include "apps/surface_file.h"
+#include "scene/surface_file.h"
+#include "scene/documents.h"
 
 #include <cmath>
 #include <set>
 
-#include "apps/curve_file.h"
-#include "apps/json_fields.h"
+#include "scene/curve_file.h"
+#include "scene/json_fields.h"
 #include "curves/extrusion.h"
 #include "curves/input_error.h"
 #include "curves/revolution.h"
 #include "meshing/input_file.h"
 
-namespace sightline::apps {
+namespace sightline::scene {
 
 using curves::InputError;
 
@@ -120,16 +121,20 @@ AnySurface parse_surface(const json& s) {
 
 }  // namespace
 
-std::vector<AnySurface> parse_surface_file(std::string_view text, std::string_view source) {
+std::vector<AnySurface> parse_surface_document(const json& document, std::string_view source) {
   std::vector<AnySurface> surfaces;
-  for_each_entry(
-      parse_json(text, source), "surfaces", source,
-      [&](const json& surface, std::size_t) { surfaces.push_back(parse_surface(surface)); });
+  for_each_entry(document, "surfaces", source, [&](const json& surface, std::size_t) {
+    surfaces.push_back(parse_surface(surface));
+  });
   return surfaces;
+}
+
+std::vector<AnySurface> parse_surface_file(std::string_view text, std::string_view source) {
+  return parse_surface_document(parse_json(text, source), source);
 }
 
 std::vector<AnySurface> read_surface_file(const std::filesystem::path& path) {
   return parse_surface_file(meshing::read_input_file(path, "surface"), path.string());
 }
 
-}  // namespace sightline::apps
+}  // namespace sightline::scene

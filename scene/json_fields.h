@@ -14,7 +14,7 @@
 
 #include "curves/knot_vector.h"
 
-namespace sightline::apps {
+namespace sightline::scene {
 
 using nlohmann::json;
 
@@ -52,4 +52,4 @@ json parse_json(std::string_view text, std::string_view source);
 void for_each_entry(const json& document, const std::string& key, std::string_view source,
                     const std::function<void(const json&, std::size_t)>& parse);
 
-}  // namespace sightline::apps
+}  // namespace sightline::scene

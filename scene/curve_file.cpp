@@ -1,16 +1,17 @@
-#include "apps/curve_file.h"
+#include "scene/curve_file.h"
+#include "scene/documents.h"
 
 #include <cmath>
 #include <set>
 
-#include "apps/json_fields.h"
+#include "scene/json_fields.h"
 #include "curves/catmull_rom.h"
 #include "curves/cubic_interpolation.h"
 #include "curves/input_error.h"
 #include "curves/knot_vector.h"
 #include "meshing/input_file.h"
 
-namespace sightline::apps {
+namespace sightline::scene {
 
 using curves::InputError;
 
@@ -160,12 +161,16 @@ CurveEntry parse_curve(const json& curve, std::size_t index) {
 
 }  // namespace
 
-std::vector<CurveEntry> parse_curve_file(std::string_view text, std::string_view source) {
+std::vector<CurveEntry> parse_curve_document(const json& document, std::string_view source) {
   std::vector<CurveEntry> entries;
-  for_each_entry(parse_json(text, source), "curves", source, [&](const json& curve, std::size_t i) {
+  for_each_entry(document, "curves", source, [&](const json& curve, std::size_t i) {
     entries.push_back(parse_curve(curve, i));
   });
   return entries;
+}
+
+std::vector<CurveEntry> parse_curve_file(std::string_view text, std::string_view source) {
+  return parse_curve_document(parse_json(text, source), source);
 }
 
 bool looks_like_curve_file(std::string_view text) {
@@ -183,4 +188,4 @@ std::vector<CurveEntry> read_curve_file(const std::filesystem::path& path) {
   return parse_curve_file(meshing::read_input_file(path, "curve"), path.string());
 }
 
-}  // namespace sightline::apps
+}  // namespace sightline::scene

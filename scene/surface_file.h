@@ -8,7 +8,7 @@
 #include "curves/bezier_patch.h"
 #include "curves/bspline_surface.h"
 
-namespace sightline::apps {
+namespace sightline::scene {
 
 // One surface of a surface file: Bezier patches are kept as patches (a file's
 // patches tessellate together, welded at shared boundaries); B-spline
@@ -21,4 +21,4 @@ using AnySurface = std::variant<curves::BezierPatch, curves::BSplineSurface>;
 std::vector<AnySurface> parse_surface_file(std::string_view text, std::string_view source);
 std::vector<AnySurface> read_surface_file(const std::filesystem::path& path);
 
-}  // namespace sightline::apps
+}  // namespace sightline::scene

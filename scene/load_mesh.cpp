@@ -1,12 +1,11 @@
-#include "apps/mesh_input.h"
+#include "scene/load_mesh.h"
 
 #include <filesystem>
 #include <string>
 #include <variant>
 #include <vector>
 
-#include "apps/option_values.h"
-#include "apps/surface_file.h"
+#include "scene/surface_file.h"
 #include "fractals/memory_budget.h"
 #include "meshing/bezier_patch_file.h"
 #include "meshing/heightfield.h"
@@ -14,7 +13,7 @@
 #include "meshing/mesh_file.h"
 #include "meshing/teapot.h"
 
-namespace sightline::apps {
+namespace sightline::scene {
 
 namespace {
 
@@ -35,34 +34,34 @@ void append(meshing::Polyhedron& a, const meshing::Polyhedron& b) {
 
 }  // namespace
 
-meshing::TessellationOptions grid_options(const std::string& grid) {
-  meshing::TessellationOptions options;
-  if (grid.empty()) return options;
-  const auto [u, v] = parse_size(grid, "--grid", 1, 1024, "16x16");
-  options.grid_u = u;
-  options.grid_v = v;
-  return options;
-}
-
 meshing::Polyhedron load_mesh(const std::string& input, bool teapot,
                               const meshing::TessellationOptions& options) {
   meshing::TessellationReport report;
   if (teapot || input.empty()) return meshing::tessellate(meshing::teapot(), options, &report);
   const std::string ext = meshing::lower_extension(input);
-  if (ext == ".bpt")
-    return meshing::tessellate(meshing::read_bezier_patches(input), options, &report);
-  if (ext == ".json") return tessellate_surfaces(read_surface_file(input), options);
-  if (meshing::is_raster_path(input)) {
-    // A compressed image may hold a far larger grid than its size suggests:
-    // its mesh is held to the budget of the fractal generators.
-    const meshing::Raster heights = meshing::read_heightfield(input);
-    const double samples = double(heights.width) * heights.height;
-    fractals::check_memory(input + ": the mesh of a " + std::to_string(heights.width) + "x" +
-                               std::to_string(heights.height) + " heightfield",
-                           fractals::mesh_bytes(samples, 2.0 * samples));
-    return meshing::heightfield_mesh(heights);
-  }
+  if (ext == ".bpt" || ext == ".json") return surface_file_mesh(input, options);
+  if (meshing::is_raster_path(input)) return heightfield_file_mesh(input);
   return meshing::read_mesh(input);  // refuses unknown extensions by name
+}
+
+meshing::Polyhedron surface_file_mesh(const std::filesystem::path& path,
+                                      const meshing::TessellationOptions& options) {
+  meshing::TessellationReport report;
+  if (meshing::lower_extension(path) == ".bpt")
+    return meshing::tessellate(meshing::read_bezier_patches(path), options, &report);
+  return tessellate_surfaces(read_surface_file(path), options);
+}
+
+meshing::Polyhedron heightfield_file_mesh(const std::filesystem::path& path,
+                                          const meshing::HeightfieldMeshOptions& placement) {
+  // A compressed image may hold a far larger grid than its size suggests:
+  // its mesh is held to the budget of the fractal generators.
+  const meshing::Raster heights = meshing::read_heightfield(path);
+  const double samples = double(heights.width) * heights.height;
+  fractals::check_memory(path.string() + ": the mesh of a " + std::to_string(heights.width) +
+                             "x" + std::to_string(heights.height) + " heightfield",
+                         fractals::mesh_bytes(samples, 2.0 * samples));
+  return meshing::heightfield_mesh(heights, placement);
 }
 
 meshing::Polyhedron tessellate_surfaces(const std::vector<AnySurface>& surfaces,
@@ -83,4 +82,4 @@ meshing::Polyhedron tessellate_surfaces(const std::vector<AnySurface>& surfaces,
   return mesh;
 }
 
-}  // namespace sightline::apps
+}  // namespace sightline::scene

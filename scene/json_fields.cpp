@@ -1,10 +1,10 @@
-#include "apps/json_fields.h"
+#include "scene/json_fields.h"
 
 #include <cmath>
 
 #include "curves/input_error.h"
 
-namespace sightline::apps {
+namespace sightline::scene {
 
 using curves::InputError;
 
@@ -140,4 +140,4 @@ void for_each_entry(const json& document, const std::string& key, std::string_vi
   }
 }
 
-}  // namespace sightline::apps
+}  // namespace sightline::scene

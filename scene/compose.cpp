@@ -1,0 +1,308 @@
+// Composing a scene: the tree of nodes placed in the world (a transform per
+// object, boxes per node), then the objects the view can show merged into one
+// world-space polyhedron for the visible-line algorithms and the solvers.
+//   1. place: each node's transform composed with its ancestors'; each
+//      object's geometry read or generated once per distinct source (files,
+//      the teapot), its world box from its own box moved by its transform;
+//      groups' boxes around their children's.
+//   2. compose: the tree walked with the view; a node whose box lies outside
+//      the view is skipped with everything in it (Clark's hierarchy).
+//   3. The objects kept are merged into one mesh: vertices moved, normals by
+//      the inverse transpose, faces reversed under a mirroring transform.
+#include "scene/compose.h"
+
+#include <map>
+#include <stdexcept>
+#include <type_traits>
+#include <variant>
+
+#include "curves/input_error.h"
+#include "curves/sampling.h"
+#include "fractals/budgeted_meshes.h"
+#include "meshing/mesh_file.h"
+#include "meshing/teapot.h"
+#include "scene/load_mesh.h"
+#include "visibility/view_culling.h"
+
+namespace sightline::scene {
+
+namespace {
+
+using curves::InputError;
+
+// A curve of a curve file as a 3D polyline within `relative` of its control
+// points' extent (2D curves in the plane z = 0).
+std::vector<glm::dvec3> sample_curve(const CurveEntry& entry, double relative) {
+  std::vector<glm::dvec3> out;
+  std::visit(
+      [&](const auto& curve) {
+        core::Box3 box;
+        for (const auto& p : curve.points()) {
+          glm::dvec3 q(0.0);
+          for (int k = 0; k < static_cast<int>(p.length()); ++k) q[k] = p[k];
+          box.add(q);
+        }
+        const double tolerance = std::max(relative * glm::length(box.extent()), 1e-12);
+        for (const auto& s : curves::sample_adaptive(curve, tolerance)) {
+          glm::dvec3 p(0.0);
+          for (int k = 0; k < static_cast<int>(s.point.length()); ++k) p[k] = s.point[k];
+          out.push_back(p);
+        }
+      },
+      entry.curve);
+  return out;
+}
+
+std::string tessellation_key(const meshing::TessellationOptions& t) {
+  return std::to_string(t.grid_u) + "x" + std::to_string(t.grid_v) + " tol " +
+         curves::format_number(t.tolerance) + " angle " + curves::format_number(t.max_angle) +
+         (t.triangles ? " triangles" : "");
+}
+
+// A new mesh made by `make` in place (OpenMesh meshes have no move
+// constructor: make_shared would copy it).
+template <class Make>
+std::shared_ptr<const meshing::Polyhedron> built(Make make) {
+  return std::shared_ptr<const meshing::Polyhedron>(new meshing::Polyhedron(make()));
+}
+
+// Step 1.
+class Placer {
+ public:
+  Placer(std::string_view source, PlacedScene& out) : source_(source), out_(out) {}
+
+  PlacedNode place(const Node& node, const std::string& path, const glm::dmat4& parent,
+                   const std::optional<visibility::Material>& material,
+                   const std::optional<std::string>& layer) {
+    const glm::dmat4 to_world = parent * node.transform;
+    const auto own_material = node.material ? node.material : material;
+    const auto own_layer = node.layer ? node.layer : layer;
+    PlacedNode placed;
+    if (const auto* group = std::get_if<Group>(&node.content)) {
+      for (std::size_t i = 0; i < group->children.size(); ++i) {
+        placed.children.push_back(place(group->children[i],
+                                        path + ".group[" + std::to_string(i) + "]", to_world,
+                                        own_material, own_layer));
+        placed.box.add(placed.children.back().box);
+      }
+      return placed;
+    }
+    PlacedObject object;
+    object.name = node.name.empty() ? path : node.name;
+    object.layer = own_layer;
+    object.material = own_material;
+    object.to_world = to_world;
+    const std::string at = path + "." + content_name(node.content);
+    try {
+      if (const auto* curves = std::get_if<Curves>(&node.content)) {
+        const auto entries = curves->file.empty() ? curves->curves : read_curve_file(curves->file);
+        for (const CurveEntry& entry : entries) {
+          auto& line = object.polylines.emplace_back();
+          for (const glm::dvec3& p : sample_curve(entry, curves->tolerance)) {
+            line.push_back(glm::dvec3(to_world * glm::dvec4(p, 1.0)));
+            object.box.add(line.back());
+          }
+        }
+      } else {
+        object.mesh = mesh_of(node.content, at);
+        object.box = core::transformed(meshing::bounding_box(*object.mesh), to_world);
+      }
+    } catch (const InputError& e) {
+      if (source_.empty()) throw;
+      throw e.in(std::string(source_) + ": " + at);
+    }
+    placed.box = object.box;
+    placed.object = static_cast<int>(out_.objects.size());
+    out_.objects.push_back(std::move(object));
+    return placed;
+  }
+
+ private:
+  // The mesh of a content other than curves and groups, shared where the
+  // same source was met before.
+  std::shared_ptr<const meshing::Polyhedron> mesh_of(const Content& content,
+                                                     const std::string& at) {
+    const std::string what = std::string(source_) + ": " + at;
+    return std::visit(
+        [&](const auto& c) -> std::shared_ptr<const meshing::Polyhedron> {
+          using T = std::decay_t<decltype(c)>;
+          if constexpr (std::is_same_v<T, MeshFile>) {
+            return shared("mesh " + c.path.string(), [&] {
+              ++out_.meshes_read;
+              return new meshing::Polyhedron(meshing::read_mesh(c.path));
+            });
+          } else if constexpr (std::is_same_v<T, Teapot>) {
+            return shared("teapot " + tessellation_key(c.tessellation), [&] {
+              meshing::TessellationReport report;
+              return new meshing::Polyhedron(
+                  meshing::tessellate(meshing::teapot(), c.tessellation, &report));
+            });
+          } else if constexpr (std::is_same_v<T, Surfaces>) {
+            if (!c.file.empty())
+              return shared(
+                  "surface " + c.file.string() + " " + tessellation_key(c.tessellation), [&] {
+                    return new meshing::Polyhedron(surface_file_mesh(c.file, c.tessellation));
+                  });
+            return built([&] { return tessellate_surfaces(c.surfaces, c.tessellation); });
+          } else if constexpr (std::is_same_v<T, Terrain>) {
+            return built([&] { return fractals::terrain_mesh(c.options, what); });
+          } else if constexpr (std::is_same_v<T, Heightfield>) {
+            return built([&] { return heightfield_file_mesh(c.path, c.placement); });
+          } else if constexpr (std::is_same_v<T, Tree>) {
+            return built([&] { return fractals::budgeted_tree(c.options, what); });
+          } else if constexpr (std::is_same_v<T, SierpinskiTetrahedron>) {
+            return built([&] { return fractals::budgeted_tetrahedron(c.depth, what); });
+          } else if constexpr (std::is_same_v<T, SierpinskiGasket>) {
+            return built([&] { return fractals::budgeted_gasket(c.depth, what); });
+          } else if constexpr (std::is_same_v<T, Snowflake>) {
+            return built([&] { return fractals::budgeted_snowflake(c.depth, what); });
+          } else {
+            throw std::logic_error("mesh_of: curves and groups have no mesh");
+          }
+        },
+        content);
+  }
+
+  // The mesh cached under `key`, made by `make` (a new Polyhedron, built in
+  // place: OpenMesh meshes have no move constructor) the first time.
+  template <class Make>
+  std::shared_ptr<const meshing::Polyhedron> shared(const std::string& key, Make make) {
+    auto& slot = cache_[key];
+    if (!slot) slot.reset(make());
+    return slot;
+  }
+
+  std::string_view source_;
+  PlacedScene& out_;
+  std::map<std::string, std::shared_ptr<const meshing::Polyhedron>> cache_;
+};
+
+bool is_identity(const glm::dmat4& m) {
+  return m == glm::dmat4(1.0);
+}
+
+// Step 3: `object`'s faces appended to `mesh`, moved into the world.
+void append_moved(meshing::Polyhedron& mesh, const PlacedObject& object) {
+  const meshing::Polyhedron& source = *object.mesh;
+  const glm::dmat4& m = object.to_world;
+  const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(m)));
+  const bool mirrored = glm::determinant(glm::dmat3(m)) < 0.0;
+  const int first = static_cast<int>(mesh.n_vertices());
+  for (auto v : source.vertices()) {
+    const auto w = mesh.add_vertex(
+        meshing::to_openmesh(glm::dvec3(m * glm::dvec4(meshing::to_glm(source.point(v)), 1.0))));
+    const glm::dvec3 n = normal_matrix * meshing::to_glm(source.normal(v));
+    const double length = glm::length(n);
+    mesh.set_normal(w, meshing::to_openmesh(length > 0.0 ? n / length : glm::dvec3(0.0)));
+  }
+  std::vector<meshing::Polyhedron::VertexHandle> face;
+  for (auto f : source.faces()) {
+    face.clear();
+    for (auto v : f.vertices()) face.push_back(mesh.vertex_handle(first + v.idx()));
+    if (mirrored) std::reverse(face.begin(), face.end());
+    if (!mesh.add_face(face).is_valid())
+      throw std::logic_error("compose: a face of " + object.name + " could not be copied");
+  }
+}
+
+// Step 2: the objects of the tree that the view may show, in order.
+void kept_objects(const PlacedNode& node, const visibility::View* view, std::vector<int>& kept,
+                  std::size_t& culled) {
+  auto count = [](const PlacedNode& n, auto& self) -> std::size_t {
+    if (n.object >= 0) return 1;
+    std::size_t total = 0;
+    for (const auto& c : n.children) total += self(c, self);
+    return total;
+  };
+  if (view && visibility::box_outside_view(node.box, *view)) {
+    culled += count(node, count);
+    return;
+  }
+  if (node.object >= 0) {
+    kept.push_back(node.object);
+    return;
+  }
+  for (const auto& c : node.children) kept_objects(c, view, kept, culled);
+}
+
+}  // namespace
+
+std::string content_name(const Content& content) {
+  return std::visit(
+      [](const auto& c) -> std::string {
+        using T = std::decay_t<decltype(c)>;
+        if constexpr (std::is_same_v<T, MeshFile>) return "mesh";
+        if constexpr (std::is_same_v<T, Teapot>) return "teapot";
+        if constexpr (std::is_same_v<T, Surfaces>) return "surface";
+        if constexpr (std::is_same_v<T, Curves>) return "curves";
+        if constexpr (std::is_same_v<T, Terrain>) return "terrain";
+        if constexpr (std::is_same_v<T, Heightfield>) return "heightfield";
+        if constexpr (std::is_same_v<T, Tree>) return "tree";
+        if constexpr (std::is_same_v<T, SierpinskiTetrahedron>) return "sierpinski-tetrahedron";
+        if constexpr (std::is_same_v<T, SierpinskiGasket>) return "sierpinski";
+        if constexpr (std::is_same_v<T, Snowflake>) return "snowflake";
+        return "group";
+      },
+      content);
+}
+
+PlacedScene place(const Scene& scene, std::string_view source) {
+  PlacedScene out;
+  Placer placer(source, out);
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    out.roots.push_back(placer.place(scene.objects[i], "objects[" + std::to_string(i) + "]",
+                                     glm::dmat4(1.0), std::nullopt, std::nullopt));
+    out.box.add(out.roots.back().box);
+  }
+  return out;
+}
+
+Composition compose(const PlacedScene& placed, const visibility::View* view) {
+  Composition c;
+  c.objects = placed.objects.size();
+  std::vector<int> kept;
+  for (const PlacedNode& root : placed.roots) kept_objects(root, view, kept, c.objects_culled);
+
+  visibility::World& world = c.world;
+  std::map<std::string, int> layer_index;
+  std::vector<const PlacedObject*> with_mesh;
+  for (int i : kept)
+    if (placed.objects[i].mesh) with_mesh.push_back(&placed.objects[i]);
+  // A single mesh in place is shared, not copied.
+  const bool share = with_mesh.size() == 1 && is_identity(with_mesh[0]->to_world);
+  auto mesh = share ? nullptr : std::make_shared<meshing::Polyhedron>();
+  std::uint32_t faces = 0;
+  for (int i : kept) {
+    const PlacedObject& o = placed.objects[i];
+    visibility::WorldObject w;
+    w.name = o.name;
+    w.material = o.material;
+    if (o.layer) {
+      auto [it, inserted] = layer_index.emplace(*o.layer, static_cast<int>(world.layers.size()));
+      if (inserted) world.layers.push_back(*o.layer);
+      w.layer = it->second;
+    }
+    w.first_face = faces;
+    if (o.mesh) {
+      if (mesh) append_moved(*mesh, o);
+      faces += static_cast<std::uint32_t>(o.mesh->n_faces());
+    }
+    w.end_face = faces;
+    const auto index = static_cast<std::uint32_t>(world.objects.size());
+    for (const auto& line : o.polylines) world.polylines.push_back({line, index});
+    world.objects.push_back(std::move(w));
+  }
+  if (mesh) {
+    mesh->update_face_normals();
+    world.mesh = std::move(mesh);
+  } else {
+    world.mesh = with_mesh[0]->mesh;
+  }
+  return c;
+}
+
+visibility::World compose(const Scene& scene) {
+  return compose(place(scene)).world;
+}
+
+}  // namespace sightline::scene

@@ -1,0 +1,54 @@
+#include "scene/input_scene.h"
+
+#include <filesystem>
+
+#include "meshing/input_file.h"
+#include "meshing/mesh_file.h"
+#include "meshing/raster.h"
+#include "scene/curve_file.h"
+#include "scene/scene_file.h"
+#include "scene/surface_file.h"
+
+namespace sightline::scene {
+
+namespace {
+
+Scene of_one(Content content) {
+  Scene scene;
+  Node node;
+  node.content = std::move(content);
+  scene.objects.push_back(std::move(node));
+  return scene;
+}
+
+void set_tessellation(std::vector<Node>& nodes, const meshing::TessellationOptions& options) {
+  for (Node& n : nodes) {
+    if (auto* t = std::get_if<Teapot>(&n.content)) t->tessellation = options;
+    if (auto* s = std::get_if<Surfaces>(&n.content)) s->tessellation = options;
+    if (auto* g = std::get_if<Group>(&n.content)) set_tessellation(g->children, options);
+  }
+}
+
+}  // namespace
+
+InputScene input_scene(const std::string& input) {
+  if (input.empty()) return {of_one(Teapot{}), ""};
+  const std::string ext = meshing::lower_extension(input);
+  if (ext == ".json") {
+    const std::string text = meshing::read_input_file(input, "scene, curve or surface");
+    if (looks_like_scene_file(text))
+      return {parse_scene_file(text, input, std::filesystem::path(input).parent_path()), input};
+    if (looks_like_curve_file(text)) return {of_one(Curves{parse_curve_file(text, input), {}}), ""};
+    return {of_one(Surfaces{parse_surface_file(text, input), {}, {}}), ""};
+  }
+  if (ext == ".bpt") return {of_one(Surfaces{{}, input, {}}), ""};
+  if (meshing::is_raster_path(input)) return {of_one(Heightfield{input, {}}), ""};
+  meshing::mesh_format(input);  // refuses unknown extensions by name
+  return {of_one(MeshFile{input}), ""};
+}
+
+void set_tessellation(Scene& scene, const meshing::TessellationOptions& options) {
+  set_tessellation(scene.objects, options);
+}
+
+}  // namespace sightline::scene

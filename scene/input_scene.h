@@ -1,0 +1,28 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "meshing/tessellate_surface.h"
+#include "scene/scene.h"
+
+namespace sightline::scene {
+
+// The scene of a command's INPUT: a scene file (.json with "objects") as it
+// is; any other input a scene of one object: a curve file (.json) as curves,
+// a surface file (.json) or Bezier patch file (.bpt) as surfaces, an
+// elevation image (.png .exr .tif .tiff) as a heightfield, a mesh file (.obj
+// .off .ply .stl) as a mesh, and no input at all as the teapot. Throws
+// curves::InputError as the readers do, and naming the extension when it is
+// none of these.
+struct InputScene {
+  Scene scene;
+  std::string source;  // the scene file, to locate errors in it; empty for other inputs
+};
+InputScene input_scene(const std::string& input);
+
+// Every teapot and surface object of the scene tessellated with `options`
+// (a command's --grid over the scene file's own).
+void set_tessellation(Scene& scene, const meshing::TessellationOptions& options);
+
+}  // namespace sightline::scene

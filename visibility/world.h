@@ -1,0 +1,62 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "meshing/polyhedron.h"
+#include "visibility/edge_selection.h"
+#include "visibility/shading.h"
+
+namespace sightline::visibility {
+
+// One object of a world: a name, the pen it is drawn with, the material it is
+// shaded with, and its faces [first_face, end_face) in the world's mesh.
+struct WorldObject {
+  std::string name;
+  int layer = -1;                    // index into World::layers; -1: layers by edge kind
+  std::optional<Material> material;  // none: the shading options' material
+  std::uint32_t first_face = 0;
+  std::uint32_t end_face = 0;
+};
+
+// A 3D polyline drawn through the world (a sampled curve, plotted data),
+// belonging to an object (for its layer).
+struct WorldPolyline {
+  std::vector<glm::dvec3> points;
+  std::uint32_t object = 0;
+};
+
+// World-space geometry, what the visible-line algorithms and hidden-surface
+// solvers draw: the faces of every object in one polyhedron, object after
+// object (each face knows its object by its range), the polylines, and the
+// names of the layers. Copies share the mesh.
+struct World {
+  std::shared_ptr<const meshing::Polyhedron> mesh;
+  std::vector<WorldObject> objects;
+  std::vector<WorldPolyline> polylines;
+  std::vector<std::string> layers;
+};
+
+// A world of one object, the given mesh, which it borrows: the mesh must
+// outlive the world and its copies.
+World borrow_world(const meshing::Polyhedron& mesh);
+
+// The object that face `face` belongs to (-1 for none).
+int object_of_face(const World& world, int face);
+
+// The objects' materials as ranges of faces, for shade().
+std::vector<MaterialRange> material_ranges(const World& world);
+
+// The lines of a hidden-line drawing of the world: the mesh edges that
+// select_edges chooses (each on its object's layer) followed by the segments
+// of the polylines (EdgeKind::curve, on their object's layer).
+std::vector<WorldSegment> world_lines(const World& world, std::span<const Facing> facing,
+                                      const EdgeSelectionOptions& options = {});
+
+}  // namespace sightline::visibility
