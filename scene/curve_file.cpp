@@ -4,12 +4,12 @@
 #include <cmath>
 #include <set>
 
-#include "scene/json_fields.h"
 #include "curves/catmull_rom.h"
 #include "curves/cubic_interpolation.h"
 #include "curves/input_error.h"
 #include "curves/knot_vector.h"
 #include "meshing/input_file.h"
+#include "scene/json_fields.h"
 
 namespace sightline::scene {
 

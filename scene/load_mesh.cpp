@@ -5,13 +5,13 @@
 #include <variant>
 #include <vector>
 
-#include "scene/surface_file.h"
 #include "fractals/memory_budget.h"
 #include "meshing/bezier_patch_file.h"
 #include "meshing/heightfield.h"
 #include "meshing/input_file.h"
 #include "meshing/mesh_file.h"
 #include "meshing/teapot.h"
+#include "scene/surface_file.h"
 
 namespace sightline::scene {
 
@@ -58,8 +58,8 @@ meshing::Polyhedron heightfield_file_mesh(const std::filesystem::path& path,
   // its mesh is held to the budget of the fractal generators.
   const meshing::Raster heights = meshing::read_heightfield(path);
   const double samples = double(heights.width) * heights.height;
-  fractals::check_memory(path.string() + ": the mesh of a " + std::to_string(heights.width) +
-                             "x" + std::to_string(heights.height) + " heightfield",
+  fractals::check_memory(path.string() + ": the mesh of a " + std::to_string(heights.width) + "x" +
+                             std::to_string(heights.height) + " heightfield",
                          fractals::mesh_bytes(samples, 2.0 * samples));
   return meshing::heightfield_mesh(heights, placement);
 }

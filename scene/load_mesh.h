@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "scene/surface_file.h"
 #include "meshing/heightfield.h"
 #include "meshing/polyhedron.h"
 #include "meshing/tessellate_surface.h"
+#include "scene/surface_file.h"
 
 namespace sightline::scene {
 

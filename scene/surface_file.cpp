@@ -4,12 +4,12 @@
 #include <cmath>
 #include <set>
 
-#include "scene/curve_file.h"
-#include "scene/json_fields.h"
 #include "curves/extrusion.h"
 #include "curves/input_error.h"
 #include "curves/revolution.h"
 #include "meshing/input_file.h"
+#include "scene/curve_file.h"
+#include "scene/json_fields.h"
 
 namespace sightline::scene {
 
