@@ -48,11 +48,17 @@ visibility::CameraRequest camera_request(const CameraOptions& options) {
   return request;
 }
 
-visibility::View make_view(const visibility::CameraRequest& request, const core::Box3& box) {
+bool any_given(const CameraOptions& o) {
+  return !(o.eye.empty() && o.target.empty() && o.up.empty() && o.fov.empty() &&
+           o.ortho.empty() && o.size.empty());
+}
+
+visibility::View make_view(const visibility::CameraRequest& request, const core::Box3& box,
+                           const std::string& context) {
   try {
     return visibility::make_view(visibility::frame_camera(request, box));
   } catch (const curves::InputError& e) {
-    throw e.in("camera options");
+    throw e.in(context);
   }
 }
 

@@ -25,9 +25,13 @@ void add_camera_options(CLI::App& command, CameraOptions& options);
 // option for a bad value.
 visibility::CameraRequest camera_request(const CameraOptions& options);
 
+// Whether any camera option was given.
+bool any_given(const CameraOptions& options);
+
 // The view of the request framed on `box` (visibility::frame_camera). Throws
-// curves::InputError "camera options: ..." for a target equal to the eye or
-// an up vector parallel to the view.
-visibility::View make_view(const visibility::CameraRequest& request, const core::Box3& box);
+// curves::InputError "CONTEXT: ..." for a target equal to the eye or an up
+// vector parallel to the view.
+visibility::View make_view(const visibility::CameraRequest& request, const core::Box3& box,
+                           const std::string& context = "camera options");
 
 }  // namespace sightline::apps

@@ -105,7 +105,8 @@ void run(const HlrCommand& c) {
       visibility::overridden(scene.camera, camera_request(c.camera));
 
   const scene::PlacedScene placed = scene::place(scene, source);
-  const visibility::View view = make_view(request, placed.box);
+  const visibility::View view = make_view(request, placed.box,
+                  source.empty() || any_given(c.camera) ? "camera options" : source + ": camera");
   const scene::Composition composed = scene::compose(placed, &view);
   const auto loaded = clock::now();
 

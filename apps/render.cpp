@@ -154,7 +154,8 @@ void run(const RenderCommand& c) {
   const visibility::CameraRequest request =
       visibility::overridden(scene.camera, camera_request(c.camera));
   const scene::PlacedScene placed = scene::place(scene, source);
-  const visibility::View view = make_view(request, placed.box);
+  const visibility::View view = make_view(request, placed.box,
+                  source.empty() || any_given(c.camera) ? "camera options" : source + ": camera");
   const double pixels = double(view.camera.width) * view.camera.height;
   if (pixels > double(meshing::kMaxRasterPixels))
     throw InputError("--size " + std::to_string(view.camera.width) + "x" +

@@ -104,7 +104,7 @@ class Placer {
           }
         }
       } else {
-        object.mesh = mesh_of(node.content, at);
+        object.mesh = mesh_of(node.content);
         object.box = core::transformed(meshing::bounding_box(*object.mesh), to_world);
       }
     } catch (const InputError& e) {
@@ -120,9 +120,8 @@ class Placer {
  private:
   // The mesh of a content other than curves and groups, shared where the
   // same source was met before.
-  std::shared_ptr<const meshing::Polyhedron> mesh_of(const Content& content,
-                                                     const std::string& at) {
-    const std::string what = std::string(source_) + ": " + at;
+  std::shared_ptr<const meshing::Polyhedron> mesh_of(const Content& content) {
+    const std::string what = "the " + content_name(content);
     return std::visit(
         [&](const auto& c) -> std::shared_ptr<const meshing::Polyhedron> {
           using T = std::decay_t<decltype(c)>;
