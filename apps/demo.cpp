@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.h"
+#include "apps/demo_scenes.h"
 #include "apps/plot.h"
 #include "curves/input_error.h"
 #include "curves/sampling.h"
@@ -31,9 +32,12 @@
 #include "meshing/raster.h"
 #include "meshing/teapot.h"
 #include "meshing/tessellate_surface.h"
+#include "scene/compose.h"
 #include "scene/curve_file.h"
+#include "scene/scene_file.h"
 #include "visibility/appel.h"
 #include "visibility/figure_file.h"
+#include "visibility/framing.h"
 #include "visibility/line_drawing_file.h"
 #include "visibility/plane_figure.h"
 #include "visibility/render.h"
@@ -390,6 +394,34 @@ void write_shaded_gallery(const std::filesystem::path& dir) {
   meshing::atomic_write_text(dir / "hidden_surface_solvers.txt", work);
 }
 
+// A composed scene (the README's example): its files written into
+// DIR/scenes, then read back as `hlr` and `render` read them, drawn with
+// hidden lines (each object on its layer) and shaded.
+void write_scene_gallery(const std::filesystem::path& dir) {
+  const std::filesystem::path folder = dir / "scenes";
+  std::filesystem::create_directories(folder);
+  for (const auto& file : kDemoSceneFiles)
+    meshing::atomic_write_text(folder / file.name, file.text);
+  const std::filesystem::path path = folder / "composed.json";
+  const scene::Scene s = scene::read_scene_file(path);
+  const scene::PlacedScene placed = scene::place(s, path.string());
+  const visibility::View view =
+      visibility::make_view(visibility::frame_camera(s.camera, placed.box));
+  const scene::Composition composed = scene::compose(placed, &view);
+  visibility::HlrOptions options;
+  options.keep_hidden = s.drawing.hidden_dashed.value_or(false);
+  const auto drawing = visibility::draw_appel(composed.world, view, options);
+  visibility::write_line_drawing(drawing, dir / "scene_hidden_lines.svg");
+  visibility::write_line_drawing(drawing, dir / "scene_hidden_lines.png");
+  visibility::ShadingOptions shading;
+  shading.ambient = s.lights.ambient.value_or(shading.ambient);
+  shading.lights = s.lights.lights;
+  meshing::write_raster(
+      visibility::render(composed.world, view, visibility::hidden_surface_solvers()[0], shading)
+          .image,
+      dir / "scene_shaded.png");
+}
+
 }  // namespace
 
 void register_demo(CLI::App& app) {
@@ -434,6 +466,7 @@ void register_demo(CLI::App& app) {
     write_hidden_line_gallery(dir);
     write_fractal_gallery(dir);
     write_shaded_gallery(dir);
+    write_scene_gallery(dir);
   });
 }
 

@@ -61,7 +61,7 @@ sightline_test_suite(scene
   SOURCES scene/scene_test.cpp
   LIBRARIES sightline::scene)
 target_compile_definitions(sightline_scene_tests PRIVATE
-  SIGHTLINE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  SIGHTLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The program itself, run as a user runs it, on tests/data.
 sightline_test_suite(apps
@@ -84,6 +84,10 @@ if(SIGHTLINE_BENCHMARKS)
     target_link_libraries(sightline_${folder}_bench PRIVATE sightline::${folder}
                                                             benchmark::benchmark TBB::tbb sightline_warnings)
   endforeach()
+  add_executable(sightline_scene_bench bench/scene_bench.cpp)
+  target_include_directories(sightline_scene_bench PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(sightline_scene_bench PRIVATE sightline::scene benchmark::benchmark
+                        sightline_warnings)
   # The hidden-line benchmarks run on fractal terrain.
   target_link_libraries(sightline_visibility_bench PRIVATE sightline::fractals)
   add_executable(sightline_hidden_surface_bench bench/hidden_surface_bench.cpp)

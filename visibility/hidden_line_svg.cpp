@@ -117,7 +117,8 @@ std::string hidden_line_svg(int width, int height, std::span<const Polyline> vis
     dash += (i ? " " : "") + svg_number(options.hidden_dash[i] * options.stroke_width);
   const std::string hidden_style = "stroke=\"#808080\" stroke-dasharray=\"" + dash + "\"";
   auto on_layer = [](int layer) { return [layer](const Polyline& p) { return p.layer == layer; }; };
-  std::vector<std::string> ids;  // distinct: "pen 2" and "pen_2" get "layer-pen_2" and "layer-pen_2-2"
+  std::vector<std::string>
+      ids;  // distinct: "pen 2" and "pen_2" get "layer-pen_2" and "layer-pen_2-2"
   for (int layer = 0; layer < static_cast<int>(layers.size()); ++layer) {
     const bool any_visible = std::any_of(visible.begin(), visible.end(), on_layer(layer));
     const bool any_hidden = std::any_of(hidden.begin(), hidden.end(), on_layer(layer));

@@ -96,6 +96,11 @@ TEST(Plot, WritesSvgAndPng) {
   }
 }
 
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 TEST(Demo, WritesTheGallery) {
   const fs::path dir = scratch() / "gallery";
   const auto r = run("demo --out " + dir.string());
@@ -109,6 +114,21 @@ TEST(Demo, WritesTheGallery) {
     for (const char* ext : {".svg", ".png"})
       EXPECT_GT(fs::file_size(dir / (std::string(name) + ext)), 1000u) << name << ext;
   }
+  // The composed scene is written beside its drawing, and `hlr` on that file
+  // gives the same drawing, with one Inkscape layer per pen.
+  const auto again =
+      run("hlr " + (dir / "scenes/composed.json").string() + " -o " + (dir / "again.svg").string());
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.err.find("objects=7 objects_culled=0"), std::string::npos) << again.err;
+  const std::string svg = slurp(dir / "scene_hidden_lines.svg");
+  EXPECT_EQ(slurp(dir / "again.svg"), svg);
+  for (const char* layer : {"id=\"layer-pen-2\"", "id=\"layer-pen-3\"", "id=\"layer-pen-4\"",
+                            "id=\"layer-pen-2-hidden\"", "id=\"visible-silhouette\""})
+    EXPECT_NE(svg.find(layer), std::string::npos) << layer;
+  EXPECT_EQ(run("render " + (dir / "scenes/composed.json").string() + " -o " +
+                (dir / "again.png").string())
+                .status,
+            0);
 }
 
 // One row of tests/data/bad_inputs.tsv.
@@ -150,11 +170,6 @@ void replace_all(std::string& text, const std::string& from, const std::string& 
   for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
     text.replace(at, from.size(), to);
   }
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 class BadInputTest : public ::testing::TestWithParam<BadInput> {};

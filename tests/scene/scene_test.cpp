@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -24,7 +26,8 @@
 namespace sightline::scene {
 namespace {
 
-const std::filesystem::path kScenes = std::filesystem::path(SIGHTLINE_TEST_DATA) / "scenes";
+const std::filesystem::path kScenes =
+    std::filesystem::path(SIGHTLINE_SOURCE_DIR) / "examples/scenes";
 
 Scene parse(const std::string& text) {
   return parse_scene_file(text, "test.json", kScenes);
@@ -71,8 +74,19 @@ TEST(SceneFile, StepsApplyInOrderAndGroupsAfterTheirChildren) {
   EXPECT_EQ(placed.objects[0].mesh, placed.objects[4].mesh);
 }
 
+TEST(SceneFile, TheReadmeShowsTheExampleSceneAsItIs) {
+  auto text = [](const std::filesystem::path& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string readme = text(std::filesystem::path(SIGHTLINE_SOURCE_DIR) / "README.md");
+  const std::string example = text(kScenes / "composed.json");
+  ASSERT_GT(example.size(), 500u);
+  EXPECT_NE(readme.find("```json\n" + example + "```"), std::string::npos);
+}
+
 TEST(SceneFile, TheReadmeExampleReads) {
-  const Scene scene = read_scene_file(kScenes / "readme_example.json");
+  const Scene scene = read_scene_file(kScenes / "composed.json");
   ASSERT_EQ(scene.objects.size(), 6u);
   EXPECT_EQ(scene.camera.size, glm::ivec2(1200, 800));
   EXPECT_EQ(*scene.camera.fov, 30.0);
@@ -80,7 +94,7 @@ TEST(SceneFile, TheReadmeExampleReads) {
   EXPECT_FALSE(scene.lights.lights[0].directional);
   EXPECT_TRUE(scene.lights.lights[1].directional);
   EXPECT_EQ(*scene.drawing.hidden_dashed, true);
-  const PlacedScene placed = place(scene, "readme_example.json");
+  const PlacedScene placed = place(scene, "composed.json");
   ASSERT_EQ(placed.objects.size(), 7u);  // the group holds two
   const Composition c = compose(placed);
   EXPECT_EQ(c.world.layers, (std::vector<std::string>{"pen-2", "pen-3", "pen-4"}));
