@@ -2,5 +2,5 @@
 # vectors: boxes.
 add_library(sightline_core INTERFACE)
 add_library(sightline::core ALIAS sightline_core)
-target_include_directories(sightline_core INTERFACE ${PROJECT_SOURCE_DIR})
+sightline_public_library(sightline_core core)
 target_link_libraries(sightline_core INTERFACE glm::glm)

@@ -16,8 +16,8 @@ add_library(sightline_curves STATIC
   revolution.cpp
   extrusion.cpp)
 add_library(sightline::curves ALIAS sightline_curves)
-target_include_directories(sightline_curves PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sightline_curves PUBLIC glm::glm PRIVATE sightline_warnings)
+sightline_public_library(sightline_curves curves)
+target_link_libraries(sightline_curves PUBLIC glm::glm PRIVATE $<BUILD_INTERFACE:sightline_warnings>)
 
 # CGAL stays private to the convex hull, in its own object library, so that its
 # -frounding-math does not slow down the rest of the curves.

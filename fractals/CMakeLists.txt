@@ -17,10 +17,10 @@ add_library(sightline_fractals STATIC
   koch.cpp
   fractal_tree.cpp)
 add_library(sightline::fractals ALIAS sightline_fractals)
-target_include_directories(sightline_fractals PUBLIC ${PROJECT_SOURCE_DIR})
+sightline_public_library(sightline_fractals fractals)
 target_link_libraries(sightline_fractals
   PUBLIC sightline::meshing
-  PRIVATE TBB::tbb sightline_warnings)
+  PRIVATE TBB::tbb $<BUILD_INTERFACE:sightline_warnings>)
 # Generated geometry must not depend on the compiler's choice to fuse a
 # multiply and an add: the same seed gives the same bits everywhere.
 target_compile_options(sightline_fractals PRIVATE -ffp-contract=off)

@@ -15,17 +15,22 @@ add_library(sightline_meshing STATIC
   raster.cpp
   heightfield.cpp)
 add_library(sightline::meshing ALIAS sightline_meshing)
-target_include_directories(sightline_meshing PUBLIC ${PROJECT_SOURCE_DIR})
+sightline_public_library(sightline_meshing meshing)
 target_link_libraries(sightline_meshing
   PUBLIC sightline::core sightline::curves OpenMeshCore
-  PRIVATE TBB::tbb ${CMAKE_DL_LIBS} sightline_warnings)
+  PRIVATE TBB::tbb ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:sightline_warnings>)
 
 # OpenImageIO in a module loaded on first use (see raster_codec.h): commands
 # that read or write no image do not pay for its 250 libraries at start-up.
 add_library(sightline_raster_codec MODULE raster_codec.cpp big_vector.cpp)
 target_include_directories(sightline_raster_codec PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_raster_codec PRIVATE OpenImageIO::OpenImageIO sightline_warnings)
-set_target_properties(sightline_raster_codec PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
+set_target_properties(sightline_raster_codec PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${SIGHTLINE_CODEC_DIR})
 add_dependencies(sightline_meshing sightline_raster_codec)
+# Where to find the module: in CODEC_DIR one or two folders above the
+# executable (the build tree and an installed bin/ alike put it there), else
+# where it is installed. Nothing names the build tree.
 target_compile_definitions(sightline_meshing PRIVATE
-  SIGHTLINE_RASTER_CODEC_PATH="$<TARGET_FILE:sightline_raster_codec>")
+  SIGHTLINE_RASTER_CODEC_DIR="${SIGHTLINE_CODEC_DIR}"
+  SIGHTLINE_RASTER_CODEC_INSTALLED="${CMAKE_INSTALL_PREFIX}/${SIGHTLINE_CODEC_DIR}")

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <mutex>
 #include <stdexcept>
@@ -56,13 +57,24 @@ InputError unknown_format(const std::string& where, const std::string& extension
                     "'; use .png, .exr, .tif or .tiff");
 }
 
-// The module beside the executable, else where the build put it.
+// The module named by $SIGHTLINE_RASTER_CODEC (an installation moved
+// elsewhere); else beside the executable, or in lib/sightline one or two
+// folders above it (an installed bin/, and every program of the build tree);
+// else where it is installed.
 const RasterCodec* load_codec() {
+  const std::string name = "libsightline_raster_codec.so";
   std::vector<std::string> candidates;
+  if (const char* given = std::getenv("SIGHTLINE_RASTER_CODEC")) candidates.push_back(given);
   std::error_code error;
   const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
-  if (!error) candidates.push_back((self.parent_path() / "libsightline_raster_codec.so").string());
-  candidates.push_back(SIGHTLINE_RASTER_CODEC_PATH);
+  if (!error) {
+    const auto dir = self.parent_path();
+    candidates.push_back((dir / name).string());
+    candidates.push_back((dir.parent_path() / SIGHTLINE_RASTER_CODEC_DIR / name).string());
+    candidates.push_back(
+        (dir.parent_path().parent_path() / SIGHTLINE_RASTER_CODEC_DIR / name).string());
+  }
+  candidates.push_back(std::string(SIGHTLINE_RASTER_CODEC_INSTALLED) + "/" + name);
   std::string why;
   for (const auto& path : candidates) {
     if (void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL)) {
@@ -73,8 +85,7 @@ const RasterCodec* load_codec() {
     const char* message = dlerror();
     if (message) why = message;
   }
-  throw std::runtime_error("cannot load the image codec module " +
-                           std::string(SIGHTLINE_RASTER_CODEC_PATH) + ": " + why);
+  throw std::runtime_error("cannot load the image codec module " + candidates.back() + ": " + why);
 }
 
 }  // namespace

@@ -9,7 +9,7 @@ add_library(sightline_scene STATIC
   compose.cpp
   input_scene.cpp)
 add_library(sightline::scene ALIAS sightline_scene)
-target_include_directories(sightline_scene PUBLIC ${PROJECT_SOURCE_DIR})
+sightline_public_library(sightline_scene scene)
 target_link_libraries(sightline_scene
   PUBLIC sightline::fractals sightline::visibility sightline::meshing sightline::curves
-  PRIVATE nlohmann_json::nlohmann_json sightline_warnings)
+  PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:sightline_warnings>)

@@ -118,6 +118,15 @@ class Placer {
   }
 
  private:
+  // The mesh cached under `key`, made by `make` (a new Polyhedron, built in
+  // place: OpenMesh meshes have no move constructor) the first time.
+  template <class Make>
+  std::shared_ptr<const meshing::Polyhedron> shared(const std::string& key, Make make) {
+    auto& slot = cache_[key];
+    if (!slot) slot.reset(make());
+    return slot;
+  }
+
   // The mesh of a content other than curves and groups, shared where the
   // same source was met before.
   std::shared_ptr<const meshing::Polyhedron> mesh_of(const Content& content) {
@@ -160,15 +169,6 @@ class Placer {
           }
         },
         content);
-  }
-
-  // The mesh cached under `key`, made by `make` (a new Polyhedron, built in
-  // place: OpenMesh meshes have no move constructor) the first time.
-  template <class Make>
-  std::shared_ptr<const meshing::Polyhedron> shared(const std::string& key, Make make) {
-    auto& slot = cache_[key];
-    if (!slot) slot.reset(make());
-    return slot;
   }
 
   std::string_view source_;

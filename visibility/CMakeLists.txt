@@ -34,10 +34,10 @@ add_library(sightline_visibility STATIC
   view_culling.cpp
   visible_line_algorithms.cpp)
 add_library(sightline::visibility ALIAS sightline_visibility)
-target_include_directories(sightline_visibility PUBLIC ${PROJECT_SOURCE_DIR})
+sightline_public_library(sightline_visibility visibility)
 target_link_libraries(sightline_visibility
   PUBLIC sightline::meshing sightline::core
-  PRIVATE PkgConfig::CAIRO TBB::tbb sightline_warnings)
+  PRIVATE PkgConfig::CAIRO TBB::tbb $<BUILD_INTERFACE:sightline_warnings>)
 
 # CGAL stays private to the exact predicates, in their own object library, so
 # that its -frounding-math does not slow down the rest of the visibility code.
