@@ -21,6 +21,7 @@
 #include "fractals/budgeted_meshes.h"
 #include "meshing/mesh_file.h"
 #include "meshing/teapot.h"
+#include "scene/gltf_file.h"
 #include "scene/load_mesh.h"
 #include "visibility/view_culling.h"
 
@@ -78,6 +79,17 @@ class Placer {
     const auto own_material = node.material ? node.material : material;
     const auto own_layer = node.layer ? node.layer : layer;
     PlacedNode placed;
+    if (const auto* gltf = std::get_if<GltfFile>(&node.content)) {
+      // The model's hierarchy as a group in the node's place.
+      Node model = node;
+      try {
+        model.content = Group{read_gltf(gltf->path).objects};
+      } catch (const InputError& e) {
+        if (source_.empty()) throw;
+        throw e.in(std::string(source_) + ": " + path + ".gltf");
+      }
+      return place(model, path, parent, material, layer);
+    }
     if (const auto* group = std::get_if<Group>(&node.content)) {
       for (std::size_t i = 0; i < group->children.size(); ++i) {
         placed.children.push_back(place(group->children[i],
@@ -134,7 +146,9 @@ class Placer {
     return std::visit(
         [&](const auto& c) -> std::shared_ptr<const meshing::Polyhedron> {
           using T = std::decay_t<decltype(c)>;
-          if constexpr (std::is_same_v<T, MeshFile>) {
+          if constexpr (std::is_same_v<T, MeshData>) {
+            return c.mesh;
+          } else if constexpr (std::is_same_v<T, MeshFile>) {
             return shared("mesh " + c.path.string(), [&] {
               ++out_.meshes_read;
               return new meshing::Polyhedron(meshing::read_mesh(c.path));
@@ -231,6 +245,8 @@ std::string content_name(const Content& content) {
       [](const auto& c) -> std::string {
         using T = std::decay_t<decltype(c)>;
         if constexpr (std::is_same_v<T, MeshFile>) return "mesh";
+        if constexpr (std::is_same_v<T, MeshData>) return "mesh";
+        if constexpr (std::is_same_v<T, GltfFile>) return "gltf";
         if constexpr (std::is_same_v<T, Teapot>) return "teapot";
         if constexpr (std::is_same_v<T, Surfaces>) return "surface";
         if constexpr (std::is_same_v<T, Curves>) return "curves";

@@ -6,6 +6,7 @@
 #include "meshing/mesh_file.h"
 #include "meshing/raster.h"
 #include "scene/curve_file.h"
+#include "scene/gltf_file.h"
 #include "scene/scene_file.h"
 #include "scene/surface_file.h"
 
@@ -42,6 +43,7 @@ InputScene input_scene(const std::string& input) {
     return {of_one(Surfaces{parse_surface_file(text, input), {}, {}}), ""};
   }
   if (ext == ".bpt") return {of_one(Surfaces{{}, input, {}}), ""};
+  if (is_gltf_path(input)) return {read_gltf(input), ""};
   if (meshing::is_raster_path(input)) return {of_one(Heightfield{input, {}}), ""};
   meshing::mesh_format(input);  // refuses unknown extensions by name
   return {of_one(MeshFile{input}), ""};

@@ -9,7 +9,8 @@
 namespace sightline::scene {
 
 // The scene of a command's INPUT: a scene file (.json with "objects") as it
-// is; any other input a scene of one object: a curve file (.json) as curves,
+// is, a glTF model (.gltf .glb) as scene/gltf_file.h reads it; any other
+// input a scene of one object: a curve file (.json) as curves,
 // a surface file (.json) or Bezier patch file (.bpt) as surfaces, an
 // elevation image (.png .exr .tif .tiff) as a heightfield, a mesh file (.obj
 // .off .ply .stl) as a mesh, and no input at all as the teapot. Throws

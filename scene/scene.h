@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -18,6 +19,7 @@
 #include "fractals/fractal_tree.h"
 #include "fractals/terrain.h"
 #include "meshing/heightfield.h"
+#include "meshing/polyhedron.h"
 #include "meshing/tessellate_surface.h"
 #include "scene/curve_file.h"
 #include "scene/surface_file.h"
@@ -28,6 +30,18 @@ namespace sightline::scene {
 
 // A mesh file (.obj .off .ply .stl), read once however many nodes name it.
 struct MeshFile {
+  std::filesystem::path path;
+};
+
+// A mesh already in memory (a glTF model's primitives), shared by every
+// node that holds it.
+struct MeshData {
+  std::shared_ptr<const meshing::Polyhedron> mesh;
+};
+
+// A glTF 2.0 model (.gltf or .glb, scene/gltf_file.h): its node hierarchy
+// becomes a group; its camera and lights are not used.
+struct GltfFile {
   std::filesystem::path path;
 };
 
@@ -82,8 +96,9 @@ struct Group {
   std::vector<Node> children;
 };
 
-using Content = std::variant<MeshFile, Teapot, Surfaces, Curves, Terrain, Heightfield, Tree,
-                             SierpinskiTetrahedron, SierpinskiGasket, Snowflake, Group>;
+using Content =
+    std::variant<MeshFile, MeshData, GltfFile, Teapot, Surfaces, Curves, Terrain, Heightfield, Tree,
+                 SierpinskiTetrahedron, SierpinskiGasket, Snowflake, Group>;
 
 // A node of the scene tree. The transform maps the node's own coordinates to
 // its parent's (a group's transform applies after its children's own); an

@@ -16,6 +16,7 @@
 #include "meshing/mesh_file.h"
 #include "meshing/raster.h"
 #include "scene/documents.h"
+#include "scene/gltf_file.h"
 #include "scene/json_fields.h"
 #include "visibility/camera.h"
 #include "visibility/hidden_line_svg.h"
@@ -29,10 +30,10 @@ using curves::format_number;
 using curves::InputError;
 
 // The content keys of an object, in the order the README lists them.
-constexpr std::string_view kContentKeys[] = {
-    "mesh",       "teapot",      "surface", "curves",
-    "terrain",    "heightfield", "tree",    "sierpinski-tetrahedron",
-    "sierpinski", "snowflake",   "group"};
+constexpr std::string_view kContentKeys[] = {"mesh",        "gltf",      "teapot",
+                                             "surface",     "curves",    "terrain",
+                                             "heightfield", "tree",      "sierpinski-tetrahedron",
+                                             "sierpinski",  "snowflake", "group"};
 
 // Levenshtein distance, for suggesting the key that was meant.
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -582,6 +583,11 @@ struct Reader {
                          " is not a mesh file (.obj .off .ply .stl); surfaces and .bpt patches "
                          "are \"surface\" objects, elevation images \"heightfield\" objects");
       n.content = m;
+    } else if (key == "gltf") {
+      GltfFile g{file_path(c, at, folder)};
+      if (!is_gltf_path(g.path))
+        throw InputError(at + ": " + g.path.string() + " is not a glTF model (.gltf .glb)");
+      n.content = g;
     } else if (key == "teapot") {
       n.content = parse_teapot(c, at);
     } else if (key == "surface") {

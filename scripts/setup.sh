@@ -11,7 +11,7 @@ packages="
   libopenmesh-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libglm-dev libopenimageio-dev openimageio-tools
   libgtest-dev libgmock-dev libbenchmark-dev
-  libcli11-dev nlohmann-json3-dev libtbb-dev libcairo2-dev
+  libcli11-dev nlohmann-json3-dev libtinygltf-dev libtbb-dev libcairo2-dev
   librsvg2-bin
   libosmesa6-dev libembree-dev
 "

@@ -61,7 +61,8 @@ sightline_test_suite(scene
   SOURCES scene/scene_test.cpp
   LIBRARIES sightline::scene)
 target_compile_definitions(sightline_scene_tests PRIVATE
-  SIGHTLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  SIGHTLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SIGHTLINE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # The program itself, run as a user runs it, on tests/data.
 sightline_test_suite(apps

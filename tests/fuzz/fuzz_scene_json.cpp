@@ -19,6 +19,7 @@ using namespace sightline;
 void keep_small(std::vector<scene::Node>& nodes) {
   std::erase_if(nodes, [](const scene::Node& n) {
     return std::holds_alternative<scene::MeshFile>(n.content) ||
+           std::holds_alternative<scene::GltfFile>(n.content) ||
            std::holds_alternative<scene::Heightfield>(n.content) ||
            (std::holds_alternative<scene::Surfaces>(n.content) &&
             !std::get<scene::Surfaces>(n.content).file.empty()) ||

@@ -15,7 +15,7 @@ mkdir -p build/fuzz/artifacts
 export LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 status=0
 for entry in obj:400000 off:600000 ply:800000 stl:600000 bpt:100000 curve_json:500000 \
-             surface_json:500000 scene_json:100000 png:200000 exr:100000 tiff:100000; do
+             surface_json:500000 scene_json:100000 gltf:100000 png:200000 exr:100000 tiff:100000; do
   reader=${entry%%:*}
   runs=$(( ${entry#*:} * scale ))
   [ "$scale" -eq 0 ] && runs=-1

@@ -14,6 +14,7 @@
 #include "curves/input_error.h"
 #include "meshing/mesh_file.h"
 #include "scene/compose.h"
+#include "scene/gltf_file.h"
 #include "scene/scene_file.h"
 #include "visibility/appel.h"
 #include "visibility/chain_polylines.h"
@@ -223,12 +224,27 @@ std::vector<std::array<double, 4>> segments(const std::vector<visibility::LinePi
   return out;
 }
 
+// Every segment of one drawing matches one of the other within 1e-6 px
+// (matched as sets: rounding may reorder segments that share an end).
 void expect_same_segments(const std::vector<visibility::LinePiece>& got,
                           const std::vector<visibility::LinePiece>& want) {
   const auto a = segments(got), b = segments(want);
   ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i)
-    for (int k = 0; k < 4; ++k) ASSERT_NEAR(a[i][k], b[i][k], 1e-6) << "segment " << i;
+  std::vector<char> used(b.size(), 0);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    bool found = false;
+    for (std::size_t j = 0; j < b.size() && !found; ++j) {
+      if (used[j]) continue;
+      bool near = true;
+      for (int k = 0; k < 4; ++k) near = near && std::abs(a[i][k] - b[j][k]) <= 1e-6;
+      if (near) {
+        used[j] = 1;
+        found = true;
+      }
+    }
+    ASSERT_TRUE(found) << "segment " << a[i][0] << "," << a[i][1] << " " << a[i][2] << ","
+                       << a[i][3] << " has no match";
+  }
 }
 
 visibility::View boxes_view() {
@@ -444,6 +460,86 @@ TEST(Compose, EachObjectIsShadedWithItsOwnMaterial) {
     }
   EXPECT_GT(red, 1000);
   EXPECT_GT(blue, 1000);
+}
+
+// --- glTF ---------------------------------------------------------------------
+
+const std::filesystem::path kGltf = std::filesystem::path(SIGHTLINE_TEST_DATA) / "gltf";
+
+// The unit cube of tests/data/gltf/make_gltf.py, its points moved by `move`.
+void add_cube(meshing::Polyhedron& mesh, glm::dvec3 (*move)(const glm::dvec3&)) {
+  const glm::dvec3 p[8] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                           {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  const int quads[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                           {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  std::vector<meshing::Polyhedron::VertexHandle> v;
+  for (const auto& q : p) v.push_back(mesh.add_vertex(meshing::to_openmesh(move(q))));
+  for (const auto& q : quads) {
+    mesh.add_face({v[q[0]], v[q[1]], v[q[2]]});
+    mesh.add_face({v[q[0]], v[q[2]], v[q[3]]});
+  }
+}
+
+TEST(Gltf, NodesPlaceTheirMeshesWithYUpTurnedToZUp) {
+  // Given the model's two cube nodes (one turned about y and moved, one
+  // scaled), moved by hand: glTF's (x, y, z) is sightline's (x, -z, y);
+  meshing::Polyhedron by_hand;
+  add_cube(by_hand, [](const glm::dvec3& q) {
+    const glm::dvec3 g(q.z + 2, q.y, -q.x);  // turned 90 degrees about y, then moved
+    return glm::dvec3(g.x, -g.z, g.y);
+  });
+  add_cube(by_hand, [](const glm::dvec3& q) {
+    const glm::dvec3 g(0.5 * q.x - 2, 0.5 * q.y, 0.5 * q.z);
+    return glm::dvec3(g.x, -g.z, g.y);
+  });
+  const visibility::View view = boxes_view();
+  visibility::HlrOptions options;
+  options.keep_hidden = true;
+  options.edges.all_edges = true;
+  const auto want = visibility::draw_appel(by_hand, view, options);
+  // then the .gltf, the .gltf with an external buffer and the .glb give it.
+  for (const char* file : {"cubes.gltf", "cubes_external.gltf", "cubes.glb"}) {
+    SCOPED_TRACE(file);
+    const Scene scene = read_gltf(kGltf / file);
+    const PlacedScene placed = place(scene);
+    ASSERT_EQ(placed.objects.size(), 2u);
+    EXPECT_EQ(placed.objects[0].mesh, placed.objects[1].mesh);  // one mesh, two instances
+    const Composition c = compose(placed);
+    ASSERT_EQ(c.world.mesh->n_faces(), 24u);
+    const auto got = visibility::draw_appel(c.world, view, options);
+    EXPECT_GT(got.visible.size(), 10u);
+    expect_same_segments(got.visible, want.visible);
+    expect_same_segments(got.hidden, want.hidden);
+    // Each primitive's base colour is its material.
+    ASSERT_TRUE(c.world.objects[0].material);
+    EXPECT_NEAR(c.world.objects[0].material->k_d.x, 0.8, 1e-9);
+    EXPECT_NEAR(c.world.objects[0].material->k_d.y, 0.1, 1e-9);
+  }
+}
+
+TEST(Gltf, TheFirstCameraLooksAsItDidInTheModel) {
+  const Scene scene = read_gltf(kGltf / "cubes.glb");
+  // At glTF (0, 1, 8), looking down glTF's -z with +y up: sightline's
+  // (0, -8, 1), looking along +y with +z up.
+  ASSERT_TRUE(scene.camera.eye && scene.camera.target && scene.camera.up);
+  expect_near(*scene.camera.eye, {0, -8, 1});
+  expect_near(glm::normalize(*scene.camera.target - *scene.camera.eye), {0, 1, 0});
+  expect_near(*scene.camera.up, {0, 0, 1});
+  EXPECT_NEAR(*scene.camera.fov, glm::degrees(0.6), 1e-9);
+  EXPECT_EQ(scene.camera.size, glm::ivec2(800, 533));  // aspect ratio 1.5
+}
+
+TEST(Gltf, AModelIsAnObjectOfAScene) {
+  const Scene scene = parse_scene_file(
+      R"({"objects": [{"gltf": "cubes.glb", "transform": [{"translate": [0, 0, 10]}], "layer": "robot"}]})",
+      "test.json", kGltf);
+  const PlacedScene placed = place(scene, "test.json");
+  ASSERT_EQ(placed.objects.size(), 2u);
+  EXPECT_EQ(*placed.objects[1].layer, "robot");
+  // The small cube's corner (1, 1, 1) in glTF: (-1.5, -0.5, 0.5), then up by 10.
+  expect_near(moved(placed.objects[1], {1, 1, 1}), {-1.5, -0.5, 10.5});
+  EXPECT_NE(error_of(R"({"objects": [{"gltf": "nowhere.glb"}]})").find("objects[0].gltf: "),
+            std::string::npos);
 }
 
 }  // namespace
