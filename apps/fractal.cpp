@@ -61,19 +61,25 @@ Output output_kind(const std::string& path, bool mesh, bool image, bool figure,
                    std::filesystem::path(path).extension().string() + "'");
 }
 
-void write_mesh_reporting(const meshing::Polyhedron& mesh, const std::string& path) {
-  meshing::write_mesh(mesh, path);
-  std::cerr << "sightline: " << meshing::format_stats(meshing::mesh_stats(mesh)) << "\n";
-}
-
 struct Common {
   std::string output;
+  bool ascii = false;  // PLY as text
 };
+
+void write_mesh_reporting(const meshing::Polyhedron& mesh, const Common& common) {
+  const std::string& path = common.output;
+  meshing::MeshWriteOptions options;
+  options.encoding = common.ascii ? meshing::MeshEncoding::ascii : meshing::MeshEncoding::binary;
+  meshing::write_mesh(mesh, path, options);
+  std::cerr << "sightline: " << meshing::format_stats(meshing::mesh_stats(mesh)) << "\n";
+}
 
 CLI::App* add_kind(CLI::App* parent, const std::string& name, const std::string& help,
                    std::shared_ptr<Common> common, const std::string& outputs) {
   auto* cmd = parent->add_subcommand(name, help);
   cmd->add_option("-o,--output", common->output, "Output file: " + outputs)->required();
+  if (outputs.find(".ply") != std::string::npos)
+    cmd->add_flag("--ascii", common->ascii, "Write PLY as text (default: binary little-endian)");
   return cmd;
 }
 
@@ -139,7 +145,7 @@ void register_terrain(CLI::App* fractal) {
     }
     const std::string what = "fractal terrain --size " + std::to_string(o->size);
     if (out == Output::mesh) {
-      write_mesh_reporting(fractals::terrain_mesh(t, what), o->common.output);
+      write_mesh_reporting(fractals::terrain_mesh(t, what), o->common);
       return;
     }
     fractals::check_terrain(t, what, false);
@@ -277,7 +283,7 @@ void register_self_similar(CLI::App* fractal) {
       const Output out = output_kind(o->common.output, true, false, true, "sierpinski");
       const std::string what = "fractal sierpinski --depth " + std::to_string(o->depth);
       if (out == Output::mesh) {
-        write_mesh_reporting(fractals::budgeted_gasket(o->depth, what), o->common.output);
+        write_mesh_reporting(fractals::budgeted_gasket(o->depth, what), o->common);
         return;
       }
       fractals::check_memory(what, fractals::gasket_figure_bytes(o->depth));
@@ -304,7 +310,7 @@ void register_self_similar(CLI::App* fractal) {
       write_mesh_reporting(
           fractals::budgeted_tetrahedron(
               o->depth, "fractal sierpinski-tetrahedron --depth " + std::to_string(o->depth)),
-          o->common.output);
+          o->common);
     });
   }
   // The Koch curve and snowflake.
@@ -330,7 +336,7 @@ void register_self_similar(CLI::App* fractal) {
                            ": STL holds triangles; write the snowflake as .obj, "
                            ".off or .ply");
         }
-        write_mesh_reporting(fractals::budgeted_snowflake(o->depth, what), o->common.output);
+        write_mesh_reporting(fractals::budgeted_snowflake(o->depth, what), o->common);
         return;
       }
       fractals::check_memory(what, fractals::koch_bytes(o->depth));
@@ -365,7 +371,7 @@ void register_self_similar(CLI::App* fractal) {
       output_kind(o->common.output, true, false, false, "tree");
       write_mesh_reporting(
           fractals::budgeted_tree(o->tree, "fractal tree --depth " + std::to_string(o->tree.depth)),
-          o->common.output);
+          o->common);
     });
   }
 }

@@ -32,6 +32,7 @@ struct TessellateCommand {
   double tolerance = 0.0;
   double angle = 15.0;
   bool triangles = false;
+  bool ascii = false;
   bool tables = false;
 };
 
@@ -54,6 +55,7 @@ void register_tessellate(CLI::App& app) {
                   "With --tol: largest angle between neighbouring normals, degrees")
       ->check(CLI::Range(1.0, 90.0));
   cmd->add_flag("--triangles", c->triangles, "Split quads into triangles");
+  cmd->add_flag("--ascii", c->ascii, "Write PLY as text (default: binary little-endian)");
   cmd->add_flag("--tables", c->tables,
                 "Print the vertex, edge and polygon-surface tables and plane equations on stdout");
   cmd->callback([c] {
@@ -68,7 +70,9 @@ void register_tessellate(CLI::App& app) {
       const std::string what = c->input.empty() ? std::string("the teapot") : c->input;
       throw InputError(what + ": the tessellation has no faces (every patch is degenerate)");
     }
-    meshing::write_mesh(mesh, c->output);
+    meshing::MeshWriteOptions write;
+    write.encoding = c->ascii ? meshing::MeshEncoding::ascii : meshing::MeshEncoding::binary;
+    meshing::write_mesh(mesh, c->output, write);
     std::cerr << "sightline: " << meshing::format_stats(meshing::mesh_stats(mesh)) << "\n";
     if (c->tables) std::cout << meshing::format_tables(meshing::polygon_tables(mesh));
   });

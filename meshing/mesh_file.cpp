@@ -681,7 +681,8 @@ Polyhedron read_mesh(const std::filesystem::path& path, WeldReport* report) {
   return weld_mesh(soup, format, path.string(), report);
 }
 
-std::string format_mesh(const Polyhedron& mesh, MeshFormat format) {
+std::string format_mesh(const Polyhedron& mesh, MeshFormat format,
+                        const MeshWriteOptions& options) {
   std::string out;
   const bool normals = mesh.has_vertex_normals();
   auto point = [&](auto v) { return mesh.point(v); };
@@ -720,28 +721,57 @@ std::string format_mesh(const Polyhedron& mesh, MeshFormat format) {
         out += "\n";
       }
       break;
-    case MeshFormat::ply:
-      out += "ply\nformat ascii 1.0\ncomment sightline\nelement vertex " +
-             std::to_string(mesh.n_vertices()) +
+    case MeshFormat::ply: {
+      const bool ascii = options.encoding == MeshEncoding::ascii;
+      out += std::string("ply\nformat ") + (ascii ? "ascii" : "binary_little_endian") +
+             " 1.0\ncomment sightline\nelement vertex " + std::to_string(mesh.n_vertices()) +
              "\nproperty double x\nproperty double y\nproperty double z\n";
       if (normals) out += "property double nx\nproperty double ny\nproperty double nz\n";
       out += "element face " + std::to_string(mesh.n_faces()) +
              "\nproperty list uchar int vertex_indices\nend_header\n";
-      for (auto v : mesh.vertices()) {
-        const auto p = point(v);
-        out += number(p[0]) + " " + number(p[1]) + " " + number(p[2]);
-        if (normals) {
-          const auto n = mesh.normal(v);
-          out += " " + number(n[0]) + " " + number(n[1]) + " " + number(n[2]);
+      if (ascii) {
+        for (auto v : mesh.vertices()) {
+          const auto p = point(v);
+          out += number(p[0]) + " " + number(p[1]) + " " + number(p[2]);
+          if (normals) {
+            const auto n = mesh.normal(v);
+            out += " " + number(n[0]) + " " + number(n[1]) + " " + number(n[2]);
+          }
+          out += "\n";
         }
-        out += "\n";
+        for (auto f : mesh.faces()) {
+          out += std::to_string(f.valence());
+          for (auto v : f.vertices()) out += " " + std::to_string(v.idx());
+          out += "\n";
+        }
+        break;
+      }
+      // Binary little-endian (the machine's order, checked at compile time).
+      static_assert(std::endian::native == std::endian::little);
+      std::size_t corners = 0;
+      for (auto f : mesh.faces()) corners += f.valence();
+      out.reserve(out.size() + mesh.n_vertices() * (normals ? 48 : 24) + mesh.n_faces() +
+                  4 * corners);
+      auto put = [&out](const void* data, std::size_t size) {
+        out.append(static_cast<const char*>(data), size);
+      };
+      for (auto v : mesh.vertices()) {
+        put(point(v).data(), 24);
+        if (normals) put(mesh.normal(v).data(), 24);
       }
       for (auto f : mesh.faces()) {
-        out += std::to_string(f.valence());
-        for (auto v : f.vertices()) out += " " + std::to_string(v.idx());
-        out += "\n";
+        if (f.valence() > 255)
+          throw InputError("a face of " + std::to_string(f.valence()) +
+                           " vertices does not fit a PLY face (at most 255); write OBJ or OFF");
+        const auto count = static_cast<std::uint8_t>(f.valence());
+        put(&count, 1);
+        for (auto v : f.vertices()) {
+          const std::int32_t i = v.idx();
+          put(&i, 4);
+        }
       }
       break;
+    }
     case MeshFormat::stl: {
       std::vector<std::array<OpenMesh::Vec3d, 3>> triangles;
       for (auto f : mesh.faces()) {
@@ -777,9 +807,10 @@ std::string format_mesh(const Polyhedron& mesh, MeshFormat format) {
   return out;
 }
 
-void write_mesh(const Polyhedron& mesh, const std::filesystem::path& path) {
+void write_mesh(const Polyhedron& mesh, const std::filesystem::path& path,
+                const MeshWriteOptions& options) {
   const MeshFormat format = mesh_format(path);
-  atomic_write_text(path, format_mesh(mesh, format));
+  atomic_write_text(path, format_mesh(mesh, format, options));
 }
 
 }  // namespace sightline::meshing

@@ -40,12 +40,24 @@ Polyhedron mesh_from_bytes(std::string_view bytes, MeshFormat format, std::strin
 // cannot be read or holds no usable face.
 Polyhedron read_mesh(const std::filesystem::path& path, WeldReport* report = nullptr);
 
+// How PLY files are written: binary little-endian (as MeshLab and Blender
+// write them; the default) or ASCII text.
+enum class MeshEncoding { binary, ascii };
+
+struct MeshWriteOptions {
+  MeshEncoding encoding = MeshEncoding::binary;  // PLY only
+};
+
 // The mesh in the format of the path's extension, through atomic_write:
-// OBJ with vertex normals, OFF, ASCII PLY with normals, binary STL (polygons
-// fanned into triangles). Throws curves::InputError when it cannot be written.
-void write_mesh(const Polyhedron& mesh, const std::filesystem::path& path);
+// OBJ with vertex normals, OFF, PLY with normals (doubles; binary
+// little-endian unless options ask for ASCII), binary STL (polygons fanned
+// into triangles). Throws curves::InputError when it cannot be written, or
+// when a PLY face has more than 255 vertices.
+void write_mesh(const Polyhedron& mesh, const std::filesystem::path& path,
+                const MeshWriteOptions& options = {});
 
 // The mesh as the bytes of a file of the given format.
-std::string format_mesh(const Polyhedron& mesh, MeshFormat format);
+std::string format_mesh(const Polyhedron& mesh, MeshFormat format,
+                        const MeshWriteOptions& options = {});
 
 }  // namespace sightline::meshing

@@ -45,6 +45,37 @@ TEST(MeshFile, EveryFormatRoundTripsTheTeapot) {
   }
 }
 
+TEST(MeshFile, PlyIsWrittenBinaryByDefaultAndBothEncodingsKeepEveryBit) {
+  const auto mesh = tessellate(teapot());
+  for (const MeshEncoding encoding : {MeshEncoding::binary, MeshEncoding::ascii}) {
+    const bool binary = encoding == MeshEncoding::binary;
+    SCOPED_TRACE(binary ? "binary" : "ascii");
+    const fs::path path = scratch(binary ? "teapot_binary.ply" : "teapot_ascii.ply");
+    MeshWriteOptions options;
+    options.encoding = encoding;
+    write_mesh(mesh, path, options);
+    std::ifstream in(path, std::ios::binary);
+    std::string header;
+    std::getline(in, header);
+    std::getline(in, header);
+    EXPECT_EQ(header, binary ? "format binary_little_endian 1.0" : "format ascii 1.0");
+    const auto back = read_mesh(path);
+    ASSERT_EQ(back.n_vertices(), mesh.n_vertices());
+    ASSERT_EQ(back.n_faces(), mesh.n_faces());
+    for (auto v : mesh.vertices())
+      ASSERT_EQ(back.point(back.vertex_handle(v.idx())), mesh.point(v));
+    for (auto f : mesh.faces()) {
+      std::vector<int> a, b;
+      for (auto v : f.vertices()) a.push_back(v.idx());
+      for (auto v : back.fv_range(back.face_handle(f.idx()))) b.push_back(v.idx());
+      ASSERT_EQ(a, b);
+    }
+  }
+  // The binary file is the smaller: 48 bytes a vertex against 17 digits a number.
+  EXPECT_LT(fs::file_size(scratch("teapot_binary.ply")),
+            fs::file_size(scratch("teapot_ascii.ply")));
+}
+
 TEST(MeshFile, BinaryPlyOfBothByteOrdersAndExtraProperties) {
   // One triangle, big-endian, with an extra uchar per vertex and an edge element.
   std::string ply =
