@@ -5,7 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/option_values.h"
-#include "curves/input_error.h"
+#include "core/input_error.h"
 
 namespace sightline::apps {
 
@@ -30,15 +30,15 @@ visibility::CameraRequest camera_request(const CameraOptions& options) {
   if (!options.fov.empty()) {
     const double fov = parse_numbers(options.fov, "--fov", 1, "35")[0];
     if (!(fov > 0.0 && fov < 180.0))
-      throw curves::InputError("--fov " + options.fov +
-                               ": the field of view must lie strictly between 0 and 180 degrees");
+      throw core::InputError("--fov " + options.fov +
+                             ": the field of view must lie strictly between 0 and 180 degrees");
     request.fov = fov;
   }
   if (!options.ortho.empty()) {
     const auto ortho = parse_numbers(options.ortho, "--ortho", 1, "2")[0];
     if (!(ortho > 0.0))
-      throw curves::InputError("--ortho " + options.ortho +
-                               ": the view height must be a positive number");
+      throw core::InputError("--ortho " + options.ortho +
+                             ": the view height must be a positive number");
     request.ortho = ortho;
   }
   if (!options.size.empty()) {
@@ -49,15 +49,15 @@ visibility::CameraRequest camera_request(const CameraOptions& options) {
 }
 
 bool any_given(const CameraOptions& o) {
-  return !(o.eye.empty() && o.target.empty() && o.up.empty() && o.fov.empty() &&
-           o.ortho.empty() && o.size.empty());
+  return !(o.eye.empty() && o.target.empty() && o.up.empty() && o.fov.empty() && o.ortho.empty() &&
+           o.size.empty());
 }
 
 visibility::View make_view(const visibility::CameraRequest& request, const core::Box3& box,
                            const std::string& context) {
   try {
     return visibility::make_view(visibility::frame_camera(request, box));
-  } catch (const curves::InputError& e) {
+  } catch (const core::InputError& e) {
     throw e.in(context);
   }
 }

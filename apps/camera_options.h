@@ -21,7 +21,7 @@ struct CameraOptions {
 
 void add_camera_options(CLI::App& command, CameraOptions& options);
 
-// The options as a camera request. Throws curves::InputError naming the
+// The options as a camera request. Throws core::InputError naming the
 // option for a bad value.
 visibility::CameraRequest camera_request(const CameraOptions& options);
 
@@ -29,7 +29,7 @@ visibility::CameraRequest camera_request(const CameraOptions& options);
 bool any_given(const CameraOptions& options);
 
 // The view of the request framed on `box` (visibility::frame_camera). Throws
-// curves::InputError "CONTEXT: ..." for a target equal to the eye or an up
+// core::InputError "CONTEXT: ..." for a target equal to the eye or an up
 // vector parallel to the view.
 visibility::View make_view(const visibility::CameraRequest& request, const core::Box3& box,
                            const std::string& context = "camera options");

@@ -9,16 +9,16 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.h"
+#include "core/input_error.h"
 #include "curves/bernstein.h"
 #include "curves/cox_de_boor.h"
-#include "curves/input_error.h"
 #include "scene/curve_file.h"
 
 namespace sightline::apps {
 
 namespace {
 
-using curves::InputError;
+using core::InputError;
 
 struct EvalOptions {
   std::string file;
@@ -65,8 +65,9 @@ std::string evaluate_entry(const scene::CurveEntry& entry, const EvalOptions& op
   if (!options.at.empty()) {
     for (double u : options.at) {
       if (!std::isfinite(u) || u < start || u > end) {
-        throw InputError("--at: u = " + curves::format_number(u) + " lies outside the domain [" +
-                         curves::format_number(start) + ", " + curves::format_number(end) + "]");
+        throw core::InputError("--at: u = " + core::format_number(u) +
+                               " lies outside the domain [" + core::format_number(start) + ", " +
+                               core::format_number(end) + "]");
       }
       us.push_back(u);
     }
@@ -87,9 +88,10 @@ std::string evaluate_entry(const scene::CurveEntry& entry, const EvalOptions& op
           for (const auto& v : values) {
             for (int d = 0; d < entry.dimension; ++d) {
               if (!std::isfinite(v[d])) {
-                throw InputError("u = " + curves::format_number(u) +
-                                 ": the curve's value is not finite; its coordinates, knots or "
-                                 "weights overflow double precision");
+                throw core::InputError(
+                    "u = " + core::format_number(u) +
+                    ": the curve's value is not finite; its coordinates, knots or "
+                    "weights overflow double precision");
               }
             }
           }
@@ -145,7 +147,7 @@ void register_curve(CLI::App& app) {
     for (const auto& entry : entries) {
       try {
         out += (out.empty() ? "" : ",\n ") + evaluate_entry(entry, *options);
-      } catch (const InputError& error) {
+      } catch (const core::InputError& error) {
         throw error.in(options->file);
       }
     }

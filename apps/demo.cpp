@@ -13,7 +13,8 @@
 #include "apps/commands.h"
 #include "apps/demo_scenes.h"
 #include "apps/plot.h"
-#include "curves/input_error.h"
+#include "core/atomic_write.h"
+#include "core/input_error.h"
 #include "curves/sampling.h"
 #include "fractals/clouds.h"
 #include "fractals/escape_time.h"
@@ -25,7 +26,6 @@
 #include "fractals/midpoint_displacement.h"
 #include "fractals/point_density.h"
 #include "fractals/sierpinski.h"
-#include "meshing/atomic_write.h"
 #include "meshing/bezier_patch_file.h"
 #include "meshing/heightfield.h"
 #include "meshing/mesh_file.h"
@@ -212,7 +212,7 @@ void write_hidden_line_gallery(const std::filesystem::path& dir) {
   halo.halo = 3.0;
   both(visibility::draw_appel(meshing::tessellate(meshing::teapot(), coarse), view, all),
        "teapot_haloed_wireframe", halo);
-  meshing::atomic_write_text(dir / "boxes.obj", kBoxesObj);
+  core::atomic_write_text(dir / "boxes.obj", kBoxesObj);
   const auto boxes = meshing::mesh_from_bytes(kBoxesObj, meshing::MeshFormat::obj, "boxes.obj");
   visibility::Camera box_camera = camera;
   box_camera.eye = {9.0, -11.0, 8.0};
@@ -391,7 +391,7 @@ void write_shaded_gallery(const std::filesystem::path& dir) {
       meshing::write_raster(visibility::face_id_image(r.scene, r.buffer),
                             dir / "hidden_surface_face_ids.png");
   }
-  meshing::atomic_write_text(dir / "hidden_surface_solvers.txt", work);
+  core::atomic_write_text(dir / "hidden_surface_solvers.txt", work);
 }
 
 // A composed scene (the README's example): its files written into
@@ -400,8 +400,7 @@ void write_shaded_gallery(const std::filesystem::path& dir) {
 void write_scene_gallery(const std::filesystem::path& dir) {
   const std::filesystem::path folder = dir / "scenes";
   std::filesystem::create_directories(folder);
-  for (const auto& file : kDemoSceneFiles)
-    meshing::atomic_write_text(folder / file.name, file.text);
+  for (const auto& file : kDemoSceneFiles) core::atomic_write_text(folder / file.name, file.text);
   const std::filesystem::path path = folder / "composed.json";
   const scene::Scene s = scene::read_scene_file(path);
   const scene::PlacedScene placed = scene::place(s, path.string());
@@ -436,8 +435,8 @@ void register_demo(CLI::App& app) {
     std::error_code error;
     std::filesystem::create_directories(dir, error);
     if (error || !std::filesystem::is_directory(dir)) {
-      throw curves::InputError(dir.string() + ": cannot create the output directory" +
-                               (error ? ": " + error.message() : std::string()));
+      throw core::InputError(dir.string() + ": cannot create the output directory" +
+                             (error ? ": " + error.message() : std::string()));
     }
     for (const auto& example : kExamples) {
       const std::string file = std::string(example.name) + ".json";
@@ -450,13 +449,13 @@ void register_demo(CLI::App& app) {
       options.basis = example.basis;
       options.levels = example.levels;
       const auto figure = visibility::plot_curves(curves, options);
-      meshing::atomic_write_text(dir / file, std::string(example.json) + "\n");
+      core::atomic_write_text(dir / file, std::string(example.json) + "\n");
       visibility::write_figure(figure, dir / (std::string(example.name) + ".svg"));
       visibility::write_figure(figure, dir / (std::string(example.name) + ".png"), 1.5);
     }
     // The teapot: its patches, its figure, and its tessellation.
     const auto patches = meshing::teapot();
-    meshing::atomic_write_text(dir / "teapot.bpt", meshing::format_bezier_patches(patches));
+    core::atomic_write_text(dir / "teapot.bpt", meshing::format_bezier_patches(patches));
     const auto figure = teapot_figure();
     visibility::write_figure(figure, dir / "teapot.svg");
     visibility::write_figure(figure, dir / "teapot.png", 1.5);

@@ -15,7 +15,9 @@
 
 #include "apps/commands.h"
 #include "apps/option_values.h"
-#include "curves/input_error.h"
+#include "core/input_error.h"
+#include "core/input_file.h"
+#include "core/memory_budget.h"
 #include "fractals/budgeted_meshes.h"
 #include "fractals/clouds.h"
 #include "fractals/escape_time.h"
@@ -24,13 +26,11 @@
 #include "fractals/ifs.h"
 #include "fractals/inverse_iteration.h"
 #include "fractals/koch.h"
-#include "fractals/memory_budget.h"
 #include "fractals/midpoint_displacement.h"
 #include "fractals/point_density.h"
 #include "fractals/sierpinski.h"
 #include "fractals/terrain.h"
 #include "meshing/heightfield.h"
-#include "meshing/input_file.h"
 #include "meshing/mesh_file.h"
 #include "meshing/mesh_stats.h"
 #include "meshing/raster.h"
@@ -41,14 +41,14 @@ namespace sightline::apps {
 
 namespace {
 
-using curves::InputError;
+using core::InputError;
 
 enum class Output { mesh, image, figure };
 
 // What the output path asks for, refusing kinds the generator cannot make.
 Output output_kind(const std::string& path, bool mesh, bool image, bool figure,
                    const std::string& kind) {
-  const std::string ext = meshing::lower_extension(path);
+  const std::string ext = core::lower_extension(path);
   if (figure && (ext == ".svg" || ext == ".png")) return Output::figure;
   if (mesh && meshing::is_mesh_path(path)) return Output::mesh;
   if (image && meshing::is_raster_path(path)) return Output::image;
@@ -57,8 +57,8 @@ Output output_kind(const std::string& path, bool mesh, bool image, bool figure,
   if (image)
     allowed += std::string(allowed.empty() ? "" : " or") + " an image (.png .exr .tif .tiff)";
   if (figure) allowed += std::string(allowed.empty() ? "" : " or") + " a figure (.svg .png)";
-  throw InputError(path + ": fractal " + kind + " writes" + allowed + ", not '" +
-                   std::filesystem::path(path).extension().string() + "'");
+  throw core::InputError(path + ": fractal " + kind + " writes" + allowed + ", not '" +
+                         std::filesystem::path(path).extension().string() + "'");
 }
 
 struct Common {
@@ -138,7 +138,7 @@ void register_terrain(CLI::App* fractal) {
     else if (o->method == "noise")
       t.method = fractals::TerrainMethod::noise;
     else
-      throw InputError("--method " + o->method + ": use diamond-square or noise");
+      throw core::InputError("--method " + o->method + ": use diamond-square or noise");
     if (window->count() > 0 || t.method == fractals::TerrainMethod::noise) {
       const auto w = parse_numbers(o->window, "--window", 4, "-1,-1,1,1");
       t.window = fractals::Window{{w[0], w[1]}, {w[2], w[3]}};
@@ -179,7 +179,7 @@ void register_clouds(CLI::App* fractal) {
     output_kind(o->common.output, false, true, false, "clouds");
     const auto [w, h] = image_size(o->size, "768x512");
     const auto v = parse_numbers(o->window, "--window", 4, "-1.5,-1,1.5,1");
-    fractals::check_memory("fractal clouds --size " + o->size, 24.0 * w * h);
+    core::check_memory("fractal clouds --size " + o->size, 24.0 * w * h);
     meshing::write_raster(fractals::clouds(o->clouds, {{v[0], v[1]}, {v[2], v[3]}}, w, h),
                           o->common.output);
   });
@@ -189,7 +189,7 @@ fractals::Palette parse_palette(const std::string& name) {
   if (name == "ultra") return fractals::Palette::ultra;
   if (name == "fire") return fractals::Palette::fire;
   if (name == "gray") return fractals::Palette::gray;
-  throw InputError("--palette " + name + ": use ultra, fire or gray");
+  throw core::InputError("--palette " + name + ": use ultra, fire or gray");
 }
 
 void register_escape(CLI::App* fractal, bool is_julia) {
@@ -234,18 +234,18 @@ void register_escape(CLI::App* fractal, bool is_julia) {
   }
   cmd->callback([o, is_julia, kind] {
     output_kind(o->common.output, false, true, false, kind);
-    if (o->raw && meshing::lower_extension(o->common.output) == ".png")
-      throw InputError(o->common.output + ": --raw writes float samples; use .exr or .tif");
+    if (o->raw && core::lower_extension(o->common.output) == ".png")
+      throw core::InputError(o->common.output + ": --raw writes float samples; use .exr or .tif");
     const auto [w, h] = image_size(o->size, "1920x1080");
     const fractals::PlaneView view{parse_vec2(o->center, "--center"), o->scale, w, h};
     fractals::check_plane_view(view);
     const glm::dvec2 c = parse_vec2(o->c, "--c");
     const fractals::Palette palette = parse_palette(o->palette);
-    fractals::check_memory("fractal " + kind + " --size " + o->size, 32.0 * w * h);
+    core::check_memory("fractal " + kind + " --size " + o->size, 32.0 * w * h);
     if (is_julia && o->method == "inverse") {
-      if (o->raw) throw InputError("--raw needs --method escape");
-      fractals::check_memory("fractal julia --points " + std::to_string(o->points),
-                             16.0 * double(o->points));
+      if (o->raw) throw core::InputError("--raw needs --method escape");
+      core::check_memory("fractal julia --points " + std::to_string(o->points),
+                         16.0 * double(o->points));
       const auto points =
           o->hits > 0 ? fractals::julia_modified_inverse_iteration(c, view, o->hits, o->points)
                       : fractals::julia_inverse_iteration(c, {o->points, o->seed});
@@ -255,7 +255,7 @@ void register_escape(CLI::App* fractal, bool is_julia) {
       return;
     }
     if (is_julia && o->method != "escape")
-      throw InputError("--method " + o->method + ": use escape or inverse");
+      throw core::InputError("--method " + o->method + ": use escape or inverse");
     const meshing::Raster escape =
         is_julia ? fractals::julia(c, view, o->escape) : fractals::mandelbrot(view, o->escape);
     if (o->raw) {
@@ -286,7 +286,7 @@ void register_self_similar(CLI::App* fractal) {
         write_mesh_reporting(fractals::budgeted_gasket(o->depth, what), o->common);
         return;
       }
-      fractals::check_memory(what, fractals::gasket_figure_bytes(o->depth));
+      core::check_memory(what, fractals::gasket_figure_bytes(o->depth));
       std::vector<std::vector<glm::dvec2>> shapes;
       for (const auto& t : fractals::sierpinski_gasket(o->depth))
         shapes.push_back({t[0], t[1], t[2]});
@@ -331,15 +331,15 @@ void register_self_similar(CLI::App* fractal) {
       const Output out = output_kind(o->common.output, snowflake, false, true, kind);
       const std::string what = "fractal " + kind + " --depth " + std::to_string(o->depth);
       if (out == Output::mesh) {
-        if (meshing::lower_extension(o->common.output) == ".stl") {
-          throw InputError(o->common.output +
-                           ": STL holds triangles; write the snowflake as .obj, "
-                           ".off or .ply");
+        if (core::lower_extension(o->common.output) == ".stl") {
+          throw core::InputError(o->common.output +
+                                 ": STL holds triangles; write the snowflake as .obj, "
+                                 ".off or .ply");
         }
         write_mesh_reporting(fractals::budgeted_snowflake(o->depth, what), o->common);
         return;
       }
-      fractals::check_memory(what, fractals::koch_bytes(o->depth));
+      core::check_memory(what, fractals::koch_bytes(o->depth));
       const auto points =
           snowflake ? fractals::koch_snowflake(o->depth) : fractals::koch_curve(o->depth);
       visibility::PlaneFigureOptions style;
@@ -413,15 +413,15 @@ void register_ifs(CLI::App* fractal) {
     fractals::check_ifs(ifs);
     std::vector<glm::dvec2> points;
     if (o->method == "random") {
-      fractals::check_memory("fractal ifs --points " + std::to_string(o->points),
-                             16.0 * double(o->points));
+      core::check_memory("fractal ifs --points " + std::to_string(o->points),
+                         16.0 * double(o->points));
       points = fractals::ifs_random(ifs, o->points, o->seed);
     } else if (o->method == "deterministic") {
-      fractals::check_memory("fractal ifs --depth " + std::to_string(o->depth),
-                             32.0 * std::pow(double(ifs.maps.size()), std::max(o->depth, 0)));
+      core::check_memory("fractal ifs --depth " + std::to_string(o->depth),
+                         32.0 * std::pow(double(ifs.maps.size()), std::max(o->depth, 0)));
       points = fractals::ifs_deterministic(ifs, o->depth);
     } else {
-      throw InputError("--method " + o->method + ": use random or deterministic");
+      throw core::InputError("--method " + o->method + ": use random or deterministic");
     }
     // The window: the attractor's bounding box with a margin, aspect kept.
     const auto [lo, hi] = fractals::bounding_box(points);

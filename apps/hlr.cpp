@@ -13,7 +13,7 @@
 #include "apps/camera_options.h"
 #include "apps/commands.h"
 #include "apps/option_values.h"
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "scene/compose.h"
 #include "scene/input_scene.h"
 #include "visibility/figure_file.h"
@@ -24,7 +24,7 @@ namespace sightline::apps {
 
 namespace {
 
-using curves::InputError;
+using core::InputError;
 
 struct HlrCommand {
   std::string input;
@@ -78,13 +78,13 @@ visibility::LineOutputOptions output_options(const scene::DrawingOptions& d) {
   if (d.page) {
     output.svg.page_mm = visibility::page_size_mm(*d.page);
     if (!output.svg.page_mm)
-      throw InputError(
+      throw core::InputError(
           "--page " + *d.page +
           ": expected a4, a3, a5, letter, legal or WxH in millimetres such as 300x200");
     const double margin = output.svg.margin_mm;
     if (!(margin >= 0.0 && 2.0 * margin < std::min(output.svg.page_mm->x, output.svg.page_mm->y)))
-      throw InputError("--margin " + curves::format_number(margin) +
-                       ": the margins must leave room on the page");
+      throw core::InputError("--margin " + core::format_number(margin) +
+                             ": the margins must leave room on the page");
   }
   return output;
 }
@@ -93,20 +93,22 @@ void run(const HlrCommand& c) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   visibility::check_figure_path(c.output);
-  if (c.teapot && !c.input.empty()) throw InputError("give either INPUT or --teapot, not both");
+  if (c.teapot && !c.input.empty())
+    throw core::InputError("give either INPUT or --teapot, not both");
   auto [scene, source] = scene::input_scene(c.input);
   if (!c.grid.empty()) scene::set_tessellation(scene, grid_options(c.grid));
   const scene::DrawingOptions drawing_given = drawing_options(c, scene.drawing);
   const visibility::LineOutputOptions output = output_options(drawing_given);
   const std::string algorithm_name = drawing_given.algorithm.value_or("appel");
   const auto algorithm = visibility::find_visible_line_algorithm(algorithm_name);
-  if (!algorithm) throw InputError("--algorithm " + algorithm_name + ": unknown algorithm");
+  if (!algorithm) throw core::InputError("--algorithm " + algorithm_name + ": unknown algorithm");
   const visibility::CameraRequest request =
       visibility::overridden(scene.camera, camera_request(c.camera));
 
   const scene::PlacedScene placed = scene::place(scene, source);
-  const visibility::View view = make_view(request, placed.box,
-                  source.empty() || any_given(c.camera) ? "camera options" : source + ": camera");
+  const visibility::View view =
+      make_view(request, placed.box,
+                source.empty() || any_given(c.camera) ? "camera options" : source + ": camera");
   const scene::Composition composed = scene::compose(placed, &view);
   const auto loaded = clock::now();
 

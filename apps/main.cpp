@@ -1,12 +1,12 @@
 // sightline: the command-line program. Registers the subcommands, turns bad
-// input (curves::InputError, a bad command line) into one line on stderr and
+// input (core::InputError, a bad command line) into one line on stderr and
 // exit status 2, and any other failure into exit status 1.
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.h"
-#include "curves/input_error.h"
+#include "core/input_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& error) {
     std::cerr << "sightline: " << error.what() << " (see --help)\n";
     return 2;
-  } catch (const sightline::curves::InputError& error) {
+  } catch (const sightline::core::InputError& error) {
     std::cerr << "sightline: " << error.what() << "\n";
     return 2;
   } catch (const std::exception& error) {

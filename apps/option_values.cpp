@@ -4,13 +4,13 @@
 #include <cmath>
 #include <system_error>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 
 namespace sightline::apps {
 
 namespace {
 
-using curves::InputError;
+using core::InputError;
 
 // A whole number or a decimal that fills the text exactly.
 template <class T>
@@ -43,10 +43,11 @@ std::vector<double> parse_numbers(const std::string& text, const std::string& op
     start = comma + 1;
   }
   if (values.size() != count || !whole) {
-    throw InputError(option + " " + text + ": expected " +
-                     (count == 1 ? std::string("a finite number")
-                                 : std::to_string(count) + " finite numbers separated by commas") +
-                     ", such as " + example);
+    throw core::InputError(option + " " + text + ": expected " +
+                           (count == 1
+                                ? std::string("a finite number")
+                                : std::to_string(count) + " finite numbers separated by commas") +
+                           ", such as " + example);
   }
   return values;
 }
@@ -67,10 +68,10 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& optio
   int a = 0, b = 0;
   if (x == std::string::npos || !parse_exact(text.substr(0, x), a) ||
       !parse_exact(text.substr(x + 1), b))
-    throw InputError(option + " " + text + ": expected two whole numbers such as " + example);
+    throw core::InputError(option + " " + text + ": expected two whole numbers such as " + example);
   if (a < lo || b < lo || a > hi || b > hi)
-    throw InputError(option + " " + text + ": each number must be between " + std::to_string(lo) +
-                     " and " + std::to_string(hi));
+    throw core::InputError(option + " " + text + ": each number must be between " +
+                           std::to_string(lo) + " and " + std::to_string(hi));
   return {a, b};
 }
 

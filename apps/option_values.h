@@ -10,7 +10,7 @@
 
 namespace sightline::apps {
 
-// "x,y,z" as a point; throws curves::InputError naming the option otherwise
+// "x,y,z" as a point; throws core::InputError naming the option otherwise
 // (three finite numbers are required).
 glm::dvec3 parse_vec3(const std::string& text, const std::string& option);
 
@@ -18,11 +18,11 @@ glm::dvec3 parse_vec3(const std::string& text, const std::string& option);
 glm::dvec2 parse_vec2(const std::string& text, const std::string& option);
 
 // Exactly `count` finite numbers separated by commas; throws
-// curves::InputError naming the option and showing `example` otherwise.
+// core::InputError naming the option and showing `example` otherwise.
 std::vector<double> parse_numbers(const std::string& text, const std::string& option,
                                   std::size_t count, const std::string& example);
 
-// "AxB" as two whole numbers in [lo, hi]; throws curves::InputError naming the
+// "AxB" as two whole numbers in [lo, hi]; throws core::InputError naming the
 // option and the rule otherwise.
 std::pair<int, int> parse_size(const std::string& text, const std::string& option, int lo, int hi,
                                const std::string& example);

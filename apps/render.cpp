@@ -16,9 +16,9 @@
 #include "apps/camera_options.h"
 #include "apps/commands.h"
 #include "apps/option_values.h"
-#include "curves/input_error.h"
-#include "fractals/memory_budget.h"
-#include "meshing/input_file.h"
+#include "core/input_error.h"
+#include "core/input_file.h"
+#include "core/memory_budget.h"
 #include "meshing/raster.h"
 #include "scene/compose.h"
 #include "scene/input_scene.h"
@@ -28,7 +28,7 @@ namespace sightline::apps {
 
 namespace {
 
-using curves::InputError;
+using core::InputError;
 
 struct RenderCommand {
   std::string input;
@@ -55,8 +55,9 @@ std::vector<double> numbers(const std::string& text, const std::string& option, 
                             std::size_t more, const std::string& example) {
   const auto fields = static_cast<std::size_t>(std::count(text.begin(), text.end(), ',')) + 1;
   if (fields != fewer && fields != more)
-    throw InputError(option + " " + text + ": expected " + std::to_string(fewer) + " or " +
-                     std::to_string(more) + " numbers separated by commas, such as " + example);
+    throw core::InputError(option + " " + text + ": expected " + std::to_string(fewer) + " or " +
+                           std::to_string(more) + " numbers separated by commas, such as " +
+                           example);
   return parse_numbers(text, option, fields, example);
 }
 
@@ -64,7 +65,7 @@ glm::dvec3 colour_option(const std::string& text, const std::string& option) {
   const auto v = numbers(text, option, 1, 3, "0.8 or 0.9,0.7,0.2");
   const glm::dvec3 c = v.size() == 1 ? glm::dvec3(v[0]) : glm::dvec3(v[0], v[1], v[2]);
   if (glm::any(glm::lessThan(c, glm::dvec3(0.0))))
-    throw InputError(option + " " + text + ": colour values must not be negative");
+    throw core::InputError(option + " " + text + ": colour values must not be negative");
   return c;
 }
 
@@ -77,9 +78,10 @@ visibility::Light light_option(const std::string& text, const std::string& optio
   (directional ? light.direction : light.position) = glm::dvec3(v[0], v[1], v[2]);
   if (v.size() == 6) light.intensity = glm::dvec3(v[3], v[4], v[5]);
   if (directional && light.direction == glm::dvec3(0.0))
-    throw InputError(option + " " + text + ": the direction toward the light must not be zero");
+    throw core::InputError(option + " " + text +
+                           ": the direction toward the light must not be zero");
   if (glm::any(glm::lessThan(light.intensity, glm::dvec3(0.0))))
-    throw InputError(option + " " + text + ": light intensities must not be negative");
+    throw core::InputError(option + " " + text + ": light intensities must not be negative");
   return light;
 }
 
@@ -94,8 +96,8 @@ visibility::ShadingOptions shading_options(const RenderCommand& c, const scene::
   s.background = colour_option(c.background, "--background");
   const auto a = parse_numbers(c.attenuation, "--attenuation", 3, "1,0.1,0.01");
   if (a[0] < 0.0 || a[1] < 0.0 || a[2] < 0.0 || a[0] + a[1] + a[2] <= 0.0)
-    throw InputError("--attenuation " + c.attenuation +
-                     ": c1, c2, c3 must not be negative and not all zero");
+    throw core::InputError("--attenuation " + c.attenuation +
+                           ": c1, c2, c3 must not be negative and not all zero");
   s.model =
       c.shading == "flat" ? visibility::ShadingModel::flat : visibility::ShadingModel::gouraud;
   for (const auto& l : c.lights) {
@@ -137,39 +139,42 @@ void run(const RenderCommand& c) {
   meshing::check_raster_path(c.output);
   if (!c.ids.empty()) {
     meshing::check_raster_path(c.ids);
-    if (meshing::lower_extension(c.ids) == ".png")
-      throw InputError("--ids " + c.ids +
-                       ": face ids and depths need a float image; use .exr or .tif");
+    if (core::lower_extension(c.ids) == ".png")
+      throw core::InputError("--ids " + c.ids +
+                             ": face ids and depths need a float image; use .exr or .tif");
   }
-  if (c.teapot && !c.input.empty()) throw InputError("give either INPUT or --teapot, not both");
-  const std::string extension = meshing::lower_extension(c.output);
+  if (c.teapot && !c.input.empty())
+    throw core::InputError("give either INPUT or --teapot, not both");
+  const std::string extension = core::lower_extension(c.output);
   if ((c.bits == 32 && extension == ".png") || (c.bits == 8 && extension == ".exr"))
-    throw InputError("--bits " + std::to_string(c.bits) + ": " + extension +
-                     " files hold 8 or 16 bits (PNG) or 16 or 32 (EXR); TIFF holds all three");
+    throw core::InputError(
+        "--bits " + std::to_string(c.bits) + ": " + extension +
+        " files hold 8 or 16 bits (PNG) or 16 or 32 (EXR); TIFF holds all three");
   const auto solver = visibility::find_solver(c.solver);
-  if (!solver) throw InputError("--solver " + c.solver + ": unknown solver");
+  if (!solver) throw core::InputError("--solver " + c.solver + ": unknown solver");
   auto [scene, source] = scene::input_scene(c.input);
   if (!c.grid.empty()) scene::set_tessellation(scene, grid_options(c.grid));
   const visibility::ShadingOptions shading = shading_options(c, scene.lights);
   const visibility::CameraRequest request =
       visibility::overridden(scene.camera, camera_request(c.camera));
   const scene::PlacedScene placed = scene::place(scene, source);
-  const visibility::View view = make_view(request, placed.box,
-                  source.empty() || any_given(c.camera) ? "camera options" : source + ": camera");
+  const visibility::View view =
+      make_view(request, placed.box,
+                source.empty() || any_given(c.camera) ? "camera options" : source + ": camera");
   const double pixels = double(view.camera.width) * view.camera.height;
   if (pixels > double(meshing::kMaxRasterPixels))
-    throw InputError("--size " + std::to_string(view.camera.width) + "x" +
-                     std::to_string(view.camera.height) + ": " + fixed(pixels / 1e6) +
-                     " megapixels; images are limited to " +
-                     std::to_string(meshing::kMaxRasterPixels) + " pixels");
-  fractals::check_memory("render --size " + std::to_string(view.camera.width) + "x" +
-                             std::to_string(view.camera.height),
-                         pixels * 36.0);
+    throw core::InputError("--size " + std::to_string(view.camera.width) + "x" +
+                           std::to_string(view.camera.height) + ": " + fixed(pixels / 1e6) +
+                           " megapixels; images are limited to " +
+                           std::to_string(meshing::kMaxRasterPixels) + " pixels");
+  core::check_memory("render --size " + std::to_string(view.camera.width) + "x" +
+                         std::to_string(view.camera.height),
+                     pixels * 36.0);
   const scene::Composition composed = scene::compose(placed, &view);
   const meshing::Polyhedron& mesh = *composed.world.mesh;
   if (mesh.n_faces() >= (std::size_t{1} << 24) && !c.ids.empty())
-    throw InputError("--ids: " + std::to_string(mesh.n_faces()) +
-                     " faces; a float image holds face ids exactly only below 16777216");
+    throw core::InputError("--ids: " + std::to_string(mesh.n_faces()) +
+                           " faces; a float image holds face ids exactly only below 16777216");
   const auto loaded = clock::now();
 
   const visibility::Rendering r = visibility::render(composed.world, view, *solver, shading);
@@ -188,7 +193,7 @@ void run(const RenderCommand& c) {
                   : c.bits == 16 ? meshing::SampleFormat::uint16
                   : c.bits == 32 ? meshing::SampleFormat::float32
                                  : meshing::SampleFormat::automatic;
-  if (c.bits == 16 && meshing::lower_extension(c.output) == ".exr")
+  if (c.bits == 16 && core::lower_extension(c.output) == ".exr")
     format.format = meshing::SampleFormat::automatic;  // half
   meshing::write_raster(r.image, c.output, format);
   const auto end = clock::now();

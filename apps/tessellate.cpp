@@ -9,7 +9,7 @@
 
 #include "apps/commands.h"
 #include "apps/option_values.h"
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "meshing/bezier_patch_file.h"
 #include "meshing/mesh_file.h"
 #include "meshing/mesh_stats.h"
@@ -22,7 +22,7 @@ namespace sightline::apps {
 
 namespace {
 
-using curves::InputError;
+using core::InputError;
 
 struct TessellateCommand {
   std::string input;
@@ -59,7 +59,8 @@ void register_tessellate(CLI::App& app) {
   cmd->add_flag("--tables", c->tables,
                 "Print the vertex, edge and polygon-surface tables and plane equations on stdout");
   cmd->callback([c] {
-    if (c->teapot && !c->input.empty()) throw InputError("give either INPUT or --teapot, not both");
+    if (c->teapot && !c->input.empty())
+      throw core::InputError("give either INPUT or --teapot, not both");
     meshing::mesh_format(c->output);  // an unknown output format fails before any work
     meshing::TessellationOptions options = grid_options(c->grid);
     options.tolerance = c->tolerance;
@@ -68,7 +69,7 @@ void register_tessellate(CLI::App& app) {
     const meshing::Polyhedron mesh = scene::load_mesh(c->input, c->teapot, options);
     if (mesh.n_faces() == 0) {
       const std::string what = c->input.empty() ? std::string("the teapot") : c->input;
-      throw InputError(what + ": the tessellation has no faces (every patch is degenerate)");
+      throw core::InputError(what + ": the tessellation has no faces (every patch is degenerate)");
     }
     meshing::MeshWriteOptions write;
     write.encoding = c->ascii ? meshing::MeshEncoding::ascii : meshing::MeshEncoding::binary;

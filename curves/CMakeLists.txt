@@ -1,5 +1,4 @@
 add_library(sightline_curves STATIC
-  input_error.cpp
   bernstein.cpp
   bernstein_roots.cpp
   bezier_curve.cpp
@@ -17,7 +16,7 @@ add_library(sightline_curves STATIC
   extrusion.cpp)
 add_library(sightline::curves ALIAS sightline_curves)
 sightline_public_library(sightline_curves curves)
-target_link_libraries(sightline_curves PUBLIC glm::glm PRIVATE $<BUILD_INTERFACE:sightline_warnings>)
+target_link_libraries(sightline_curves PUBLIC sightline::core glm::glm PRIVATE $<BUILD_INTERFACE:sightline_warnings>)
 
 # CGAL stays private to the convex hull, in its own object library, so that its
 # -frounding-math does not slow down the rest of the curves.

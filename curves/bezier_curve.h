@@ -19,7 +19,7 @@ class BezierCurve {
   using Homogeneous = glm::vec<N + 1, double>;
 
   // n+1 >= 1 control points p_0..p_n and either no weights (polynomial) or one
-  // positive weight per point (rational). Throws InputError on non-finite
+  // positive weight per point (rational). Throws core::InputError on non-finite
   // coordinates, a weight count that differs from the point count, or a
   // weight that is not positive.
   explicit BezierCurve(std::vector<Point> points, std::vector<double> weights = {});

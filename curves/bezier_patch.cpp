@@ -7,9 +7,9 @@
 #include <algorithm>
 #include <string>
 
+#include "core/input_error.h"
 #include "curves/control_points.h"
 #include "curves/homogeneous.h"
-#include "curves/input_error.h"
 
 namespace sightline::curves {
 
@@ -20,15 +20,16 @@ BezierPatch::BezierPatch(int degree_u, int degree_v, std::vector<glm::dvec3> poi
       points_(std::move(points)),
       weights_(std::move(weights)) {
   if (degree_u < 1 || degree_v < 1) {
-    throw InputError("degrees " + std::to_string(degree_u) + " x " + std::to_string(degree_v) +
-                     ": a Bezier patch has degree at least 1 in u and in v");
+    throw core::InputError("degrees " + std::to_string(degree_u) + " x " +
+                           std::to_string(degree_v) +
+                           ": a Bezier patch has degree at least 1 in u and in v");
   }
   const std::size_t expected = static_cast<std::size_t>(degree_u + 1) * (degree_v + 1);
   if (points_.size() != expected) {
-    throw InputError("points: " + std::to_string(points_.size()) +
-                     " control points given; a patch of degrees " + std::to_string(degree_u) +
-                     " x " + std::to_string(degree_v) +
-                     " needs (m+1)(n+1) = " + std::to_string(expected));
+    throw core::InputError("points: " + std::to_string(points_.size()) +
+                           " control points given; a patch of degrees " + std::to_string(degree_u) +
+                           " x " + std::to_string(degree_v) +
+                           " needs (m+1)(n+1) = " + std::to_string(expected));
   }
   check_control_points<3>(points_, weights_, expected);
 }

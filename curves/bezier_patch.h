@@ -22,7 +22,7 @@ struct SurfacePoint {
 // points[i * (n+1) + j] is p_ij, i along u.
 class BezierPatch {
  public:
-  // Throws InputError when the point count is not (m+1)(n+1), a degree is
+  // Throws core::InputError when the point count is not (m+1)(n+1), a degree is
   // below 1, or on non-finite points and weights that are not positive.
   BezierPatch(int degree_u, int degree_v, std::vector<glm::dvec3> points,
               std::vector<double> weights = {});

@@ -8,10 +8,10 @@
 #include <cassert>
 #include <string>
 
+#include "core/input_error.h"
 #include "curves/control_points.h"
 #include "curves/cox_de_boor.h"
 #include "curves/homogeneous.h"
-#include "curves/input_error.h"
 
 namespace sightline::curves {
 
@@ -64,8 +64,9 @@ BSplineCurve<N>::BSplineCurve(std::vector<Point> points, KnotVector knots,
     : points_(std::move(points)), knots_(std::move(knots)), weights_(std::move(weights)) {
   check_control_points<N>(points_, weights_, 2);
   if (knots_.control_count() != static_cast<int>(points_.size())) {
-    throw InputError("knots: the knot vector is for " + std::to_string(knots_.control_count()) +
-                     " control points, but " + std::to_string(points_.size()) + " are given");
+    throw core::InputError("knots: the knot vector is for " +
+                           std::to_string(knots_.control_count()) + " control points, but " +
+                           std::to_string(points_.size()) + " are given");
   }
 }
 
@@ -182,12 +183,13 @@ template <glm::length_t N>
 BSplineCurve<N> BSplineCurve<N>::insert_knot(double u, int times) const {
   const auto [start, end] = domain();
   if (!(u >= start && u <= end)) {
-    throw InputError("knot insertion: u = " + format_number(u) + " lies outside the domain [" +
-                     format_number(start) + ", " + format_number(end) + "]");
+    throw core::InputError("knot insertion: u = " + core::format_number(u) +
+                           " lies outside the domain [" + core::format_number(start) + ", " +
+                           core::format_number(end) + "]");
   }
   if (knots_.multiplicity(u) + times > order()) {
-    throw InputError(
-        "knot insertion: inserting u = " + format_number(u) + " " + std::to_string(times) +
+    throw core::InputError(
+        "knot insertion: inserting u = " + core::format_number(u) + " " + std::to_string(times) +
         " times would repeat it " + std::to_string(knots_.multiplicity(u) + times) +
         " times; a knot's multiplicity must not exceed the order d = " + std::to_string(order()));
   }

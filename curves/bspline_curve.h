@@ -31,7 +31,7 @@ class BSplineCurve {
   using Point = glm::vec<N, double>;
   using Homogeneous = glm::vec<N + 1, double>;
 
-  // Throws InputError when the knot vector is for another number of control
+  // Throws core::InputError when the knot vector is for another number of control
   // points, or on non-finite points or weights that are not positive.
   BSplineCurve(std::vector<Point> points, KnotVector knots, std::vector<double> weights = {});
 
@@ -61,7 +61,7 @@ class BSplineCurve {
   void derivatives(double u, std::span<Point> out) const;
 
   // The same curve with the knot u inserted `times` times (Boehm 1980). Throws
-  // InputError if u lies outside the domain or the knot's multiplicity would
+  // core::InputError if u lies outside the domain or the knot's multiplicity would
   // exceed the order.
   BSplineCurve insert_knot(double u, int times = 1) const;
 

@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <string>
 
+#include "core/input_error.h"
 #include "curves/control_points.h"
 #include "curves/cox_de_boor.h"
 #include "curves/homogeneous.h"
-#include "curves/input_error.h"
 
 namespace sightline::curves {
 
@@ -21,9 +21,10 @@ BSplineSurface::BSplineSurface(KnotVector knots_u, KnotVector knots_v,
       weights_(std::move(weights)) {
   const std::size_t expected = static_cast<std::size_t>(count_u()) * count_v();
   if (points_.size() != expected) {
-    throw InputError("points: " + std::to_string(points_.size()) +
-                     " control points given; the knot vectors need " + std::to_string(count_u()) +
-                     " x " + std::to_string(count_v()) + " = " + std::to_string(expected));
+    throw core::InputError("points: " + std::to_string(points_.size()) +
+                           " control points given; the knot vectors need " +
+                           std::to_string(count_u()) + " x " + std::to_string(count_v()) + " = " +
+                           std::to_string(expected));
   }
   check_control_points<3>(points_, weights_, expected);
 }

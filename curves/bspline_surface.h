@@ -18,7 +18,7 @@ namespace sightline::curves {
 // points[i * count_v + j], i along u.
 class BSplineSurface {
  public:
-  // Throws InputError when the point count is not count_u * count_v of the two
+  // Throws core::InputError when the point count is not count_u * count_v of the two
   // knot vectors, or on non-finite points and weights that are not positive.
   BSplineSurface(KnotVector knots_u, KnotVector knots_v, std::vector<glm::dvec3> points,
                  std::vector<double> weights = {});

@@ -9,9 +9,9 @@
 #include <cmath>
 #include <string>
 
+#include "core/input_error.h"
 #include "curves/control_points.h"
 #include "curves/cox_de_boor.h"
-#include "curves/input_error.h"
 
 namespace sightline::curves {
 
@@ -28,8 +28,9 @@ BSplineCurve<N> interpolate_cubic(std::span<const glm::vec<N, double>> q,
   for (int k = 1; k <= m; ++k) {
     const double chord = glm::length(q[k] - q[k - 1]);
     if (!(chord > 0.0)) {
-      throw InputError("points[" + std::to_string(k) + "] equals points[" + std::to_string(k - 1) +
-                       "]; interpolation needs distinct consecutive points");
+      throw core::InputError("points[" + std::to_string(k) + "] equals points[" +
+                             std::to_string(k - 1) +
+                             "]; interpolation needs distinct consecutive points");
     }
     const double step = parametrization == Parametrization::uniform       ? 1.0
                         : parametrization == Parametrization::centripetal ? std::sqrt(chord)

@@ -16,7 +16,7 @@ enum class Parametrization { uniform, chord_length, centripetal };
 // the chosen parametrization on [0, 1], knots by averaging, and the banded
 // system sum_i B_{i,4}(t_k) p_i = q_k solved for the control points, so that
 // C(t_k) = q_k. With fewer than 4 points the degree drops to m (a line, a
-// parabola). parameters(), if given, receives the t_k. Throws InputError on
+// parabola). parameters(), if given, receives the t_k. Throws core::InputError on
 // non-finite coordinates or two equal consecutive points.
 template <glm::length_t N>
 BSplineCurve<N> interpolate_cubic(std::span<const glm::vec<N, double>> points,

@@ -5,14 +5,14 @@
 
 #include <cmath>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 
 namespace sightline::curves {
 
 BSplineSurface extrude(const BSplineCurve3& curve, const glm::dvec3& direction) {
   const double length = glm::length(direction);
   if (!(length > 0.0) || !std::isfinite(length)) {
-    throw InputError("direction: the extrusion direction must be a finite non-zero vector");
+    throw core::InputError("direction: the extrusion direction must be a finite non-zero vector");
   }
   const int count_u = static_cast<int>(curve.points().size());
   std::vector<glm::dvec3> points(2 * count_u);

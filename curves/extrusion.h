@@ -10,7 +10,7 @@ namespace sightline::curves {
 // The surface swept by a curve translated along `direction`:
 // S(u, v) = C(u) + v direction, u over the curve's domain, v over [0, 1]; order
 // 2 in v with knots {0, 0, 1, 1}. The normal is C'(u) x direction, normalized.
-// Throws InputError if the direction is zero or not finite.
+// Throws core::InputError if the direction is zero or not finite.
 BSplineSurface extrude(const BSplineCurve3& curve, const glm::dvec3& direction);
 
 }  // namespace sightline::curves

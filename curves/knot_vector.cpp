@@ -5,21 +5,21 @@
 #include <cmath>
 #include <string>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 
 namespace sightline::curves {
 
 void check_order(int control_count, int order) {
   if (order < 2) {
-    throw InputError("order: order d = " + std::to_string(order) + " (degree " +
-                     std::to_string(order - 1) +
-                     ") is below 2; the order must satisfy 2 <= d <= n+1");
+    throw core::InputError("order: order d = " + std::to_string(order) + " (degree " +
+                           std::to_string(order - 1) +
+                           ") is below 2; the order must satisfy 2 <= d <= n+1");
   }
   if (order > control_count) {
-    throw InputError("order: order d = " + std::to_string(order) + " (degree " +
-                     std::to_string(order - 1) + ") needs at least " + std::to_string(order) +
-                     " control points, but " + std::to_string(control_count) +
-                     " are given; the order must satisfy 2 <= d <= n+1");
+    throw core::InputError("order: order d = " + std::to_string(order) + " (degree " +
+                           std::to_string(order - 1) + ") needs at least " + std::to_string(order) +
+                           " control points, but " + std::to_string(control_count) +
+                           " are given; the order must satisfy 2 <= d <= n+1");
   }
 }
 
@@ -68,36 +68,38 @@ KnotVector KnotVector::nonuniform(std::vector<double> knots, int control_count, 
   check_order(control_count, order);
   const std::size_t expected = static_cast<std::size_t>(control_count) + order;
   if (knots.size() != expected) {
-    throw InputError("knots: " + std::to_string(knots.size()) + " knots given; " +
-                     std::to_string(control_count) + " control points of order " +
-                     std::to_string(order) + " (degree " + std::to_string(order - 1) +
-                     ") need n+d+1 = " + std::to_string(expected));
+    throw core::InputError("knots: " + std::to_string(knots.size()) + " knots given; " +
+                           std::to_string(control_count) + " control points of order " +
+                           std::to_string(order) + " (degree " + std::to_string(order - 1) +
+                           ") need n+d+1 = " + std::to_string(expected));
   }
   int run = 1;
   for (std::size_t j = 0; j < knots.size(); ++j) {
     const std::string field = "knots[" + std::to_string(j) + "]";
     if (!std::isfinite(knots[j])) {
-      throw InputError(field + " = " + format_number(knots[j]) + " is not finite");
+      throw core::InputError(field + " = " + core::format_number(knots[j]) + " is not finite");
     }
     if (j == 0) continue;
     if (knots[j] < knots[j - 1]) {
-      throw InputError(field + " = " + format_number(knots[j]) + " is less than knots[" +
-                       std::to_string(j - 1) + "] = " + format_number(knots[j - 1]) +
-                       "; knots must be non-decreasing");
+      throw core::InputError(field + " = " + core::format_number(knots[j]) +
+                             " is less than knots[" + std::to_string(j - 1) + "] = " +
+                             core::format_number(knots[j - 1]) + "; knots must be non-decreasing");
     }
     run = knots[j] == knots[j - 1] ? run + 1 : 1;
     if (run > order) {
-      throw InputError(field + " = " + format_number(knots[j]) + " is repeated " +
-                       std::to_string(run) + " times; a knot's multiplicity must not exceed " +
-                       "the order d = " + std::to_string(order));
+      throw core::InputError(field + " = " + core::format_number(knots[j]) + " is repeated " +
+                             std::to_string(run) +
+                             " times; a knot's multiplicity must not exceed " +
+                             "the order d = " + std::to_string(order));
     }
   }
   const double start = knots[order - 1];
   const double end = knots[control_count];
   if (!(start < end)) {
-    throw InputError("knots: the domain [u_" + std::to_string(order - 1) + ", u_" +
-                     std::to_string(control_count) + "] = [" + format_number(start) + ", " +
-                     format_number(end) + "] is empty; it must have positive length");
+    throw core::InputError("knots: the domain [u_" + std::to_string(order - 1) + ", u_" +
+                           std::to_string(control_count) + "] = [" + core::format_number(start) +
+                           ", " + core::format_number(end) +
+                           "] is empty; it must have positive length");
   }
   return KnotVector(std::move(knots), order, KnotKind::nonuniform);
 }

@@ -17,12 +17,12 @@ enum class KnotKind { periodic, open, nonuniform };
 // no knot repeated more than d times, and a non-empty domain.
 class KnotVector {
  public:
-  // Throw InputError when the order is out of range ("order d = 5 needs at
+  // Throw core::InputError when the order is out of range ("order d = 5 needs at
   // least 5 control points, but 4 are given; the order must satisfy
   // 2 <= d <= n+1").
   static KnotVector periodic(int control_count, int order);
   static KnotVector open(int control_count, int order);
-  // Throws InputError naming the knot and the rule broken ("knots[4] = 0.5 is
+  // Throws core::InputError naming the knot and the rule broken ("knots[4] = 0.5 is
   // less than knots[3] = 1; knots must be non-decreasing").
   static KnotVector nonuniform(std::vector<double> knots, int control_count, int order);
 
@@ -59,7 +59,7 @@ class KnotVector {
   double cell_scale_;  // 1 / w
 };
 
-// Throws InputError unless 2 <= order <= control_count.
+// Throws core::InputError unless 2 <= order <= control_count.
 void check_order(int control_count, int order);
 
 }  // namespace sightline::curves

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 
 namespace sightline::curves {
 
@@ -16,7 +16,7 @@ BSplineSurface revolve(const BSplineCurve3& profile, const glm::dvec3& origin,
                        const glm::dvec3& axis) {
   const double length = glm::length(axis);
   if (!(length > 0.0) || !std::isfinite(length) || !std::isfinite(glm::length(origin))) {
-    throw InputError("axis: the axis of revolution must be a finite non-zero vector");
+    throw core::InputError("axis: the axis of revolution must be a finite non-zero vector");
   }
   const glm::dvec3 z = axis / length;
   const double s = std::sqrt(0.5);

@@ -2,7 +2,6 @@
 # (diamond-square and noise fBm terrain, clouds) and self-squaring (Mandelbrot,
 # Julia by escape time and by inverse iteration) generators.
 add_library(sightline_fractals STATIC
-  memory_budget.cpp
   terrain.cpp
   budgeted_meshes.cpp
   plane_view.cpp

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include "core/memory_budget.h"
 #include "fractals/koch.h"
-#include "fractals/memory_budget.h"
 #include "fractals/sierpinski.h"
 
 namespace sightline::fractals {
@@ -20,18 +20,18 @@ double power(double base, int depth) {
 
 meshing::Polyhedron budgeted_gasket(int depth, const std::string& what) {
   const double triangles = power(3.0, depth);
-  check_memory(what, mesh_bytes(3 * triangles, triangles));
+  core::check_memory(what, meshing::mesh_bytes(3 * triangles, triangles));
   return sierpinski_gasket_mesh(depth);
 }
 
 meshing::Polyhedron budgeted_tetrahedron(int depth, const std::string& what) {
   const double count = power(4.0, depth);
-  check_memory(what, mesh_bytes(4 * count, 4 * count));
+  core::check_memory(what, meshing::mesh_bytes(4 * count, 4 * count));
   return sierpinski_tetrahedron(depth);
 }
 
 meshing::Polyhedron budgeted_snowflake(int depth, const std::string& what) {
-  check_memory(what, koch_bytes(depth));
+  core::check_memory(what, koch_bytes(depth));
   const auto points = koch_snowflake(depth);
   meshing::Polyhedron mesh;
   std::vector<meshing::Polyhedron::VertexHandle> face;
@@ -43,7 +43,8 @@ meshing::Polyhedron budgeted_snowflake(int depth, const std::string& what) {
 
 meshing::Polyhedron budgeted_tree(const TreeOptions& options, const std::string& what) {
   const double branches = tree_branch_count(options);
-  check_memory(what, mesh_bytes(2.0 * options.sides * branches, (options.sides + 2.0) * branches));
+  core::check_memory(
+      what, meshing::mesh_bytes(2.0 * options.sides * branches, (options.sides + 2.0) * branches));
   return fractal_tree(options);
 }
 

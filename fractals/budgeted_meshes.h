@@ -8,8 +8,8 @@
 namespace sightline::fractals {
 
 // The self-similar generators' meshes, each refused before any work when it
-// would take more than the memory budget: check_memory throws
-// curves::InputError naming `what` (such as "fractal tree --depth 12") and
+// would take more than the memory budget: core::check_memory throws
+// core::InputError naming `what` (such as "fractal tree --depth 12") and
 // the bytes it would take. Otherwise they throw as the generators do.
 
 // The Sierpinski gasket as a flat mesh of 3^depth triangles.

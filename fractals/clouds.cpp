@@ -7,25 +7,25 @@
 #include <algorithm>
 #include <cmath>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 
 namespace sightline::fractals {
 
 meshing::Raster clouds(const CloudOptions& options, const Window& window, int width, int height) {
-  using curves::format_number;
+  using core::format_number;
   if (!std::isfinite(options.threshold)) {
-    throw curves::InputError("cloud threshold " + format_number(options.threshold) +
-                             " must be finite");
+    throw core::InputError("cloud threshold " + core::format_number(options.threshold) +
+                           " must be finite");
   }
   if (!(std::isfinite(options.softness) && options.softness > 0.0)) {
-    throw curves::InputError("cloud softness " + format_number(options.softness) +
-                             " must be finite and positive");
+    throw core::InputError("cloud softness " + core::format_number(options.softness) +
+                           " must be finite and positive");
   }
   for (const auto& colour : {options.sky, options.cloud}) {
     for (int c = 0; c < 3; ++c) {
       if (!(colour[c] >= 0.0 && colour[c] <= 1.0)) {
-        throw curves::InputError("cloud colour component " + format_number(colour[c]) +
-                                 " must lie in [0, 1]");
+        throw core::InputError("cloud colour component " + core::format_number(colour[c]) +
+                               " must lie in [0, 1]");
       }
     }
   }

@@ -20,7 +20,7 @@ struct CloudOptions {
 };
 
 // The cloud cover of `window` as a width x height RGB image: sky and cloud
-// colours mixed by the cover. Throws curves::InputError for a bad window, size
+// colours mixed by the cover. Throws core::InputError for a bad window, size
 // or options (softness must be positive and finite, threshold finite, colours
 // within [0, 1]).
 meshing::Raster clouds(const CloudOptions& options, const Window& window, int width, int height);

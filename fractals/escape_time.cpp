@@ -11,19 +11,19 @@
 
 #include <tbb/parallel_for.h>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "fractals/iterate.h"
 
 namespace sightline::fractals {
 
 void check_escape_options(const EscapeOptions& options) {
   if (options.max_iterations < 1 || options.max_iterations > 10'000'000) {
-    throw curves::InputError("iterations " + std::to_string(options.max_iterations) +
-                             " must be within 1..10000000");
+    throw core::InputError("iterations " + std::to_string(options.max_iterations) +
+                           " must be within 1..10000000");
   }
   if (!(std::isfinite(options.bailout) && options.bailout >= 2.0 && options.bailout < 1e150)) {
-    throw curves::InputError("bailout radius " + curves::format_number(options.bailout) +
-                             " must be at least 2 and below 1e150");
+    throw core::InputError("bailout radius " + core::format_number(options.bailout) +
+                           " must be at least 2 and below 1e150");
   }
 }
 
@@ -50,10 +50,10 @@ meshing::Raster escape_image(const PlaneView& view, const EscapeOptions& options
   check_escape_options(options);
   const double work = double(view.width) * view.height * options.max_iterations;
   if (work > kMaxEscapeWork) {
-    throw curves::InputError(
+    throw core::InputError(
         "image size " + std::to_string(view.width) + "x" + std::to_string(view.height) + " with " +
         std::to_string(options.max_iterations) + " iterations could take " +
-        curves::format_number(work) + " iterations; the limit is 1e13 (about an hour here)");
+        core::format_number(work) + " iterations; the limit is 1e13 (about an hour here)");
   }
   meshing::Raster image(view.width, view.height, 1);
   tbb::parallel_for(0, view.height, [&](int y) {
@@ -77,8 +77,8 @@ meshing::Raster mandelbrot(const PlaneView& view, const EscapeOptions& options) 
 
 meshing::Raster julia(glm::dvec2 c, const PlaneView& view, const EscapeOptions& options) {
   if (!std::isfinite(c.x) || !std::isfinite(c.y)) {
-    throw curves::InputError("Julia parameter c = " + curves::format_number(c.x) + "," +
-                             curves::format_number(c.y) + " must be finite");
+    throw core::InputError("Julia parameter c = " + core::format_number(c.x) + "," +
+                           core::format_number(c.y) + " must be finite");
   }
   return escape_image(view, options, [&](glm::dvec2 z) { return smooth_escape(z, c, options); });
 }

@@ -23,7 +23,7 @@ double smooth_escape(glm::dvec2 z0, glm::dvec2 c, const EscapeOptions& options);
 // The Mandelbrot set over `view`: per pixel centre c, smooth_escape(0, c)
 // (points in the main cardioid and the period-2 bulb are inside without
 // iterating). One channel; -1 inside. Parallel over rows. Throws
-// curves::InputError for a bad view or options, or when pixels x iterations
+// core::InputError for a bad view or options, or when pixels x iterations
 // exceeds kMaxEscapeWork.
 meshing::Raster mandelbrot(const PlaneView& view, const EscapeOptions& options = {});
 
@@ -39,7 +39,7 @@ meshing::Raster colorize_escape(const meshing::Raster& escape, Palette palette);
 // The most iterations one image may need (pixels x max_iterations).
 constexpr double kMaxEscapeWork = 1e13;
 
-// Throws curves::InputError unless 1 <= max_iterations <= 10^7 and bailout is
+// Throws core::InputError unless 1 <= max_iterations <= 10^7 and bailout is
 // finite and at least 2.
 void check_escape_options(const EscapeOptions& options);
 

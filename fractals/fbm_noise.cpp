@@ -15,7 +15,7 @@
 
 #include <tbb/parallel_for.h>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "fractals/counter_hash.h"
 
 namespace sightline::fractals {
@@ -138,30 +138,30 @@ int noise_octaves(const NoiseOptions& options, double spacing) {
 }
 
 void check_noise(const NoiseOptions& options, const Window& window, int columns, int rows) {
-  using curves::format_number;
+  using core::format_number;
   check_fbm_options(options.fbm);
   if (!(std::isfinite(options.frequency) && options.frequency > 0.0 && options.frequency < 1e12)) {
-    throw curves::InputError("noise frequency " + format_number(options.frequency) +
-                             " must be positive and below 1e12");
+    throw core::InputError("noise frequency " + core::format_number(options.frequency) +
+                           " must be positive and below 1e12");
   }
   if (options.octaves < 0 || options.octaves > kMaxOctaves) {
-    throw curves::InputError("octaves " + std::to_string(options.octaves) + " must be within 0.." +
-                             std::to_string(kMaxOctaves) + " (0: automatic)");
+    throw core::InputError("octaves " + std::to_string(options.octaves) + " must be within 0.." +
+                           std::to_string(kMaxOctaves) + " (0: automatic)");
   }
   const bool finite = std::isfinite(window.lo.x) && std::isfinite(window.lo.y) &&
                       std::isfinite(window.hi.x) && std::isfinite(window.hi.y);
   if (!finite || !(window.lo.x < window.hi.x && window.lo.y < window.hi.y) ||
       !(std::abs(window.lo.x) < 1e9 && std::abs(window.hi.x) < 1e9 && std::abs(window.lo.y) < 1e9 &&
         std::abs(window.hi.y) < 1e9)) {
-    throw curves::InputError("window " + format_number(window.lo.x) + "," +
-                             format_number(window.lo.y) + "," + format_number(window.hi.x) + "," +
-                             format_number(window.hi.y) +
-                             " must be x0,y0,x1,y1 with x0 < x1, y0 < y1, all within +-1e9");
+    throw core::InputError(
+        "window " + core::format_number(window.lo.x) + "," + core::format_number(window.lo.y) +
+        "," + core::format_number(window.hi.x) + "," + core::format_number(window.hi.y) +
+        " must be x0,y0,x1,y1 with x0 < x1, y0 < y1, all within +-1e9");
   }
   if (columns < 2 || rows < 2 || columns > meshing::kMaxRasterSide ||
       rows > meshing::kMaxRasterSide) {
-    throw curves::InputError("terrain size " + std::to_string(columns) + "x" +
-                             std::to_string(rows) + " must be within 2..65536 a side");
+    throw core::InputError("terrain size " + std::to_string(columns) + "x" + std::to_string(rows) +
+                           " must be within 2..65536 a side");
   }
 }
 
@@ -175,12 +175,12 @@ meshing::Raster fbm_noise_heightfield(const NoiseOptions& options, const Window&
   const double reach = std::max(
       {std::abs(window.lo.x), std::abs(window.hi.x), std::abs(window.lo.y), std::abs(window.hi.y)});
   if (!((reach * options.frequency + 4096.0) * std::ldexp(1.0, count - 1) < 0x1.0p48)) {
-    throw curves::InputError("noise window " + curves::format_number(window.lo.x) + "," +
-                             curves::format_number(window.lo.y) + "," +
-                             curves::format_number(window.hi.x) + "," +
-                             curves::format_number(window.hi.y) + " with " + std::to_string(count) +
-                             " octaves is beyond double precision; use fewer octaves, a lower "
-                             "frequency or a window nearer the origin");
+    throw core::InputError("noise window " + core::format_number(window.lo.x) + "," +
+                           core::format_number(window.lo.y) + "," +
+                           core::format_number(window.hi.x) + "," +
+                           core::format_number(window.hi.y) + " with " + std::to_string(count) +
+                           " octaves is beyond double precision; use fewer octaves, a lower "
+                           "frequency or a window nearer the origin");
   }
   const auto octaves = make_octaves(options, count);
   meshing::Raster heights(columns, rows, 1);

@@ -47,11 +47,11 @@ int noise_octaves(const NoiseOptions& options, double spacing);
 // any resolution: where the samples of two windows coincide, their heights
 // agree octave by octave, and a finer window only adds octaves (infinite
 // detail). Parallel over rows; bit-identical for a seed. Throws
-// curves::InputError for a bad window, size or options.
+// core::InputError for a bad window, size or options.
 meshing::Raster fbm_noise_heightfield(const NoiseOptions& options, const Window& window,
                                       int columns, int rows);
 
-// Throws curves::InputError unless the window is finite and non-empty, the
+// Throws core::InputError unless the window is finite and non-empty, the
 // size is 2..65536 a side, and the options are valid.
 void check_noise(const NoiseOptions& options, const Window& window, int columns, int rows);
 

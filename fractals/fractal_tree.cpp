@@ -11,7 +11,7 @@
 
 #include <glm/glm.hpp>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "fractals/iterate.h"
 
 namespace sightline::fractals {
@@ -34,29 +34,30 @@ glm::dvec3 rotate(glm::dvec3 v, glm::dvec3 k, double angle) {
 }
 
 void check_options(const TreeOptions& o) {
-  using curves::format_number;
-  auto fail = [](const std::string& what) { throw curves::InputError("tree " + what); };
+  using core::format_number;
+  auto fail = [](const std::string& what) { throw core::InputError("tree " + what); };
   if (o.depth < 0) fail("depth " + std::to_string(o.depth) + " must not be negative");
   if (o.branches < 1 || o.branches > 8)
     fail("branches " + std::to_string(o.branches) + " must be within 1..8");
   if (o.sides < 3 || o.sides > 32)
     fail("sides " + std::to_string(o.sides) + " must be within 3..32");
   if (!(o.angle >= 0.0 && o.angle <= 90.0))
-    fail("angle " + format_number(o.angle) + " must be within 0..90 degrees");
+    fail("angle " + core::format_number(o.angle) + " must be within 0..90 degrees");
   if (!(o.length_ratio > 0.0 && o.length_ratio < 1.0))
-    fail("length ratio " + format_number(o.length_ratio) + " must lie strictly between 0 and 1");
+    fail("length ratio " + core::format_number(o.length_ratio) +
+         " must lie strictly between 0 and 1");
   if (!(o.radius_ratio > 0.0 && o.radius_ratio <= 1.0))
-    fail("radius ratio " + format_number(o.radius_ratio) + " must lie in (0, 1]");
-  if (!std::isfinite(o.twist)) fail("twist " + format_number(o.twist) + " must be finite");
+    fail("radius ratio " + core::format_number(o.radius_ratio) + " must lie in (0, 1]");
+  if (!std::isfinite(o.twist)) fail("twist " + core::format_number(o.twist) + " must be finite");
   if (!(o.trunk_length > 0.0 && std::isfinite(o.trunk_length)))
-    fail("trunk length " + format_number(o.trunk_length) + " must be finite and positive");
+    fail("trunk length " + core::format_number(o.trunk_length) + " must be finite and positive");
   if (!(o.trunk_radius > 0.0 && o.trunk_radius < o.trunk_length))
-    fail("trunk radius " + format_number(o.trunk_radius) +
+    fail("trunk radius " + core::format_number(o.trunk_radius) +
          " must be positive and less than the trunk length");
   const double count = tree_branch_count(o);
   if (count > kMaxTreeBranches) {
     fail("of depth " + std::to_string(o.depth) + " with " + std::to_string(o.branches) +
-         " branches has " + format_number(count) + " branches; the limit is 4000000");
+         " branches has " + core::format_number(count) + " branches; the limit is 4000000");
   }
 }
 

@@ -31,7 +31,7 @@ double tree_branch_count(const TreeOptions& options);
 // radius, the next branch's base), capped at both ends, outward normals; a
 // child starts on its parent's top cap, sunk by half its radius into the
 // parent so that the joint is closed (the prisms interpenetrate there, which
-// the hidden-line and hidden-surface code handle). Throws curves::InputError for
+// the hidden-line and hidden-surface code handle). Throws core::InputError for
 // options out of range or more than kMaxTreeBranches branches.
 meshing::Polyhedron fractal_tree(const TreeOptions& options = {});
 

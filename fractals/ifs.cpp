@@ -8,7 +8,7 @@
 #include <limits>
 #include <string>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "fractals/counter_hash.h"
 #include "fractals/iterate.h"
 
@@ -29,43 +29,43 @@ Ifs sierpinski_ifs() {
 }
 
 void check_ifs(const Ifs& ifs) {
-  using curves::format_number;
-  if (ifs.maps.empty()) throw curves::InputError("an IFS needs at least one map");
+  using core::format_number;
+  if (ifs.maps.empty()) throw core::InputError("an IFS needs at least one map");
   double total = 0.0;
   for (std::size_t k = 0; k < ifs.maps.size(); ++k) {
     const AffineMap& w = ifs.maps[k];
     const std::string name = "IFS map " + std::to_string(k + 1);
     for (double v : {w.a, w.b, w.c, w.d, w.e, w.f, w.probability}) {
       if (!std::isfinite(v) || std::abs(v) > 1e9) {
-        throw curves::InputError(name + ": coefficient " + format_number(v) +
-                                 " must be finite (within +-1e9)");
+        throw core::InputError(name + ": coefficient " + core::format_number(v) +
+                               " must be finite (within +-1e9)");
       }
     }
     if (w.probability < 0.0) {
-      throw curves::InputError(name + ": probability " + format_number(w.probability) +
-                               " is negative");
+      throw core::InputError(name + ": probability " + core::format_number(w.probability) +
+                             " is negative");
     }
     // The largest singular value of [[a, b], [c, d]].
     const double s = w.a * w.a + w.b * w.b + w.c * w.c + w.d * w.d;
     const double det = w.a * w.d - w.b * w.c;
     const double sigma = std::sqrt(0.5 * (s + std::sqrt(std::max(0.0, s * s - 4.0 * det * det))));
     if (!(sigma < 1.0)) {
-      throw curves::InputError(name + ": not a contraction (it stretches by " +
-                               format_number(sigma) + "; every map must shrink distances)");
+      throw core::InputError(name + ": not a contraction (it stretches by " +
+                             core::format_number(sigma) + "; every map must shrink distances)");
     }
     total += w.probability;
   }
-  if (!(total > 0.0)) throw curves::InputError("the IFS probabilities sum to 0");
+  if (!(total > 0.0)) throw core::InputError("the IFS probabilities sum to 0");
 }
 
 std::vector<glm::dvec2> ifs_deterministic(const Ifs& ifs, int depth, glm::dvec2 start) {
   check_ifs(ifs);
   const double count = std::pow(double(ifs.maps.size()), double(std::max(depth, 0)));
   if (depth < 0 || count > double(kMaxIfsPoints)) {
-    throw curves::InputError("IFS depth " + std::to_string(depth) + " with " +
-                             std::to_string(ifs.maps.size()) + " maps gives " +
-                             curves::format_number(count) + " points; the limit is " +
-                             std::to_string(kMaxIfsPoints));
+    throw core::InputError("IFS depth " + std::to_string(depth) + " with " +
+                           std::to_string(ifs.maps.size()) + " maps gives " +
+                           core::format_number(count) + " points; the limit is " +
+                           std::to_string(kMaxIfsPoints));
   }
   // 1. P_{k+1} = union of w_i(P_k).
   return iterate(std::vector<glm::dvec2>{start}, depth, [&](std::vector<glm::dvec2> level, int) {
@@ -80,8 +80,8 @@ std::vector<glm::dvec2> ifs_deterministic(const Ifs& ifs, int depth, glm::dvec2 
 std::vector<glm::dvec2> ifs_random(const Ifs& ifs, std::size_t points, std::uint64_t seed) {
   check_ifs(ifs);
   if (points < 1 || points > kMaxIfsPoints) {
-    throw curves::InputError("IFS points " + std::to_string(points) + " must be within 1.." +
-                             std::to_string(kMaxIfsPoints));
+    throw core::InputError("IFS points " + std::to_string(points) + " must be within 1.." +
+                           std::to_string(kMaxIfsPoints));
   }
   // 2. Cumulative probabilities.
   std::vector<double> cumulative;

@@ -34,7 +34,7 @@ Ifs barnsley_fern();
 // on the triangle (0, 0), (1, 0), (1/2, sqrt(3)/2).
 Ifs sierpinski_ifs();
 
-// Throws curves::InputError naming the map when a coefficient is not finite, a
+// Throws core::InputError naming the map when a coefficient is not finite, a
 // probability is negative, the probabilities sum to 0, or a map is not a
 // contraction (its largest singular value must be below 1); no maps at all is
 // an error too.

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <string>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "fractals/counter_hash.h"
 
 namespace sightline::fractals {
@@ -25,11 +25,11 @@ namespace {
 
 void check_parameters(glm::dvec2 c, std::size_t points) {
   if (!std::isfinite(c.x) || !std::isfinite(c.y) || std::abs(c.x) > 1e6 || std::abs(c.y) > 1e6) {
-    throw curves::InputError("Julia parameter c = " + curves::format_number(c.x) + "," +
-                             curves::format_number(c.y) + " must be finite (within +-1e6)");
+    throw core::InputError("Julia parameter c = " + core::format_number(c.x) + "," +
+                           core::format_number(c.y) + " must be finite (within +-1e6)");
   }
   if (points < 1 || points > kMaxInversePoints) {
-    throw curves::InputError("points " + std::to_string(points) + " must be within 1..100000000");
+    throw core::InputError("points " + std::to_string(points) + " must be within 1..100000000");
   }
 }
 
@@ -63,8 +63,8 @@ std::vector<glm::dvec2> julia_modified_inverse_iteration(glm::dvec2 c, const Pla
   check_parameters(c, max_points);
   check_plane_view(view);
   if (hits_per_pixel < 1 || hits_per_pixel > 1000) {
-    throw curves::InputError("hits per pixel " + std::to_string(hits_per_pixel) +
-                             " must be within 1..1000");
+    throw core::InputError("hits per pixel " + std::to_string(hits_per_pixel) +
+                           " must be within 1..1000");
   }
   // 3. Depth first through the preimages, each point counted in its pixel.
   std::vector<std::uint16_t> hits(std::size_t(view.width) * view.height, 0);

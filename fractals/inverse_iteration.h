@@ -24,7 +24,7 @@ constexpr std::size_t kMaxInversePoints = 100'000'000;
 // one of the two preimages +-sqrt(z - c), the sign by counter_hash(seed, k).
 // The Julia set repels forward orbits and so attracts these backward ones:
 // every point lies on the set, to rounding. Returns `points` points (complex
-// numbers as (real, imaginary)). Throws curves::InputError for a c that is not
+// numbers as (real, imaginary)). Throws core::InputError for a c that is not
 // finite or a count outside 1..kMaxInversePoints.
 std::vector<glm::dvec2> julia_inverse_iteration(glm::dvec2 c,
                                                 const InverseIterationOptions& options = {});
@@ -34,7 +34,7 @@ std::vector<glm::dvec2> julia_inverse_iteration(glm::dvec2 c,
 // off once its point falls in a pixel of `view` already hit `hits_per_pixel`
 // times (or outside the view after `hits_per_pixel` steps outside). Covers the
 // Julia set evenly where random inverse iteration crowds a few parts; at most
-// `max_points` points. Throws curves::InputError as julia_inverse_iteration
+// `max_points` points. Throws core::InputError as julia_inverse_iteration
 // does and for a bad view or a hits_per_pixel outside 1..1000.
 std::vector<glm::dvec2> julia_modified_inverse_iteration(glm::dvec2 c, const PlaneView& view,
                                                          int hits_per_pixel = 4,

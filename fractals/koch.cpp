@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "fractals/iterate.h"
 
 namespace sightline::fractals {
@@ -31,8 +31,8 @@ std::vector<glm::dvec2> koch_step(const std::vector<glm::dvec2>& line, double si
 
 void check_depth(int depth) {
   if (depth < 0 || depth > kMaxKochDepth) {
-    throw curves::InputError("Koch depth " + std::to_string(depth) + " must be within 0.." +
-                             std::to_string(kMaxKochDepth));
+    throw core::InputError("Koch depth " + std::to_string(depth) + " must be within 0.." +
+                           std::to_string(kMaxKochDepth));
   }
 }
 

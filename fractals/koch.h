@@ -12,7 +12,7 @@ constexpr int kMaxKochDepth = 12;
 // The Koch curve (von Koch 1904) from a to b at `depth`: every segment
 // replaced by four of a third its length, the middle two forming an
 // equilateral bump to the left of the direction of travel; 4^depth + 1
-// points, length |b - a| (4/3)^depth. Throws curves::InputError for a depth
+// points, length |b - a| (4/3)^depth. Throws core::InputError for a depth
 // outside 0..kMaxKochDepth.
 std::vector<glm::dvec2> koch_curve(int depth, glm::dvec2 a = {0, 0}, glm::dvec2 b = {1, 0});
 

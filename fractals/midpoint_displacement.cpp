@@ -10,30 +10,30 @@
 
 #include <tbb/parallel_for.h>
 
-#include "curves/input_error.h"
+#include "core/big_vector.h"
+#include "core/input_error.h"
 #include "fractals/counter_hash.h"
 #include "fractals/iterate.h"
-#include "meshing/big_vector.h"
 
 namespace sightline::fractals {
 
 void check_fbm_options(const FbmOptions& options) {
-  using curves::format_number;
+  using core::format_number;
   if (!(options.hurst > 0.0 && options.hurst < 1.0)) {
-    throw curves::InputError("Hurst exponent " + format_number(options.hurst) +
-                             " must lie strictly between 0 and 1");
+    throw core::InputError("Hurst exponent " + core::format_number(options.hurst) +
+                           " must lie strictly between 0 and 1");
   }
   if (!(std::isfinite(options.sigma) && options.sigma > 0.0)) {
-    throw curves::InputError("height scale " + format_number(options.sigma) +
-                             " must be finite and positive");
+    throw core::InputError("height scale " + core::format_number(options.sigma) +
+                           " must be finite and positive");
   }
 }
 
 meshing::Raster diamond_square(int levels, const FbmOptions& options) {
   if (levels < 1 || levels > kMaxDiamondSquareLevels) {
-    throw curves::InputError("diamond-square levels " + std::to_string(levels) +
-                             " must be within 1.." + std::to_string(kMaxDiamondSquareLevels) +
-                             " (2^levels + 1 samples a side)");
+    throw core::InputError("diamond-square levels " + std::to_string(levels) +
+                           " must be within 1.." + std::to_string(kMaxDiamondSquareLevels) +
+                           " (2^levels + 1 samples a side)");
   }
   check_fbm_options(options);
   const int n = (1 << levels) + 1;
@@ -43,7 +43,7 @@ meshing::Raster diamond_square(int levels, const FbmOptions& options) {
   // variogram c r^(2H): the neighbours form a square of side d sqrt(2) and
   // diagonal 2d, so c d^(2H) (1 - 2^(H-2) - 2^(2H-3)).
   const double midpoint = std::sqrt(1.0 - std::pow(2.0, h - 2.0) - std::pow(2.0, 2.0 * h - 3.0));
-  using Grid = meshing::BigVector<double>;
+  using Grid = core::BigVector<double>;
   auto at = [n](Grid& z, int x, int y) -> double& { return z[std::size_t(y) * n + x]; };
   // The displacement's standard deviation for parents `distance` samples away
   // (two std::pow per level; the hash and bell() are exact integer and

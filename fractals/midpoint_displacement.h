@@ -17,7 +17,7 @@ struct FbmOptions {
   std::uint64_t seed = 1;
 };
 
-// Throws curves::InputError unless 0 < hurst < 1 and sigma is finite and
+// Throws core::InputError unless 0 < hurst < 1 and sigma is finite and
 // positive.
 void check_fbm_options(const FbmOptions& options);
 
@@ -36,7 +36,7 @@ constexpr int kMaxDiamondSquareLevels = 14;
 //    that the variogram grows as lag^(2H).
 // Returns a one-channel raster of heights (row 0 at y = +1), computed in double
 // precision. Each displacement is counter_hash(seed, x, y): the result does not
-// depend on the number of threads. Throws curves::InputError for levels
+// depend on the number of threads. Throws core::InputError for levels
 // outside 1..kMaxDiamondSquareLevels and as check_fbm_options does.
 meshing::Raster diamond_square(int levels, const FbmOptions& options = {});
 

@@ -28,7 +28,7 @@ struct PlaneView {
   }
 };
 
-// Throws curves::InputError unless the centre and scale are finite, the scale
+// Throws core::InputError unless the centre and scale are finite, the scale
 // positive and the size within 1..32768 per side.
 void check_plane_view(const PlaneView& view);
 

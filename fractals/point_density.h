@@ -12,7 +12,7 @@ namespace sightline::fractals {
 // Point sets (IFS attractors, Julia sets by inverse iteration) as images: the
 // number of points per pixel of `view`, mapped to ink by log(1 + count) /
 // log(1 + max count), 0 where no point fell. One channel. Points outside the
-// view are ignored. Throws curves::InputError for a bad view.
+// view are ignored. Throws core::InputError for a bad view.
 meshing::Raster point_density(std::span<const glm::dvec2> points, const PlaneView& view);
 
 // Ink on paper: density 0 is the paper colour, 1 the ink colour (linear RGB).

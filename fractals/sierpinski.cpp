@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "fractals/iterate.h"
 
 namespace sightline::fractals {
@@ -15,8 +15,8 @@ namespace {
 
 void check_depth(int depth, int most, const char* what) {
   if (depth < 0 || depth > most) {
-    throw curves::InputError(std::string(what) + " depth " + std::to_string(depth) +
-                             " must be within 0.." + std::to_string(most));
+    throw core::InputError(std::string(what) + " depth " + std::to_string(depth) +
+                           " must be within 0.." + std::to_string(most));
   }
 }
 

@@ -17,7 +17,7 @@ constexpr int kMaxTetrahedronDepth = 10;
 
 // The Sierpinski gasket at `depth`: the unit equilateral triangle (0, 0), (1, 0),
 // (1/2, sqrt(3)/2) with the middle quarter removed, recursively; 3^depth
-// counter-clockwise triangles of side 2^-depth. Throws curves::InputError for a
+// counter-clockwise triangles of side 2^-depth. Throws core::InputError for a
 // depth outside 0..kMaxGasketDepth.
 std::vector<Triangle2> sierpinski_gasket(int depth);
 
@@ -30,7 +30,7 @@ meshing::Polyhedron sierpinski_gasket_mesh(int depth);
 // (base in z = 0, centred on the z axis) replaced by its four corner
 // tetrahedra of half the size, recursively; 4^depth closed tetrahedra with
 // outward normals, each with its own corners. Euler characteristic 2 * 4^depth.
-// Throws curves::InputError for a depth outside 0..kMaxTetrahedronDepth.
+// Throws core::InputError for a depth outside 0..kMaxTetrahedronDepth.
 meshing::Polyhedron sierpinski_tetrahedron(int depth);
 
 }  // namespace sightline::fractals

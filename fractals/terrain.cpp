@@ -1,22 +1,23 @@
 #include "fractals/terrain.h"
 
-#include "curves/input_error.h"
-#include "fractals/memory_budget.h"
+#include "core/input_error.h"
+#include "core/memory_budget.h"
 
 namespace sightline::fractals {
 
 namespace {
 
-using curves::InputError;
+using core::InputError;
 
 // The levels k of a diamond-square grid of 2^k + 1 samples a side.
 int diamond_square_levels(int size) {
   int levels = 0;
   while (levels < 30 && (1 << levels) + 1 < size) ++levels;
   if ((1 << levels) + 1 != size || levels < 1)
-    throw InputError("--size " + std::to_string(size) +
-                     ": diamond-square needs 2^k + 1 samples a side (such as 257, 513, 1025); "
-                     "--method noise takes any size");
+    throw core::InputError(
+        "--size " + std::to_string(size) +
+        ": diamond-square needs 2^k + 1 samples a side (such as 257, 513, 1025); "
+        "--method noise takes any size");
   return levels;
 }
 
@@ -25,13 +26,15 @@ int diamond_square_levels(int size) {
 void check_terrain(const TerrainOptions& options, const std::string& what, bool mesh_output) {
   check_fbm_options(options.fbm);
   if (options.size < 2 || options.size > meshing::kMaxRasterSide)
-    throw InputError("--size " + std::to_string(options.size) + " must be within 2..65536 samples");
+    throw core::InputError("--size " + std::to_string(options.size) +
+                           " must be within 2..65536 samples");
   if (options.method == TerrainMethod::diamond_square) {
     diamond_square_levels(options.size);
-    if (options.window) throw InputError("--window needs --method noise");
+    if (options.window) throw core::InputError("--window needs --method noise");
   }
   const double samples = double(options.size) * options.size;
-  check_memory(what, mesh_output ? mesh_bytes(samples, 2.0 * samples) : 16.0 * samples);
+  core::check_memory(what,
+                     mesh_output ? meshing::mesh_bytes(samples, 2.0 * samples) : 16.0 * samples);
 }
 
 TerrainHeights terrain_heights(const TerrainOptions& options) {
@@ -39,7 +42,7 @@ TerrainHeights terrain_heights(const TerrainOptions& options) {
   out.placement.quads = options.quads;
   out.placement.scale = options.scale;
   if (options.method == TerrainMethod::diamond_square) {
-    if (options.window) throw InputError("--window needs --method noise");
+    if (options.window) throw core::InputError("--window needs --method noise");
     out.heights = diamond_square(diamond_square_levels(options.size), options.fbm);
     return out;
   }

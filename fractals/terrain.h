@@ -30,7 +30,7 @@ struct TerrainOptions {
   bool quads = false;            // one quad per cell instead of two triangles
 };
 
-// The heights and where they lie. Throws curves::InputError naming the option
+// The heights and where they lie. Throws core::InputError naming the option
 // (by its command-line name: "--size", "--hurst", ...) for values out of
 // range: a size outside 2..65536 (diamond-square: not 2^k + 1), a window
 // without the noise method, fBm options as check_fbm_options refuses them.
@@ -41,7 +41,7 @@ struct TerrainHeights {
 TerrainHeights terrain_heights(const TerrainOptions& options);
 
 // The terrain's mesh, refused before any work when it would exceed the memory
-// budget (check_memory, naming `what`). Throws as terrain_heights does.
+// budget (core::check_memory, naming `what`). Throws as terrain_heights does.
 meshing::Polyhedron terrain_mesh(const TerrainOptions& options, const std::string& what);
 
 // Checks the options and the memory a mesh (or, with `mesh_output` false, a

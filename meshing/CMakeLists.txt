@@ -1,6 +1,4 @@
 add_library(sightline_meshing STATIC
-  atomic_write.cpp
-  big_vector.cpp
   teapot.cpp
   bezier_patch_file.cpp
   weld.cpp
@@ -10,7 +8,6 @@ add_library(sightline_meshing STATIC
   triangulate_polygon.cpp
   polygon_tables.cpp
   mesh_file.cpp
-  input_file.cpp
   image_container.cpp
   raster.cpp
   heightfield.cpp)
@@ -22,7 +19,7 @@ target_link_libraries(sightline_meshing
 
 # OpenImageIO in a module loaded on first use (see raster_codec.h): commands
 # that read or write no image do not pay for its 250 libraries at start-up.
-add_library(sightline_raster_codec MODULE raster_codec.cpp big_vector.cpp)
+add_library(sightline_raster_codec MODULE raster_codec.cpp ${PROJECT_SOURCE_DIR}/core/big_vector.cpp)
 target_include_directories(sightline_raster_codec PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sightline_raster_codec PRIVATE OpenImageIO::OpenImageIO sightline_warnings)
 set_target_properties(sightline_raster_codec PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden

@@ -6,12 +6,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "curves/input_error.h"
-#include "meshing/input_file.h"
+#include "core/input_error.h"
+#include "core/input_file.h"
 
 namespace sightline::meshing {
 
-using curves::InputError;
+using core::InputError;
 
 namespace {
 
@@ -33,9 +33,9 @@ std::vector<Line> lines_of(std::string_view text) {
     Line parsed{number, {}};
     std::size_t i = 0;
     while (i < line.size()) {
-      while (i < line.size() && is_space(line[i])) ++i;
+      while (i < line.size() && core::is_space(line[i])) ++i;
       std::size_t j = i;
-      while (j < line.size() && !is_space(line[j])) ++j;
+      while (j < line.size() && !core::is_space(line[j])) ++j;
       if (j > i) parsed.tokens.push_back(line.substr(i, j - i));
       i = j;
     }
@@ -53,8 +53,8 @@ long integer(std::string_view token, std::string_view source, int line, const ch
   long value = 0;
   const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
   if (error != std::errc() || end != token.data() + token.size()) {
-    throw InputError(where(source, line) + ": " + what + " '" + std::string(token) +
-                     "' is not a whole number");
+    throw core::InputError(where(source, line) + ": " + what + " '" + std::string(token) +
+                           "' is not a whole number");
   }
   return value;
 }
@@ -63,10 +63,11 @@ double number(std::string_view token, std::string_view source, int line) {
   double value = 0;
   const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
   if (error != std::errc() || end != token.data() + token.size()) {
-    throw InputError(where(source, line) + ": '" + std::string(token) + "' is not a number");
+    throw core::InputError(where(source, line) + ": '" + std::string(token) + "' is not a number");
   }
   if (!std::isfinite(value)) {
-    throw InputError(where(source, line) + ": coordinate " + std::string(token) + " is not finite");
+    throw core::InputError(where(source, line) + ": coordinate " + std::string(token) +
+                           " is not finite");
   }
   return value;
 }
@@ -76,66 +77,67 @@ double number(std::string_view token, std::string_view source, int line) {
 std::vector<curves::BezierPatch> parse_bezier_patches(std::string_view text,
                                                       std::string_view source) {
   const auto lines = lines_of(text);
-  if (lines.empty()) throw InputError(std::string(source) + ": the file is empty");
+  if (lines.empty()) throw core::InputError(std::string(source) + ": the file is empty");
   std::size_t at = 0;
   const Line& header = lines[at++];
   if (header.tokens.size() != 1) {
-    throw InputError(where(source, header.number) +
-                     ": expected the number of patches alone on the first line");
+    throw core::InputError(where(source, header.number) +
+                           ": expected the number of patches alone on the first line");
   }
   const long count = integer(header.tokens[0], source, header.number, "patch count");
   // Each patch needs at least a degree line and 4 point lines.
   if (count < 1 || static_cast<std::size_t>(count) > (lines.size() - 1) / 5) {
-    throw InputError(where(source, header.number) + ": patch count " + std::to_string(count) +
-                     " is impossible for a file of " + std::to_string(lines.size()) +
-                     " lines (each patch needs a degree line and at least 4 point lines)");
+    throw core::InputError(where(source, header.number) + ": patch count " + std::to_string(count) +
+                           " is impossible for a file of " + std::to_string(lines.size()) +
+                           " lines (each patch needs a degree line and at least 4 point lines)");
   }
   std::vector<curves::BezierPatch> patches;
   patches.reserve(count);
   for (long p = 0; p < count; ++p) {
     if (at >= lines.size()) {
-      throw InputError(std::string(source) + ": the file ends after " + std::to_string(p) + " of " +
-                       std::to_string(count) + " patches");
+      throw core::InputError(std::string(source) + ": the file ends after " + std::to_string(p) +
+                             " of " + std::to_string(count) + " patches");
     }
     const Line& degrees = lines[at++];
     if (degrees.tokens.size() != 2) {
-      throw InputError(where(source, degrees.number) + ": expected the degrees \"m n\" of patch " +
-                       std::to_string(p + 1) + ", found " + std::to_string(degrees.tokens.size()) +
-                       " values");
+      throw core::InputError(where(source, degrees.number) +
+                             ": expected the degrees \"m n\" of patch " + std::to_string(p + 1) +
+                             ", found " + std::to_string(degrees.tokens.size()) + " values");
     }
     const long m = integer(degrees.tokens[0], source, degrees.number, "degree");
     const long n = integer(degrees.tokens[1], source, degrees.number, "degree");
     if (m < 1 || n < 1 || m > 64 || n > 64) {
-      throw InputError(where(source, degrees.number) + ": degrees " + std::to_string(m) + " x " +
-                       std::to_string(n) + " of patch " + std::to_string(p + 1) +
-                       " are out of range; each must be between 1 and 64");
+      throw core::InputError(where(source, degrees.number) + ": degrees " + std::to_string(m) +
+                             " x " + std::to_string(n) + " of patch " + std::to_string(p + 1) +
+                             " are out of range; each must be between 1 and 64");
     }
     const std::size_t needed = static_cast<std::size_t>((m + 1) * (n + 1));
     if (lines.size() - at < needed) {
-      throw InputError(std::string(source) + ": the file ends inside patch " +
-                       std::to_string(p + 1) + ", which needs " + std::to_string(needed) +
-                       " control points");
+      throw core::InputError(std::string(source) + ": the file ends inside patch " +
+                             std::to_string(p + 1) + ", which needs " + std::to_string(needed) +
+                             " control points");
     }
     std::vector<glm::dvec3> points(needed);
     for (auto& point : points) {
       const Line& line = lines[at++];
       if (line.tokens.size() != 3) {
-        throw InputError(where(source, line.number) + ": expected 3 numbers x y z, found " +
-                         std::to_string(line.tokens.size()));
+        throw core::InputError(where(source, line.number) + ": expected 3 numbers x y z, found " +
+                               std::to_string(line.tokens.size()));
       }
       for (int c = 0; c < 3; ++c) point[c] = number(line.tokens[c], source, line.number);
     }
     patches.emplace_back(static_cast<int>(m), static_cast<int>(n), std::move(points));
   }
   if (at < lines.size()) {
-    throw InputError(where(source, lines[at].number) + ": unexpected text after the last of " +
-                     std::to_string(count) + " patches");
+    throw core::InputError(where(source, lines[at].number) +
+                           ": unexpected text after the last of " + std::to_string(count) +
+                           " patches");
   }
   return patches;
 }
 
 std::vector<curves::BezierPatch> read_bezier_patches(const std::filesystem::path& path) {
-  return parse_bezier_patches(read_input_file(path, "Bezier patch"), path.string());
+  return parse_bezier_patches(core::read_input_file(path, "Bezier patch"), path.string());
 }
 
 std::string format_bezier_patches(const std::vector<curves::BezierPatch>& patches) {

@@ -8,34 +8,34 @@
 #include <string>
 #include <vector>
 
-#include "curves/input_error.h"
-#include "meshing/input_file.h"
+#include "core/input_error.h"
+#include "core/input_file.h"
 
 namespace sightline::meshing {
 
 namespace {
 
-using curves::format_number;
-using curves::InputError;
+using core::format_number;
+using core::InputError;
 
 constexpr const char* kRangeTag = "sightline heightfield z range ";
 
 void check_heights(const Raster& heights, std::string_view source) {
   const std::string where(source);
   if (heights.channels != 1) {
-    throw InputError(where + ": a heightfield has one channel, not " +
-                     std::to_string(heights.channels));
+    throw core::InputError(where + ": a heightfield has one channel, not " +
+                           std::to_string(heights.channels));
   }
   if (heights.width < 2 || heights.height < 2) {
-    throw InputError(where + ": a heightfield needs at least 2 x 2 samples, not " +
-                     std::to_string(heights.width) + " x " + std::to_string(heights.height));
+    throw core::InputError(where + ": a heightfield needs at least 2 x 2 samples, not " +
+                           std::to_string(heights.width) + " x " + std::to_string(heights.height));
   }
   for (int y = 0; y < heights.height; ++y) {
     for (int x = 0; x < heights.width; ++x) {
       if (!std::isfinite(heights.at(x, y))) {
-        throw InputError(where + ": the height at column " + std::to_string(x) + ", row " +
-                         std::to_string(y) + " is " + format_number(heights.at(x, y)) +
-                         "; heights must be finite");
+        throw core::InputError(where + ": the height at column " + std::to_string(x) + ", row " +
+                               std::to_string(y) + " is " + core::format_number(heights.at(x, y)) +
+                               "; heights must be finite");
       }
     }
   }
@@ -48,8 +48,9 @@ Polyhedron heightfield_mesh(const Raster& heights, const HeightfieldMeshOptions&
   const glm::dvec3 s = options.scale;
   if (!(std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.z) && s.x > 0 && s.y > 0 &&
         s.z > 0 && std::isfinite(options.center.x) && std::isfinite(options.center.y))) {
-    throw InputError("heightfield scale " + format_number(s.x) + "," + format_number(s.y) + "," +
-                     format_number(s.z) + " must be finite and positive");
+    throw core::InputError("heightfield scale " + core::format_number(s.x) + "," +
+                           core::format_number(s.y) + "," + core::format_number(s.z) +
+                           " must be finite and positive");
   }
   const int w = heights.width, h = heights.height;
   const double dx = 2.0 * s.x / (w - 1), dy = 2.0 * s.y / (h - 1);
@@ -93,7 +94,7 @@ void write_heightfield(const Raster& heights, const std::filesystem::path& path)
   check_raster_path(path);
   check_heights(heights, path.string());
   RasterWriteOptions options;
-  if (lower_extension(path) == ".exr") {
+  if (core::lower_extension(path) == ".exr") {
     options.format = SampleFormat::float32;
     write_raster(heights, path, options);
     return;

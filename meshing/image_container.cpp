@@ -13,14 +13,14 @@
 #include <cstdint>
 #include <optional>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "meshing/raster.h"
 
 namespace sightline::meshing {
 
 namespace {
 
-using curves::InputError;
+using core::InputError;
 
 // A name from the file, printable.
 std::string printable(std::string_view text) {
@@ -53,10 +53,10 @@ void check_png_chunks(std::string_view bytes, const std::string& where) {
     const std::string type = printable(bytes.substr(at + 4, 4));
     const std::size_t left = bytes.size() - at - 8;
     if (length > left || left - length < 4)
-      throw InputError(where + ": PNG chunk '" + type + "' at byte " + std::to_string(at) +
-                       " claims " + std::to_string(length) + " bytes of data, but " +
-                       std::to_string(left) +
-                       " bytes follow (with its 4-byte CRC); the file is truncated or corrupt");
+      throw core::InputError(
+          where + ": PNG chunk '" + type + "' at byte " + std::to_string(at) + " claims " +
+          std::to_string(length) + " bytes of data, but " + std::to_string(left) +
+          " bytes follow (with its 4-byte CRC); the file is truncated or corrupt");
     if (type == "IEND") return;
     at += 12 + std::size_t{length};
   }
@@ -71,11 +71,11 @@ std::optional<std::string_view> exr_name(std::string_view bytes, std::size_t at,
   const std::size_t end = bytes.find('\0', at);
   if (end != std::string_view::npos && end - at <= longest) return bytes.substr(at, end - at);
   if (bytes.size() - at <= longest) return std::nullopt;
-  throw InputError(where + ": EXR header name at byte " + std::to_string(at) + " ('" +
-                   printable(bytes.substr(at, longest)) + "...') is longer than " +
-                   std::to_string(longest) + " characters" +
-                   (longest < 255 ? " (the file does not set the long-names flag)" : "") +
-                   "; the file is corrupt");
+  throw core::InputError(where + ": EXR header name at byte " + std::to_string(at) + " ('" +
+                         printable(bytes.substr(at, longest)) + "...') is longer than " +
+                         std::to_string(longest) + " characters" +
+                         (longest < 255 ? " (the file does not set the long-names flag)" : "") +
+                         "; the file is corrupt");
 }
 
 // The size of a value of one of OpenEXR's fixed-size attribute types, or 0.
@@ -104,9 +104,9 @@ std::size_t exr_fixed_size(std::string_view type) {
 void check_exr_value(std::string_view value, std::size_t at, std::string_view name,
                      std::string_view type, std::size_t longest, const std::string& where) {
   const auto refuse = [&](const std::string& why) {
-    throw InputError(where + ": EXR header attribute '" + printable(name) + "' (type '" +
-                     printable(type) + "') at byte " + std::to_string(at) + " " + why +
-                     "; the file is corrupt");
+    throw core::InputError(where + ": EXR header attribute '" + printable(name) + "' (type '" +
+                           printable(type) + "') at byte " + std::to_string(at) + " " + why +
+                           "; the file is corrupt");
   };
   if (const std::size_t fixed = exr_fixed_size(type); fixed != 0 && value.size() != fixed)
     refuse("has size " + std::to_string(value.size()) + "; a " + std::string(type) + " value is " +
@@ -186,10 +186,10 @@ void check_exr_attributes(std::string_view bytes, const std::string& where) {
       const auto size = static_cast<std::int32_t>(little_endian32(bytes, size_at));
       const std::size_t left = bytes.size() - size_at - 4;
       if (size < 0 || std::size_t(size) > left)
-        throw InputError(where + ": EXR header attribute '" + printable(*name) + "' (type '" +
-                         printable(*type) + "') at byte " + std::to_string(at) + " claims " +
-                         std::to_string(size) + " bytes, but " + std::to_string(left) +
-                         " bytes follow; the file is truncated or corrupt");
+        throw core::InputError(where + ": EXR header attribute '" + printable(*name) + "' (type '" +
+                               printable(*type) + "') at byte " + std::to_string(at) + " claims " +
+                               std::to_string(size) + " bytes, but " + std::to_string(left) +
+                               " bytes follow; the file is truncated or corrupt");
       check_exr_value(bytes.substr(size_at + 4, std::size_t(size)), at, *name, *type, longest,
                       where);
       at = size_at + 4 + std::size_t(size);

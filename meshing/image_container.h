@@ -19,7 +19,7 @@ namespace sightline::meshing {
 // and 2^22 pixels (OpenEXR and OpenImageIO size their buffers by them).
 // `format` is "png", "openexr" or another format (nothing checked); a file
 // without its format's magic number is left to the decoder. Throws
-// curves::InputError naming `where`, the part, its byte offset and what is wrong.
+// core::InputError naming `where`, the part, its byte offset and what is wrong.
 void check_image_container(std::string_view bytes, std::string_view format,
                            const std::string& where);
 

@@ -18,13 +18,13 @@
 #include <optional>
 #include <sstream>
 
-#include "curves/input_error.h"
-#include "meshing/atomic_write.h"
-#include "meshing/input_file.h"
+#include "core/atomic_write.h"
+#include "core/input_error.h"
+#include "core/input_file.h"
 
 namespace sightline::meshing {
 
-using curves::InputError;
+using core::InputError;
 
 namespace {
 
@@ -59,9 +59,9 @@ class Tokens {
   static void split(std::string_view line, std::vector<std::string_view>& tokens) {
     std::size_t i = 0;
     while (i < line.size()) {
-      while (i < line.size() && is_space(line[i])) ++i;
+      while (i < line.size() && core::is_space(line[i])) ++i;
       std::size_t j = i;
-      while (j < line.size() && !is_space(line[j])) ++j;
+      while (j < line.size() && !core::is_space(line[j])) ++j;
       if (j > i) tokens.push_back(line.substr(i, j - i));
       i = j;
     }
@@ -78,10 +78,10 @@ double parse_number(std::string_view token, const std::string& where) {
   if (!token.empty() && token[0] == '+') ++begin;
   const auto [end, error] = std::from_chars(begin, token.data() + token.size(), value);
   if (error != std::errc() || end != token.data() + token.size()) {
-    throw InputError(where + ": '" + std::string(token) + "' is not a number");
+    throw core::InputError(where + ": '" + std::string(token) + "' is not a number");
   }
   if (!std::isfinite(value)) {
-    throw InputError(where + ": coordinate " + std::string(token) + " is not finite");
+    throw core::InputError(where + ": coordinate " + std::string(token) + " is not finite");
   }
   return value;
 }
@@ -92,7 +92,8 @@ long long parse_integer(std::string_view token, const std::string& where, const 
   if (!token.empty() && token[0] == '+') ++begin;
   const auto [end, error] = std::from_chars(begin, token.data() + token.size(), value);
   if (error != std::errc() || end != token.data() + token.size()) {
-    throw InputError(where + ": " + what + " '" + std::string(token) + "' is not a whole number");
+    throw core::InputError(where + ": " + what + " '" + std::string(token) +
+                           "' is not a whole number");
   }
   return value;
 }
@@ -100,8 +101,8 @@ long long parse_integer(std::string_view token, const std::string& where, const 
 glm::dvec3 parse_point(const std::vector<std::string_view>& t, std::size_t first,
                        const std::string& where) {
   if (t.size() < first + 3) {
-    throw InputError(where + ": expected 3 coordinates x y z, found " +
-                     std::to_string(t.size() - std::min(t.size(), first)));
+    throw core::InputError(where + ": expected 3 coordinates x y z, found " +
+                           std::to_string(t.size() - std::min(t.size(), first)));
   }
   return {parse_number(t[first], where), parse_number(t[first + 1], where),
           parse_number(t[first + 2], where)};
@@ -109,9 +110,10 @@ glm::dvec3 parse_point(const std::vector<std::string_view>& t, std::size_t first
 
 void check_index(long long index, std::size_t count, const std::string& where) {
   if (index < 0 || static_cast<std::size_t>(index) >= count) {
-    throw InputError(where + ": vertex index " + std::to_string(index) + " is out of range; " +
-                     std::to_string(count) + " vertices are defined (0.." +
-                     std::to_string(count == 0 ? 0 : count - 1) + ")");
+    throw core::InputError(where + ": vertex index " + std::to_string(index) +
+                           " is out of range; " + std::to_string(count) +
+                           " vertices are defined (0.." +
+                           std::to_string(count == 0 ? 0 : count - 1) + ")");
   }
 }
 
@@ -126,8 +128,8 @@ FaceSoup parse_obj(std::string_view text, std::string_view source) {
       soup.points.push_back(parse_point(t, 1, tokens.where()));
     } else if (t[0] == "f") {
       if (t.size() < 4) {
-        throw InputError(tokens.where() + ": a face needs at least 3 vertices, found " +
-                         std::to_string(t.size() - 1));
+        throw core::InputError(tokens.where() + ": a face needs at least 3 vertices, found " +
+                               std::to_string(t.size() - 1));
       }
       std::vector<int> face;
       for (std::size_t i = 1; i < t.size(); ++i) {
@@ -136,11 +138,11 @@ FaceSoup parse_obj(std::string_view text, std::string_view source) {
         // 1-based, or negative: relative to the end of the vertices so far.
         const long long zero_based = k > 0 ? k - 1 : static_cast<long long>(soup.points.size()) + k;
         if (k == 0 || zero_based < 0 || zero_based >= static_cast<long long>(soup.points.size())) {
-          throw InputError(tokens.where() + ": vertex index " + std::to_string(k) +
-                           " is out of range; " + std::to_string(soup.points.size()) +
-                           " vertices are defined before this face (indices 1.." +
-                           std::to_string(soup.points.size()) + " or -1..-" +
-                           std::to_string(soup.points.size()) + ")");
+          throw core::InputError(tokens.where() + ": vertex index " + std::to_string(k) +
+                                 " is out of range; " + std::to_string(soup.points.size()) +
+                                 " vertices are defined before this face (indices 1.." +
+                                 std::to_string(soup.points.size()) + " or -1..-" +
+                                 std::to_string(soup.points.size()) + ")");
         }
         face.push_back(static_cast<int>(zero_based));
       }
@@ -157,23 +159,25 @@ FaceSoup parse_off(std::string_view text, std::string_view source) {
   FaceSoup soup;
   Tokens tokens(text, source, true);
   std::vector<std::string_view> t;
-  if (!tokens.next_line(t)) throw InputError(std::string(source) + ": the file is empty");
+  if (!tokens.next_line(t)) throw core::InputError(std::string(source) + ": the file is empty");
   // The keyword may stand alone or share its line with the counts ("OFF 8 6 12").
   std::size_t first = 0;
   const std::string keyword(t[0]);
   if (keyword.size() >= 3 && keyword.substr(keyword.size() - 3) == "OFF") {
     if (keyword != "OFF" && keyword != "COFF" && keyword != "NOFF" && keyword != "CNOFF") {
-      throw InputError(tokens.where() + ": '" + keyword +
-                       "' is not an OFF variant that sightline reads (OFF, COFF, NOFF, CNOFF)");
+      throw core::InputError(
+          tokens.where() + ": '" + keyword +
+          "' is not an OFF variant that sightline reads (OFF, COFF, NOFF, CNOFF)");
     }
     if (t.size() > 1) {
       first = 1;
     } else if (!tokens.next_line(t)) {
-      throw InputError(std::string(source) + ": the file ends before the vertex and face counts");
+      throw core::InputError(std::string(source) +
+                             ": the file ends before the vertex and face counts");
     }
   }
   if (t.size() < first + 2) {
-    throw InputError(tokens.where() + ": expected the counts \"vertices faces edges\"");
+    throw core::InputError(tokens.where() + ": expected the counts \"vertices faces edges\"");
   }
   const long long vertices = parse_integer(t[first], tokens.where(), "vertex count");
   const long long faces = parse_integer(t[first + 1], tokens.where(), "face count");
@@ -182,31 +186,32 @@ FaceSoup parse_off(std::string_view text, std::string_view source) {
   const auto room = static_cast<long long>(tokens.remaining());
   if (vertices < 0 || faces < 0 || vertices > room / 6 + 1 || faces > room / 8 + 1 ||
       vertices * 6 + faces * 8 > room + 16) {
-    throw InputError(tokens.where() + ": counts of " + std::to_string(vertices) + " vertices and " +
-                     std::to_string(faces) + " faces are impossible for the " +
-                     std::to_string(room) + " bytes that follow");
+    throw core::InputError(tokens.where() + ": counts of " + std::to_string(vertices) +
+                           " vertices and " + std::to_string(faces) +
+                           " faces are impossible for the " + std::to_string(room) +
+                           " bytes that follow");
   }
   soup.points.reserve(vertices);
   for (long long v = 0; v < vertices; ++v) {
     if (!tokens.next_line(t)) {
-      throw InputError(std::string(source) + ": the file ends after " + std::to_string(v) + " of " +
-                       std::to_string(vertices) + " vertices");
+      throw core::InputError(std::string(source) + ": the file ends after " + std::to_string(v) +
+                             " of " + std::to_string(vertices) + " vertices");
     }
     soup.points.push_back(parse_point(t, 0, tokens.where()));
   }
   for (long long f = 0; f < faces; ++f) {
     if (!tokens.next_line(t)) {
-      throw InputError(std::string(source) + ": the file ends after " + std::to_string(f) + " of " +
-                       std::to_string(faces) + " faces");
+      throw core::InputError(std::string(source) + ": the file ends after " + std::to_string(f) +
+                             " of " + std::to_string(faces) + " faces");
     }
     const long long n = parse_integer(t[0], tokens.where(), "face size");
     if (n < 3) {
-      throw InputError(tokens.where() + ": a face needs at least 3 vertices, found " +
-                       std::to_string(n));
+      throw core::InputError(tokens.where() + ": a face needs at least 3 vertices, found " +
+                             std::to_string(n));
     }
     if (static_cast<long long>(t.size()) < n + 1) {
-      throw InputError(tokens.where() + ": the face promises " + std::to_string(n) +
-                       " vertex indices but gives " + std::to_string(t.size() - 1));
+      throw core::InputError(tokens.where() + ": the face promises " + std::to_string(n) +
+                             " vertex indices but gives " + std::to_string(t.size() - 1));
     }
     std::vector<int> face;
     for (long long i = 1; i <= n; ++i) {
@@ -281,8 +286,8 @@ class PlyReader {
     if (format_ == 0) return ascii();
     const int size = ply_size(type);
     if (at_ + size > data_.size()) {
-      throw InputError(std::string(source_) + ": the binary data ends at byte " +
-                       std::to_string(offset_ + data_.size()) + " inside an element");
+      throw core::InputError(std::string(source_) + ": the binary data ends at byte " +
+                             std::to_string(offset_ + data_.size()) + " inside an element");
     }
     unsigned char bytes[8];
     std::memcpy(bytes, data_.data() + at_, size);
@@ -335,14 +340,14 @@ class PlyReader {
 
  private:
   double ascii() {
-    while (at_ < data_.size() && is_space(data_[at_])) {
+    while (at_ < data_.size() && core::is_space(data_[at_])) {
       if (data_[at_] == '\n') ++line_;
       ++at_;
     }
     if (at_ >= data_.size())
-      throw InputError(std::string(source_) + ": the data ends inside an element");
+      throw core::InputError(std::string(source_) + ": the data ends inside an element");
     std::size_t end = at_;
-    while (end < data_.size() && !is_space(data_[end])) ++end;
+    while (end < data_.size() && !core::is_space(data_[end])) ++end;
     const std::string_view token = data_.substr(at_, end - at_);
     at_ = end;
     double value = 0.0;
@@ -350,7 +355,7 @@ class PlyReader {
     if (token[0] == '+') ++begin;
     const auto [stop, error] = std::from_chars(begin, token.data() + token.size(), value);
     if (error != std::errc() || stop != token.data() + token.size()) {
-      throw InputError(where() + ": '" + std::string(token) + "' is not a number");
+      throw core::InputError(where() + ": '" + std::string(token) + "' is not a number");
     }
     return value;
   }
@@ -363,10 +368,11 @@ class PlyReader {
 
 FaceSoup parse_ply(std::string_view bytes, std::string_view source) {
   const std::string src(source);
-  if (bytes.substr(0, 3) != "ply") throw InputError(src + ": not a PLY file (no 'ply' magic)");
+  if (bytes.substr(0, 3) != "ply")
+    throw core::InputError(src + ": not a PLY file (no 'ply' magic)");
   const std::size_t header_end = bytes.find("end_header");
   if (header_end == std::string_view::npos)
-    throw InputError(src + ": the header has no end_header");
+    throw core::InputError(src + ": the header has no end_header");
   std::size_t data_start = bytes.find('\n', header_end);
   data_start = data_start == std::string_view::npos ? bytes.size() : data_start + 1;
   Tokens tokens(bytes.substr(0, header_end), source, false);
@@ -377,7 +383,8 @@ FaceSoup parse_ply(std::string_view bytes, std::string_view source) {
   while (tokens.next_line(t)) {
     if (t[0] == "comment" || t[0] == "obj_info") continue;
     if (t[0] == "format") {
-      if (t.size() < 2) throw InputError(tokens.where() + ": the format line names no format");
+      if (t.size() < 2)
+        throw core::InputError(tokens.where() + ": the format line names no format");
       if (t[1] == "ascii")
         format = 0;
       else if (t[1] == "binary_little_endian")
@@ -385,45 +392,47 @@ FaceSoup parse_ply(std::string_view bytes, std::string_view source) {
       else if (t[1] == "binary_big_endian")
         format = 2;
       else
-        throw InputError(tokens.where() + ": unknown PLY format '" + std::string(t[1]) + "'");
+        throw core::InputError(tokens.where() + ": unknown PLY format '" + std::string(t[1]) + "'");
     } else if (t[0] == "element") {
-      if (t.size() != 3) throw InputError(tokens.where() + ": expected \"element NAME COUNT\"");
+      if (t.size() != 3)
+        throw core::InputError(tokens.where() + ": expected \"element NAME COUNT\"");
       const long long count = parse_integer(t[2], tokens.where(), "element count");
       if (count < 0)
-        throw InputError(tokens.where() + ": element count " + std::to_string(count) +
-                         " is negative");
+        throw core::InputError(tokens.where() + ": element count " + std::to_string(count) +
+                               " is negative");
       elements.push_back({std::string(t[1]), count, {}});
     } else if (t[0] == "property") {
       if (elements.empty()) {
-        throw InputError(tokens.where() + ": a property comes before any element");
+        throw core::InputError(tokens.where() + ": a property comes before any element");
       }
       PlyProperty p;
       if (t.size() == 5 && t[1] == "list") {
         if (!ply_type(t[2], p.count_type) || !ply_type(t[3], p.type)) {
-          throw InputError(tokens.where() + ": unknown property type in '" + std::string(t[2]) +
-                           " " + std::string(t[3]) + "'");
+          throw core::InputError(tokens.where() + ": unknown property type in '" +
+                                 std::string(t[2]) + " " + std::string(t[3]) + "'");
         }
         if (p.count_type == PlyType::float32 || p.count_type == PlyType::float64) {
-          throw InputError(tokens.where() + ": a list count must have an integer type");
+          throw core::InputError(tokens.where() + ": a list count must have an integer type");
         }
         p.list = true;
         p.name = t[4];
       } else if (t.size() == 3) {
         if (!ply_type(t[1], p.type)) {
-          throw InputError(tokens.where() + ": unknown property type '" + std::string(t[1]) + "'");
+          throw core::InputError(tokens.where() + ": unknown property type '" + std::string(t[1]) +
+                                 "'");
         }
         p.name = t[2];
       } else {
-        throw InputError(
+        throw core::InputError(
             tokens.where() +
             ": expected \"property TYPE NAME\" or \"property list COUNT_TYPE TYPE NAME\"");
       }
       elements.back().properties.push_back(p);
     } else {
-      throw InputError(tokens.where() + ": unknown header line '" + std::string(t[0]) + "'");
+      throw core::InputError(tokens.where() + ": unknown header line '" + std::string(t[0]) + "'");
     }
   }
-  if (format < 0) throw InputError(src + ": the header has no format line");
+  if (format < 0) throw core::InputError(src + ": the header has no format line");
   const std::string_view data = bytes.substr(data_start);
   // Every element's fixed part takes at least 1 byte (ascii: 2) per property.
   long long minimum = 0;
@@ -432,14 +441,14 @@ FaceSoup parse_ply(std::string_view bytes, std::string_view source) {
     for (const auto& p : e.properties)
       per += format == 0 ? 2 : ply_size(p.list ? p.count_type : p.type);
     if (per > 0 && e.count > static_cast<long long>(data.size()) / per + 1) {
-      throw InputError(src + ": element " + e.name + " promises " + std::to_string(e.count) +
-                       " entries, more than the " + std::to_string(data.size()) +
-                       " bytes of data can hold");
+      throw core::InputError(src + ": element " + e.name + " promises " + std::to_string(e.count) +
+                             " entries, more than the " + std::to_string(data.size()) +
+                             " bytes of data can hold");
     }
     minimum += per * e.count;
   }
   if (minimum > static_cast<long long>(data.size()) + 1) {
-    throw InputError(src + ": the header promises more data than the file holds");
+    throw core::InputError(src + ": the header promises more data than the file holds");
   }
   FaceSoup soup;
   PlyReader reader(data, source, format, data_start);
@@ -459,14 +468,14 @@ FaceSoup parse_ply(std::string_view bytes, std::string_view source) {
     }
     if (is_vertex) {
       if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0)
-        throw InputError(src + ": the vertex element lacks x, y or z");
+        throw core::InputError(src + ": the vertex element lacks x, y or z");
       soup.points.reserve(e.count);
       have_vertices = true;
     }
     if (is_face && indices < 0)
-      throw InputError(src + ": the face element has no vertex_indices list");
+      throw core::InputError(src + ": the face element has no vertex_indices list");
     if (is_face && !have_vertices)
-      throw InputError(src + ": the face element comes before the vertex element");
+      throw core::InputError(src + ": the face element comes before the vertex element");
     if (e.properties.empty()) continue;  // its entries hold no data to read
     for (long long k = 0; k < e.count; ++k) {
       glm::dvec3 point(0.0);
@@ -478,8 +487,8 @@ FaceSoup parse_ply(std::string_view bytes, std::string_view source) {
           for (int c = 0; c < 3; ++c) {
             if (is_vertex && static_cast<int>(i) == xyz[c]) {
               if (!std::isfinite(value)) {
-                throw InputError(reader.where() + ": vertex " + std::to_string(k) +
-                                 " has a coordinate that is not finite");
+                throw core::InputError(reader.where() + ": vertex " + std::to_string(k) +
+                                       " has a coordinate that is not finite");
               }
               point[c] = value;
             }
@@ -491,26 +500,26 @@ FaceSoup parse_ply(std::string_view bytes, std::string_view source) {
         const double item = format == 0 ? 2.0 : ply_size(p.type);
         if (count < 0 || count != std::floor(count) ||
             count * item > static_cast<double>(reader.remaining()) + 1) {
-          throw InputError(reader.where() + ": list length " + curves::format_number(count) +
-                           " is impossible here");
+          throw core::InputError(reader.where() + ": list length " + core::format_number(count) +
+                                 " is impossible here");
         }
         const int n = static_cast<int>(count);
         const bool wanted = is_face && static_cast<int>(i) == indices;
         if (wanted && n < 3) {
-          throw InputError(reader.where() + ": face " + std::to_string(k) + " has " +
-                           std::to_string(n) + " vertices; a face needs at least 3");
+          throw core::InputError(reader.where() + ": face " + std::to_string(k) + " has " +
+                                 std::to_string(n) + " vertices; a face needs at least 3");
         }
         for (int j = 0; j < n; ++j) {
           const double value = reader.read(p.type);
           if (!wanted) continue;
           if (value != std::floor(value)) {
-            throw InputError(reader.where() + ": vertex index " + curves::format_number(value) +
-                             " is not a whole number");
+            throw core::InputError(reader.where() + ": vertex index " + core::format_number(value) +
+                                   " is not a whole number");
           }
           if (value < 0 || value >= static_cast<double>(soup.points.size())) {
-            throw InputError(reader.where() + ": vertex index " + curves::format_number(value) +
-                             " is out of range; " + std::to_string(soup.points.size()) +
-                             " vertices are defined");
+            throw core::InputError(reader.where() + ": vertex index " + core::format_number(value) +
+                                   " is out of range; " + std::to_string(soup.points.size()) +
+                                   " vertices are defined");
           }
           face.push_back(static_cast<int>(value));
         }
@@ -546,7 +555,7 @@ FaceSoup parse_stl(std::string_view bytes, std::string_view source) {
           for (int c = 0; c < 3; ++c) {
             const float value = std::bit_cast<float>(little_u32(record + 12 + 12 * v + 4 * c));
             if (!std::isfinite(value)) {
-              throw InputError(
+              throw core::InputError(
                   src + ": byte " + std::to_string(84 + 50ull * f + 12 + 12 * v + 4 * c) +
                   ": triangle " + std::to_string(f) + " has a coordinate that is not finite");
             }
@@ -561,9 +570,9 @@ FaceSoup parse_stl(std::string_view bytes, std::string_view source) {
     }
   }
   if (bytes.substr(0, 5) != "solid") {
-    throw InputError(src + ": neither ASCII STL (no 'solid') nor binary STL (" +
-                     std::to_string(bytes.size()) +
-                     " bytes do not match 84 + 50 x the triangle count)");
+    throw core::InputError(src + ": neither ASCII STL (no 'solid') nor binary STL (" +
+                           std::to_string(bytes.size()) +
+                           " bytes do not match 84 + 50 x the triangle count)");
   }
   Tokens tokens(bytes, source, false);
   std::vector<std::string_view> t;
@@ -573,18 +582,18 @@ FaceSoup parse_stl(std::string_view bytes, std::string_view source) {
   while (tokens.next_line(t)) {
     if (t[0] == "facet" || t[0] == "endfacet") continue;
     if (t[0] == "outer") {
-      if (in_loop) throw InputError(tokens.where() + ": 'outer loop' inside a loop");
+      if (in_loop) throw core::InputError(tokens.where() + ": 'outer loop' inside a loop");
       in_loop = true;
       face.clear();
     } else if (t[0] == "vertex") {
-      if (!in_loop) throw InputError(tokens.where() + ": a vertex outside 'outer loop'");
+      if (!in_loop) throw core::InputError(tokens.where() + ": a vertex outside 'outer loop'");
       face.push_back(static_cast<int>(soup.points.size()));
       soup.points.push_back(parse_point(t, 1, tokens.where()));
     } else if (t[0] == "endloop") {
-      if (!in_loop) throw InputError(tokens.where() + ": 'endloop' without 'outer loop'");
+      if (!in_loop) throw core::InputError(tokens.where() + ": 'endloop' without 'outer loop'");
       if (face.size() < 3) {
-        throw InputError(tokens.where() + ": a facet needs 3 vertices, found " +
-                         std::to_string(face.size()));
+        throw core::InputError(tokens.where() + ": a facet needs 3 vertices, found " +
+                               std::to_string(face.size()));
       }
       soup.faces.push_back(face);
       in_loop = false;
@@ -592,11 +601,12 @@ FaceSoup parse_stl(std::string_view bytes, std::string_view source) {
       ended = true;
       break;
     } else {
-      throw InputError(tokens.where() + ": unexpected '" + std::string(t[0]) + "' in ASCII STL");
+      throw core::InputError(tokens.where() + ": unexpected '" + std::string(t[0]) +
+                             "' in ASCII STL");
     }
   }
   if (in_loop || !ended)
-    throw InputError(src + ": the ASCII STL ends before 'endsolid' (truncated)");
+    throw core::InputError(src + ": the ASCII STL ends before 'endsolid' (truncated)");
   return soup;
 }
 
@@ -611,7 +621,7 @@ std::string number(double v) {
 namespace {
 
 std::optional<MeshFormat> find_mesh_format(const std::filesystem::path& path) {
-  const std::string ext = lower_extension(path);
+  const std::string ext = core::lower_extension(path);
   if (ext == ".obj") return MeshFormat::obj;
   if (ext == ".off") return MeshFormat::off;
   if (ext == ".ply") return MeshFormat::ply;
@@ -623,8 +633,8 @@ std::optional<MeshFormat> find_mesh_format(const std::filesystem::path& path) {
 
 MeshFormat mesh_format(const std::filesystem::path& path) {
   if (const auto format = find_mesh_format(path)) return *format;
-  throw InputError(path.string() + ": unknown mesh format '" + lower_extension(path) +
-                   "'; mesh files end in .obj, .off, .ply or .stl");
+  throw core::InputError(path.string() + ": unknown mesh format '" + core::lower_extension(path) +
+                         "'; mesh files end in .obj, .off, .ply or .stl");
 }
 
 bool is_mesh_path(const std::filesystem::path& path) {
@@ -647,7 +657,7 @@ FaceSoup parse_mesh(std::string_view bytes, MeshFormat format, std::string_view 
       soup = parse_stl(bytes, source);
       break;
   }
-  if (soup.faces.empty()) throw InputError(std::string(source) + ": the file holds no faces");
+  if (soup.faces.empty()) throw core::InputError(std::string(source) + ": the file holds no faces");
   return soup;
 }
 
@@ -662,7 +672,8 @@ Polyhedron weld_mesh(const FaceSoup& soup, MeshFormat format, std::string_view s
   WeldReport local;
   Polyhedron mesh = weld(soup, options, report ? report : &local);
   if (mesh.n_faces() == 0) {
-    throw InputError(std::string(source) + ": every face of the file is degenerate (no area)");
+    throw core::InputError(std::string(source) +
+                           ": every face of the file is degenerate (no area)");
   }
   return mesh;
 }
@@ -677,7 +688,7 @@ Polyhedron mesh_from_bytes(std::string_view bytes, MeshFormat format, std::strin
 Polyhedron read_mesh(const std::filesystem::path& path, WeldReport* report) {
   const MeshFormat format = mesh_format(path);
   // The file's text is released before the weld builds the mesh.
-  const FaceSoup soup = parse_mesh(read_input_file(path, "mesh"), format, path.string());
+  const FaceSoup soup = parse_mesh(core::read_input_file(path, "mesh"), format, path.string());
   return weld_mesh(soup, format, path.string(), report);
 }
 
@@ -761,8 +772,9 @@ std::string format_mesh(const Polyhedron& mesh, MeshFormat format,
       }
       for (auto f : mesh.faces()) {
         if (f.valence() > 255)
-          throw InputError("a face of " + std::to_string(f.valence()) +
-                           " vertices does not fit a PLY face (at most 255); write OBJ or OFF");
+          throw core::InputError(
+              "a face of " + std::to_string(f.valence()) +
+              " vertices does not fit a PLY face (at most 255); write OBJ or OFF");
         const auto count = static_cast<std::uint8_t>(f.valence());
         put(&count, 1);
         for (auto v : f.vertices()) {
@@ -810,7 +822,7 @@ std::string format_mesh(const Polyhedron& mesh, MeshFormat format,
 void write_mesh(const Polyhedron& mesh, const std::filesystem::path& path,
                 const MeshWriteOptions& options) {
   const MeshFormat format = mesh_format(path);
-  atomic_write_text(path, format_mesh(mesh, format, options));
+  core::atomic_write_text(path, format_mesh(mesh, format, options));
 }
 
 }  // namespace sightline::meshing

@@ -28,6 +28,12 @@ inline glm::dvec3 to_glm(const OpenMesh::Vec3d& v) {
   return {v[0], v[1], v[2]};
 }
 
+// Bytes a polyhedron of `vertices` and `faces` takes in OpenMesh, plus the
+// text of its file: the estimate core::check_memory is given for a mesh.
+inline double mesh_bytes(double vertices, double faces) {
+  return 220.0 * vertices + 120.0 * faces;
+}
+
 // The box around the mesh's vertices (empty for a mesh without vertices).
 template <class Mesh>
 core::Box3 bounding_box(const Mesh& mesh) {

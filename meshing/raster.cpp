@@ -13,17 +13,17 @@
 #include <stdexcept>
 #include <string>
 
-#include "curves/input_error.h"
-#include "meshing/atomic_write.h"
+#include "core/atomic_write.h"
+#include "core/input_error.h"
+#include "core/input_file.h"
 #include "meshing/image_container.h"
-#include "meshing/input_file.h"
 #include "meshing/raster_codec.h"
 
 namespace sightline::meshing {
 
 namespace {
 
-using curves::InputError;
+using core::InputError;
 
 // The OpenImageIO format name for an extension, or nullptr.
 const char* format_name(std::string_view extension) {
@@ -47,14 +47,14 @@ StoredType stored_type(SampleFormat format, std::string_view extension, const st
       if (extension == ".png") break;
       return StoredType::float32;
   }
-  throw InputError(path + ": this image format cannot store the requested sample type" +
-                   std::string(exr ? " (EXR holds half or float samples)"
-                                   : " (PNG holds 8- or 16-bit samples)"));
+  throw core::InputError(path + ": this image format cannot store the requested sample type" +
+                         std::string(exr ? " (EXR holds half or float samples)"
+                                         : " (PNG holds 8- or 16-bit samples)"));
 }
 
-InputError unknown_format(const std::string& where, const std::string& extension) {
-  return InputError(where + ": unknown image format '" + extension +
-                    "'; use .png, .exr, .tif or .tiff");
+core::InputError unknown_format(const std::string& where, const std::string& extension) {
+  return core::InputError(where + ": unknown image format '" + extension +
+                          "'; use .png, .exr, .tif or .tiff");
 }
 
 // The module named by $SIGHTLINE_RASTER_CODEC (an installation moved
@@ -102,13 +102,13 @@ void check_raster_path(const std::filesystem::path& path) {
 }
 
 bool is_raster_path(const std::filesystem::path& path) {
-  return format_name(lower_extension(path)) != nullptr;
+  return format_name(core::lower_extension(path)) != nullptr;
 }
 
 void write_raster(const Raster& raster, const std::filesystem::path& path,
                   const RasterWriteOptions& options) {
   check_raster_path(path);
-  const std::string extension = lower_extension(path);
+  const std::string extension = core::lower_extension(path);
   const StoredType type = stored_type(options.format, extension, path.string());
   // Integer formats hold [0, 1]; clamp here so that out-of-range values do not wrap.
   std::vector<float> clamped;
@@ -128,10 +128,10 @@ void write_raster(const Raster& raster, const std::filesystem::path& path,
     pixels = clamped.data();
   }
   const RasterCodec& codec = raster_codec();
-  atomic_write(path, [&](const std::filesystem::path& temporary) {
+  core::atomic_write(path, [&](const std::filesystem::path& temporary) {
     const std::string why = codec.write(raster, pixels, format_name(extension), type,
                                         options.description, srgb, temporary.string());
-    if (!why.empty()) throw InputError(path.string() + ": " + why);
+    if (!why.empty()) throw core::InputError(path.string() + ": " + why);
   });
 }
 
@@ -144,13 +144,14 @@ RasterFile raster_from_bytes(std::string_view bytes, std::string_view extension,
   RasterFile file;
   const std::string ext(extension);
   const std::string why = raster_codec().read(bytes, format, ext.c_str(), file);
-  if (!why.empty()) throw InputError(where + ": " + why);
+  if (!why.empty()) throw core::InputError(where + ": " + why);
   return file;
 }
 
 RasterFile read_raster(const std::filesystem::path& path) {
   check_raster_path(path);
-  return raster_from_bytes(read_input_file(path, "image"), lower_extension(path), path.string());
+  return raster_from_bytes(core::read_input_file(path, "image"), core::lower_extension(path),
+                           path.string());
 }
 
 }  // namespace sightline::meshing

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "meshing/big_vector.h"
+#include "core/big_vector.h"
 
 namespace sightline::meshing {
 
@@ -20,7 +20,7 @@ struct Raster {
   int width = 0;
   int height = 0;
   int channels = 1;
-  BigVector<float> values;  // (y * width + x) * channels + c; huge pages when large
+  core::BigVector<float> values;  // (y * width + x) * channels + c; huge pages when large
 
   Raster() = default;
   Raster(int width_, int height_, int channels_, float fill = 0.0f)
@@ -79,7 +79,7 @@ struct RasterWriteOptions {
 };
 
 // The image file formats, by extension: .png, .exr, .tif/.tiff. Throws
-// curves::InputError for any other extension.
+// core::InputError for any other extension.
 void check_raster_path(const std::filesystem::path& path);
 
 // Whether the path's extension names an image format (.png .exr .tif .tiff).
@@ -87,9 +87,9 @@ bool is_raster_path(const std::filesystem::path& path);
 
 // Writes the raster through OpenImageIO, in the format of the path's extension
 // (PNG 8 or 16 bit, EXR half or float, TIFF 8, 16 bit or float), through
-// atomic_write. Values outside [0, 1] are clamped for the integer formats,
+// core::atomic_write. Values outside [0, 1] are clamped for the integer formats,
 // and colour is encoded to sRGB for them (RasterWriteOptions::encode_srgb).
-// Throws curves::InputError on an unknown extension, a format the file type
+// Throws core::InputError on an unknown extension, a format the file type
 // cannot hold (float PNG) or when the file cannot be written.
 void write_raster(const Raster& raster, const std::filesystem::path& path,
                   const RasterWriteOptions& options = {});
@@ -106,12 +106,12 @@ struct RasterFile {
 // no colour-space conversion). The header is checked before any pixel is
 // decoded: sides 1..kMaxRasterSide, at most kMaxRasterPixels pixels, tiles of
 // at most kMaxTilePixels, 1 to 4 channels; only the first subimage is read.
-// Throws curves::InputError naming `source`: not an image of that format,
+// Throws core::InputError naming `source`: not an image of that format,
 // truncated or corrupt data, a size over the limits.
 RasterFile raster_from_bytes(std::string_view bytes, std::string_view extension,
                              std::string_view source);
 
-// read_input_file, then raster_from_bytes with the path's extension.
+// core::read_input_file, then raster_from_bytes with the path's extension.
 RasterFile read_raster(const std::filesystem::path& path);
 
 }  // namespace sightline::meshing

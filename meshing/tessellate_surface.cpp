@@ -7,7 +7,7 @@
 // S_u x S_v; 4. weld, drop degenerate faces, orient outward.
 #include "meshing/tessellate_surface.h"
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 
 #include <algorithm>
 #include <cmath>
@@ -107,7 +107,7 @@ int refine(int cells, double angle, double max_angle) {
   return static_cast<int>(std::clamp(wanted, cells + 1.0, static_cast<double>(kMaxCells)));
 }
 
-// Throws InputError when `cells` quads (split or not) exceed the limit.
+// Throws core::InputError when `cells` quads (split or not) exceed the limit.
 void check_size(double cells, const TessellationOptions& options) {
   const double faces = options.triangles ? 2.0 * cells : cells;
   if (faces <= static_cast<double>(options.max_faces)) return;
@@ -116,7 +116,7 @@ void check_size(double cells, const TessellationOptions& options) {
                 "the tessellation would make %.0f faces (about %.1f GiB); the limit is %zu faces: "
                 "use a coarser grid or a larger tolerance",
                 faces, faces * 400.0 / (1 << 30), options.max_faces);
-  throw curves::InputError(buffer);
+  throw core::InputError(buffer);
 }
 
 struct UnionFind {

@@ -26,7 +26,7 @@ struct TessellationOptions {
   // Split every quad along its shorter diagonal.
   bool triangles = false;
   // The most faces a tessellation may make (about 400 bytes each while it is
-  // built); more throws curves::InputError before any surface is sampled.
+  // built); more throws core::InputError before any surface is sampled.
   std::size_t max_faces = 10'000'000;
 };
 

@@ -16,7 +16,7 @@
 #include <type_traits>
 #include <variant>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "curves/sampling.h"
 #include "fractals/budgeted_meshes.h"
 #include "meshing/mesh_file.h"
@@ -29,7 +29,7 @@ namespace sightline::scene {
 
 namespace {
 
-using curves::InputError;
+using core::InputError;
 
 // A curve of a curve file as a 3D polyline within `relative` of its control
 // points' extent (2D curves in the plane z = 0).
@@ -56,7 +56,7 @@ std::vector<glm::dvec3> sample_curve(const CurveEntry& entry, double relative) {
 
 std::string tessellation_key(const meshing::TessellationOptions& t) {
   return std::to_string(t.grid_u) + "x" + std::to_string(t.grid_v) + " tol " +
-         curves::format_number(t.tolerance) + " angle " + curves::format_number(t.max_angle) +
+         core::format_number(t.tolerance) + " angle " + core::format_number(t.max_angle) +
          (t.triangles ? " triangles" : "");
 }
 
@@ -84,7 +84,7 @@ class Placer {
       Node model = node;
       try {
         model.content = Group{read_gltf(gltf->path).objects};
-      } catch (const InputError& e) {
+      } catch (const core::InputError& e) {
         if (source_.empty()) throw;
         throw e.in(std::string(source_) + ": " + path + ".gltf");
       }
@@ -119,7 +119,7 @@ class Placer {
         object.mesh = mesh_of(node.content);
         object.box = core::transformed(meshing::bounding_box(*object.mesh), to_world);
       }
-    } catch (const InputError& e) {
+    } catch (const core::InputError& e) {
       if (source_.empty()) throw;
       throw e.in(std::string(source_) + ": " + at);
     }

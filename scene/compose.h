@@ -49,7 +49,7 @@ struct PlacedScene {
 // Reads and generates every object of the scene (mesh, curve, surface and
 // heightfield files, the teapot, the fractal generators) and places it in the
 // world. A file named by many nodes is read once and its mesh shared. Throws
-// curves::InputError located as "SOURCE: objects[1].group[0].mesh: ..." for
+// core::InputError located as "SOURCE: objects[1].group[0].mesh: ..." for
 // a file that cannot be read or a generator that is refused (with an empty
 // source, the error as the reader gave it: a scene of one input file).
 PlacedScene place(const Scene& scene, std::string_view source = "scene");

@@ -4,16 +4,16 @@
 #include <cmath>
 #include <set>
 
+#include "core/input_error.h"
+#include "core/input_file.h"
 #include "curves/catmull_rom.h"
 #include "curves/cubic_interpolation.h"
-#include "curves/input_error.h"
 #include "curves/knot_vector.h"
-#include "meshing/input_file.h"
 #include "scene/json_fields.h"
 
 namespace sightline::scene {
 
-using curves::InputError;
+using core::InputError;
 
 namespace {
 
@@ -36,38 +36,39 @@ AnyCurve build(const json& curve, const std::string& type, std::vector<glm::dvec
   std::vector<double> weights;
   if (curve.contains("weights")) {
     if (type != "bezier" && type != "bspline") {
-      throw InputError("weights: a " + type + " curve takes no weights");
+      throw core::InputError("weights: a " + type + " curve takes no weights");
     }
     weights = numbers(curve["weights"], "weights");
   }
   if (type == "bezier") {
-    if (curve.contains("knots")) throw InputError("knots: a Bezier curve takes no knots");
+    if (curve.contains("knots")) throw core::InputError("knots: a Bezier curve takes no knots");
     if (curve.contains("order") || curve.contains("degree")) {
       const int d = order_of(curve, "order", "degree", 0);
       if (d != static_cast<int>(points.size())) {
-        throw InputError("degree: a Bezier curve with " + std::to_string(points.size()) +
-                         " control points has degree " + std::to_string(points.size() - 1) +
-                         " (order " + std::to_string(points.size()) + "), but degree " +
-                         std::to_string(d - 1) + " is given");
+        throw core::InputError("degree: a Bezier curve with " + std::to_string(points.size()) +
+                               " control points has degree " + std::to_string(points.size() - 1) +
+                               " (order " + std::to_string(points.size()) + "), but degree " +
+                               std::to_string(d - 1) + " is given");
       }
     }
     if (points.size() < 2) {
-      throw InputError("points: " + std::to_string(points.size()) +
-                       " control points given; a Bezier curve needs at least 2");
+      throw core::InputError("points: " + std::to_string(points.size()) +
+                             " control points given; a Bezier curve needs at least 2");
     }
     if (points.size() > kMaxDegree + 1) {
-      throw InputError("points: " + std::to_string(points.size()) +
-                       " control points make a Bezier curve of degree " +
-                       std::to_string(points.size() - 1) + "; sightline evaluates degrees up to " +
-                       std::to_string(kMaxDegree) + " (use a B-spline for long polygons)");
+      throw core::InputError("points: " + std::to_string(points.size()) +
+                             " control points make a Bezier curve of degree " +
+                             std::to_string(points.size() - 1) +
+                             "; sightline evaluates degrees up to " + std::to_string(kMaxDegree) +
+                             " (use a B-spline for long polygons)");
     }
     return curves::BezierCurve<N>(points, weights);
   }
   if (type == "bspline") {
     const int count = static_cast<int>(points.size());
     if (count < 2) {
-      throw InputError("points: " + std::to_string(count) +
-                       " control points given; a B-spline needs at least 2");
+      throw core::InputError("points: " + std::to_string(count) +
+                             " control points given; a B-spline needs at least 2");
     }
     const int order = order_of(curve, "order", "degree", std::min(4, count));
     return curves::BSplineCurve<N>(
@@ -75,8 +76,8 @@ AnyCurve build(const json& curve, const std::string& type, std::vector<glm::dvec
         weights);
   }
   if (curve.contains("order") || curve.contains("degree") || curve.contains("knots")) {
-    throw InputError("a " + type +
-                     " curve is cubic with its own knots; it takes no order, degree or knots");
+    throw core::InputError(
+        "a " + type + " curve is cubic with its own knots; it takes no order, degree or knots");
   }
   for (const auto& p : points) {
     glm::dvec3 q(0.0);
@@ -85,7 +86,7 @@ AnyCurve build(const json& curve, const std::string& type, std::vector<glm::dvec
   }
   if (type == "catmull-rom") {
     if (curve.contains("parametrization"))
-      throw InputError("parametrization: a catmull-rom curve is uniform");
+      throw core::InputError("parametrization: a catmull-rom curve is uniform");
     return curves::catmull_rom<N>(points);
   }
   auto parametrization = curves::Parametrization::chord_length;
@@ -97,8 +98,9 @@ AnyCurve build(const json& curve, const std::string& type, std::vector<glm::dvec
     else if (value == "centripetal")
       parametrization = curves::Parametrization::centripetal;
     else if (value != "chord-length") {
-      throw InputError("parametrization is " + (p.is_string() ? "\"" + value + "\"" : kind_of(p)) +
-                       "; expected \"chord-length\", \"centripetal\" or \"uniform\"");
+      throw core::InputError("parametrization is " +
+                             (p.is_string() ? "\"" + value + "\"" : kind_of(p)) +
+                             "; expected \"chord-length\", \"centripetal\" or \"uniform\"");
     }
   }
   return curves::interpolate_cubic<N>(points, parametrization);
@@ -108,48 +110,49 @@ CurveEntry parse_curve(const json& curve, std::size_t index) {
   static const std::set<std::string> known{"type",   "points", "weights",         "order",
                                            "degree", "knots",  "parametrization", "name"};
   if (!curve.is_object())
-    throw InputError("the curve is " + kind_of(curve) + "; expected an object");
+    throw core::InputError("the curve is " + kind_of(curve) + "; expected an object");
   for (const auto& [key, value] : curve.items()) {
     if (!known.count(key)) {
-      throw InputError("unknown field \"" + key +
-                       "\"; a curve has type, points, weights, order or degree, knots, "
-                       "parametrization and name");
+      throw core::InputError("unknown field \"" + key +
+                             "\"; a curve has type, points, weights, order or degree, knots, "
+                             "parametrization and name");
     }
   }
   struct {
     std::string name, type;
   } entry;
   if (!curve.contains("type"))
-    throw InputError(
+    throw core::InputError(
         "type is missing; expected \"bezier\", \"bspline\", \"catmull-rom\" or \"interpolating\"");
   const json& type = curve["type"];
   entry.type = type.is_string() ? type.get<std::string>() : "";
   if (entry.type != "bezier" && entry.type != "bspline" && entry.type != "catmull-rom" &&
       entry.type != "interpolating") {
-    throw InputError("type is " + (type.is_string() ? "\"" + entry.type + "\"" : kind_of(type)) +
-                     "; expected \"bezier\", \"bspline\", \"catmull-rom\" or \"interpolating\"");
+    throw core::InputError(
+        "type is " + (type.is_string() ? "\"" + entry.type + "\"" : kind_of(type)) +
+        "; expected \"bezier\", \"bspline\", \"catmull-rom\" or \"interpolating\"");
   }
   entry.name = entry.type + " " + std::to_string(index + 1);
   if (curve.contains("name")) {
     if (!curve["name"].is_string())
-      throw InputError("name is " + kind_of(curve["name"]) + "; expected a string");
+      throw core::InputError("name is " + kind_of(curve["name"]) + "; expected a string");
     entry.name = curve["name"].get<std::string>();
   }
   if (!curve.contains("points"))
-    throw InputError("points is missing; expected a list of [x, y] or [x, y, z]");
+    throw core::InputError("points is missing; expected a list of [x, y] or [x, y, z]");
   const json& points = list(curve["points"], "points");
-  if (points.empty()) throw InputError("points is empty; a curve needs control points");
+  if (points.empty()) throw core::InputError("points is empty; a curve needs control points");
   for (std::size_t i = 0; i < points.size(); ++i) {
     const std::string field = "points[" + std::to_string(i) + "]";
     list(points[i], field);
     if (points[i].size() != 2 && points[i].size() != 3) {
-      throw InputError(field + " has " + std::to_string(points[i].size()) +
-                       " coordinates; expected 2 (x, y) or 3 (x, y, z)");
+      throw core::InputError(field + " has " + std::to_string(points[i].size()) +
+                             " coordinates; expected 2 (x, y) or 3 (x, y, z)");
     }
     if (points[i].size() != points[0].size()) {
-      throw InputError(field + " has " + std::to_string(points[i].size()) +
-                       " coordinates but points[0] has " + std::to_string(points[0].size()) +
-                       "; all points of a curve have one dimension");
+      throw core::InputError(field + " has " + std::to_string(points[i].size()) +
+                             " coordinates but points[0] has " + std::to_string(points[0].size()) +
+                             "; all points of a curve have one dimension");
     }
   }
   const int dimension = static_cast<int>(points[0].size());
@@ -185,7 +188,7 @@ bool looks_like_curve_file(std::string_view text) {
 }
 
 std::vector<CurveEntry> read_curve_file(const std::filesystem::path& path) {
-  return parse_curve_file(meshing::read_input_file(path, "curve"), path.string());
+  return parse_curve_file(core::read_input_file(path, "curve"), path.string());
 }
 
 }  // namespace sightline::scene

@@ -28,7 +28,7 @@ struct CurveEntry {
 
 // Parses a curve file (JSON; see README.md, "Curve files"): one curve object,
 // a list of them, or {"curves": [...]}. `source` names the file in errors.
-// Throws curves::InputError naming the source, the field and the rule, e.g.
+// Throws core::InputError naming the source, the field and the rule, e.g.
 // "a.json: curves[1].knots[4] = 0.5 is less than knots[3] = 1; ...".
 std::vector<CurveEntry> parse_curve_file(std::string_view text, std::string_view source);
 
@@ -38,7 +38,7 @@ std::vector<CurveEntry> parse_curve_file(std::string_view text, std::string_view
 // names the problem).
 bool looks_like_curve_file(std::string_view text);
 
-// Reads and parses a curve file; throws InputError if it cannot be read.
+// Reads and parses a curve file; throws core::InputError if it cannot be read.
 std::vector<CurveEntry> read_curve_file(const std::filesystem::path& path);
 
 }  // namespace sightline::scene

@@ -23,15 +23,15 @@
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
-#include "curves/input_error.h"
-#include "meshing/input_file.h"
+#include "core/input_error.h"
+#include "core/input_file.h"
 #include "meshing/weld.h"
 
 namespace sightline::scene {
 
 namespace {
 
-using curves::InputError;
+using core::InputError;
 
 // The most node instances a model may expand to (a node may be the child of
 // many: the hierarchy is then a graph whose instances can grow exponentially).
@@ -60,10 +60,10 @@ bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const st
     return false;
   }
   try {
-    const std::string bytes = meshing::read_input_file(path, "glTF buffer");
+    const std::string bytes = core::read_input_file(path, "glTF buffer");
     out->assign(bytes.begin(), bytes.end());
     return true;
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     if (err) *err += std::string(e.what()) + "\n";
     return false;
   }
@@ -98,7 +98,7 @@ tinygltf::Model load(std::string_view bytes, const std::string& source,
   std::string err, warn;
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
   if (bytes.size() > std::numeric_limits<unsigned int>::max())
-    throw InputError(source + ": the model is larger than 4 GiB");
+    throw core::InputError(source + ": the model is larger than 4 GiB");
   bool ok = false;
   try {
     const std::string base = folder.string();
@@ -108,12 +108,12 @@ tinygltf::Model load(std::string_view bytes, const std::string& source,
                 : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(),
                                              static_cast<unsigned int>(bytes.size()), base);
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(source + ": malformed glTF JSON: " + first_line(e.what()));
+    throw core::InputError(source + ": malformed glTF JSON: " + first_line(e.what()));
   }
   if (!ok)
-    throw InputError(source + ": not a readable glTF 2.0 " +
-                     std::string(binary ? "binary (.glb)" : "file") + ": " +
-                     (err.empty() ? std::string("tinygltf gave no reason") : first_line(err)));
+    throw core::InputError(
+        source + ": not a readable glTF 2.0 " + std::string(binary ? "binary (.glb)" : "file") +
+        ": " + (err.empty() ? std::string("tinygltf gave no reason") : first_line(err)));
   return model;
 }
 
@@ -173,8 +173,8 @@ class MeshReader {
   }
 
  private:
-  InputError error(const std::string& message) const {
-    return InputError(source_ + ": " + message);
+  core::InputError error(const std::string& message) const {
+    return core::InputError(source_ + ": " + message);
   }
 
   Elements elements(int index, const std::string& where, int components) const {
@@ -358,7 +358,7 @@ glm::dmat4 node_matrix(const tinygltf::Node& n, const std::string& where,
       glm::dquat q(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]);  // w, x, y, z
       const double length = glm::length(q);
       if (!(length > 0.0) || !std::isfinite(length))
-        throw InputError(source + ": " + where + ".rotation is not a rotation quaternion");
+        throw core::InputError(source + ": " + where + ".rotation is not a rotation quaternion");
       r = glm::mat4_cast(q / length);
     }
     if (n.scale.size() == 3) s = glm::scale(glm::dmat4(1.0), {n.scale[0], n.scale[1], n.scale[2]});
@@ -367,12 +367,12 @@ glm::dmat4 node_matrix(const tinygltf::Node& n, const std::string& where,
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r)
       if (!std::isfinite(m[c][r]))
-        throw InputError(source + ": " + where + ": the transform is not finite");
+        throw core::InputError(source + ": " + where + ": the transform is not finite");
   const double det = glm::determinant(glm::dmat3(m));
   if (!(std::abs(det) > 0.0))
-    throw InputError(source + ": " + where + ": the transform is singular");
+    throw core::InputError(source + ": " + where + ": the transform is singular");
   if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0)
-    throw InputError(source + ": " + where + ".matrix: the last row must be 0 0 0 1");
+    throw core::InputError(source + ": " + where + ".matrix: the last row must be 0 0 0 1");
   return m;
 }
 
@@ -384,13 +384,13 @@ class NodeReader {
   Node node(int index, const glm::dmat4& parent, Scene& scene) {
     const std::string where = at("nodes", index);
     if (index < 0 || static_cast<std::size_t>(index) >= model_.nodes.size())
-      throw InputError(source_ + ": node " + std::to_string(index) +
-                       " does not exist (the file has " + std::to_string(model_.nodes.size()) +
-                       ")");
-    if (on_path_[index]) throw InputError(source_ + ": " + where + " is its own ancestor");
+      throw core::InputError(source_ + ": node " + std::to_string(index) +
+                             " does not exist (the file has " +
+                             std::to_string(model_.nodes.size()) + ")");
+    if (on_path_[index]) throw core::InputError(source_ + ": " + where + " is its own ancestor");
     if (++instances_ > kMaxInstances)
-      throw InputError(source_ + ": the node hierarchy expands to more than " +
-                       std::to_string(kMaxInstances) + " instances");
+      throw core::InputError(source_ + ": the node hierarchy expands to more than " +
+                             std::to_string(kMaxInstances) + " instances");
     on_path_[index] = 1;
     const tinygltf::Node& n = model_.nodes[index];
     Node out;
@@ -439,16 +439,16 @@ class NodeReader {
     if (ext == n.extensions.end() || !ext->second.Has("light")) return;
     const int index = ext->second.Get("light").GetNumberAsInt();
     if (index < 0 || static_cast<std::size_t>(index) >= model_.lights.size())
-      throw InputError(source_ + ": light " + std::to_string(index) +
-                       " does not exist (the file has " + std::to_string(model_.lights.size()) +
-                       ")");
+      throw core::InputError(source_ + ": light " + std::to_string(index) +
+                             " does not exist (the file has " +
+                             std::to_string(model_.lights.size()) + ")");
     const tinygltf::Light& l = model_.lights[index];
     glm::dvec3 colour(1.0);
     if (l.color.size() == 3) colour = {l.color[0], l.color[1], l.color[2]};
     if (!std::isfinite(colour.x + colour.y + colour.z + l.intensity) || l.intensity < 0.0 ||
         glm::any(glm::lessThan(colour, glm::dvec3(0.0))))
-      throw InputError(source_ + ": " + at("lights", index) +
-                       ": colour and intensity must be finite and not negative");
+      throw core::InputError(source_ + ": " + at("lights", index) +
+                             ": colour and intensity must be finite and not negative");
     visibility::Light light;
     if (l.type == "directional") {
       light.directional = true;
@@ -474,7 +474,7 @@ class NodeReader {
 }  // namespace
 
 bool is_gltf_path(const std::filesystem::path& path) {
-  const std::string ext = meshing::lower_extension(path);
+  const std::string ext = core::lower_extension(path);
   return ext == ".gltf" || ext == ".glb";
 }
 
@@ -486,9 +486,9 @@ Scene parse_gltf(std::string_view bytes, std::string_view source,
   if (!model.scenes.empty()) {
     const int chosen = model.defaultScene >= 0 ? model.defaultScene : 0;
     if (static_cast<std::size_t>(chosen) >= model.scenes.size())
-      throw InputError(name + ": scene " + std::to_string(chosen) +
-                       " does not exist (the file has " + std::to_string(model.scenes.size()) +
-                       ")");
+      throw core::InputError(name + ": scene " + std::to_string(chosen) +
+                             " does not exist (the file has " +
+                             std::to_string(model.scenes.size()) + ")");
     roots = model.scenes[chosen].nodes;
   } else {
     // No scene: every node that is nobody's child.
@@ -517,7 +517,7 @@ Scene parse_gltf(std::string_view bytes, std::string_view source,
 }
 
 Scene read_gltf(const std::filesystem::path& path) {
-  const std::string bytes = meshing::read_input_file(path, "glTF");
+  const std::string bytes = core::read_input_file(path, "glTF");
   return parse_gltf(bytes, path.string(), path.parent_path().empty() ? "." : path.parent_path());
 }
 

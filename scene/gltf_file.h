@@ -17,7 +17,7 @@ namespace sightline::scene {
 // suns, point and spot lights as point lights falling off as intensity / d^2)
 // where the nodes place them. Images are never decoded. Every accessor, buffer
 // view and index is checked against its buffer before use. Throws
-// curves::InputError naming the file and what is wrong ("robot.glb:
+// core::InputError naming the file and what is wrong ("robot.glb:
 // accessors[3]: reads bytes 0..1224 of buffer view 1, which holds 1200").
 Scene read_gltf(const std::filesystem::path& path);
 

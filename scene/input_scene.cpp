@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "meshing/input_file.h"
+#include "core/input_file.h"
 #include "meshing/mesh_file.h"
 #include "meshing/raster.h"
 #include "scene/curve_file.h"
@@ -34,9 +34,9 @@ void set_tessellation(std::vector<Node>& nodes, const meshing::TessellationOptio
 
 InputScene input_scene(const std::string& input) {
   if (input.empty()) return {of_one(Teapot{}), ""};
-  const std::string ext = meshing::lower_extension(input);
+  const std::string ext = core::lower_extension(input);
   if (ext == ".json") {
-    const std::string text = meshing::read_input_file(input, "scene, curve or surface");
+    const std::string text = core::read_input_file(input, "scene, curve or surface");
     if (looks_like_scene_file(text))
       return {parse_scene_file(text, input, std::filesystem::path(input).parent_path()), input};
     if (looks_like_curve_file(text)) return {of_one(Curves{parse_curve_file(text, input), {}}), ""};

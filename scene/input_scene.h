@@ -14,7 +14,7 @@ namespace sightline::scene {
 // a surface file (.json) or Bezier patch file (.bpt) as surfaces, an
 // elevation image (.png .exr .tif .tiff) as a heightfield, a mesh file (.obj
 // .off .ply .stl) as a mesh, and no input at all as the teapot. Throws
-// curves::InputError as the readers do, and naming the extension when it is
+// core::InputError as the readers do, and naming the extension when it is
 // none of these.
 struct InputScene {
   Scene scene;

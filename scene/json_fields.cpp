@@ -2,11 +2,11 @@
 
 #include <cmath>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 
 namespace sightline::scene {
 
-using curves::InputError;
+using core::InputError;
 
 std::string kind_of(const json& value) {
   if (value.is_null()) return "null";
@@ -19,11 +19,11 @@ std::string kind_of(const json& value) {
 
 double number(const json& value, const std::string& field) {
   if (!value.is_number()) {
-    throw InputError(field + " is " + kind_of(value) + "; expected a number");
+    throw core::InputError(field + " is " + kind_of(value) + "; expected a number");
   }
   const double v = value.get<double>();
   if (!std::isfinite(v)) {
-    throw InputError(field + " = " + curves::format_number(v) + " is not finite");
+    throw core::InputError(field + " = " + core::format_number(v) + " is not finite");
   }
   return v;
 }
@@ -31,16 +31,17 @@ double number(const json& value, const std::string& field) {
 int integer(const json& value, const std::string& field) {
   const double v = number(value, field);
   if (v != std::floor(v)) {
-    throw InputError(field + " = " + curves::format_number(v) + " is not a whole number");
+    throw core::InputError(field + " = " + core::format_number(v) + " is not a whole number");
   }
   if (std::abs(v) > 1e6) {
-    throw InputError(field + " = " + curves::format_number(v) + " is out of range");
+    throw core::InputError(field + " = " + core::format_number(v) + " is out of range");
   }
   return static_cast<int>(v);
 }
 
 const json& list(const json& value, const std::string& field) {
-  if (!value.is_array()) throw InputError(field + " is " + kind_of(value) + "; expected a list");
+  if (!value.is_array())
+    throw core::InputError(field + " is " + kind_of(value) + "; expected a list");
   return value;
 }
 
@@ -61,8 +62,8 @@ int order_of(const json& object, const std::string& order_key, const std::string
     const int d = integer(object[order_key], order_key);
     const int p = integer(object[degree_key], degree_key);
     if (d != p + 1) {
-      throw InputError(order_key + " = " + std::to_string(d) + " and " + degree_key + " = " +
-                       std::to_string(p) + " disagree; the order is the degree plus one");
+      throw core::InputError(order_key + " = " + std::to_string(d) + " and " + degree_key + " = " +
+                             std::to_string(p) + " disagree; the order is the degree plus one");
     }
     order = d;
   } else if (has_order) {
@@ -70,17 +71,17 @@ int order_of(const json& object, const std::string& order_key, const std::string
   } else if (has_degree) {
     const int p = integer(object[degree_key], degree_key);
     if (p < 1) {
-      throw InputError(degree_key + " = " + std::to_string(p) +
-                       " is below 1; the degree p = d-1 must satisfy 1 <= p <= n");
+      throw core::InputError(degree_key + " = " + std::to_string(p) +
+                             " is below 1; the degree p = d-1 must satisfy 1 <= p <= n");
     }
     order = p + 1;
   } else if (!fallback) {
-    throw InputError(order_key + " (or " + degree_key + ") is missing");
+    throw core::InputError(order_key + " (or " + degree_key + ") is missing");
   }
   if (order > kMaxDegree + 1) {
-    throw InputError(order_key + ": order d = " + std::to_string(order) + " (degree " +
-                     std::to_string(order - 1) + ") exceeds the highest degree sightline " +
-                     "evaluates, " + std::to_string(kMaxDegree));
+    throw core::InputError(order_key + ": order d = " + std::to_string(order) + " (degree " +
+                           std::to_string(order - 1) + ") exceeds the highest degree sightline " +
+                           "evaluates, " + std::to_string(kMaxDegree));
   }
   return order;
 }
@@ -89,8 +90,9 @@ curves::KnotVector knot_vector(const json& value, int count, int order) {
   if (value.is_null() || value == "open") return curves::KnotVector::open(count, order);
   if (value == "periodic") return curves::KnotVector::periodic(count, order);
   if (value.is_string()) {
-    throw InputError("knots = \"" + value.get<std::string>() +
-                     "\" is not a knot kind; expected \"periodic\", \"open\" or a list of numbers");
+    throw core::InputError(
+        "knots = \"" + value.get<std::string>() +
+        "\" is not a knot kind; expected \"periodic\", \"open\" or a list of numbers");
   }
   return curves::KnotVector::nonuniform(numbers(value, "knots"), count, order);
 }
@@ -102,8 +104,9 @@ json parse_json(std::string_view text, std::string_view source) {
     // nlohmann's messages start "[json.exception.parse_error.101] parse error at line 3, ...".
     const std::string message = error.what();
     const auto brackets = message.find("] ");
-    throw InputError(std::string(source) + ": malformed JSON: " +
-                     (brackets == std::string::npos ? message : message.substr(brackets + 2)));
+    throw core::InputError(
+        std::string(source) + ": malformed JSON: " +
+        (brackets == std::string::npos ? message : message.substr(brackets + 2)));
   }
 }
 
@@ -113,11 +116,11 @@ void for_each_entry(const json& document, const std::string& key, std::string_vi
   const json* entries = nullptr;
   if (document.is_object() && document.contains(key)) {
     if (document.size() != 1) {
-      throw InputError(src + ": a file with \"" + key + "\" holds nothing else");
+      throw core::InputError(src + ": a file with \"" + key + "\" holds nothing else");
     }
     entries = &document[key];
     if (!entries->is_array()) {
-      throw InputError(src + ": " + key + " is " + kind_of(*entries) + "; expected a list");
+      throw core::InputError(src + ": " + key + " is " + kind_of(*entries) + "; expected a list");
     }
   } else if (document.is_array()) {
     entries = &document;
@@ -125,16 +128,16 @@ void for_each_entry(const json& document, const std::string& key, std::string_vi
   if (!entries) {
     try {
       parse(document, 0);
-    } catch (const InputError& error) {
+    } catch (const core::InputError& error) {
       throw error.in(src);
     }
     return;
   }
-  if (entries->empty()) throw InputError(src + ": the list of " + key + " is empty");
+  if (entries->empty()) throw core::InputError(src + ": the list of " + key + " is empty");
   for (std::size_t i = 0; i < entries->size(); ++i) {
     try {
       parse((*entries)[i], i);
-    } catch (const InputError& error) {
+    } catch (const core::InputError& error) {
       throw error.in(src + ": " + key + "[" + std::to_string(i) + "]");
     }
   }

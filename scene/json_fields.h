@@ -26,7 +26,7 @@ constexpr int kMaxDegree = 1000;
 std::string kind_of(const json& value);
 
 // The value as a finite number, a whole number (|n| <= 10^6), or a list; each
-// throws curves::InputError naming `field` and what it is instead.
+// throws core::InputError naming `field` and what it is instead.
 double number(const json& value, const std::string& field);
 int integer(const json& value, const std::string& field);
 const json& list(const json& value, const std::string& field);
@@ -47,7 +47,7 @@ curves::KnotVector knot_vector(const json& value, int count, int order);
 json parse_json(std::string_view text, std::string_view source);
 
 // Calls parse(entry, i) for each entry of a document that is one object, a
-// list of them, or {"KEY": [...]}, and locates any InputError it throws:
+// list of them, or {"KEY": [...]}, and locates any core::InputError it throws:
 // "SOURCE: message" or "SOURCE: KEY[i]: message".
 void for_each_entry(const json& document, const std::string& key, std::string_view source,
                     const std::function<void(const json&, std::size_t)>& parse);

@@ -5,10 +5,10 @@
 #include <variant>
 #include <vector>
 
-#include "fractals/memory_budget.h"
+#include "core/input_file.h"
+#include "core/memory_budget.h"
 #include "meshing/bezier_patch_file.h"
 #include "meshing/heightfield.h"
-#include "meshing/input_file.h"
 #include "meshing/mesh_file.h"
 #include "meshing/teapot.h"
 #include "scene/surface_file.h"
@@ -38,7 +38,7 @@ meshing::Polyhedron load_mesh(const std::string& input, bool teapot,
                               const meshing::TessellationOptions& options) {
   meshing::TessellationReport report;
   if (teapot || input.empty()) return meshing::tessellate(meshing::teapot(), options, &report);
-  const std::string ext = meshing::lower_extension(input);
+  const std::string ext = core::lower_extension(input);
   if (ext == ".bpt" || ext == ".json") return surface_file_mesh(input, options);
   if (meshing::is_raster_path(input)) return heightfield_file_mesh(input);
   return meshing::read_mesh(input);  // refuses unknown extensions by name
@@ -47,7 +47,7 @@ meshing::Polyhedron load_mesh(const std::string& input, bool teapot,
 meshing::Polyhedron surface_file_mesh(const std::filesystem::path& path,
                                       const meshing::TessellationOptions& options) {
   meshing::TessellationReport report;
-  if (meshing::lower_extension(path) == ".bpt")
+  if (core::lower_extension(path) == ".bpt")
     return meshing::tessellate(meshing::read_bezier_patches(path), options, &report);
   return tessellate_surfaces(read_surface_file(path), options);
 }
@@ -58,9 +58,9 @@ meshing::Polyhedron heightfield_file_mesh(const std::filesystem::path& path,
   // its mesh is held to the budget of the fractal generators.
   const meshing::Raster heights = meshing::read_heightfield(path);
   const double samples = double(heights.width) * heights.height;
-  fractals::check_memory(path.string() + ": the mesh of a " + std::to_string(heights.width) + "x" +
-                             std::to_string(heights.height) + " heightfield",
-                         fractals::mesh_bytes(samples, 2.0 * samples));
+  core::check_memory(path.string() + ": the mesh of a " + std::to_string(heights.width) + "x" +
+                         std::to_string(heights.height) + " heightfield",
+                     meshing::mesh_bytes(samples, 2.0 * samples));
   return meshing::heightfield_mesh(heights, placement);
 }
 

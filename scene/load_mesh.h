@@ -15,7 +15,7 @@ namespace sightline::scene {
 // Bezier patch file (.bpt) or a surface file (.json) tessellated with
 // `options`, a heightfield image (.png .exr .tif .tiff: a terrain mesh over
 // [-1, 1]^2, see meshing/heightfield.h), or the built-in teapot when `teapot` is set or INPUT is
-// empty. Throws curves::InputError as the readers do.
+// empty. Throws core::InputError as the readers do.
 meshing::Polyhedron load_mesh(const std::string& input, bool teapot,
                               const meshing::TessellationOptions& options);
 

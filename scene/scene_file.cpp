@@ -10,9 +10,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
+#include "core/input_file.h"
 #include "meshing/bezier_patch_file.h"
-#include "meshing/input_file.h"
 #include "meshing/mesh_file.h"
 #include "meshing/raster.h"
 #include "scene/documents.h"
@@ -26,8 +26,8 @@ namespace sightline::scene {
 
 namespace {
 
-using curves::format_number;
-using curves::InputError;
+using core::format_number;
+using core::InputError;
 
 // The content keys of an object, in the order the README lists them.
 constexpr std::string_view kContentKeys[] = {"mesh",        "gltf",      "teapot",
@@ -69,8 +69,8 @@ class Fields {
   Fields(const json& value, std::string path, std::vector<std::string_view> known)
       : value_(value), path_(std::move(path)), known_(std::move(known)) {
     if (!value.is_object())
-      throw InputError((path_.empty() ? std::string("the scene") : path_) + " is " +
-                       kind_of(value) + "; expected an object");
+      throw core::InputError((path_.empty() ? std::string("the scene") : path_) + " is " +
+                             kind_of(value) + "; expected an object");
     for (const auto& [key, _] : value.items()) {
       if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
       std::string_view best;
@@ -83,7 +83,7 @@ class Fields {
         }
       }
       const bool close = best_distance <= std::max<std::size_t>(2, key.size() / 3);
-      throw InputError(
+      throw core::InputError(
           at(key) + ": unknown key" +
           (close ? "; did you mean " + in_quotes(best) + "?" : "; expected " + join(known_)));
     }
@@ -115,14 +115,15 @@ double in_range(const json& v, const std::string& path, double lo, double hi, bo
                 const std::string& rule) {
   const double x = finite(v, path);
   if (x < lo || x > hi || (open_lo && x == lo))
-    throw InputError(path + " = " + format_number(x) + ": " + rule);
+    throw core::InputError(path + " = " + core::format_number(x) + ": " + rule);
   return x;
 }
 
 glm::dvec3 vec3(const json& v, const std::string& path) {
   const auto n = numbers(v, path);
   if (n.size() != 3)
-    throw InputError(path + ": expected [x, y, z], got " + std::to_string(n.size()) + " numbers");
+    throw core::InputError(path + ": expected [x, y, z], got " + std::to_string(n.size()) +
+                           " numbers");
   return {n[0], n[1], n[2]};
 }
 
@@ -134,22 +135,23 @@ glm::dvec3 colour(const json& v, const std::string& path) {
   } else {
     const auto n = numbers(v, path);
     if (n.size() != 3)
-      throw InputError(path + ": expected a grey level or [r, g, b], got " +
-                       std::to_string(n.size()) + " numbers");
+      throw core::InputError(path + ": expected a grey level or [r, g, b], got " +
+                             std::to_string(n.size()) + " numbers");
     c = {n[0], n[1], n[2]};
   }
   if (glm::any(glm::lessThan(c, glm::dvec3(0.0))))
-    throw InputError(path + ": colour values must not be negative");
+    throw core::InputError(path + ": colour values must not be negative");
   return c;
 }
 
 std::string text(const json& v, const std::string& path) {
-  if (!v.is_string()) throw InputError(path + " is " + kind_of(v) + "; expected a string");
+  if (!v.is_string()) throw core::InputError(path + " is " + kind_of(v) + "; expected a string");
   return v.get<std::string>();
 }
 
 bool boolean(const json& v, const std::string& path) {
-  if (!v.is_boolean()) throw InputError(path + " is " + kind_of(v) + "; expected true or false");
+  if (!v.is_boolean())
+    throw core::InputError(path + " is " + kind_of(v) + "; expected true or false");
   return v.get<bool>();
 }
 
@@ -157,16 +159,16 @@ std::string choice(const json& v, const std::string& path,
                    std::initializer_list<std::string_view> allowed) {
   const std::string s = text(v, path);
   if (std::find(allowed.begin(), allowed.end(), s) == allowed.end())
-    throw InputError(path + " = " + in_quotes(s) + ": expected " +
-                     join(std::vector<std::string_view>(allowed)));
+    throw core::InputError(path + " = " + in_quotes(s) + ": expected " +
+                           join(std::vector<std::string_view>(allowed)));
   return s;
 }
 
 int whole(const json& v, const std::string& path, int lo, int hi) {
   const int n = integer(v, path);
   if (n < lo || n > hi)
-    throw InputError(path + " = " + std::to_string(n) + ": must be between " + std::to_string(lo) +
-                     " and " + std::to_string(hi));
+    throw core::InputError(path + " = " + std::to_string(n) + ": must be between " +
+                           std::to_string(lo) + " and " + std::to_string(hi));
   return n;
 }
 
@@ -174,7 +176,7 @@ int whole(const json& v, const std::string& path, int lo, int hi) {
 std::filesystem::path file_path(const json& v, const std::string& path,
                                 const std::filesystem::path& folder) {
   const std::string name = text(v, path);
-  if (name.empty()) throw InputError(path + ": the file name is empty");
+  if (name.empty()) throw core::InputError(path + ": the file name is empty");
   return folder / std::filesystem::path(name);
 }
 
@@ -187,25 +189,25 @@ visibility::CameraRequest parse_camera(const json& v) {
   if (f.has("target")) c.target = vec3(f["target"], f.at("target"));
   if (f.has("up")) c.up = vec3(f["up"], f.at("up"));
   if (f.has("fov") && f.has("ortho"))
-    throw InputError("camera: give fov (perspective) or ortho (orthographic), not both");
+    throw core::InputError("camera: give fov (perspective) or ortho (orthographic), not both");
   if (f.has("fov"))
     c.fov = in_range(f["fov"], f.at("fov"), 0.0, 180.0, true,
                      "the field of view must lie strictly between 0 and 180 degrees");
   if (c.fov && *c.fov == 180.0)
-    throw InputError(f.at("fov") +
-                     " = 180: the field of view must lie strictly between 0 and 180 degrees");
+    throw core::InputError(f.at("fov") +
+                           " = 180: the field of view must lie strictly between 0 and 180 degrees");
   if (f.has("ortho")) {
     const double h = finite(f["ortho"], f.at("ortho"));
     if (!(h > 0.0))
-      throw InputError(f.at("ortho") + " = " + format_number(h) +
-                       ": the view height must be a positive number");
+      throw core::InputError(f.at("ortho") + " = " + core::format_number(h) +
+                             ": the view height must be a positive number");
     c.ortho = h;
   }
   if (f.has("size")) {
     const json& s = list(f["size"], f.at("size"));
     if (s.size() != 2)
-      throw InputError(f.at("size") + ": expected [width, height], got " +
-                       std::to_string(s.size()) + " values");
+      throw core::InputError(f.at("size") + ": expected [width, height], got " +
+                             std::to_string(s.size()) + " values");
     c.size = glm::ivec2(whole(s[0], indexed(f.at("size"), 0), 1, visibility::kMaxImageSide),
                         whole(s[1], indexed(f.at("size"), 1), 1, visibility::kMaxImageSide));
   }
@@ -221,14 +223,14 @@ Lights parse_lights(const json& v) {
     for (std::size_t i = 0; i < points.size(); ++i) {
       const Fields p(points[i], indexed(f.at("point"), i), {"position", "color", "attenuation"});
       visibility::Light light;
-      if (!p.has("position")) throw InputError(p.path() + ": position is missing");
+      if (!p.has("position")) throw core::InputError(p.path() + ": position is missing");
       light.position = vec3(p["position"], p.at("position"));
       if (p.has("color")) light.intensity = colour(p["color"], p.at("color"));
       if (p.has("attenuation")) {
         const glm::dvec3 a = vec3(p["attenuation"], p.at("attenuation"));
         if (a.x < 0.0 || a.y < 0.0 || a.z < 0.0 || a.x + a.y + a.z <= 0.0)
-          throw InputError(p.at("attenuation") +
-                           ": c1, c2, c3 must not be negative and not all zero");
+          throw core::InputError(p.at("attenuation") +
+                                 ": c1, c2, c3 must not be negative and not all zero");
         light.attenuation = a;
       }
       lights.lights.push_back(light);
@@ -240,10 +242,11 @@ Lights parse_lights(const json& v) {
       const Fields s(suns[i], indexed(f.at("sun"), i), {"direction", "color"});
       visibility::Light light;
       light.directional = true;
-      if (!s.has("direction")) throw InputError(s.path() + ": direction is missing");
+      if (!s.has("direction")) throw core::InputError(s.path() + ": direction is missing");
       light.direction = vec3(s["direction"], s.at("direction"));
       if (light.direction == glm::dvec3(0.0))
-        throw InputError(s.at("direction") + ": the direction toward the light must not be zero");
+        throw core::InputError(s.at("direction") +
+                               ": the direction toward the light must not be zero");
       if (s.has("color")) light.intensity = colour(s["color"], s.at("color"));
       lights.lights.push_back(light);
     }
@@ -261,7 +264,8 @@ DrawingOptions parse_drawing(const json& v) {
     if (!visibility::find_visible_line_algorithm(name)) {
       std::vector<std::string_view> names;
       for (const auto& a : visibility::visible_line_algorithms()) names.push_back(a.name);
-      throw InputError(f.at("algorithm") + " = " + in_quotes(name) + ": expected " + join(names));
+      throw core::InputError(f.at("algorithm") + " = " + in_quotes(name) + ": expected " +
+                             join(names));
     }
     d.algorithm = name;
   }
@@ -283,9 +287,9 @@ DrawingOptions parse_drawing(const json& v) {
   if (f.has("page")) {
     const std::string page = text(f["page"], f.at("page"));
     if (!visibility::page_size_mm(page))
-      throw InputError(f.at("page") + " = " + in_quotes(page) +
-                       ": expected a4, a3, a5, letter, legal or WxH in millimetres such as "
-                       "300x200");
+      throw core::InputError(f.at("page") + " = " + in_quotes(page) +
+                             ": expected a4, a3, a5, letter, legal or WxH in millimetres such as "
+                             "300x200");
     d.page = page;
   }
   if (f.has("margin"))
@@ -299,8 +303,8 @@ DrawingOptions parse_drawing(const json& v) {
 glm::dmat4 transform_step(const json& v, const std::string& path) {
   const Fields f(v, path, {"translate", "scale", "rotate", "matrix"});
   if (v.size() != 1)
-    throw InputError(path + ": a step holds one of translate, scale, rotate or matrix; got " +
-                     std::to_string(v.size()) + " keys");
+    throw core::InputError(path + ": a step holds one of translate, scale, rotate or matrix; got " +
+                           std::to_string(v.size()) + " keys");
   if (f.has("translate"))
     return glm::translate(glm::dmat4(1.0), vec3(f["translate"], f.at("translate")));
   if (f.has("scale")) {
@@ -311,39 +315,42 @@ glm::dmat4 transform_step(const json& v, const std::string& path) {
     } else {
       const auto n = numbers(f["scale"], at);
       if (n.size() != 3)
-        throw InputError(at + ": expected s or [sx, sy, sz], got " + std::to_string(n.size()) +
-                         " numbers");
+        throw core::InputError(at + ": expected s or [sx, sy, sz], got " +
+                               std::to_string(n.size()) + " numbers");
       s = {n[0], n[1], n[2]};
     }
     if (s.x == 0.0 || s.y == 0.0 || s.z == 0.0)
-      throw InputError(at + ": a scale of 0 makes the transform singular (it flattens the object)");
+      throw core::InputError(
+          at + ": a scale of 0 makes the transform singular (it flattens the object)");
     return glm::scale(glm::dmat4(1.0), s);
   }
   if (f.has("rotate")) {
     const std::string at = f.at("rotate");
     const auto n = numbers(f["rotate"], at);
     if (n.size() != 4)
-      throw InputError(at + ": expected [ax, ay, az, degrees], got " + std::to_string(n.size()) +
-                       " numbers");
+      throw core::InputError(at + ": expected [ax, ay, az, degrees], got " +
+                             std::to_string(n.size()) + " numbers");
     const glm::dvec3 axis(n[0], n[1], n[2]);
-    if (axis == glm::dvec3(0.0)) throw InputError(at + ": the axis must not be the zero vector");
+    if (axis == glm::dvec3(0.0))
+      throw core::InputError(at + ": the axis must not be the zero vector");
     return glm::rotate(glm::dmat4(1.0), glm::radians(n[3]), glm::normalize(axis));
   }
   const std::string at = f.at("matrix");
   const auto n = numbers(f["matrix"], at);
   if (n.size() != 16)
-    throw InputError(at + ": expected 16 numbers (a row-major 4x4 matrix), got " +
-                     std::to_string(n.size()));
+    throw core::InputError(at + ": expected 16 numbers (a row-major 4x4 matrix), got " +
+                           std::to_string(n.size()));
   if (n[12] != 0.0 || n[13] != 0.0 || n[14] != 0.0 || n[15] != 1.0)
-    throw InputError(at + ": the last row must be 0 0 0 1 (an affine transform), got " +
-                     format_number(n[12]) + " " + format_number(n[13]) + " " +
-                     format_number(n[14]) + " " + format_number(n[15]));
+    throw core::InputError(at + ": the last row must be 0 0 0 1 (an affine transform), got " +
+                           core::format_number(n[12]) + " " + core::format_number(n[13]) + " " +
+                           core::format_number(n[14]) + " " + core::format_number(n[15]));
   glm::dmat4 m(1.0);
   for (int row = 0; row < 4; ++row)
     for (int col = 0; col < 4; ++col) m[col][row] = n[4 * row + col];  // GLM is column-major
   const double det = glm::determinant(glm::dmat3(m));
   if (!(std::abs(det) > 0.0) || !std::isfinite(det))
-    throw InputError(at + ": the matrix is singular (determinant " + format_number(det) + ")");
+    throw core::InputError(at + ": the matrix is singular (determinant " +
+                           core::format_number(det) + ")");
   return m;
 }
 
@@ -354,11 +361,12 @@ glm::dmat4 parse_transform(const json& v, const std::string& path) {
     m = transform_step(steps[i], indexed(path, i)) * m;  // later steps apply after
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 3; ++r)
-      if (!std::isfinite(m[c][r])) throw InputError(path + ": the steps together are not finite");
+      if (!std::isfinite(m[c][r]))
+        throw core::InputError(path + ": the steps together are not finite");
   const double det = glm::determinant(glm::dmat3(m));
   if (!(std::abs(det) > 0.0) || !std::isfinite(det))
-    throw InputError(path + ": the steps together are singular (determinant " + format_number(det) +
-                     ")");
+    throw core::InputError(path + ": the steps together are singular (determinant " +
+                           core::format_number(det) + ")");
   return m;
 }
 
@@ -374,24 +382,26 @@ visibility::Material parse_material(const json& v, const std::string& path) {
 
 // grid [u, v], or tol with an optional angle, into `options`.
 void parse_tessellation(const Fields& f, meshing::TessellationOptions& options) {
-  if (f.has("grid") && f.has("tol")) throw InputError(f.path() + ": give grid or tol, not both");
+  if (f.has("grid") && f.has("tol"))
+    throw core::InputError(f.path() + ": give grid or tol, not both");
   if (f.has("grid")) {
     const json& g = list(f["grid"], f.at("grid"));
     if (g.size() != 2)
-      throw InputError(f.at("grid") + ": expected [u, v] cells per patch, got " +
-                       std::to_string(g.size()) + " values");
+      throw core::InputError(f.at("grid") + ": expected [u, v] cells per patch, got " +
+                             std::to_string(g.size()) + " values");
     options.grid_u = whole(g[0], indexed(f.at("grid"), 0), 1, 1024);
     options.grid_v = whole(g[1], indexed(f.at("grid"), 1), 1, 1024);
   }
   if (f.has("tol")) {
     const double t = finite(f["tol"], f.at("tol"));
     if (!(t > 0.0))
-      throw InputError(f.at("tol") + " = " + format_number(t) +
-                       ": the chordal tolerance must be positive");
+      throw core::InputError(f.at("tol") + " = " + core::format_number(t) +
+                             ": the chordal tolerance must be positive");
     options.tolerance = t;
   }
   if (f.has("angle")) {
-    if (!f.has("tol")) throw InputError(f.at("angle") + ": needs tol (adaptive tessellation)");
+    if (!f.has("tol"))
+      throw core::InputError(f.at("angle") + ": needs tol (adaptive tessellation)");
     options.max_angle = in_range(f["angle"], f.at("angle"), 1.0, 90.0, false,
                                  "the angle must be between 1 and 90 degrees");
   }
@@ -409,17 +419,18 @@ Surfaces parse_surfaces(const json& v, const std::string& path, const std::files
   Surfaces s;
   auto read_file = [&](const json& name, const std::string& at) {
     s.file = file_path(name, at, folder);
-    const std::string ext = meshing::lower_extension(s.file);
+    const std::string ext = core::lower_extension(s.file);
     if (ext != ".json" && ext != ".bpt")
-      throw InputError(at + ": " + s.file.string() +
-                       " is not a surface file; expected a .json surface file or .bpt patches");
+      throw core::InputError(
+          at + ": " + s.file.string() +
+          " is not a surface file; expected a .json surface file or .bpt patches");
   };
   if (v.is_string()) {
     read_file(v, path);
     return s;
   }
   if (!v.is_object())
-    throw InputError(path + " is " + kind_of(v) + "; expected a file name or an object");
+    throw core::InputError(path + " is " + kind_of(v) + "; expected a file name or an object");
   if (v.contains("file")) {
     const Fields f(v, path, {"file", "grid", "tol", "angle"});
     read_file(f["file"], f.at("file"));
@@ -460,12 +471,13 @@ fractals::TerrainOptions parse_terrain(const json& v, const std::string& path) {
     t.fbm.hurst = in_range(f["hurst"], f.at("hurst"), 0.0, 1.0, true,
                            "the Hurst exponent must lie strictly between 0 and 1");
   if (t.fbm.hurst == 1.0)
-    throw InputError(f.at("hurst") + " = 1: the Hurst exponent must lie strictly between 0 and 1");
+    throw core::InputError(f.at("hurst") +
+                           " = 1: the Hurst exponent must lie strictly between 0 and 1");
   if (f.has("seed")) {
     const double seed = finite(f["seed"], f.at("seed"));
     if (seed < 0.0 || seed != std::floor(seed) || seed > 9007199254740992.0)
-      throw InputError(f.at("seed") + " = " + format_number(seed) +
-                       ": expected a whole number from 0 to 2^53");
+      throw core::InputError(f.at("seed") + " = " + core::format_number(seed) +
+                             ": expected a whole number from 0 to 2^53");
     t.fbm.seed = static_cast<std::uint64_t>(seed);
   }
   if (f.has("method"))
@@ -475,27 +487,28 @@ fractals::TerrainOptions parse_terrain(const json& v, const std::string& path) {
   if (f.has("sigma")) {
     t.fbm.sigma = finite(f["sigma"], f.at("sigma"));
     if (!(t.fbm.sigma > 0.0))
-      throw InputError(f.at("sigma") + " = " + format_number(t.fbm.sigma) + ": must be positive");
+      throw core::InputError(f.at("sigma") + " = " + core::format_number(t.fbm.sigma) +
+                             ": must be positive");
   }
   if (f.has("scale")) {
     t.scale = vec3(f["scale"], f.at("scale"));
     if (!(t.scale.x > 0.0 && t.scale.y > 0.0 && t.scale.z > 0.0))
-      throw InputError(f.at("scale") + ": each of Sx, Sy, Sz must be positive");
+      throw core::InputError(f.at("scale") + ": each of Sx, Sy, Sz must be positive");
   }
   if (f.has("window")) {
     const auto w = numbers(f["window"], f.at("window"));
     if (w.size() != 4)
-      throw InputError(f.at("window") + ": expected [x0, y0, x1, y1], got " +
-                       std::to_string(w.size()) + " numbers");
+      throw core::InputError(f.at("window") + ": expected [x0, y0, x1, y1], got " +
+                             std::to_string(w.size()) + " numbers");
     if (t.method != fractals::TerrainMethod::noise)
-      throw InputError(f.at("window") + ": needs \"method\": \"noise\"");
+      throw core::InputError(f.at("window") + ": needs \"method\": \"noise\"");
     t.window = fractals::Window{{w[0], w[1]}, {w[2], w[3]}};
   }
   if (f.has("frequency")) {
     t.frequency = finite(f["frequency"], f.at("frequency"));
     if (!(t.frequency > 0.0))
-      throw InputError(f.at("frequency") + " = " + format_number(t.frequency) +
-                       ": must be positive");
+      throw core::InputError(f.at("frequency") + " = " + core::format_number(t.frequency) +
+                             ": must be positive");
   }
   if (f.has("octaves")) t.octaves = whole(f["octaves"], f.at("octaves"), 0, 48);
   if (f.has("quads")) t.quads = boolean(f["quads"], f.at("quads"));
@@ -508,20 +521,20 @@ Heightfield parse_heightfield(const json& v, const std::string& path,
   auto image = [&](const json& name, const std::string& at) {
     h.path = file_path(name, at, folder);
     if (!meshing::is_raster_path(h.path))
-      throw InputError(at + ": " + h.path.string() +
-                       " is not an elevation image; expected .png, .exr, .tif or .tiff");
+      throw core::InputError(at + ": " + h.path.string() +
+                             " is not an elevation image; expected .png, .exr, .tif or .tiff");
   };
   if (v.is_string()) {
     image(v, path);
     return h;
   }
   const Fields f(v, path, {"file", "scale", "quads"});
-  if (!f.has("file")) throw InputError(path + ": file is missing");
+  if (!f.has("file")) throw core::InputError(path + ": file is missing");
   image(f["file"], f.at("file"));
   if (f.has("scale")) {
     h.placement.scale = vec3(f["scale"], f.at("scale"));
     if (!(h.placement.scale.x > 0.0 && h.placement.scale.y > 0.0 && h.placement.scale.z > 0.0))
-      throw InputError(f.at("scale") + ": each of Sx, Sy, Sz must be positive");
+      throw core::InputError(f.at("scale") + ": each of Sx, Sy, Sz must be positive");
   }
   if (f.has("quads")) h.placement.quads = boolean(f["quads"], f.at("quads"));
   return h;
@@ -561,32 +574,33 @@ struct Reader {
     if (f.has("material")) n.material = parse_material(f["material"], f.at("material"));
     if (f.has("layer")) {
       n.layer = text(f["layer"], f.at("layer"));
-      if (n.layer->empty()) throw InputError(f.at("layer") + ": the layer name is empty");
+      if (n.layer->empty()) throw core::InputError(f.at("layer") + ": the layer name is empty");
     }
     std::vector<std::string_view> contents;
     for (std::string_view k : kContentKeys)
       if (f.has(k)) contents.push_back(k);
     if (contents.empty())
-      throw InputError(
+      throw core::InputError(
           path + ": the object has no content; expected one of " +
           join(std::vector<std::string_view>(std::begin(kContentKeys), std::end(kContentKeys))));
     if (contents.size() > 1)
-      throw InputError(path + ": the object has both " + std::string(contents[0]) + " and " +
-                       std::string(contents[1]) + "; an object holds one content");
+      throw core::InputError(path + ": the object has both " + std::string(contents[0]) + " and " +
+                             std::string(contents[1]) + "; an object holds one content");
     const std::string_view key = contents[0];
     const json& c = f[key];
     const std::string at = f.at(key);
     if (key == "mesh") {
       MeshFile m{file_path(c, at, folder)};
       if (!meshing::is_mesh_path(m.path))
-        throw InputError(at + ": " + m.path.string() +
-                         " is not a mesh file (.obj .off .ply .stl); surfaces and .bpt patches "
-                         "are \"surface\" objects, elevation images \"heightfield\" objects");
+        throw core::InputError(
+            at + ": " + m.path.string() +
+            " is not a mesh file (.obj .off .ply .stl); surfaces and .bpt patches "
+            "are \"surface\" objects, elevation images \"heightfield\" objects");
       n.content = m;
     } else if (key == "gltf") {
       GltfFile g{file_path(c, at, folder)};
       if (!is_gltf_path(g.path))
-        throw InputError(at + ": " + g.path.string() + " is not a glTF model (.gltf .glb)");
+        throw core::InputError(at + ": " + g.path.string() + " is not a glTF model (.gltf .glb)");
       n.content = g;
     } else if (key == "teapot") {
       n.content = parse_teapot(c, at);
@@ -615,8 +629,8 @@ struct Reader {
   std::vector<Node> nodes(const json& v, const std::string& path) {
     constexpr int kMaxNesting = 64;
     if (++depth > kMaxNesting)
-      throw InputError(path + ": groups are nested more than " + std::to_string(kMaxNesting) +
-                       " deep");
+      throw core::InputError(path + ": groups are nested more than " + std::to_string(kMaxNesting) +
+                             " deep");
     std::vector<Node> out;
     const json& items = list(v, path);
     for (std::size_t i = 0; i < items.size(); ++i) out.push_back(node(items[i], indexed(path, i)));
@@ -649,12 +663,13 @@ Scene parse_scene_file(std::string_view text, std::string_view source,
     }
   }
   if (deepest > 512)
-    throw InputError(std::string(source) + ": JSON nested " + std::to_string(deepest) +
-                     " levels deep; a scene file may nest at most 512");
+    throw core::InputError(std::string(source) + ": JSON nested " + std::to_string(deepest) +
+                           " levels deep; a scene file may nest at most 512");
   const json document = parse_json(text, source);
   try {
     const Fields f(document, "", {"camera", "lights", "drawing", "objects"});
-    if (!f.has("objects")) throw InputError("objects is missing; a scene file lists its objects");
+    if (!f.has("objects"))
+      throw core::InputError("objects is missing; a scene file lists its objects");
     Scene scene;
     if (f.has("camera")) scene.camera = parse_camera(f["camera"]);
     if (f.has("lights")) scene.lights = parse_lights(f["lights"]);
@@ -662,7 +677,7 @@ Scene parse_scene_file(std::string_view text, std::string_view source,
     Reader reader{source, folder};
     scene.objects = reader.nodes(f["objects"], "objects");
     return scene;
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     const std::string message = e.what();
     // Errors of inline curves and surfaces already name the source.
     if (message.rfind(std::string(source) + ": ", 0) == 0) throw;
@@ -671,7 +686,7 @@ Scene parse_scene_file(std::string_view text, std::string_view source,
 }
 
 Scene read_scene_file(const std::filesystem::path& path) {
-  const std::string text = meshing::read_input_file(path, "scene");
+  const std::string text = core::read_input_file(path, "scene");
   return parse_scene_file(text, path.string(), path.parent_path());
 }
 

@@ -10,7 +10,7 @@ namespace sightline::scene {
 // Parses a scene file (JSON; README.md, "Scene files"): an object with an
 // "objects" list and optional "camera", "lights" and "drawing". Paths in it
 // are taken relative to `folder` (the scene file's own folder); the files it
-// names are read when the scene is placed (scene/compose.h). Throws curves::InputError naming
+// names are read when the scene is placed (scene/compose.h). Throws core::InputError naming
 // `source`, the JSON path of the bad value and the rule, e.g. "scene.json:
 // objects[1].transform[2].rotate: expected [ax, ay, az, degrees], got 3
 // numbers"; an unknown key is refused with the nearest known key suggested.

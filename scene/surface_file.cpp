@@ -4,28 +4,29 @@
 #include <cmath>
 #include <set>
 
+#include "core/input_error.h"
+#include "core/input_file.h"
 #include "curves/extrusion.h"
-#include "curves/input_error.h"
 #include "curves/revolution.h"
-#include "meshing/input_file.h"
 #include "scene/curve_file.h"
 #include "scene/json_fields.h"
 
 namespace sightline::scene {
 
-using curves::InputError;
+using core::InputError;
 
 namespace {
 
 glm::dvec3 vector3(const json& value, const std::string& field) {
-  if (!value.is_array() || value.size() != 3) throw InputError(field + " must be a list [x, y, z]");
+  if (!value.is_array() || value.size() != 3)
+    throw core::InputError(field + " must be a list [x, y, z]");
   return {number(value[0], field + "[0]"), number(value[1], field + "[1]"),
           number(value[2], field + "[2]")};
 }
 
 std::vector<glm::dvec3> points_of(const json& surface) {
   if (!surface.contains("points") || !surface["points"].is_array()) {
-    throw InputError("points is missing; expected a list of [x, y, z], row by row");
+    throw core::InputError("points is missing; expected a list of [x, y, z], row by row");
   }
   std::vector<glm::dvec3> points;
   for (std::size_t i = 0; i < surface["points"].size(); ++i) {
@@ -46,7 +47,7 @@ curves::KnotVector knots_of(const json& s, const std::string& axis, int count) {
   const std::string field = "knots_" + axis;
   try {
     return knot_vector(s.contains(field) ? s[field] : json(), count, order);
-  } catch (const InputError& error) {
+  } catch (const core::InputError& error) {
     throw error.in(field);
   }
 }
@@ -55,7 +56,7 @@ curves::KnotVector knots_of(const json& s, const std::string& axis, int count) {
 // curve-file reader, as a 3D B-spline; 2D points (r, z) lie in the x-z plane.
 curves::BSplineCurve3 curve_of(const json& value, const std::string& field) {
   const auto entries = parse_curve_file(value.dump(), field);
-  if (entries.size() != 1) throw InputError(field + " must be one curve");
+  if (entries.size() != 1) throw core::InputError(field + " must be one curve");
   return std::visit(
       [](const auto& c) -> curves::BSplineCurve3 {
         const auto b = [&c] {
@@ -77,13 +78,13 @@ curves::BSplineCurve3 curve_of(const json& value, const std::string& field) {
 }
 
 AnySurface parse_surface(const json& s) {
-  if (!s.is_object()) throw InputError("the surface is not an object");
+  if (!s.is_object()) throw core::InputError("the surface is not an object");
   static const std::set<std::string> known{"type",     "name",     "points",  "weights", "degree_u",
                                            "degree_v", "order_u",  "order_v", "knots_u", "knots_v",
                                            "count_u",  "count_v",  "profile", "axis",    "origin",
                                            "curve",    "direction"};
   for (const auto& [key, value] : s.items()) {
-    if (!known.count(key)) throw InputError("unknown field \"" + key + "\"");
+    if (!known.count(key)) throw core::InputError("unknown field \"" + key + "\"");
   }
   const std::string type =
       s.contains("type") && s["type"].is_string() ? s["type"].get<std::string>() : "";
@@ -91,30 +92,32 @@ AnySurface parse_surface(const json& s) {
     const int m = integer(s.value("degree_u", json()), "degree_u");
     const int n = integer(s.value("degree_v", json()), "degree_v");
     if (m > 64 || n > 64)
-      throw InputError("degrees " + std::to_string(m) + " x " + std::to_string(n) + " exceed 64");
+      throw core::InputError("degrees " + std::to_string(m) + " x " + std::to_string(n) +
+                             " exceed 64");
     return curves::BezierPatch(m, n, points_of(s), weights_of(s));
   }
   if (type == "bspline-surface") {
     const int cu = integer(s.value("count_u", json()), "count_u");
     const int cv = integer(s.value("count_v", json()), "count_v");
-    if (cu < 2 || cv < 2) throw InputError("count_u and count_v must be at least 2");
+    if (cu < 2 || cv < 2) throw core::InputError("count_u and count_v must be at least 2");
     return curves::BSplineSurface(knots_of(s, "u", cu), knots_of(s, "v", cv), points_of(s),
                                   weights_of(s));
   }
   if (type == "revolution") {
     if (!s.contains("profile"))
-      throw InputError("profile is missing; a revolution turns a profile curve");
+      throw core::InputError("profile is missing; a revolution turns a profile curve");
     const glm::dvec3 axis = s.contains("axis") ? vector3(s["axis"], "axis") : glm::dvec3(0, 0, 1);
     const glm::dvec3 origin =
         s.contains("origin") ? vector3(s["origin"], "origin") : glm::dvec3(0.0);
     return curves::revolve(curve_of(s["profile"], "profile"), origin, axis);
   }
   if (type == "extrusion") {
-    if (!s.contains("curve")) throw InputError("curve is missing; an extrusion sweeps a curve");
-    if (!s.contains("direction")) throw InputError("direction is missing");
+    if (!s.contains("curve"))
+      throw core::InputError("curve is missing; an extrusion sweeps a curve");
+    if (!s.contains("direction")) throw core::InputError("direction is missing");
     return curves::extrude(curve_of(s["curve"], "curve"), vector3(s["direction"], "direction"));
   }
-  throw InputError(
+  throw core::InputError(
       "type is " + (type.empty() ? std::string("missing") : "\"" + type + "\"") +
       "; expected \"bezier-patch\", \"bspline-surface\", \"revolution\" or \"extrusion\"");
 }
@@ -134,7 +137,7 @@ std::vector<AnySurface> parse_surface_file(std::string_view text, std::string_vi
 }
 
 std::vector<AnySurface> read_surface_file(const std::filesystem::path& path) {
-  return parse_surface_file(meshing::read_input_file(path, "surface"), path.string());
+  return parse_surface_file(core::read_input_file(path, "surface"), path.string());
 }
 
 }  // namespace sightline::scene

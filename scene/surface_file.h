@@ -16,7 +16,7 @@ namespace sightline::scene {
 using AnySurface = std::variant<curves::BezierPatch, curves::BSplineSurface>;
 
 // Parses a surface file (JSON; see README.md, "Surface files"): one surface
-// object, a list, or {"surfaces": [...]}. Throws curves::InputError naming the
+// object, a list, or {"surfaces": [...]}. Throws core::InputError naming the
 // source, the field and the rule.
 std::vector<AnySurface> parse_surface_file(std::string_view text, std::string_view source);
 std::vector<AnySurface> read_surface_file(const std::filesystem::path& path);

@@ -7,7 +7,7 @@
 
 #include <glm/glm.hpp>
 
-#include "meshing/big_vector.h"
+#include "core/big_vector.h"
 #include "visibility/camera.h"
 #include "visibility/projected_scene.h"
 #include "visibility/visibility_buffer.h"
@@ -23,7 +23,7 @@ class BspTree {
   BspTree() = default;
   // Builds the tree; each node's plane is the one of a few candidate polygons
   // that best trades the polygons it splits against the balance of its two
-  // sides. Polygon ids are the triangles' indices. Throws curves::InputError
+  // sides. Polygon ids are the triangles' indices. Throws core::InputError
   // when the splits pass max_solver_splits(n).
   explicit BspTree(std::span<const std::array<glm::dvec3, 3>> triangles);
 
@@ -52,9 +52,9 @@ class BspTree {
   std::vector<Node> nodes_;
   // Polygon i has corners points_[polygon_start_[i] .. polygon_start_[i + 1]),
   // and came from triangle polygon_id_[i]; a node's polygons are consecutive.
-  meshing::BigVector<glm::dvec3> points_;
-  meshing::BigVector<std::uint32_t> polygon_start_;
-  meshing::BigVector<std::uint32_t> polygon_id_;
+  core::BigVector<glm::dvec3> points_;
+  core::BigVector<std::uint32_t> polygon_start_;
+  core::BigVector<std::uint32_t> polygon_id_;
   std::size_t splits_ = 0;
   int depth_ = 0;
 };

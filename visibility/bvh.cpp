@@ -145,7 +145,7 @@ bool sweep(const AxisBins& bins, std::uint32_t count, float& best, int& best_bin
 }
 
 struct Bvh::Builder {
-  meshing::BigBuffer<PrimRef> refs;
+  core::BigBuffer<PrimRef> refs;
   Node* nodes;
   // Nodes in the order they are made: depth first, so that a node's first
   // child that is a node follows it.
@@ -325,7 +325,7 @@ Bvh::Bvh(std::span<const std::array<glm::dvec3, 3>> triangles) {
     throw std::length_error("Bvh: too many triangles");
   const std::size_t bytes = sizeof(Node) * n;  // a node has at least two children
   nodes_.reset(static_cast<Node*>(bytes >= (std::size_t{4} << 20)
-                                      ? meshing::huge_page_allocate(bytes)  // 2 MiB aligned
+                                      ? core::huge_page_allocate(bytes)  // 2 MiB aligned
                                       : std::aligned_alloc(64, bytes)));
   if (!nodes_) throw std::bad_alloc();
   Builder builder(nodes_.get());

@@ -10,7 +10,7 @@
 
 #include <glm/glm.hpp>
 
-#include "meshing/big_vector.h"
+#include "core/big_vector.h"
 
 namespace sightline::visibility {
 
@@ -97,8 +97,8 @@ class Bvh {
   std::size_t node_count_ = 0;
   std::array<float, 6> root_bounds_{};  // low x, y, z, then high x, y, z
   Child root_{0, 0};
-  meshing::BigBuffer<std::array<glm::dvec3, 3>> triangles_;  // in leaf order
-  meshing::BigBuffer<std::uint32_t> index_;                  // leaf order -> input index
+  core::BigBuffer<std::array<glm::dvec3, 3>> triangles_;  // in leaf order
+  core::BigBuffer<std::uint32_t> index_;                  // leaf order -> input index
   int depth_ = 0;
 };
 

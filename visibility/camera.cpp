@@ -6,23 +6,23 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 
 namespace sightline::visibility {
 
 namespace {
 
-using curves::format_number;
-using curves::InputError;
+using core::format_number;
+using core::InputError;
 
 std::string format(const glm::dvec3& v) {
-  return format_number(v.x) + "," + format_number(v.y) + "," + format_number(v.z);
+  return core::format_number(v.x) + "," + core::format_number(v.y) + "," + core::format_number(v.z);
 }
 
 void check_finite(const glm::dvec3& v, const char* field) {
   if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
-    throw InputError(std::string("camera ") + field + " " + format(v) +
-                     ": every coordinate must be a finite number");
+    throw core::InputError(std::string("camera ") + field + " " + format(v) +
+                           ": every coordinate must be a finite number");
 }
 
 }  // namespace
@@ -49,30 +49,31 @@ View make_view(const Camera& camera) {
   const double size = std::max({glm::length(camera.eye), glm::length(camera.target), 1e-300});
   const double scale = glm::length(direction);
   if (!(scale > 1e-12 * size))
-    throw InputError("camera target " + format(camera.target) + " equals the eye " +
-                     format(camera.eye) + "; the camera needs a direction to look in");
+    throw core::InputError("camera target " + format(camera.target) + " equals the eye " +
+                           format(camera.eye) + "; the camera needs a direction to look in");
   const double up_length = glm::length(camera.up);
   if (!(up_length > 0.0))
-    throw InputError("camera up " + format(camera.up) + " is the zero vector");
+    throw core::InputError("camera up " + format(camera.up) + " is the zero vector");
   if (glm::length(glm::cross(direction / scale, camera.up / up_length)) < 1e-9)
-    throw InputError("camera up " + format(camera.up) +
-                     " is parallel to the view direction from the eye to the target; choose an "
-                     "up vector across the view");
+    throw core::InputError(
+        "camera up " + format(camera.up) +
+        " is parallel to the view direction from the eye to the target; choose an "
+        "up vector across the view");
   if (camera.width < 1 || camera.height < 1 || camera.width > kMaxImageSide ||
       camera.height > kMaxImageSide)
-    throw InputError("camera size " + std::to_string(camera.width) + "x" +
-                     std::to_string(camera.height) + ": each side must be between 1 and " +
-                     std::to_string(kMaxImageSide) + " pixels");
+    throw core::InputError("camera size " + std::to_string(camera.width) + "x" +
+                           std::to_string(camera.height) + ": each side must be between 1 and " +
+                           std::to_string(kMaxImageSide) + " pixels");
   if (camera.projection == Projection::perspective && !(camera.fov > 0.0 && camera.fov < 180.0))
-    throw InputError("camera fov " + format_number(camera.fov) +
-                     ": the field of view must lie strictly between 0 and 180 degrees");
+    throw core::InputError("camera fov " + core::format_number(camera.fov) +
+                           ": the field of view must lie strictly between 0 and 180 degrees");
   if (camera.projection == Projection::orthographic &&
       !(camera.ortho_height > 0.0 && std::isfinite(camera.ortho_height)))
-    throw InputError("camera ortho " + format_number(camera.ortho_height) +
-                     ": the view height must be a positive number");
+    throw core::InputError("camera ortho " + core::format_number(camera.ortho_height) +
+                           ": the view height must be a positive number");
   if (!(camera.near >= 0.0 && std::isfinite(camera.near)))
-    throw InputError("camera near " + format_number(camera.near) +
-                     ": the near distance must be a positive number (0 chooses one)");
+    throw core::InputError("camera near " + core::format_number(camera.near) +
+                           ": the near distance must be a positive number (0 chooses one)");
 
   View view;
   view.camera = camera;

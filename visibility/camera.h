@@ -72,7 +72,7 @@ struct View {
   double facing(const glm::dvec3& point, const glm::dvec3& normal) const;
 };
 
-// The view of a camera. Throws curves::InputError naming the field when the
+// The view of a camera. Throws core::InputError naming the field when the
 // camera has no meaning: a coordinate that is not finite, the target equal to
 // the eye, an up vector that is zero or parallel to the view direction, a field
 // of view outside (0, 180) degrees, a view height or near distance that is not

@@ -13,7 +13,7 @@ namespace sightline::visibility {
 // or penetrating pair is split by one's plane. Work: polygons, comparisons,
 // test1..test5 (passes of each test), moves, splits, painted_px, unresolved
 // (pairs no split could order, painted as they stood; 0 on proper input).
-// Throws curves::InputError when the comparisons or splits pass the limits of
+// Throws core::InputError when the comparisons or splits pass the limits of
 // check_solver_work.
 VisibilityBuffer solve_depth_sort(const ProjectedScene& scene, SolverStats& stats);
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <memory>
 
-#include "curves/input_error.h"
-#include "meshing/atomic_write.h"
+#include "core/atomic_write.h"
+#include "core/input_error.h"
 
 namespace sightline::visibility {
 
@@ -102,9 +102,9 @@ void write_png(const Figure& figure, const std::filesystem::path& path, double s
     std::visit([&](const auto& value) { draw(cr, value); }, item);
   }
   cairo_surface_flush(surface.get());
-  meshing::atomic_write(path, [&](const std::filesystem::path& temporary) {
+  core::atomic_write(path, [&](const std::filesystem::path& temporary) {
     if (cairo_surface_write_to_png(surface.get(), temporary.c_str()) != CAIRO_STATUS_SUCCESS) {
-      throw curves::InputError(path.string() + ": cannot write the PNG image");
+      throw core::InputError(path.string() + ": cannot write the PNG image");
     }
   });
 }

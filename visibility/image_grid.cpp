@@ -47,7 +47,7 @@ ImageGrid::ImageGrid(std::span<const Box2> boxes, std::size_t target_cells,
   }
   for (std::size_t c = 0; c < n_cells; ++c) start_[c + 1] += start_[c];
   items_.resize(start_[n_cells]);
-  meshing::BigVector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+  core::BigVector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     if (boxes[i].empty()) continue;
     int c0, c1, r0, r1;

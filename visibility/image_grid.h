@@ -7,7 +7,7 @@
 
 #include <glm/glm.hpp>
 
-#include "meshing/big_vector.h"
+#include "core/big_vector.h"
 
 namespace sightline::visibility {
 
@@ -68,10 +68,10 @@ class ImageGrid {
 
   Box2 box_;
   int nx_ = 0, ny_ = 0;
-  double sx_ = 1.0, sy_ = 1.0;               // cells per pixel
-  meshing::BigVector<std::uint32_t> start_;  // CSR offsets, one per cell plus one
-  meshing::BigVector<std::uint32_t> items_;
-  meshing::BigVector<float> keys_;  // per filed item, when the grid has keys
+  double sx_ = 1.0, sy_ = 1.0;            // cells per pixel
+  core::BigVector<std::uint32_t> start_;  // CSR offsets, one per cell plus one
+  core::BigVector<std::uint32_t> items_;
+  core::BigVector<float> keys_;  // per filed item, when the grid has keys
   std::vector<std::uint32_t> large_;
 };
 

@@ -97,13 +97,13 @@ std::vector<char> intersecting_faces(const meshing::Polyhedron& mesh) {
   struct Piece {
     std::uint32_t a, b, c;  // positions in `corners`
   };
-  meshing::BigVector<std::uint32_t> first(n + 1, 0), corner_start(n + 1, 0);
-  meshing::BigVector<Piece> pieces;
-  meshing::BigVector<int> corners;  // the vertices of each face
+  core::BigVector<std::uint32_t> first(n + 1, 0), corner_start(n + 1, 0);
+  core::BigVector<Piece> pieces;
+  core::BigVector<int> corners;  // the vertices of each face
   pieces.reserve(mesh.n_halfedges() / 2);
   corners.reserve(mesh.n_halfedges() / 2 + n);
-  meshing::BigVector<Box2> flat(n);
-  meshing::BigVector<glm::dvec2> along(n, glm::dvec2(1e300, -1e300));  // range on the dropped axis
+  core::BigVector<Box2> flat(n);
+  core::BigVector<glm::dvec2> along(n, glm::dvec2(1e300, -1e300));  // range on the dropped axis
   std::vector<glm::dvec3> polygon;
   std::vector<std::array<int, 3>> fan;
   for (auto f : mesh.faces()) {
@@ -140,7 +140,7 @@ std::vector<char> intersecting_faces(const meshing::Polyhedron& mesh) {
       flat, static_cast<std::size_t>(std::clamp(plane_area / median, 1.0, 2.0 * double(n))));
   // 3. Candidates and exact decisions, in parallel over the faces; a pair is
   // visited from its smaller index.
-  meshing::BigVector<std::atomic<char>> found(n);
+  core::BigVector<std::atomic<char>> found(n);
   tbb::enumerable_thread_specific<std::vector<std::uint32_t>> stamps(
       [n] { return std::vector<std::uint32_t>(n, std::uint32_t(-1)); });
   tbb::parallel_for(

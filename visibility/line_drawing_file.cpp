@@ -1,8 +1,8 @@
 #include "visibility/line_drawing_file.h"
 
-#include "curves/input_error.h"
-#include "meshing/atomic_write.h"
-#include "meshing/input_file.h"
+#include "core/atomic_write.h"
+#include "core/input_error.h"
+#include "core/input_file.h"
 #include "visibility/figure_file.h"
 #include "visibility/figure_png.h"
 #include "visibility/haloed_lines.h"
@@ -18,9 +18,9 @@ LineOutputReport write_line_drawing(const LineDrawing& drawing, const std::files
                                              options.chain, &report.visible)
                            : chain_polylines(drawing.visible, options.chain, &report.visible);
   const auto hidden = chain_polylines(drawing.hidden, options.chain, &report.hidden);
-  if (meshing::lower_extension(path) == ".svg") {
-    meshing::atomic_write_text(path, hidden_line_svg(drawing.width, drawing.height, visible, hidden,
-                                                     options.svg, drawing.layers));
+  if (core::lower_extension(path) == ".svg") {
+    core::atomic_write_text(path, hidden_line_svg(drawing.width, drawing.height, visible, hidden,
+                                                  options.svg, drawing.layers));
   } else {
     write_png(hidden_line_figure(drawing.width, drawing.height, visible, hidden,
                                  options.svg.stroke_width),

@@ -19,9 +19,9 @@ struct LineOutputReport {
   ChainReport visible, hidden;
 };
 
-// Writes a hidden-line drawing through atomic_write: haloed (if asked),
+// Writes a hidden-line drawing through core::atomic_write: haloed (if asked),
 // chained into plotter-ready polylines, as layered SVG or as PNG, chosen by
-// the extension (.svg, .png, any case). Throws curves::InputError on another
+// the extension (.svg, .png, any case). Throws core::InputError on another
 // extension or when the file cannot be written.
 LineOutputReport write_line_drawing(const LineDrawing& drawing, const std::filesystem::path& path,
                                     const LineOutputOptions& options = {});

@@ -80,8 +80,8 @@ void depths_from_planes(const ProjectedScene& scene, VisibilityBuffer& buffer) {
     }
 }
 
-meshing::BigVector<std::array<glm::dvec3, 3>> world_triangles(const ProjectedScene& scene) {
-  meshing::BigVector<std::array<glm::dvec3, 3>> out(scene.triangles.size());
+core::BigVector<std::array<glm::dvec3, 3>> world_triangles(const ProjectedScene& scene) {
+  core::BigVector<std::array<glm::dvec3, 3>> out(scene.triangles.size());
   for (std::size_t k = 0; k < out.size(); ++k)
     for (int i = 0; i < 3; ++i)
       out[k][i] = scene.view.to_world(scene.view.from_image(scene.triangles[k].p[i]));
@@ -96,7 +96,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   const std::vector<char> pierceable =
       options.line_queries ? intersecting_faces(mesh) : std::vector<char>();
   scene.facing = face_facing(mesh, view);
-  meshing::BigBuffer<glm::dvec3> view_points(mesh.n_vertices());  // filled below
+  core::BigBuffer<glm::dvec3> view_points(mesh.n_vertices());  // filled below
   tbb::parallel_for(std::size_t{0}, mesh.n_vertices(), [&](std::size_t v) {
     view_points[v] = view.to_view(meshing::to_glm(mesh.point(mesh.vertex_handle(int(v)))));
   });
@@ -108,8 +108,8 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   // each triangle at the near plane and fan what is left; remember which side
   // of each polygon edge its triangle lies on (orient2d of the edge and the
   // triangle's third point).
-  meshing::BigVector<int> side(lean ? 0 : mesh.n_halfedges(), 0);
-  meshing::BigVector<std::array<int, 3>> tags;
+  core::BigVector<int> side(lean ? 0 : mesh.n_halfedges(), 0);
+  core::BigVector<std::array<int, 3>> tags;
   std::size_t most_triangles = 0;  // a triangle cut by the near plane becomes at most two
   most_triangles = tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, mesh.n_faces(), 4096), std::size_t{0},
@@ -133,7 +133,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   std::vector<int> loop;  // the halfedge of polygon edge k (vertex k to k + 1)
   std::vector<int> ids;   // the mesh vertex of polygon vertex k
   scene.face_triangles.assign(mesh.n_faces() + 1, 0);
-  meshing::BigVector<std::pair<int, int>> corner_faces;  // (vertex, face) of faces with triangles
+  core::BigVector<std::pair<int, int>> corner_faces;  // (vertex, face) of faces with triangles
   if (!lean) corner_faces.reserve(mesh.n_halfedges() / 2);
   std::vector<std::array<int, 3>> pieces;
   std::vector<ClippedVertex> clipped;
@@ -146,7 +146,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   // Without line queries, a triangle wholly beyond the near plane needs no
   // triangulation, clipping or edge tags: its corners' images, each vertex
   // projected once, are what the general path below would make of it.
-  meshing::BigBuffer<glm::dvec3> vertex_image(lean ? mesh.n_vertices() : 0);  // where used
+  core::BigBuffer<glm::dvec3> vertex_image(lean ? mesh.n_vertices() : 0);  // where used
   if (lean)
     tbb::parallel_for(std::size_t{0}, vertex_image.size(), [&](std::size_t v) {
       if (-view_points[v].z >= view.near) vertex_image[v] = view.to_image(view_points[v]);
@@ -338,7 +338,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   for (std::size_t f = 1; f <= mesh.n_faces(); ++f)
     scene.face_triangles[f] = std::max(scene.face_triangles[f], scene.face_triangles[f - 1]);
   // Pass 2: the coverage edges, now that both sides of every polygon edge are known.
-  meshing::BigVector<std::int32_t> halfedge_code(lean ? 0 : mesh.n_halfedges(), -1);
+  core::BigVector<std::int32_t> halfedge_code(lean ? 0 : mesh.n_halfedges(), -1);
   tbb::parallel_for(std::size_t{0}, lean ? scene.triangles.size() : 0,
                     [&](std::size_t k) { set_plane(scene.triangles[k]); });
   for (std::size_t k = 0; k < (lean ? 0 : scene.triangles.size()); ++k) {
@@ -361,11 +361,11 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     set_plane(t);
   }
   // Release what pass 1 needed before the grids are built.
-  meshing::BigVector<int>().swap(side);
-  meshing::BigVector<std::array<int, 3>>().swap(tags);
+  core::BigVector<int>().swap(side);
+  core::BigVector<std::array<int, 3>>().swap(tags);
   if (!options.line_queries) return scene;
-  meshing::BigVector<Box2> boxes(scene.triangles.size());
-  meshing::BigVector<float> nearest(scene.triangles.size());
+  core::BigVector<Box2> boxes(scene.triangles.size());
+  core::BigVector<float> nearest(scene.triangles.size());
   for (std::size_t k = 0; k < boxes.size(); ++k) {
     double z = 1e300;
     for (const auto& p : scene.triangles[k].p) {
@@ -406,7 +406,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
       scene.across.push_back(h.opp().is_boundary() ? -1 : halfedge_code[h.opp().idx()]);
     scene.face_start[f.idx() + 1] = static_cast<std::uint32_t>(scene.across.size());
   }
-  meshing::BigVector<std::int32_t>().swap(halfedge_code);
+  core::BigVector<std::int32_t>().swap(halfedge_code);
 
   // The faces around each vertex (only faces with triangles can hide), by a
   // counting sort of the (vertex, face) pairs pass 1 gathered.
@@ -416,11 +416,10 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     scene.vertex_start[v + 1] += scene.vertex_start[v];
   scene.faces_around.resize(scene.vertex_start.back());
   {
-    meshing::BigVector<std::uint32_t> fill(scene.vertex_start.begin(),
-                                           scene.vertex_start.end() - 1);
+    core::BigVector<std::uint32_t> fill(scene.vertex_start.begin(), scene.vertex_start.end() - 1);
     for (const auto& [v, f] : corner_faces) scene.faces_around[fill[v]++] = f;
   }
-  meshing::BigVector<std::pair<int, int>>().swap(corner_faces);
+  core::BigVector<std::pair<int, int>>().swap(corner_faces);
 
   // The triangles that pass through others, and their grid.
   for (std::size_t k = 0; k < scene.triangles.size(); ++k)

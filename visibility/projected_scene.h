@@ -7,7 +7,7 @@
 
 #include <glm/glm.hpp>
 
-#include "meshing/big_vector.h"
+#include "core/big_vector.h"
 #include "meshing/polyhedron.h"
 #include "visibility/camera.h"
 #include "visibility/edge_selection.h"
@@ -58,10 +58,10 @@ struct CoverageEdge {
 // The faces that can hide lines, ready for visibility queries.
 struct ProjectedScene {
   View view;
-  std::vector<Facing> facing;                       // per mesh face
-  meshing::BigBuffer<ProjectedTriangle> triangles;  // faces clipped at the near plane, fanned
+  std::vector<Facing> facing;                    // per mesh face
+  core::BigBuffer<ProjectedTriangle> triangles;  // faces clipped at the near plane, fanned
   ImageGrid grid;  // over the triangles' image boxes, by nearest depth
-  meshing::BigVector<CoverageEdge> coverage_edges;  // every coverage edge of every triangle
+  core::BigVector<CoverageEdge> coverage_edges;  // every coverage edge of every triangle
   ImageGrid coverage_grid;  // over the coverage edges, by their face's nearest depth
   // The triangles of faces that pass through another face (not joined to it
   // in the mesh): only these can be pierced by a mesh edge. Their grid lists
@@ -72,13 +72,13 @@ struct ProjectedScene {
   // each of its polygon edges, the triangle edge on the other side as
   // 4 * triangle + edge (-1 for none). A line that lies on a face leaves the
   // face out, so the edges toward it bound the coverage for that line.
-  meshing::BigVector<std::uint32_t> face_start;
-  meshing::BigVector<std::int32_t> across;
+  core::BigVector<std::uint32_t> face_start;
+  core::BigVector<std::int32_t> across;
   // The triangles of mesh face f: triangles[face_triangles[f] .. face_triangles[f + 1]).
-  meshing::BigVector<std::uint32_t> face_triangles;
+  core::BigVector<std::uint32_t> face_triangles;
   // The faces around mesh vertex v: faces_around[vertex_start[v] .. vertex_start[v + 1]).
-  meshing::BigVector<std::uint32_t> vertex_start;
-  meshing::BigVector<std::int32_t> faces_around;
+  core::BigVector<std::uint32_t> vertex_start;
+  core::BigVector<std::int32_t> faces_around;
   int culled_faces = 0;
   int clipped_faces = 0;  // faces cut by the near plane
 
@@ -104,7 +104,7 @@ void depths_from_planes(const ProjectedScene& scene, VisibilityBuffer& buffer);
 
 // The scene's triangles back in world coordinates (the near-plane cuts
 // included), for the solvers that work in space: the BSP tree, the ray caster.
-meshing::BigVector<std::array<glm::dvec3, 3>> world_triangles(const ProjectedScene& scene);
+core::BigVector<std::array<glm::dvec3, 3>> world_triangles(const ProjectedScene& scene);
 
 // Whether the image point q lies in the closed projection of the triangle.
 bool covers(const ProjectedTriangle& t, const glm::dvec2& q);

@@ -26,7 +26,7 @@
 #include <memory>
 #include <string>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "meshing/mesh_stats.h"
 #include "meshing/plane_equation.h"
 
@@ -55,7 +55,7 @@ WorldPlane face_plane(const Polyhedron& mesh, Polyhedron::FaceHandle f, double* 
 
 [[noreturn]] void refuse(int component, int components, int first_face, int faces,
                          const std::string& why) {
-  throw curves::InputError(
+  throw core::InputError(
       "mesh component " + std::to_string(component + 1) + " of " + std::to_string(components) +
       " (face " + std::to_string(first_face) + " and " + std::to_string(faces - 1) +
       " more) is not convex: " + why +

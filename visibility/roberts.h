@@ -27,7 +27,7 @@ struct ConvexSolid {
 
 // The mesh's connected components as convex solids: closed components must be
 // convex polyhedra, open ones single convex planar polygons (a floor, a wall).
-// Throws curves::InputError naming the first component that is neither, with
+// Throws core::InputError naming the first component that is neither, with
 // the suggestion to use Appel's algorithm.
 std::vector<ConvexSolid> convex_solids(const meshing::Polyhedron& mesh, const View& view);
 
@@ -41,7 +41,7 @@ std::optional<std::pair<double, double>> hidden_by(const ConvexSolid& solid, con
 // A hidden-line drawing by Roberts' algorithm (Roberts 1963) for scenes of
 // convex solids: phase 1 drops the edges between back faces; phase 2 tests
 // each remaining edge against every other solid whose image extent and depth
-// can reach it, and keeps the parts none hides. Throws curves::InputError when
+// can reach it, and keeps the parts none hides. Throws core::InputError when
 // a component is not convex. The world's polylines are drawn through the
 // solids too, and every line on its object's layer.
 LineDrawing draw_roberts(const World& world, const View& view, const HlrOptions& options = {});

@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "curves/input_error.h"
-#include "meshing/big_vector.h"
+#include "core/big_vector.h"
+#include "core/input_error.h"
 
 namespace sightline::visibility {
 
@@ -18,8 +18,8 @@ namespace sightline::visibility {
 // +infinity where nothing is seen). Row by row from the top, as images are.
 struct VisibilityBuffer {
   int width = 0, height = 0;
-  meshing::BigVector<std::int32_t> triangle;
-  meshing::BigVector<double> depth;
+  core::BigVector<std::int32_t> triangle;
+  core::BigVector<double> depth;
 
   VisibilityBuffer() = default;
   VisibilityBuffer(int width_, int height_)
@@ -67,15 +67,15 @@ inline constexpr std::uint64_t max_solver_splits(std::size_t n) {
   return 8 * std::uint64_t{n} + 1'000'000;
 }
 
-// Throws curves::InputError when `done` exceeds `limit`: "SOLVER: more than
+// Throws core::InputError when `done` exceeds `limit`: "SOLVER: more than
 // LIMIT WHAT for N triangles; ...".
 inline void check_solver_work(std::string_view solver, std::uint64_t done, std::uint64_t limit,
                               std::string_view what, std::size_t triangles) {
   if (done <= limit) return;
-  throw curves::InputError(std::string(solver) + ": more than " + std::to_string(limit) + " " +
-                           std::string(what) + " for " + std::to_string(triangles) +
-                           " triangles; this solver is quadratic in the worst case: use zbuffer, "
-                           "scanline, warnock or raycast for a scene this large");
+  throw core::InputError(std::string(solver) + ": more than " + std::to_string(limit) + " " +
+                         std::string(what) + " for " + std::to_string(triangles) +
+                         " triangles; this solver is quadratic in the worst case: use zbuffer, "
+                         "scanline, warnock or raycast for a scene this large");
 }
 
 }  // namespace sightline::visibility

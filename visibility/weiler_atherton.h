@@ -11,7 +11,7 @@ namespace sightline::visibility {
 // penetrating ones by its plane) becomes the clip polygon for that region,
 // recursively; the outside list is treated the same way. The visible pieces
 // are disjoint and are painted with the shared fill rule. Throws
-// curves::InputError when the work passes the limits of check_solver_work.
+// core::InputError when the work passes the limits of check_solver_work.
 // Work: tests (polygon pairs looked at), clips,
 // inside_pieces, outside_pieces, recursions, splits, visible_pieces,
 // unresolved (0 on proper input).

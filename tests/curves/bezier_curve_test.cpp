@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/input_error.h"
 #include "curves/bernstein.h"
-#include "curves/input_error.h"
 #include "random_curves.h"
 
 namespace sightline::curves {
@@ -142,14 +142,14 @@ TEST(BezierCurve, RationalQuadraticDrawsAnExactQuarterCircle) {
 }
 
 TEST(BezierCurve, RejectsBadWeightsAndCoordinates) {
-  EXPECT_THROW(BezierCurve2({{0, 0}, {1, 1}}, {1, 0}), InputError);
-  EXPECT_THROW(BezierCurve2({{0, 0}, {1, 1}}, {1}), InputError);
-  EXPECT_THROW(BezierCurve2({{0, 0}, {1, NAN}}), InputError);
-  EXPECT_THROW(BezierCurve2({{0, 0}, {1, INFINITY}}), InputError);
+  EXPECT_THROW(BezierCurve2({{0, 0}, {1, 1}}, {1, 0}), core::InputError);
+  EXPECT_THROW(BezierCurve2({{0, 0}, {1, 1}}, {1}), core::InputError);
+  EXPECT_THROW(BezierCurve2({{0, 0}, {1, NAN}}), core::InputError);
+  EXPECT_THROW(BezierCurve2({{0, 0}, {1, INFINITY}}), core::InputError);
   try {
     BezierCurve2({{0, 0}, {1, 1}, {2, 0}}, {1, -2, 1});
     FAIL() << "a negative weight was accepted";
-  } catch (const InputError& error) {
+  } catch (const core::InputError& error) {
     EXPECT_STREQ(error.what(),
                  "weights[1] = -2 is not a finite positive number; weights must be positive");
   }

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/input_error.h"
 #include "curves/cox_de_boor.h"
-#include "curves/input_error.h"
 #include "random_curves.h"
 
 namespace sightline::curves {
@@ -162,10 +162,10 @@ TEST(BSplineCurve, NurbsCircleIsExact) {
 }
 
 TEST(BSplineCurve, RejectsAKnotVectorForAnotherCount) {
-  EXPECT_THROW(BSplineCurve2({{0, 0}, {1, 1}, {2, 0}}, KnotVector::open(4, 3)), InputError);
+  EXPECT_THROW(BSplineCurve2({{0, 0}, {1, 1}, {2, 0}}, KnotVector::open(4, 3)), core::InputError);
   const BSplineCurve2 curve({{0, 0}, {1, 1}, {2, 0}}, KnotVector::open(3, 3));
-  EXPECT_THROW(curve.insert_knot(1.5), InputError);
-  EXPECT_THROW(curve.insert_knot(0.5, 4), InputError);
+  EXPECT_THROW(curve.insert_knot(1.5), core::InputError);
+  EXPECT_THROW(curve.insert_knot(0.5, 4), core::InputError);
 }
 
 }  // namespace

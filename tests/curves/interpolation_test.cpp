@@ -2,10 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include "core/input_error.h"
 #include "curves/catmull_rom.h"
 #include "curves/continuity.h"
 #include "curves/cubic_interpolation.h"
-#include "curves/input_error.h"
 #include "random_curves.h"
 
 namespace sightline::curves {
@@ -73,7 +73,7 @@ TEST(CubicInterpolation, ReproducesAStraightLineExactly) {
 
 TEST(CubicInterpolation, RejectsRepeatedPoints) {
   const std::vector<glm::dvec2> points{{0, 0}, {1, 1}, {1, 1}, {2, 0}};
-  EXPECT_THROW(interpolate_cubic<2>(points), InputError);
+  EXPECT_THROW(interpolate_cubic<2>(points), core::InputError);
 }
 
 }  // namespace

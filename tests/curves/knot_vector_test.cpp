@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 
 namespace sightline::curves {
 namespace {
@@ -17,7 +17,7 @@ std::vector<double> values(const KnotVector& k) {
 std::string message_of(const std::function<void()>& f) {
   try {
     f();
-  } catch (const InputError& error) {
+  } catch (const core::InputError& error) {
     return error.what();
   }
   return "(no error)";

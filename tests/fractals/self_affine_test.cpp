@@ -7,11 +7,11 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
+#include "core/memory_budget.h"
 #include "fractals/clouds.h"
 #include "fractals/counter_hash.h"
 #include "fractals/fbm_noise.h"
-#include "fractals/memory_budget.h"
 #include "fractals/midpoint_displacement.h"
 #include "meshing/heightfield.h"
 #include "meshing/mesh_stats.h"
@@ -76,11 +76,11 @@ TEST(DiamondSquare, SameSeedGivesBitIdenticalHeightsWhateverTheThreads) {
 }
 
 TEST(DiamondSquare, RefusesLevelsAndHurstOutOfRange) {
-  EXPECT_THROW(diamond_square(0), curves::InputError);
-  EXPECT_THROW(diamond_square(kMaxDiamondSquareLevels + 1), curves::InputError);
-  EXPECT_THROW(diamond_square(4, {1.0, 0.5, 1}), curves::InputError);
-  EXPECT_THROW(diamond_square(4, {0.0, 0.5, 1}), curves::InputError);
-  EXPECT_THROW(diamond_square(4, {0.5, NAN, 1}), curves::InputError);
+  EXPECT_THROW(diamond_square(0), core::InputError);
+  EXPECT_THROW(diamond_square(kMaxDiamondSquareLevels + 1), core::InputError);
+  EXPECT_THROW(diamond_square(4, {1.0, 0.5, 1}), core::InputError);
+  EXPECT_THROW(diamond_square(4, {0.0, 0.5, 1}), core::InputError);
+  EXPECT_THROW(diamond_square(4, {0.5, NAN, 1}), core::InputError);
 }
 
 TEST(FbmNoise, VariogramSlopeIsTwiceTheHurstExponent) {
@@ -151,8 +151,8 @@ TEST(FbmNoise, SameSeedGivesBitIdenticalHeightsWhateverTheThreads) {
     b = fbm_noise_heightfield(options, {}, 200, 150);
   }
   EXPECT_EQ(a.values, b.values);
-  EXPECT_THROW(fbm_noise_heightfield(options, {{0, 0}, {0, 1}}, 10, 10), curves::InputError);
-  EXPECT_THROW(fbm_noise_heightfield(options, {}, 1, 10), curves::InputError);
+  EXPECT_THROW(fbm_noise_heightfield(options, {{0, 0}, {0, 1}}, 10, 10), core::InputError);
+  EXPECT_THROW(fbm_noise_heightfield(options, {}, 1, 10), core::InputError);
 }
 
 TEST(Clouds, CoverFollowsTheThreshold) {
@@ -171,7 +171,7 @@ TEST(Clouds, CoverFollowsTheThreshold) {
   EXPECT_GT(middle, high);
   EXPECT_NEAR(middle, 0.5, 0.25);
   options.softness = 0.0;
-  EXPECT_THROW(clouds(options, {}, 8, 8), curves::InputError);
+  EXPECT_THROW(clouds(options, {}, 8, 8), core::InputError);
 }
 
 TEST(TerrainMesh, IsAManifoldDiscWithUpwardNormals) {
@@ -208,17 +208,17 @@ TEST(TerrainMesh, NormalsOfAPlaneAreExact) {
 }
 
 TEST(MemoryBudget, RefusesRequestsOverTheBudgetSayingHowMuch) {
-  EXPECT_NO_THROW(check_memory("small", 1e6));
+  EXPECT_NO_THROW(core::check_memory("small", 1e6));
   try {
-    check_memory("fractal terrain --size 65536", 1.6e12);
+    core::check_memory("fractal terrain --size 65536", 1.6e12);
     FAIL();
-  } catch (const curves::InputError& error) {
+  } catch (const core::InputError& error) {
     const std::string message = error.what();
     EXPECT_NE(message.find("fractal terrain --size 65536 would take about 1490.1 GiB"),
               std::string::npos)
         << message;
   }
-  EXPECT_LE(memory_budget_bytes(), std::uint64_t{8} << 30);
+  EXPECT_LE(core::memory_budget_bytes(), std::uint64_t{8} << 30);
 }
 
 }  // namespace

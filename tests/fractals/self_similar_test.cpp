@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "fractals/fractal_tree.h"
 #include "fractals/ifs.h"
 #include "fractals/koch.h"
@@ -198,7 +198,7 @@ TEST(FractalTree, RefusesTooManyBranchesNamingTheCount) {
   try {
     fractal_tree(options);
     FAIL();
-  } catch (const curves::InputError& error) {
+  } catch (const core::InputError& error) {
     EXPECT_NE(std::string(error.what()).find("the limit is 4000000"), std::string::npos)
         << error.what();
   }
@@ -229,13 +229,13 @@ TEST(Ifs, ChaosGameVisitsEachMapWithItsProbability) {
 
 TEST(Ifs, RefusesMapsThatDoNotContract) {
   Ifs ifs{{{1.1, 0, 0, 0.5, 0, 0, 1.0}}};
-  EXPECT_THROW(check_ifs(ifs), curves::InputError);
+  EXPECT_THROW(check_ifs(ifs), core::InputError);
   ifs.maps[0].a = 0.5;
   ifs.maps[0].probability = -1.0;
-  EXPECT_THROW(check_ifs(ifs), curves::InputError);
-  EXPECT_THROW(check_ifs(Ifs{}), curves::InputError);
+  EXPECT_THROW(check_ifs(ifs), core::InputError);
+  EXPECT_THROW(check_ifs(Ifs{}), core::InputError);
   EXPECT_EQ(ifs_deterministic(sierpinski_ifs(), 5).size(), 243u);
-  EXPECT_THROW(ifs_deterministic(sierpinski_ifs(), 30), curves::InputError);
+  EXPECT_THROW(ifs_deterministic(sierpinski_ifs(), 30), core::InputError);
 }
 
 }  // namespace

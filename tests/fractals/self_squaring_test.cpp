@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "fractals/escape_time.h"
 #include "fractals/inverse_iteration.h"
 #include "fractals/point_density.h"
@@ -57,11 +57,11 @@ TEST(Mandelbrot, InteriorShortcutsAgreeWithIteration) {
 }
 
 TEST(Mandelbrot, RefusesWindowsBeyondDoublePrecisionAndBadSizes) {
-  EXPECT_THROW(mandelbrot({{-0.743, 0.131}, 1e-16, 100, 100}), curves::InputError);
-  EXPECT_THROW(mandelbrot({{0, 0}, -1.0, 100, 100}), curves::InputError);
-  EXPECT_THROW(mandelbrot({{0, 0}, 1.0, 0, 100}), curves::InputError);
-  EXPECT_THROW(mandelbrot({{NAN, 0}, 1.0, 10, 10}), curves::InputError);
-  EXPECT_THROW(mandelbrot({{0, 0}, 1.0, 10, 10}, {0, 256.0}), curves::InputError);
+  EXPECT_THROW(mandelbrot({{-0.743, 0.131}, 1e-16, 100, 100}), core::InputError);
+  EXPECT_THROW(mandelbrot({{0, 0}, -1.0, 100, 100}), core::InputError);
+  EXPECT_THROW(mandelbrot({{0, 0}, 1.0, 0, 100}), core::InputError);
+  EXPECT_THROW(mandelbrot({{NAN, 0}, 1.0, 10, 10}), core::InputError);
+  EXPECT_THROW(mandelbrot({{0, 0}, 1.0, 10, 10}, {0, 256.0}), core::InputError);
 }
 
 TEST(PlaneView, MapsPixelCentresAndBack) {

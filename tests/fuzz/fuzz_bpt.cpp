@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "meshing/bezier_patch_file.h"
 #include "meshing/tessellate_surface.h"
 
@@ -15,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     meshing::TessellationOptions options;
     options.grid_u = options.grid_v = 2;
     (void)meshing::tessellate(patches, options);
-  } catch (const curves::InputError&) {
+  } catch (const core::InputError&) {
   }
   return 0;
 }

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "curves/sampling.h"
 #include "scene/curve_file.h"
 
@@ -23,7 +23,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           },
           entry.curve);
     }
-  } catch (const curves::InputError&) {
+  } catch (const core::InputError&) {
   }
   return 0;
 }

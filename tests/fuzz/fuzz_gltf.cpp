@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "scene/compose.h"
 #include "scene/gltf_file.h"
 #include "visibility/appel.h"
@@ -25,7 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const visibility::View view = visibility::make_view(camera);
     const scene::Composition composed = scene::compose(placed, &view);
     (void)visibility::draw_appel(composed.world, view);
-  } catch (const curves::InputError&) {
+  } catch (const core::InputError&) {
   }
   return 0;
 }

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "meshing/heightfield.h"
 #include "meshing/mesh_stats.h"
 #include "meshing/raster.h"
@@ -13,7 +13,7 @@ namespace sightline::fuzz {
 
 // One image through the guarded reading the program runs on a heightfield
 // INPUT (decode with the header checked first, heights checked), then, for a
-// small one, its terrain mesh. Bad input must end in InputError.
+// small one, its terrain mesh. Bad input must end in core::InputError.
 inline int load_heightfield(const std::uint8_t* data, std::size_t size,
                             std::string_view extension) {
   try {
@@ -22,7 +22,7 @@ inline int load_heightfield(const std::uint8_t* data, std::size_t size,
     const auto heights = meshing::heightfield_from_raster(file, "fuzz");
     if (heights.width <= 256 && heights.height <= 256)
       (void)meshing::mesh_stats(meshing::heightfield_mesh(heights));
-  } catch (const curves::InputError&) {
+  } catch (const core::InputError&) {
   }
   return 0;
 }

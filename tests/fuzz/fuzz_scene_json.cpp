@@ -7,7 +7,7 @@
 #include <string_view>
 #include <variant>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "scene/compose.h"
 #include "scene/scene_file.h"
 #include "visibility/appel.h"
@@ -65,7 +65,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const visibility::View view = visibility::make_view(camera);
     const scene::Composition composed = scene::compose(placed, &view);
     (void)visibility::draw_appel(composed.world, view);
-  } catch (const curves::InputError&) {
+  } catch (const core::InputError&) {
   }
   return 0;
 }

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "meshing/tessellate_surface.h"
 #include "scene/surface_file.h"
 
@@ -21,7 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         (void)meshing::tessellate(std::get<curves::BSplineSurface>(surface), options);
       }
     }
-  } catch (const curves::InputError&) {
+  } catch (const core::InputError&) {
   }
   return 0;
 }

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "meshing/mesh_stats.h"
 #include "meshing/teapot.h"
 #include "meshing/tessellate_surface.h"
@@ -225,7 +225,7 @@ TEST_P(BadMeshTest, GivesItsErrorQuickly) {
   try {
     parse_mesh(bad.bytes, bad.format, "m");
     FAIL() << "no error";
-  } catch (const curves::InputError& error) {
+  } catch (const core::InputError& error) {
     EXPECT_NE(std::string(error.what()).find(bad.message), std::string::npos) << error.what();
   }
 }
@@ -236,14 +236,14 @@ INSTANTIATE_TEST_SUITE_P(MeshFiles, BadMeshTest, ::testing::ValuesIn(kBadMeshes)
 TEST(MeshFile, AllDegenerateFacesIsAnError) {
   const fs::path path = scratch("flat.obj");
   std::ofstream(path) << "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n";
-  EXPECT_THROW(read_mesh(path), curves::InputError);
+  EXPECT_THROW(read_mesh(path), core::InputError);
 }
 
 TEST(MeshFile, UnknownExtensionsAreRefusedByName) {
   try {
     mesh_format("mesh.3ds");
     FAIL();
-  } catch (const curves::InputError& error) {
+  } catch (const core::InputError& error) {
     EXPECT_NE(std::string(error.what()).find("unknown mesh format '.3ds'"), std::string::npos);
   }
 }

@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "meshing/heightfield.h"
 #include "meshing/raster.h"
 
@@ -286,10 +286,10 @@ TEST(RasterFile, ColourIsEncodedToSrgbInEightBitFiles) {
 }
 
 TEST(RasterFile, RefusesBadFilesNamingThem) {
-  EXPECT_THROW(raster_from_bytes("not a png at all", ".png", "x.png"), curves::InputError);
-  EXPECT_THROW(raster_from_bytes("", ".exr", "x.exr"), curves::InputError);
-  EXPECT_THROW(raster_from_bytes("II*\0garbage", ".tif", "x.tif"), curves::InputError);
-  EXPECT_THROW(raster_from_bytes("\x89PNG", ".bmp", "x.bmp"), curves::InputError);
+  EXPECT_THROW(raster_from_bytes("not a png at all", ".png", "x.png"), core::InputError);
+  EXPECT_THROW(raster_from_bytes("", ".exr", "x.exr"), core::InputError);
+  EXPECT_THROW(raster_from_bytes("II*\0garbage", ".tif", "x.tif"), core::InputError);
+  EXPECT_THROW(raster_from_bytes("\x89PNG", ".bmp", "x.bmp"), core::InputError);
   // A PNG cut short inside its pixels.
   write_heightfield(ramp(64, 64, 0, 1), temp("whole.png"));
   std::ifstream in(temp("whole.png"), std::ios::binary);
@@ -297,10 +297,10 @@ TEST(RasterFile, RefusesBadFilesNamingThem) {
   try {
     raster_from_bytes(std::string_view(bytes).substr(0, bytes.size() / 2), ".png", "cut.png");
     FAIL();
-  } catch (const curves::InputError& error) {
+  } catch (const core::InputError& error) {
     EXPECT_EQ(std::string(error.what()).rfind("cut.png: ", 0), 0u) << error.what();
   }
-  EXPECT_THROW(write_raster(Raster(2, 2, 1), temp("x.bmp")), curves::InputError);
+  EXPECT_THROW(write_raster(Raster(2, 2, 1), temp("x.bmp")), core::InputError);
 }
 
 TEST(HeightfieldFile, RefusesTooSmallAndNonFiniteHeights) {
@@ -308,18 +308,18 @@ TEST(HeightfieldFile, RefusesTooSmallAndNonFiniteHeights) {
   RasterWriteOptions options;
   options.format = SampleFormat::float32;
   write_raster(tiny, temp("tiny.exr"), options);
-  EXPECT_THROW(read_heightfield(temp("tiny.exr")), curves::InputError);
+  EXPECT_THROW(read_heightfield(temp("tiny.exr")), core::InputError);
   Raster nan(3, 3, 1);
   nan.at(1, 2) = NAN;
   write_raster(nan, temp("nan.exr"), options);
   try {
     read_heightfield(temp("nan.exr"));
     FAIL();
-  } catch (const curves::InputError& error) {
+  } catch (const core::InputError& error) {
     EXPECT_NE(std::string(error.what()).find("column 1, row 2 is nan"), std::string::npos)
         << error.what();
   }
-  EXPECT_THROW(write_heightfield(nan, temp("nan.png")), curves::InputError);
+  EXPECT_THROW(write_heightfield(nan, temp("nan.png")), core::InputError);
   EXPECT_FALSE(std::filesystem::exists(temp("nan.png")));
 }
 

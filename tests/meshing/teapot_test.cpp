@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "meshing/bezier_patch_file.h"
 
 namespace sightline::meshing {
@@ -96,7 +96,7 @@ TEST_P(BadPatchFileTest, GivesItsError) {
   try {
     parse_bezier_patches(GetParam().text, "a.bpt");
     FAIL() << "no error";
-  } catch (const curves::InputError& error) {
+  } catch (const core::InputError& error) {
     EXPECT_NE(std::string(error.what()).find(GetParam().message), std::string::npos)
         << error.what();
   }

@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "meshing/mesh_file.h"
 #include "scene/compose.h"
 #include "scene/gltf_file.h"
@@ -38,7 +38,7 @@ std::string error_of(const std::string& text) {
   try {
     const Scene scene = parse(text);
     place(scene, "test.json");
-  } catch (const curves::InputError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "(no error)";

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "visibility/clip.h"
 
 namespace sightline::visibility {
@@ -78,7 +78,7 @@ TEST(Camera, RefusesCamerasWithoutMeaning) {
     try {
       make_view(c);
       ADD_FAILURE() << "accepted a camera that should fail with " << fragment;
-    } catch (const curves::InputError& e) {
+    } catch (const core::InputError& e) {
       EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
     }
   };

@@ -411,7 +411,7 @@ TEST(SolverWork, RefusesPastItsLimitWithAClearMessage) {
   try {
     check_solver_work("depth-sort", 11, 10, "polygon comparisons", 5);
     FAIL() << "no refusal";
-  } catch (const curves::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_STREQ(e.what(),
                  "depth-sort: more than 10 polygon comparisons for 5 triangles; this solver is "
                  "quadratic in the worst case: use zbuffer, scanline, warnock or raycast for a "

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 #include "meshing/teapot.h"
 #include "meshing/tessellate_surface.h"
 #include "tests/support/hidden_line_reference.h"
@@ -245,7 +245,7 @@ TEST(Roberts, RefusesANonConvexComponentAndSuggestsAppel) {
   try {
     draw_roberts(mesh, top_view());
     FAIL() << "the teapot was accepted as convex";
-  } catch (const curves::InputError& e) {
+  } catch (const core::InputError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("mesh component 1 of"), std::string::npos) << m;
     EXPECT_NE(m.find("--algorithm appel"), std::string::npos) << m;

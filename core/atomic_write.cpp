@@ -1,4 +1,4 @@
-#include "meshing/atomic_write.h"
+#include "core/atomic_write.h"
 
 #include <unistd.h>
 
@@ -9,11 +9,11 @@
 #include <string>
 #include <system_error>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 
-namespace sightline::meshing {
+namespace sightline::core {
 
-using curves::InputError;
+using core::InputError;
 
 void atomic_write(const std::filesystem::path& path,
                   const std::function<void(const std::filesystem::path& temporary)>& write) {
@@ -62,4 +62,4 @@ void atomic_write_text(const std::filesystem::path& path, std::string_view conte
   });
 }
 
-}  // namespace sightline::meshing
+}  // namespace sightline::core

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-namespace sightline::meshing {
+namespace sightline::core {
 
 // Memory for large arrays: a block of 4 MiB or more is aligned to 2 MiB and
 // marked for transparent huge pages (madvise), so that filling it costs one
@@ -73,4 +73,4 @@ struct UninitializedAllocator : HugePageAllocator<T> {
 template <class T>
 using BigBuffer = std::vector<T, UninitializedAllocator<T>>;
 
-}  // namespace sightline::meshing
+}  // namespace sightline::core

@@ -1,8 +1,8 @@
-#include "meshing/big_vector.h"
+#include "core/big_vector.h"
 
 #include <sys/mman.h>
 
-namespace sightline::meshing {
+namespace sightline::core {
 
 void* huge_page_allocate(std::size_t bytes) noexcept {
   constexpr std::size_t kHuge = std::size_t{2} << 20;
@@ -14,4 +14,4 @@ void* huge_page_allocate(std::size_t bytes) noexcept {
   return p;
 }
 
-}  // namespace sightline::meshing
+}  // namespace sightline::core

@@ -1,4 +1,4 @@
-#include "fractals/memory_budget.h"
+#include "core/memory_budget.h"
 
 #include <unistd.h>
 
@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <string>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 
-namespace sightline::fractals {
+namespace sightline::core {
 
 namespace {
 
@@ -33,14 +33,10 @@ std::uint64_t memory_budget_bytes() {
 void check_memory(std::string_view what, double bytes) {
   const double budget = double(memory_budget_bytes());
   if (!(bytes <= budget)) {
-    throw curves::InputError(std::string(what) + " would take about " + format_bytes(bytes) +
-                             "; the limit is " + format_bytes(budget) +
-                             " (8 GiB or half of this machine's memory, whichever is less)");
+    throw core::InputError(std::string(what) + " would take about " + format_bytes(bytes) +
+                           "; the limit is " + format_bytes(budget) +
+                           " (8 GiB or half of this machine's memory, whichever is less)");
   }
 }
 
-double mesh_bytes(double vertices, double faces) {
-  return 220.0 * vertices + 120.0 * faces;
-}
-
-}  // namespace sightline::fractals
+}  // namespace sightline::core

@@ -5,13 +5,13 @@
 #include <string>
 #include <string_view>
 
-namespace sightline::meshing {
+namespace sightline::core {
 
 // The largest input file sightline reads: inputs are read whole, so this bounds
 // the memory a file can claim before any of it is parsed.
 constexpr std::uintmax_t kMaxInputBytes = std::uintmax_t{2} << 30;  // 2 GiB
 
-// The bytes of an input file. Throws curves::InputError naming the path when
+// The bytes of an input file. Throws core::InputError naming the path when
 // it cannot be read, is a directory, or exceeds kMaxInputBytes ("mesh.obj:
 // 3.1 GiB exceeds the 2 GiB limit for an input file"). `kind` names the file
 // in messages ("mesh", "curve", "surface", "Bezier patch").
@@ -27,4 +27,4 @@ constexpr bool is_space(char c) {
 // how every reader and writer picks a file format.
 std::string lower_extension(const std::filesystem::path& path);
 
-}  // namespace sightline::meshing
+}  // namespace sightline::core

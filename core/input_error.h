@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-namespace sightline::curves {
+namespace sightline::core {
 
 // The exception for bad input anywhere in sightline: a file, a field or a line
 // that breaks a rule. Its message reads "where: what was wrong", for example
@@ -24,4 +24,4 @@ class InputError : public std::runtime_error {
 // ("0.1", "3", "1e+300", "nan", "inf"), for error messages.
 std::string format_number(double value);
 
-}  // namespace sightline::curves
+}  // namespace sightline::core

@@ -1,4 +1,4 @@
-#include "meshing/input_file.h"
+#include "core/input_file.h"
 
 #include <cctype>
 #include <cerrno>
@@ -6,9 +6,9 @@
 #include <cstring>
 #include <fstream>
 
-#include "curves/input_error.h"
+#include "core/input_error.h"
 
-namespace sightline::meshing {
+namespace sightline::core {
 
 std::string lower_extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
@@ -19,8 +19,8 @@ std::string lower_extension(const std::filesystem::path& path) {
 std::string read_input_file(const std::filesystem::path& path, std::string_view kind) {
   std::error_code error;
   const auto cannot_read = [&](const std::string& why) {
-    return curves::InputError(path.string() + ": cannot read the " + std::string(kind) +
-                              " file: " + why);
+    return core::InputError(path.string() + ": cannot read the " + std::string(kind) +
+                            " file: " + why);
   };
   if (std::filesystem::is_directory(path, error)) throw cannot_read("it is a directory");
   errno = 0;
@@ -30,8 +30,8 @@ std::string read_input_file(const std::filesystem::path& path, std::string_view 
   if (!error && size > kMaxInputBytes) {
     char buffer[64];
     std::snprintf(buffer, sizeof buffer, "%.1f GiB", static_cast<double>(size) / (1 << 30));
-    throw curves::InputError(path.string() + ": " + buffer +
-                             " exceeds the 2 GiB limit for an input file");
+    throw core::InputError(path.string() + ": " + buffer +
+                           " exceeds the 2 GiB limit for an input file");
   }
   std::string bytes;
   if (!error && std::filesystem::is_regular_file(path, error)) {
@@ -47,10 +47,10 @@ std::string read_input_file(const std::filesystem::path& path, std::string_view 
   while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
     const auto n = static_cast<std::size_t>(in.gcount());
     if (bytes.size() + n > kMaxInputBytes)
-      throw curves::InputError(path.string() + ": more than the 2 GiB limit for an input file");
+      throw core::InputError(path.string() + ": more than the 2 GiB limit for an input file");
     bytes.append(chunk, n);
   }
   return bytes;
 }
 
-}  // namespace sightline::meshing
+}  // namespace sightline::core

@@ -1,9 +1,9 @@
-#include "curves/input_error.h"
+#include "core/input_error.h"
 
 #include <charconv>
 #include <cmath>
 
-namespace sightline::curves {
+namespace sightline::core {
 
 InputError InputError::in(std::string_view context) const {
   return InputError(std::string(context) + ": " + what());
@@ -18,4 +18,4 @@ std::string format_number(double value) {
   return std::string(buffer, end);
 }
 
-}  // namespace sightline::curves
+}  // namespace sightline::core
