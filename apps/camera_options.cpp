@@ -62,4 +62,15 @@ visibility::View make_view(const visibility::CameraRequest& request, const core:
   }
 }
 
+ViewedScene place_and_view(const scene::Scene& scene, const std::string& source,
+                           const CameraOptions& camera) {
+  const visibility::CameraRequest request =
+      visibility::overridden(scene.camera, camera_request(camera));
+  ViewedScene out{scene::place(scene, source), {}};
+  out.view =
+      make_view(request, out.placed.box,
+                source.empty() || any_given(camera) ? "camera options" : source + ": camera");
+  return out;
+}
+
 }  // namespace sightline::apps

@@ -3,6 +3,8 @@
 #include <string>
 
 #include "core/box.h"
+#include "scene/compose.h"
+#include "scene/scene.h"
 #include "visibility/camera.h"
 #include "visibility/framing.h"
 
@@ -33,5 +35,16 @@ bool any_given(const CameraOptions& options);
 // vector parallel to the view.
 visibility::View make_view(const visibility::CameraRequest& request, const core::Box3& box,
                            const std::string& context = "camera options");
+
+// A command's scene placed in the world and the view of it: the scene
+// file's camera with the command line's options over it, framed on the
+// placed scene's box. Camera errors name the scene file (`source`) unless the
+// command line gave camera options or there is no scene file.
+struct ViewedScene {
+  scene::PlacedScene placed;
+  visibility::View view;
+};
+ViewedScene place_and_view(const scene::Scene& scene, const std::string& source,
+                           const CameraOptions& camera);
 
 }  // namespace sightline::apps

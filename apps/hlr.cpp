@@ -102,13 +102,7 @@ void run(const HlrCommand& c) {
   const std::string algorithm_name = drawing_given.algorithm.value_or("appel");
   const auto algorithm = visibility::find_visible_line_algorithm(algorithm_name);
   if (!algorithm) throw core::InputError("--algorithm " + algorithm_name + ": unknown algorithm");
-  const visibility::CameraRequest request =
-      visibility::overridden(scene.camera, camera_request(c.camera));
-
-  const scene::PlacedScene placed = scene::place(scene, source);
-  const visibility::View view =
-      make_view(request, placed.box,
-                source.empty() || any_given(c.camera) ? "camera options" : source + ": camera");
+  const auto [placed, view] = place_and_view(scene, source, c.camera);
   const scene::Composition composed = scene::compose(placed, &view);
   const auto loaded = clock::now();
 

@@ -155,12 +155,7 @@ void run(const RenderCommand& c) {
   auto [scene, source] = scene::input_scene(c.input);
   if (!c.grid.empty()) scene::set_tessellation(scene, grid_options(c.grid));
   const visibility::ShadingOptions shading = shading_options(c, scene.lights);
-  const visibility::CameraRequest request =
-      visibility::overridden(scene.camera, camera_request(c.camera));
-  const scene::PlacedScene placed = scene::place(scene, source);
-  const visibility::View view =
-      make_view(request, placed.box,
-                source.empty() || any_given(c.camera) ? "camera options" : source + ": camera");
+  const auto [placed, view] = place_and_view(scene, source, c.camera);
   const double pixels = double(view.camera.width) * view.camera.height;
   if (pixels > double(meshing::kMaxRasterPixels))
     throw core::InputError("--size " + std::to_string(view.camera.width) + "x" +

@@ -21,30 +21,6 @@ std::string layer_id(const std::string& label) {
   return id;
 }
 
-// The text for an XML attribute value.
-std::string xml_escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 std::optional<glm::dvec2> page_size_mm(const std::string& name) {
@@ -127,7 +103,7 @@ std::string hidden_line_svg(int width, int height, std::span<const Polyline> vis
     for (int k = 2; std::find(ids.begin(), ids.end(), id) != ids.end(); ++k)
       id = "layer-" + layer_id(layers[layer]) + "-" + std::to_string(k);
     ids.push_back(id);
-    const std::string label = xml_escaped(layers[layer]);
+    const std::string label = svg_escaped(layers[layer]);
     out += "<g id=\"" + id + "\" inkscape:groupmode=\"layer\" inkscape:label=\"" + label +
            "\" stroke=\"#000000\" " + stroke + ">\n";
     for (const Polyline& p : visible)

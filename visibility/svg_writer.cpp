@@ -16,18 +16,7 @@ std::string svg_number(double value) {
   return text;
 }
 
-namespace {
-
-std::string color(const Color& c) {
-  auto channel = [](double v) {
-    return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));
-  };
-  char buffer[8];
-  std::snprintf(buffer, sizeof buffer, "#%02x%02x%02x", channel(c.r), channel(c.g), channel(c.b));
-  return buffer;
-}
-
-std::string escape(const std::string& text) {
+std::string svg_escaped(const std::string& text) {
   std::string out;
   for (char ch : text) {
     switch (ch) {
@@ -48,6 +37,17 @@ std::string escape(const std::string& text) {
     }
   }
   return out;
+}
+
+namespace {
+
+std::string color(const Color& c) {
+  auto channel = [](double v) {
+    return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));
+  };
+  char buffer[8];
+  std::snprintf(buffer, sizeof buffer, "#%02x%02x%02x", channel(c.r), channel(c.g), channel(c.b));
+  return buffer;
 }
 
 std::string paint(const std::optional<Stroke>& stroke, const std::optional<Color>& fill,
@@ -94,11 +94,11 @@ void write(std::string& out, const Label& label) {
     out += " transform=\"rotate(" + svg_number(-label.rotation) + " " +
            svg_number(label.position.x) + " " + svg_number(label.position.y) + ")\"";
   }
-  out += ">" + escape(label.text);
+  out += ">" + svg_escaped(label.text);
   if (!label.subscript.empty()) {
     out += "<tspan font-size=\"" + svg_number(0.72 * label.size) +
            "\" font-style=\"normal\" dy=\"" + svg_number(0.3 * label.size) + "\">" +
-           escape(label.subscript) + "</tspan>";
+           svg_escaped(label.subscript) + "</tspan>";
   }
   out += "</text>\n";
 }

@@ -15,4 +15,7 @@ std::string to_svg(const Figure& figure);
 // "3", never "-0").
 std::string svg_number(double value);
 
+// Text made safe for SVG (XML) content and attribute values: & < > " escaped.
+std::string svg_escaped(const std::string& text);
+
 }  // namespace sightline::visibility
