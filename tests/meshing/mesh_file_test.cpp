@@ -107,10 +107,14 @@ TEST(MeshFile, BinaryPlyOfBothByteOrdersAndExtraProperties) {
 }
 
 TEST(MeshFile, ObjNegativeIndicesAndTextureSlashes) {
-  const auto soup = parse_mesh("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf -3/1 -2/1/1 3//1\n",
-                               MeshFormat::obj, "t.obj");
-  ASSERT_EQ(soup.faces.size(), 1u);
+  const auto soup = parse_mesh(
+      "v 0 0 0\nv 1 0 0\nv 0 1 0 1\nvt 0 0\nvt 1\nvn 0 0 1\n"
+      "f -3/1/1 -2/2/1 3/-1/-1\nf 1//1 2//1 3//-1\nf 1/1 2/2 3/2\nf 3 2 1\n",
+      MeshFormat::obj, "t.obj");
+  ASSERT_EQ(soup.faces.size(), 4u);
   EXPECT_EQ(soup.faces[0], (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(soup.faces[1], (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(soup.faces[3], (std::vector<int>{2, 1, 0}));
 }
 
 struct BadMesh {
@@ -130,7 +134,35 @@ std::string binary_stl_with_count(std::uint32_t promised, int actual) {
 const BadMesh kBadMeshes[] = {
     // OpenMesh 9 reads this as success and silently drops the face.
     {"obj_index_out_of_range", MeshFormat::obj, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n",
-     "m:4: vertex index 4 is out of range; 3 vertices are defined before this face"},
+     "m:4: vertex index 4 is out of range; 3 v lines come before this face"},
+    {"obj_texture_index_out_of_range", MeshFormat::obj,
+     "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/2 3/1\n",
+     "m:5: texture coordinate index 2 is out of range; 1 vt lines come before this face"},
+    {"obj_normal_index_out_of_range", MeshFormat::obj,
+     "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//-2\n",
+     "m:5: normal index -2 is out of range; 1 vn lines come before this face"},
+    {"obj_normal_before_its_line", MeshFormat::obj,
+     "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1//1 2//1 3//1\nvn 0 0 1\n",
+     "m:4: normal index 1 is out of range; 0 vn lines come before this face"},
+    {"obj_mixed_forms", MeshFormat::obj, "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1 2/1 3\n",
+     "m:5: face vertex '2/1' is not of the form of the face's first ('1')"},
+    {"obj_four_fields", MeshFormat::obj, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1/1/1 2 3\n",
+     "m:4: face vertex '1/1/1/1' has more than 3 fields (v/vt/vn)"},
+    {"obj_empty_texture", MeshFormat::obj, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/ 2/ 3/\n",
+     "m:4: face vertex '1/' has an empty texture coordinate index"},
+    {"obj_bad_normal_index", MeshFormat::obj,
+     "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//x 2//1 3//1\n",
+     "m:5: normal index 'x' is not a whole number"},
+    {"obj_vertex_two_values", MeshFormat::obj, "v 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+     "m:1: 'v' with 2 values; expected x y z, x y z w or x y z r g b"},
+    {"obj_vertex_five_values", MeshFormat::obj, "v 0 0 0 1 1\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+     "m:1: 'v' with 5 values"},
+    {"obj_normal_two_values", MeshFormat::obj, "v 0 0 0\nvn 0 1\n",
+     "m:2: 'vn' with 2 values; expected x y z"},
+    {"obj_texture_nan", MeshFormat::obj, "v 0 0 0\nvt nan 0\n",
+     "m:2: coordinate nan is not finite"},
+    {"obj_texture_four_values", MeshFormat::obj, "vt 0 0 0 0\n",
+     "m:1: 'vt' with 4 values; expected u, u v or u v w"},
     {"obj_index_zero", MeshFormat::obj, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n",
      "vertex index 0 is out of range"},
     // OpenMesh 9 silently drops the vertex.
