@@ -7,6 +7,11 @@ add_library(sightline_meshing STATIC
   plane_equation.cpp
   triangulate_polygon.cpp
   polygon_tables.cpp
+  mesh_tokens.cpp
+  obj_file.cpp
+  off_file.cpp
+  ply_file.cpp
+  stl_file.cpp
   mesh_file.cpp
   image_container.cpp
   raster.cpp

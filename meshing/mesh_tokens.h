@@ -1,0 +1,73 @@
+#pragma once
+
+// What the mesh-file readers share: lines of whitespace-separated tokens with
+// their line numbers, and checked numbers. Private to meshing's readers.
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/input_file.h"
+
+namespace sightline::meshing {
+
+// Whitespace-separated tokens with their line numbers; '#' starts a comment
+// when `comments` is set.
+class Tokens {
+ public:
+  Tokens(std::string_view text, std::string_view source, bool comments)
+      : text_(text), source_(source), comments_(comments) {}
+
+  bool next_line(std::vector<std::string_view>& tokens) {
+    tokens.clear();
+    while (at_ < text_.size()) {
+      std::size_t end = text_.find('\n', at_);
+      if (end == std::string_view::npos) end = text_.size();
+      std::string_view line = text_.substr(at_, end - at_);
+      at_ = end + 1;
+      ++line_;
+      if (comments_) line = line.substr(0, line.find('#'));
+      split(line, tokens);
+      if (!tokens.empty()) return true;
+    }
+    return false;
+  }
+  int line() const { return line_; }
+  std::size_t remaining() const { return at_ < text_.size() ? text_.size() - at_ : 0; }
+  std::string where() const { return std::string(source_) + ":" + std::to_string(line_); }
+
+ private:
+  static void split(std::string_view line, std::vector<std::string_view>& tokens) {
+    std::size_t i = 0;
+    while (i < line.size()) {
+      while (i < line.size() && core::is_space(line[i])) ++i;
+      std::size_t j = i;
+      while (j < line.size() && !core::is_space(line[j])) ++j;
+      if (j > i) tokens.push_back(line.substr(i, j - i));
+      i = j;
+    }
+  }
+  std::string_view text_, source_;
+  bool comments_;
+  std::size_t at_ = 0;
+  int line_ = 0;
+};
+
+// A number token as a finite double; throws core::InputError "WHERE: 'x' is
+// not a number" or "WHERE: coordinate x is not finite".
+double parse_number(std::string_view token, const std::string& where);
+
+// A whole-number token; throws naming `what` ("vertex index").
+long long parse_integer(std::string_view token, const std::string& where, const char* what);
+
+// Three coordinates x y z from tokens[first..].
+glm::dvec3 parse_point(const std::vector<std::string_view>& tokens, std::size_t first,
+                       const std::string& where);
+
+// Throws unless 0 <= index < count (a 0-based vertex index).
+void check_index(long long index, std::size_t count, const std::string& where);
+
+}  // namespace sightline::meshing
