@@ -17,6 +17,7 @@
 #include <variant>
 
 #include "core/input_error.h"
+#include "core/memory_budget.h"
 #include "curves/sampling.h"
 #include "fractals/budgeted_meshes.h"
 #include "meshing/mesh_file.h"
@@ -285,6 +286,17 @@ Composition compose(const PlacedScene& placed, const visibility::View* view) {
     if (placed.objects[i].mesh) with_mesh.push_back(&placed.objects[i]);
   // A single mesh in place is shared, not copied.
   const bool share = with_mesh.size() == 1 && is_identity(with_mesh[0]->to_world);
+  if (!share) {
+    // Instances share their meshes until here: the merged copy is held to
+    // the memory budget before it is made.
+    double vertices = 0.0, faces = 0.0;
+    for (const PlacedObject* o : with_mesh) {
+      vertices += double(o->mesh->n_vertices());
+      faces += double(o->mesh->n_faces());
+    }
+    core::check_memory("the composed scene (" + std::to_string(with_mesh.size()) + " objects)",
+                       meshing::mesh_bytes(vertices, faces));
+  }
   auto mesh = share ? nullptr : std::make_shared<meshing::Polyhedron>();
   std::uint32_t faces = 0;
   for (int i : kept) {

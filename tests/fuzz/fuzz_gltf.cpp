@@ -15,6 +15,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const scene::Scene s = scene::parse_gltf(
         std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.glb", "");
     const scene::PlacedScene placed = scene::place(s);
+    // Instancing may multiply small meshes into many faces, which the memory
+    // budget allows; the fuzzer keeps to small worlds to stay fast.
+    std::size_t faces = 0;
+    for (const auto& o : placed.objects) faces += o.mesh ? o.mesh->n_faces() : 0;
+    if (faces > 200000) return 0;
     visibility::Camera camera;
     camera.width = 64;
     camera.height = 48;
