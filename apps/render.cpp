@@ -115,24 +115,6 @@ std::string fixed(double value) {
   return buffer;
 }
 
-// The visibility buffer as a two-channel float image: the mesh face seen at
-// each pixel (-1 for none) and its distance from the eye along the view axis
-// (infinite for none).
-meshing::Raster buffer_image(const visibility::ProjectedScene& scene,
-                             const visibility::VisibilityBuffer& buffer) {
-  meshing::Raster image(buffer.width, buffer.height, 2);
-  for (int y = 0; y < buffer.height; ++y)
-    for (int x = 0; x < buffer.width; ++x) {
-      const auto k = buffer.triangle[buffer.index(x, y)];
-      image.at(x, y, 0) = k < 0 ? -1.0f : static_cast<float>(scene.triangles[k].face);
-      image.at(x, y, 1) =
-          k < 0 ? std::numeric_limits<float>::infinity()
-                : static_cast<float>(visibility::View::distance(
-                      scene.view.from_image({x + 0.5, y + 0.5, buffer.depth[buffer.index(x, y)]})));
-    }
-  return image;
-}
-
 void run(const RenderCommand& c) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
@@ -181,7 +163,7 @@ void run(const RenderCommand& c) {
     raw.description =
         "sightline visibility buffer: channel 0 face id (-1 none), channel 1 "
         "distance from the eye along the view axis";
-    meshing::write_raster(buffer_image(r.scene, r.buffer), c.ids, raw);
+    meshing::write_raster(visibility::face_depth_image(r.scene, r.buffer), c.ids, raw);
   }
   meshing::RasterWriteOptions format;
   format.format = c.bits == 8    ? meshing::SampleFormat::uint8

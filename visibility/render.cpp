@@ -1,6 +1,7 @@
 #include "visibility/render.h"
 
 #include <chrono>
+#include <limits>
 
 namespace sightline::visibility {
 
@@ -27,6 +28,19 @@ meshing::Raster face_id_image(const ProjectedScene& scene, const VisibilityBuffe
       h ^= h >> 16;
       for (int c = 0; c < 3; ++c)
         image.at(x, y, c) = 0.15f + 0.7f * static_cast<float>((h >> (8 * c)) & 255u) / 255.0f;
+    }
+  return image;
+}
+
+meshing::Raster face_depth_image(const ProjectedScene& scene, const VisibilityBuffer& buffer) {
+  meshing::Raster image(buffer.width, buffer.height, 2);
+  for (int y = 0; y < buffer.height; ++y)
+    for (int x = 0; x < buffer.width; ++x) {
+      const auto k = buffer.triangle[buffer.index(x, y)];
+      image.at(x, y, 0) = k < 0 ? -1.0f : static_cast<float>(scene.triangles[k].face);
+      image.at(x, y, 1) = k < 0 ? std::numeric_limits<float>::infinity()
+                                : static_cast<float>(View::distance(scene.view.from_image(
+                                      {x + 0.5, y + 0.5, buffer.depth[buffer.index(x, y)]})));
     }
   return image;
 }

@@ -37,6 +37,11 @@ Rendering render(const meshing::Polyhedron& mesh, const View& view,
 // of its own (a hash of its index), the background white.
 meshing::Raster face_id_image(const ProjectedScene& scene, const VisibilityBuffer& buffer);
 
+// The visibility buffer as a two-channel float image: the mesh face seen at
+// each pixel (-1 for none) and its distance from the eye along the view axis
+// (infinite for none), for `render --ids`.
+meshing::Raster face_depth_image(const ProjectedScene& scene, const VisibilityBuffer& buffer);
+
 // One white directional light from over the viewer's left shoulder.
 std::vector<Light> default_lights(const View& view);
 
