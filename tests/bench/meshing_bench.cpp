@@ -12,6 +12,8 @@
 #include <random>
 #include <string>
 
+#include "meshing/heightfield.h"
+#include "meshing/mesh_file.h"
 #include "meshing/raster.h"
 #include "meshing/teapot.h"
 #include "meshing/tessellate_surface.h"
@@ -129,6 +131,51 @@ void ReadHeightfield(benchmark::State& state, const char* extension) {
 }
 BENCHMARK_CAPTURE(ReadHeightfield, tiff_strips, ".tif")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(ReadHeightfield, png, ".png")->Unit(benchmark::kMillisecond);
+
+// Reading meshes from memory (the file's bytes already read), against the
+// bytes per second of the file: an fBm-like grid of 1025^2 vertices (2.1M
+// triangles) as ASCII PLY, OBJ and binary PLY; parse alone (parse_mesh) and
+// parse with the polyhedron built (mesh_from_bytes).
+const meshing::Polyhedron& grid_mesh() {
+  static const meshing::Polyhedron mesh = [] {
+    meshing::Raster heights(1025, 1025, 1);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(0.0f, 0.1f);
+    for (float& v : heights.values) v = u(rng);
+    return meshing::heightfield_mesh(heights);
+  }();
+  return mesh;
+}
+
+void ReadMesh(benchmark::State& state, meshing::MeshFormat format, meshing::MeshEncoding encoding,
+              bool build) {
+  meshing::MeshWriteOptions options;
+  options.encoding = encoding;
+  const std::string bytes = meshing::format_mesh(grid_mesh(), format, options);
+  for (auto _ : state) {
+    if (build)
+      benchmark::DoNotOptimize(meshing::mesh_from_bytes(bytes, format, "bench").n_faces());
+    else
+      benchmark::DoNotOptimize(meshing::parse_mesh(bytes, format, "bench").faces.size());
+  }
+  state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(bytes.size()));
+  state.counters["file_MB"] = bytes.size() / 1e6;
+}
+BENCHMARK_CAPTURE(ReadMesh, ply_ascii_parse, meshing::MeshFormat::ply, meshing::MeshEncoding::ascii,
+                  false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ReadMesh, ply_ascii_build, meshing::MeshFormat::ply, meshing::MeshEncoding::ascii,
+                  true)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ReadMesh, obj_parse, meshing::MeshFormat::obj, meshing::MeshEncoding::ascii,
+                  false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ReadMesh, ply_binary_parse, meshing::MeshFormat::ply,
+                  meshing::MeshEncoding::binary, false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ReadMesh, ply_binary_build, meshing::MeshFormat::ply,
+                  meshing::MeshEncoding::binary, true)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
