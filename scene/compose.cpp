@@ -68,6 +68,20 @@ std::shared_ptr<const meshing::Polyhedron> built(Make make) {
   return std::shared_ptr<const meshing::Polyhedron>(new meshing::Polyhedron(make()));
 }
 
+bool is_identity(const glm::dmat4& m) {
+  return m == glm::dmat4(1.0);
+}
+
+// The box around the mesh's points moved into the world: as tight as the
+// merged mesh's own box, so that a scene frames as its merged mesh would.
+core::Box3 world_box(const meshing::Polyhedron& mesh, const glm::dmat4& to_world) {
+  if (is_identity(to_world)) return meshing::bounding_box(mesh);
+  core::Box3 box;
+  for (auto v : mesh.vertices())
+    box.add(glm::dvec3(to_world * glm::dvec4(meshing::to_glm(mesh.point(v)), 1.0)));
+  return box;
+}
+
 // Step 1.
 class Placer {
  public:
@@ -118,7 +132,7 @@ class Placer {
         }
       } else {
         object.mesh = mesh_of(node.content);
-        object.box = core::transformed(meshing::bounding_box(*object.mesh), to_world);
+        object.box = world_box(*object.mesh, to_world);
       }
     } catch (const core::InputError& e) {
       if (source_.empty()) throw;
@@ -190,10 +204,6 @@ class Placer {
   PlacedScene& out_;
   std::map<std::string, std::shared_ptr<const meshing::Polyhedron>> cache_;
 };
-
-bool is_identity(const glm::dmat4& m) {
-  return m == glm::dmat4(1.0);
-}
 
 // Step 3: `object`'s faces appended to `mesh`, moved into the world.
 void append_moved(meshing::Polyhedron& mesh, const PlacedObject& object) {

@@ -4,9 +4,12 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -129,6 +132,95 @@ TEST(Demo, WritesTheGallery) {
                 (dir / "again.png").string())
                 .status,
             0);
+}
+
+// The segments of an SVG's polylines, each oriented.
+std::vector<std::array<double, 4>> svg_segments(const std::string& svg) {
+  std::vector<std::array<double, 4>> out;
+  for (std::size_t at = svg.find("points=\""); at != std::string::npos;
+       at = svg.find("points=\"", at + 1)) {
+    std::istringstream in(svg.substr(at + 8, svg.find('"', at + 8) - at - 8));
+    std::vector<std::pair<double, double>> p;
+    double x, y;
+    char comma;
+    while (in >> x >> comma >> y) p.emplace_back(x, y);
+    for (std::size_t i = 1; i < p.size(); ++i) {
+      auto a = p[i - 1], b = p[i];
+      if (b < a) std::swap(a, b);
+      out.push_back({a.first, a.second, b.first, b.second});
+    }
+  }
+  return out;
+}
+
+TEST(Scene, ASceneFileDrawsAndRendersAsItsGeometryMergedByHand) {
+  // Given boxes moved, turned and mirrored in a scene file, and the same
+  // boxes merged by hand into one OBJ file,
+  const fs::path dir = scratch() / "merged";
+  fs::create_directories(dir);
+  {
+    std::ofstream box(dir / "box.off");
+    box << "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+           "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
+    std::ofstream scene(dir / "scene.json");
+    scene << R"({"objects": [
+      {"mesh": "box.off", "transform": [{"translate": [2, 0, 0]}]},
+      {"transform": [{"translate": [0, 3, 0]}], "group": [
+        {"mesh": "box.off", "transform": [{"rotate": [0, 0, 1, 90]}]},
+        {"mesh": "box.off", "transform": [{"scale": [-1, 1, 1]}, {"translate": [-2, 0, 0]}]}]}]})";
+  }
+  const double p[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                          {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  const int q[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                       {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  {
+    std::ofstream obj(dir / "merged.obj");
+    for (int i = 0; i < 8; ++i)
+      obj << "v " << p[i][0] + 2 << " " << p[i][1] << " " << p[i][2] << "\n";
+    for (int i = 0; i < 8; ++i)
+      obj << "v " << -p[i][1] << " " << p[i][0] + 3 << " " << p[i][2] << "\n";
+    for (int i = 0; i < 8; ++i)
+      obj << "v " << -p[i][0] - 2 << " " << p[i][1] + 3 << " " << p[i][2] << "\n";
+    for (int box = 0; box < 3; ++box)
+      for (const auto& f : q) {
+        obj << "f";
+        for (int k = 0; k < 4; ++k) obj << " " << 8 * box + f[box == 2 ? 3 - k : k] + 1;
+        obj << "\n";
+      }
+  }
+  // When both are drawn and rendered with the framing left to sightline,
+  for (const char* input : {"scene.json", "merged.obj"}) {
+    const std::string stem = (dir / input).replace_extension("").string();
+    ASSERT_EQ(run("hlr " + (dir / input).string() + " --hidden dashed -o " + stem + ".svg").status,
+              0);
+    ASSERT_EQ(run("render " + (dir / input).string() + " -o " + stem + ".png").status, 0);
+  }
+  // then the drawings hold the same segments
+  const auto a = svg_segments(slurp(dir / "scene.svg")),
+             b = svg_segments(slurp(dir / "merged.svg"));
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GT(a.size(), 20u);
+  std::vector<char> used(b.size(), 0);
+  for (const auto& s : a) {
+    bool found = false;
+    for (std::size_t j = 0; j < b.size() && !found; ++j) {
+      bool near = !used[j];
+      for (int k = 0; k < 4; ++k) near = near && std::abs(s[k] - b[j][k]) <= 1e-3;
+      if (near) {
+        used[j] = 1;
+        found = true;
+      }
+    }
+    ASSERT_TRUE(found) << s[0] << "," << s[1] << " " << s[2] << "," << s[3];
+  }
+  // and the images the same pixels (a few on edges may tie differently).
+  const auto x = sightline::meshing::read_raster(dir / "scene.png"),
+             y = sightline::meshing::read_raster(dir / "merged.png");
+  ASSERT_EQ(x.raster.values.size(), y.raster.values.size());
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < x.raster.values.size(); ++i)
+    differing += std::abs(x.raster.values[i] - y.raster.values[i]) > 1.5f / 255.0f;
+  EXPECT_LE(differing, x.raster.values.size() / 1000);
 }
 
 // One row of tests/data/bad_inputs.tsv.
