@@ -18,11 +18,11 @@
 #include "core/input_error.h"
 #include "core/input_file.h"
 #include "core/memory_budget.h"
-#include "fractals/budgeted_meshes.h"
 #include "fractals/clouds.h"
 #include "fractals/escape_time.h"
 #include "fractals/fbm_noise.h"
 #include "fractals/fractal_tree.h"
+#include "fractals/generator_budget.h"
 #include "fractals/ifs.h"
 #include "fractals/inverse_iteration.h"
 #include "fractals/koch.h"
@@ -179,7 +179,7 @@ void register_clouds(CLI::App* fractal) {
     output_kind(o->common.output, false, true, false, "clouds");
     const auto [w, h] = image_size(o->size, "768x512");
     const auto v = parse_numbers(o->window, "--window", 4, "-1.5,-1,1.5,1");
-    core::check_memory("fractal clouds --size " + o->size, 24.0 * w * h);
+    core::check_memory("fractal clouds --size " + o->size, fractals::clouds_bytes(w, h));
     meshing::write_raster(fractals::clouds(o->clouds, {{v[0], v[1]}, {v[2], v[3]}}, w, h),
                           o->common.output);
   });
@@ -241,11 +241,11 @@ void register_escape(CLI::App* fractal, bool is_julia) {
     fractals::check_plane_view(view);
     const glm::dvec2 c = parse_vec2(o->c, "--c");
     const fractals::Palette palette = parse_palette(o->palette);
-    core::check_memory("fractal " + kind + " --size " + o->size, 32.0 * w * h);
+    core::check_memory("fractal " + kind + " --size " + o->size, fractals::escape_time_bytes(w, h));
     if (is_julia && o->method == "inverse") {
       if (o->raw) throw core::InputError("--raw needs --method escape");
       core::check_memory("fractal julia --points " + std::to_string(o->points),
-                         16.0 * double(o->points));
+                         fractals::point_set_bytes(double(o->points)));
       const auto points =
           o->hits > 0 ? fractals::julia_modified_inverse_iteration(c, view, o->hits, o->points)
                       : fractals::julia_inverse_iteration(c, {o->points, o->seed});
@@ -414,11 +414,11 @@ void register_ifs(CLI::App* fractal) {
     std::vector<glm::dvec2> points;
     if (o->method == "random") {
       core::check_memory("fractal ifs --points " + std::to_string(o->points),
-                         16.0 * double(o->points));
+                         fractals::point_set_bytes(double(o->points)));
       points = fractals::ifs_random(ifs, o->points, o->seed);
     } else if (o->method == "deterministic") {
       core::check_memory("fractal ifs --depth " + std::to_string(o->depth),
-                         32.0 * std::pow(double(ifs.maps.size()), std::max(o->depth, 0)));
+                         fractals::ifs_deterministic_bytes(ifs.maps.size(), o->depth));
       points = fractals::ifs_deterministic(ifs, o->depth);
     } else {
       throw core::InputError("--method " + o->method + ": use random or deterministic");

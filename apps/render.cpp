@@ -146,7 +146,7 @@ void run(const RenderCommand& c) {
                            std::to_string(meshing::kMaxRasterPixels) + " pixels");
   core::check_memory("render --size " + std::to_string(view.camera.width) + "x" +
                          std::to_string(view.camera.height),
-                     pixels * 36.0);
+                     visibility::rendering_bytes(view.camera.width, view.camera.height));
   const scene::Composition composed = scene::compose(placed, &view);
   const meshing::Polyhedron& mesh = *composed.world.mesh;
   if (mesh.n_faces() >= (std::size_t{1} << 24) && !c.ids.empty())

@@ -3,7 +3,7 @@
 # Julia by escape time and by inverse iteration) generators.
 add_library(sightline_fractals STATIC
   terrain.cpp
-  budgeted_meshes.cpp
+  generator_budget.cpp
   plane_view.cpp
   midpoint_displacement.cpp
   fbm_noise.cpp

@@ -19,7 +19,7 @@
 #include "core/input_error.h"
 #include "core/memory_budget.h"
 #include "curves/sampling.h"
-#include "fractals/budgeted_meshes.h"
+#include "fractals/generator_budget.h"
 #include "meshing/mesh_file.h"
 #include "meshing/teapot.h"
 #include "scene/gltf_file.h"

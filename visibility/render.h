@@ -37,6 +37,12 @@ Rendering render(const meshing::Polyhedron& mesh, const View& view,
 // of its own (a hash of its index), the background white.
 meshing::Raster face_id_image(const ProjectedScene& scene, const VisibilityBuffer& buffer);
 
+// Bytes a rendering of width x height pixels takes (buffers and image),
+// for core::check_memory before the work.
+inline double rendering_bytes(int width, int height) {
+  return 36.0 * width * height;
+}
+
 // The visibility buffer as a two-channel float image: the mesh face seen at
 // each pixel (-1 for none) and its distance from the eye along the view axis
 // (infinite for none), for `render --ids`.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "fractals/fractal_tree.h"
@@ -21,9 +22,16 @@ meshing::Polyhedron budgeted_snowflake(int depth, const std::string& what);
 // The fractal tree.
 meshing::Polyhedron budgeted_tree(const TreeOptions& options, const std::string& what);
 
-// Bytes the figures of the gasket and the Koch curves take (their 2D
-// drawings, not meshes).
+// Bytes the other generators take, for core::check_memory before the work:
+// the figures of the gasket and the Koch curves (2D drawings, not meshes);
+// clouds and escape-time images of w x h pixels; point sets (the chaos game,
+// inverse iteration) of n points; the deterministic IFS of `maps` maps to
+// `depth` levels.
 double gasket_figure_bytes(int depth);
 double koch_bytes(int depth);
+double clouds_bytes(int width, int height);
+double escape_time_bytes(int width, int height);
+double point_set_bytes(double points);
+double ifs_deterministic_bytes(std::size_t maps, int depth);
 
 }  // namespace sightline::fractals

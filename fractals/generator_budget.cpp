@@ -1,4 +1,4 @@
-#include "fractals/budgeted_meshes.h"
+#include "fractals/generator_budget.h"
 
 #include <algorithm>
 #include <cmath>
@@ -54,6 +54,22 @@ double gasket_figure_bytes(int depth) {
 
 double koch_bytes(int depth) {
   return 120.0 * 3.0 * power(4.0, depth);
+}
+
+double clouds_bytes(int width, int height) {
+  return 24.0 * width * height;
+}
+
+double escape_time_bytes(int width, int height) {
+  return 32.0 * width * height;
+}
+
+double point_set_bytes(double points) {
+  return 16.0 * points;
+}
+
+double ifs_deterministic_bytes(std::size_t maps, int depth) {
+  return 32.0 * power(double(maps), depth);
 }
 
 }  // namespace sightline::fractals
