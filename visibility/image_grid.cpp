@@ -20,8 +20,13 @@ ImageGrid::ImageGrid(std::span<const Box2> boxes, std::size_t target_cells,
   const double h = std::max(box_.hi.y - box_.lo.y, 1e-9);
   const double cells = static_cast<double>(std::clamp<std::size_t>(target_cells, 1, 1u << 22));
   const double side = std::sqrt(w * h / cells);
-  nx_ = std::clamp(static_cast<int>(std::ceil(w / side)), 1, 1 << 16);
-  ny_ = std::clamp(static_cast<int>(std::ceil(h / side)), 1, 1 << 16);
+  // Clamped as doubles: a scene far out (or not finite) gives ratios beyond int.
+  auto cells_along = [](double ratio) {
+    const double c = std::ceil(ratio);
+    return c >= 1.0 ? (c < 65536.0 ? static_cast<int>(c) : 1 << 16) : 1;  // NaN: 1
+  };
+  nx_ = cells_along(w / side);
+  ny_ = cells_along(h / side);
   sx_ = nx_ / w;
   sy_ = ny_ / h;
   const std::size_t n_cells = static_cast<std::size_t>(nx_) * ny_;

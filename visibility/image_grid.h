@@ -77,11 +77,11 @@ class ImageGrid {
 
 inline int ImageGrid::column(double x) const {
   const double c = (x - box_.lo.x) * sx_;
-  return c <= 0.0 ? 0 : c >= nx_ - 1 ? nx_ - 1 : static_cast<int>(c);
+  return !(c > 0.0) ? 0 : c >= nx_ - 1 ? nx_ - 1 : static_cast<int>(c);  // NaN: 0
 }
 inline int ImageGrid::row(double y) const {
   const double r = (y - box_.lo.y) * sy_;
-  return r <= 0.0 ? 0 : r >= ny_ - 1 ? ny_ - 1 : static_cast<int>(r);
+  return !(r > 0.0) ? 0 : r >= ny_ - 1 ? ny_ - 1 : static_cast<int>(r);  // NaN: 0
 }
 
 template <class Visit>

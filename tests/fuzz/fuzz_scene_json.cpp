@@ -10,7 +10,7 @@
 #include "core/input_error.h"
 #include "scene/compose.h"
 #include "scene/scene_file.h"
-#include "visibility/appel.h"
+#include "tests/fuzz/fuzz_world.h"
 
 namespace {
 
@@ -55,21 +55,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.json", "/nonexistent");
     keep_small(s.objects);
     const scene::PlacedScene placed = scene::place(s, "fuzz.json");
-    // Instancing may multiply small meshes into many faces, which the memory
-    // budget allows; the fuzzer keeps to small worlds to stay fast.
-    std::size_t faces = 0;
-    for (const auto& o : placed.objects) faces += o.mesh ? o.mesh->n_faces() : 0;
-    if (faces > 200000) return 0;
-    visibility::Camera camera;
-    camera.width = 64;
-    camera.height = 48;
-    camera.target = placed.box.empty() ? glm::dvec3(0.0) : placed.box.center();
-    camera.eye =
-        camera.target + glm::dvec3(4.0, -6.0, 3.0) *
-                            (1.0 + (placed.box.empty() ? 0.0 : glm::length(placed.box.extent())));
-    const visibility::View view = visibility::make_view(camera);
-    const scene::Composition composed = scene::compose(placed, &view);
-    (void)visibility::draw_appel(composed.world, view);
+    fuzz::draw_small_world(placed);
   } catch (const core::InputError&) {
   }
   return 0;

@@ -1,0 +1,31 @@
+#pragma once
+
+// What the scene fuzz targets do with a placed scene: compose it for a small
+// view framed on it (culling included) and draw it with hidden lines.
+// Instancing may multiply small meshes into many faces, which the memory
+// budget allows; the fuzzers keep to small worlds to stay fast.
+
+#include <cstddef>
+
+#include "scene/compose.h"
+#include "visibility/appel.h"
+
+namespace sightline::fuzz {
+
+inline void draw_small_world(const scene::PlacedScene& placed) {
+  std::size_t faces = 0;
+  for (const auto& o : placed.objects) faces += o.mesh ? o.mesh->n_faces() : 0;
+  if (faces > 200000) return;
+  visibility::Camera camera;
+  camera.width = 64;
+  camera.height = 48;
+  camera.target = placed.box.empty() ? glm::dvec3(0.0) : placed.box.center();
+  const double reach = placed.box.empty() ? 1.0 : 1.0 + glm::length(placed.box.extent());
+  camera.eye = camera.target + reach * glm::dvec3(4.0, -6.0, 3.0);
+  if (!(glm::length(camera.eye - camera.target) < 1e200)) return;
+  const visibility::View view = visibility::make_view(camera);
+  const scene::Composition composed = scene::compose(placed, &view);
+  (void)visibility::draw_appel(composed.world, view);
+}
+
+}  // namespace sightline::fuzz
