@@ -26,17 +26,4 @@ struct Box3 {
   glm::dvec3 extent() const { return hi - lo; }
 };
 
-// The box around the eight corners of `box` moved by the affine `transform`
-// (it holds every point of the box moved). Empty stays empty.
-inline Box3 transformed(const Box3& box, const glm::dmat4& transform) {
-  Box3 out;
-  if (box.empty()) return out;
-  for (int corner = 0; corner < 8; ++corner) {
-    const glm::dvec3 p((corner & 1) ? box.hi.x : box.lo.x, (corner & 2) ? box.hi.y : box.lo.y,
-                       (corner & 4) ? box.hi.z : box.lo.z);
-    out.add(glm::dvec3(transform * glm::dvec4(p, 1.0)));
-  }
-  return out;
-}
-
 }  // namespace sightline::core

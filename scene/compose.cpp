@@ -3,7 +3,7 @@
 // world-space polyhedron for the visible-line algorithms and the solvers.
 //   1. place: each node's transform composed with its ancestors'; each
 //      object's geometry read or generated once per distinct source (files,
-//      the teapot), its world box from its own box moved by its transform;
+//      glTF models, the teapot), its world box around its moved points;
 //      groups' boxes around their children's.
 //   2. compose: the tree walked with the view; a node whose box lies outside
 //      the view is skipped with everything in it (Clark's hierarchy).
@@ -96,13 +96,16 @@ class Placer {
     PlacedNode placed;
     if (const auto* gltf = std::get_if<GltfFile>(&node.content)) {
       // The model's hierarchy as a group in the node's place.
+      // A model named by many nodes is read once; its meshes are shared.
       Node model = node;
-      try {
-        model.content = Group{read_gltf(gltf->path).objects};
-      } catch (const core::InputError& e) {
-        if (source_.empty()) throw;
-        throw e.in(std::string(source_) + ": " + path + ".gltf");
-      }
+      auto& nodes = gltf_cache_[gltf->path.string()];
+      if (!nodes) try {
+          nodes = std::make_shared<const std::vector<Node>>(read_gltf(gltf->path).objects);
+        } catch (const core::InputError& e) {
+          if (source_.empty()) throw;
+          throw e.in(std::string(source_) + ": " + path + ".gltf");
+        }
+      model.content = Group{*nodes};
       return place(model, path, parent, material, layer);
     }
     if (const auto* group = std::get_if<Group>(&node.content)) {
@@ -203,6 +206,7 @@ class Placer {
   std::string_view source_;
   PlacedScene& out_;
   std::map<std::string, std::shared_ptr<const meshing::Polyhedron>> cache_;
+  std::map<std::string, std::shared_ptr<const std::vector<Node>>> gltf_cache_;
 };
 
 // Step 3: `object`'s faces appended to `mesh`, moved into the world.

@@ -538,6 +538,12 @@ TEST(Gltf, AModelIsAnObjectOfAScene) {
   EXPECT_EQ(*placed.objects[1].layer, "robot");
   // The small cube's corner (1, 1, 1) in glTF: (-1.5, -0.5, 0.5), then up by 10.
   expect_near(moved(placed.objects[1], {1, 1, 1}), {-1.5, -0.5, 10.5});
+  // A model named twice is read once: both instances share its mesh.
+  const PlacedScene twice = place(parse_scene_file(
+      R"({"objects": [{"gltf": "cubes.glb"}, {"gltf": "cubes.glb", "transform": [{"translate": [9, 0, 0]}]}]})",
+      "test.json", kGltf));
+  ASSERT_EQ(twice.objects.size(), 4u);
+  EXPECT_EQ(twice.objects[0].mesh, twice.objects[2].mesh);
   EXPECT_NE(error_of(R"({"objects": [{"gltf": "nowhere.glb"}]})").find("objects[0].gltf: "),
             std::string::npos);
 }
