@@ -16,6 +16,12 @@ namespace sightline::core {
 // with std::free. Returns nullptr when out of memory.
 void* huge_page_allocate(std::size_t bytes) noexcept;
 
+// Marks the 2 MiB pages that lie inside [data, data + bytes) for transparent
+// huge pages: for a large array that another library allocated (OpenMesh's
+// std::vectors), before it is first written. Advice only; nothing happens to
+// memory already touched.
+void advise_huge_pages(const void* data, std::size_t bytes) noexcept;
+
 // An allocator over huge_page_allocate, for the large per-triangle arrays.
 template <class T>
 struct HugePageAllocator {

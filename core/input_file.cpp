@@ -5,6 +5,12 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <utility>
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "core/input_error.h"
 
@@ -51,6 +57,42 @@ std::string read_input_file(const std::filesystem::path& path, std::string_view 
     bytes.append(chunk, n);
   }
   return bytes;
+}
+
+InputBytes& InputBytes::operator=(InputBytes&& other) noexcept {
+  if (this != &other) {
+    if (map_) munmap(const_cast<char*>(map_), size_);
+    map_ = std::exchange(other.map_, nullptr);
+    size_ = std::exchange(other.size_, 0);
+    text_ = std::move(other.text_);
+  }
+  return *this;
+}
+
+InputBytes::~InputBytes() {
+  if (map_) munmap(const_cast<char*>(map_), size_);
+}
+
+InputBytes map_input_file(const std::filesystem::path& path, std::string_view kind) {
+  const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  struct stat info {};
+  const bool mappable = fd >= 0 && fstat(fd, &info) == 0 && S_ISREG(info.st_mode) &&
+                        info.st_size > 0 &&
+                        static_cast<std::uintmax_t>(info.st_size) <= kMaxInputBytes;
+  InputBytes bytes;
+  if (mappable) {
+    const auto size = static_cast<std::size_t>(info.st_size);
+    void* map = mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    if (map != MAP_FAILED) {
+      madvise(map, size, MADV_SEQUENTIAL);
+      bytes.map_ = static_cast<const char*>(map);
+      bytes.size_ = size;
+    }
+  }
+  if (fd >= 0) close(fd);
+  if (bytes.map_) return bytes;
+  // Not mappable (or too big, or missing: the messages are read_input_file's).
+  return InputBytes(read_input_file(path, kind));
 }
 
 }  // namespace sightline::core

@@ -1,6 +1,7 @@
 add_library(sightline_meshing STATIC
   teapot.cpp
   bezier_patch_file.cpp
+  polyhedron.cpp
   weld.cpp
   tessellate_surface.cpp
   mesh_stats.cpp

@@ -88,13 +88,13 @@ FaceSoup parse_mesh(std::string_view bytes, MeshFormat format, std::string_view 
 namespace {
 
 // The polyhedron of a parsed soup (see mesh_from_bytes).
-Polyhedron weld_mesh(const FaceSoup& soup, MeshFormat format, std::string_view source,
+Polyhedron weld_mesh(FaceSoup soup, MeshFormat format, std::string_view source,
                      WeldReport* report) {
   WeldOptions options;
   options.orient = false;
   options.merge = format == MeshFormat::stl;  // STL repeats each corner per triangle
   WeldReport local;
-  Polyhedron mesh = weld(soup, options, report ? report : &local);
+  Polyhedron mesh = weld(std::move(soup), options, report ? report : &local);
   if (mesh.n_faces() == 0) {
     throw core::InputError(std::string(source) +
                            ": every face of the file is degenerate (no area)");
@@ -111,9 +111,12 @@ Polyhedron mesh_from_bytes(std::string_view bytes, MeshFormat format, std::strin
 
 Polyhedron read_mesh(const std::filesystem::path& path, WeldReport* report) {
   const MeshFormat format = mesh_format(path);
-  // The file's text is released before the weld builds the mesh.
-  const FaceSoup soup = parse_mesh(core::read_input_file(path, "mesh"), format, path.string());
-  return weld_mesh(soup, format, path.string(), report);
+  FaceSoup soup;
+  {
+    const core::InputBytes bytes = core::map_input_file(path, "mesh");
+    soup = parse_mesh(bytes.view(), format, path.string());
+  }  // the file released before the weld builds the mesh
+  return weld_mesh(std::move(soup), format, path.string(), report);
 }
 
 std::string format_mesh(const Polyhedron& mesh, MeshFormat format,

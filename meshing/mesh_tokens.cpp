@@ -8,7 +8,7 @@
 
 namespace sightline::meshing {
 
-double parse_number(std::string_view token, const std::string& where) {
+double parse_number(std::string_view token, const Where& where) {
   double value = 0.0;
   const char* begin = token.data();
   if (!token.empty() && token[0] == '+') ++begin;
@@ -22,7 +22,7 @@ double parse_number(std::string_view token, const std::string& where) {
   return value;
 }
 
-long long parse_integer(std::string_view token, const std::string& where, const char* what) {
+long long parse_integer(std::string_view token, const Where& where, const char* what) {
   long long value = 0;
   const char* begin = token.data();
   if (!token.empty() && token[0] == '+') ++begin;
@@ -35,7 +35,7 @@ long long parse_integer(std::string_view token, const std::string& where, const 
 }
 
 glm::dvec3 parse_point(const std::vector<std::string_view>& t, std::size_t first,
-                       const std::string& where) {
+                       const Where& where) {
   if (t.size() < first + 3) {
     throw core::InputError(where + ": expected 3 coordinates x y z, found " +
                            std::to_string(t.size() - std::min(t.size(), first)));
@@ -44,7 +44,7 @@ glm::dvec3 parse_point(const std::vector<std::string_view>& t, std::size_t first
           parse_number(t[first + 2], where)};
 }
 
-void check_index(long long index, std::size_t count, const std::string& where) {
+void check_index(long long index, std::size_t count, const Where& where) {
   if (index < 0 || static_cast<std::size_t>(index) >= count) {
     throw core::InputError(where + ": vertex index " + std::to_string(index) +
                            " is out of range; " + std::to_string(count) +

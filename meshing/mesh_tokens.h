@@ -14,6 +14,17 @@
 
 namespace sightline::meshing {
 
+// A place in a file for messages, "SOURCE:LINE": cheap to pass, its text made
+// only when an error is thrown (`where + ": ..."`).
+struct Where {
+  std::string_view source;
+  int line = 0;
+  std::string str() const { return std::string(source) + ":" + std::to_string(line); }
+};
+inline std::string operator+(const Where& where, std::string_view text) {
+  return where.str().append(text);
+}
+
 // Whitespace-separated tokens with their line numbers; '#' starts a comment
 // when `comments` is set.
 class Tokens {
@@ -37,7 +48,7 @@ class Tokens {
   }
   int line() const { return line_; }
   std::size_t remaining() const { return at_ < text_.size() ? text_.size() - at_ : 0; }
-  std::string where() const { return std::string(source_) + ":" + std::to_string(line_); }
+  Where where() const { return {source_, line_}; }
 
  private:
   static void split(std::string_view line, std::vector<std::string_view>& tokens) {
@@ -58,16 +69,16 @@ class Tokens {
 
 // A number token as a finite double; throws core::InputError "WHERE: 'x' is
 // not a number" or "WHERE: coordinate x is not finite".
-double parse_number(std::string_view token, const std::string& where);
+double parse_number(std::string_view token, const Where& where);
 
 // A whole-number token; throws naming `what` ("vertex index").
-long long parse_integer(std::string_view token, const std::string& where, const char* what);
+long long parse_integer(std::string_view token, const Where& where, const char* what);
 
 // Three coordinates x y z from tokens[first..].
 glm::dvec3 parse_point(const std::vector<std::string_view>& tokens, std::size_t first,
-                       const std::string& where);
+                       const Where& where);
 
 // Throws unless 0 <= index < count (a 0-based vertex index).
-void check_index(long long index, std::size_t count, const std::string& where);
+void check_index(long long index, std::size_t count, const Where& where);
 
 }  // namespace sightline::meshing

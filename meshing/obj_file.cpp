@@ -22,8 +22,11 @@ namespace {
 // ("vertex", "texture coordinate", "normal") and `line` is the v, vt or vn
 // keyword that defines such elements.
 long long obj_reference(std::string_view token, std::size_t count, const char* what,
-                        const char* line, const std::string& where) {
-  const long long k = parse_integer(token, where, (std::string(what) + " index").c_str());
+                        const char* line, const Where& where) {
+  long long k = 0;
+  const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), k);
+  if (error != std::errc() || end != token.data() + token.size())  // "+5", or an error thrown
+    k = parse_integer(token, where, (std::string(what) + " index").c_str());
   const long long n = static_cast<long long>(count);
   const long long zero_based = k > 0 ? k - 1 : n + k;
   if (k == 0 || zero_based < 0 || zero_based >= n)
@@ -37,7 +40,7 @@ long long obj_reference(std::string_view token, std::size_t count, const char* w
 // Checks that a v, vt or vn line holds one of the allowed numbers of values,
 // each a finite number.
 void check_values(const std::vector<std::string_view>& t, std::initializer_list<std::size_t> counts,
-                  const char* expected, const std::string& where) {
+                  const char* expected, const Where& where) {
   const std::size_t n = t.size() - 1;
   if (std::find(counts.begin(), counts.end(), n) == counts.end())
     throw core::InputError(where + ": '" + std::string(t[0]) + "' with " + std::to_string(n) +
@@ -67,7 +70,6 @@ FaceSoup parse_obj(std::string_view text, std::string_view source) {
         throw core::InputError(tokens.where() + ": a face needs at least 3 vertices, found " +
                                std::to_string(t.size() - 1));
       }
-      std::vector<int> face;
       int form = -1;  // the fields of the first corner: v, v/vt, v/vt/vn or v//vn
       for (std::size_t i = 1; i < t.size(); ++i) {
         // v[/vt[/vn]], each part checked against what was read before the face.
@@ -95,10 +97,10 @@ FaceSoup parse_obj(std::string_view text, std::string_view source) {
         if (fields >= 2 && !parts[1].empty())
           obj_reference(parts[1], texture_coordinates, "texture coordinate", "vt", tokens.where());
         if (fields == 3) obj_reference(parts[2], normals, "normal", "vn", tokens.where());
-        face.push_back(static_cast<int>(
+        soup.faces.add_corner(static_cast<int>(
             obj_reference(parts[0], soup.points.size(), "vertex", "v", tokens.where())));
       }
-      soup.faces.push_back(std::move(face));
+      soup.faces.end_face();
     }
     // g, o, s, usemtl, mtllib, l, p and the rest: not geometry that sightline uses.
   }

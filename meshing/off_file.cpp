@@ -52,6 +52,7 @@ FaceSoup parse_off(std::string_view text, std::string_view source) {
                            " bytes that follow");
   }
   soup.points.reserve(vertices);
+  soup.faces.reserve(faces, 3 * faces);
   for (long long v = 0; v < vertices; ++v) {
     if (!tokens.next_line(t)) {
       throw core::InputError(std::string(source) + ": the file ends after " + std::to_string(v) +
@@ -73,13 +74,12 @@ FaceSoup parse_off(std::string_view text, std::string_view source) {
       throw core::InputError(tokens.where() + ": the face promises " + std::to_string(n) +
                              " vertex indices but gives " + std::to_string(t.size() - 1));
     }
-    std::vector<int> face;
     for (long long i = 1; i <= n; ++i) {
       const long long k = parse_integer(t[i], tokens.where(), "vertex index");
       check_index(k, soup.points.size(), tokens.where());
-      face.push_back(static_cast<int>(k));
+      soup.faces.add_corner(static_cast<int>(k));
     }
-    soup.faces.push_back(std::move(face));
+    soup.faces.end_face();
   }
   return soup;
 }

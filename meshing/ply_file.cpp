@@ -67,6 +67,13 @@ struct PlyElement {
   std::vector<PlyProperty> properties;
 };
 
+template <class T>
+T load(const unsigned char* bytes) {
+  T v;
+  std::memcpy(&v, bytes, sizeof v);
+  return v;
+}
+
 // Reads one value of the data section, ascii or binary.
 class PlyReader {
  public:
@@ -75,14 +82,23 @@ class PlyReader {
 
   double read(PlyType type) {
     if (format_ == 0) return ascii();
-    const int size = ply_size(type);
-    if (at_ + size > data_.size()) {
+    return decode(take(ply_size(type)), type);
+  }
+  // The next `size` bytes of binary data; throws when the data ends first.
+  const char* take(std::size_t size) {
+    if (size > remaining()) {
       throw core::InputError(std::string(source_) + ": the binary data ends at byte " +
                              std::to_string(offset_ + data_.size()) + " inside an element");
     }
-    unsigned char bytes[8];
-    std::memcpy(bytes, data_.data() + at_, size);
+    const char* p = data_.data() + at_;
     at_ += size;
+    return p;
+  }
+  // A binary value of the file's byte order.
+  double decode(const char* p, PlyType type) const {
+    unsigned char bytes[8];
+    const int size = ply_size(type);
+    std::memcpy(bytes, p, size);
     const bool little = format_ == 1;
     if (little != (std::endian::native == std::endian::little)) std::reverse(bytes, bytes + size);
     switch (type) {
@@ -90,39 +106,26 @@ class PlyReader {
         return static_cast<std::int8_t>(bytes[0]);
       case PlyType::uint8:
         return bytes[0];
-      case PlyType::int16: {
-        std::int16_t v;
-        std::memcpy(&v, bytes, 2);
-        return v;
-      }
-      case PlyType::uint16: {
-        std::uint16_t v;
-        std::memcpy(&v, bytes, 2);
-        return v;
-      }
-      case PlyType::int32: {
-        std::int32_t v;
-        std::memcpy(&v, bytes, 4);
-        return v;
-      }
-      case PlyType::uint32: {
-        std::uint32_t v;
-        std::memcpy(&v, bytes, 4);
-        return v;
-      }
-      case PlyType::float32: {
-        float v;
-        std::memcpy(&v, bytes, 4);
-        return v;
-      }
-      case PlyType::float64: {
-        double v;
-        std::memcpy(&v, bytes, 8);
-        return v;
-      }
+      case PlyType::int16:
+        return load<std::int16_t>(bytes);
+      case PlyType::uint16:
+        return load<std::uint16_t>(bytes);
+      case PlyType::int32:
+        return load<std::int32_t>(bytes);
+      case PlyType::uint32:
+        return load<std::uint32_t>(bytes);
+      case PlyType::float32:
+        return load<float>(bytes);
+      case PlyType::float64:
+        return load<double>(bytes);
     }
     return 0.0;
   }
+  // Where byte `at` of the data is, in the file.
+  std::string where_byte(std::size_t at) const {
+    return std::string(source_) + ": byte " + std::to_string(offset_ + at);
+  }
+  std::size_t position() const { return at_; }
   std::string where() const {
     return std::string(source_) + (format_ == 0 ? ": data line " + std::to_string(line_)
                                                 : ": byte " + std::to_string(offset_ + at_));
@@ -269,10 +272,38 @@ FaceSoup parse_ply(std::string_view bytes, std::string_view source) {
       throw core::InputError(src + ": the face element has no vertex_indices list");
     if (is_face && !have_vertices)
       throw core::InputError(src + ": the face element comes before the vertex element");
-    if (e.properties.empty()) continue;  // its entries hold no data to read
+    if (is_face) soup.faces.reserve(e.count, 3 * e.count);  // room for triangles, untouched
+    if (e.properties.empty()) continue;                     // its entries hold no data to read
+    // Binary vertices of scalar properties (the usual layout): records of one
+    // size, their extent checked once, each coordinate decoded in place.
+    const bool scalar = std::none_of(e.properties.begin(), e.properties.end(),
+                                     [](const PlyProperty& p) { return p.list; });
+    if (is_vertex && format != 0 && scalar) {
+      std::size_t record = 0, offset[3] = {0, 0, 0};
+      for (std::size_t i = 0; i < e.properties.size(); ++i) {
+        for (int c = 0; c < 3; ++c)
+          if (static_cast<int>(i) == xyz[c]) offset[c] = record;
+        record += ply_size(e.properties[i].type);
+      }
+      const std::size_t start = reader.position();
+      const char* base = reader.take(record * static_cast<std::size_t>(e.count));
+      for (long long k = 0; k < e.count; ++k) {
+        const char* at = base + record * static_cast<std::size_t>(k);
+        glm::dvec3 point;
+        for (int c = 0; c < 3; ++c) {
+          point[c] = reader.decode(at + offset[c], e.properties[xyz[c]].type);
+          if (!std::isfinite(point[c])) {
+            throw core::InputError(reader.where_byte(start + (at - base) + offset[c]) +
+                                   ": vertex " + std::to_string(k) +
+                                   " has a coordinate that is not finite");
+          }
+        }
+        soup.points.push_back(point);
+      }
+      continue;
+    }
     for (long long k = 0; k < e.count; ++k) {
       glm::dvec3 point(0.0);
-      std::vector<int> face;
       for (std::size_t i = 0; i < e.properties.size(); ++i) {
         const auto& p = e.properties[i];
         if (!p.list) {
@@ -314,11 +345,11 @@ FaceSoup parse_ply(std::string_view bytes, std::string_view source) {
                                    " is out of range; " + std::to_string(soup.points.size()) +
                                    " vertices are defined");
           }
-          face.push_back(static_cast<int>(value));
+          soup.faces.add_corner(static_cast<int>(value));
         }
       }
       if (is_vertex) soup.points.push_back(point);
-      if (is_face) soup.faces.push_back(std::move(face));
+      if (is_face) soup.faces.end_face();
     }
   }
   return soup;

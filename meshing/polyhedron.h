@@ -28,6 +28,13 @@ inline glm::dvec3 to_glm(const OpenMesh::Vec3d& v) {
   return {v[0], v[1], v[2]};
 }
 
+// OpenMesh's reserve for an empty polyhedron, its large arrays (connectivity,
+// points, normals) marked for huge pages before anything is written to them:
+// on a virtual machine a mesh of millions of faces then costs a page fault per
+// 2 MiB rather than per 4 KiB.
+void reserve_polyhedron(Polyhedron& mesh, std::size_t vertices, std::size_t edges,
+                        std::size_t faces);
+
 // Bytes a polyhedron of `vertices` and `faces` takes in OpenMesh, plus the
 // text of its file: the estimate core::check_memory is given for a mesh.
 inline double mesh_bytes(double vertices, double faces) {

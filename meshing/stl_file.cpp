@@ -35,7 +35,6 @@ FaceSoup parse_stl(std::string_view bytes, std::string_view source) {
       soup.points.reserve(3ull * count);
       for (std::uint32_t f = 0; f < count; ++f) {
         const char* record = bytes.data() + 84 + 50ull * f;
-        std::vector<int> face;
         for (int v = 0; v < 3; ++v) {
           glm::dvec3 p;
           for (int c = 0; c < 3; ++c) {
@@ -47,10 +46,10 @@ FaceSoup parse_stl(std::string_view bytes, std::string_view source) {
             }
             p[c] = value;
           }
-          face.push_back(static_cast<int>(soup.points.size()));
+          soup.faces.add_corner(static_cast<int>(soup.points.size()));
           soup.points.push_back(p);
         }
-        soup.faces.push_back(std::move(face));
+        soup.faces.end_face();
       }
       return soup;
     }
@@ -62,26 +61,27 @@ FaceSoup parse_stl(std::string_view bytes, std::string_view source) {
   }
   Tokens tokens(bytes, source, false);
   std::vector<std::string_view> t;
-  tokens.next_line(t);  // solid NAME
-  std::vector<int> face;
+  tokens.next_line(t);      // solid NAME
+  std::size_t corners = 0;  // of the loop being read
   bool in_loop = false, ended = false;
   while (tokens.next_line(t)) {
     if (t[0] == "facet" || t[0] == "endfacet") continue;
     if (t[0] == "outer") {
       if (in_loop) throw core::InputError(tokens.where() + ": 'outer loop' inside a loop");
       in_loop = true;
-      face.clear();
+      corners = 0;
     } else if (t[0] == "vertex") {
       if (!in_loop) throw core::InputError(tokens.where() + ": a vertex outside 'outer loop'");
-      face.push_back(static_cast<int>(soup.points.size()));
+      soup.faces.add_corner(static_cast<int>(soup.points.size()));
       soup.points.push_back(parse_point(t, 1, tokens.where()));
+      ++corners;
     } else if (t[0] == "endloop") {
       if (!in_loop) throw core::InputError(tokens.where() + ": 'endloop' without 'outer loop'");
-      if (face.size() < 3) {
+      if (corners < 3) {
         throw core::InputError(tokens.where() + ": a facet needs 3 vertices, found " +
-                               std::to_string(face.size()));
+                               std::to_string(corners));
       }
-      soup.faces.push_back(face);
+      soup.faces.end_face();
       in_loop = false;
     } else if (t[0] == "endsolid") {
       ended = true;

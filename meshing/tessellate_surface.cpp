@@ -54,18 +54,18 @@ void emit(const Grid& grid,
       // counter-clockwise about S_u x S_v.
       const int a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
       if (!triangles) {
-        soup.faces.push_back({a, b, c, d});
+        soup.faces.add({a, b, c, d});
         soup.groups.push_back(group);
         continue;
       }
       const double ac = glm::length(soup.points[a] - soup.points[c]);
       const double bd = glm::length(soup.points[b] - soup.points[d]);
       if (ac <= bd) {
-        soup.faces.push_back({a, b, c});
-        soup.faces.push_back({a, c, d});
+        soup.faces.add({a, b, c});
+        soup.faces.add({a, c, d});
       } else {
-        soup.faces.push_back({a, b, d});
-        soup.faces.push_back({b, c, d});
+        soup.faces.add({a, b, d});
+        soup.faces.add({b, c, d});
       }
       soup.groups.push_back(group);
       soup.groups.push_back(group);
@@ -248,7 +248,7 @@ Polyhedron tessellate(std::span<const curves::BezierPatch> patches,
     emit(grid, evaluator(patches[p]), p, options.triangles, soup, r.samples);
   }
   // Step 4.
-  return weld(soup, {}, &r.weld);
+  return weld(std::move(soup), {}, &r.weld);
 }
 
 Polyhedron tessellate(const curves::BSplineSurface& surface, const TessellationOptions& options,
@@ -384,7 +384,7 @@ Polyhedron tessellate(const curves::BSplineSurface& surface, const TessellationO
   check_size(static_cast<double>(r.grid_u.size() - 1) * (r.grid_v.size() - 1), options);
   FaceSoup soup;
   emit(Grid{r.grid_u, r.grid_v}, eval, 0, options.triangles, soup, r.samples);
-  return weld(soup, {}, &r.weld);
+  return weld(std::move(soup), {}, &r.weld);
 }
 
 }  // namespace sightline::meshing

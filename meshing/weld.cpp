@@ -1,11 +1,15 @@
 // Welding a face soup into a polyhedron. Steps: 1. merge points within the
 // tolerance through a hash grid of cells of that size; 2. drop repeated
-// vertices and faces without area; 3. orient: 2-colour the groups across
-// shared edges (a shared edge traversed the same way by both faces means one
-// group is reversed), then flip each connected component whose signed volume
-// is negative; 4. split each vertex where separate fans of faces meet into one
-// vertex per fan; 5. build the OpenMesh polyhedron, giving a face its own
-// vertices where an edge would still be non-manifold (three or more faces).
+// vertices and faces without area (in place); 3. list every use of an edge,
+// grouped by edge, and orient: 2-colour the groups across shared edges (a
+// shared edge traversed the same way by both faces means one group is
+// reversed), then flip each connected component whose signed volume is
+// negative; 4. split each vertex where separate fans of faces meet into one
+// vertex per fan; 5. build the OpenMesh polyhedron: when every edge is used
+// once, or twice in opposite directions, by writing its halfedges directly
+// (linear time, no search); otherwise face by face with add_face, giving a
+// face its own vertices where an edge would still be non-manifold (three or
+// more faces, or two running the same way).
 #include "meshing/weld.h"
 
 #include <algorithm>
@@ -13,11 +17,12 @@
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <queue>
 #include <span>
 #include <unordered_map>
 
-#include <tbb/parallel_sort.h>
+#include "core/big_vector.h"
 
 namespace sightline::meshing {
 
@@ -75,43 +80,6 @@ std::vector<int> merge_points(const FaceSoup& soup, double tolerance, std::vecto
   return vertex_of;
 }
 
-// Faces as one array of corners with offsets: no allocation per face.
-class FaceList {
- public:
-  void reserve(std::size_t faces, std::size_t corners) {
-    start_.reserve(faces + 1);
-    index_.reserve(corners);
-  }
-  void add(std::span<const int> face) {
-    index_.insert(index_.end(), face.begin(), face.end());
-    start_.push_back(index_.size());
-  }
-  std::size_t size() const { return start_.size() - 1; }
-  std::size_t corners() const { return index_.size(); }
-  std::span<int> operator[](std::size_t f) {
-    return {index_.data() + start_[f], start_[f + 1] - start_[f]};
-  }
-  std::span<const int> operator[](std::size_t f) const {
-    return {index_.data() + start_[f], start_[f + 1] - start_[f]};
-  }
-  struct Iterator {
-    const FaceList* list;
-    std::size_t f;
-    std::span<const int> operator*() const { return (*list)[f]; }
-    Iterator& operator++() {
-      ++f;
-      return *this;
-    }
-    bool operator!=(const Iterator& o) const { return f != o.f; }
-  };
-  Iterator begin() const { return {this, 0}; }
-  Iterator end() const { return {this, size()}; }
-
- private:
-  std::vector<int> index_;
-  std::vector<std::size_t> start_{0};
-};
-
 glm::dvec3 newell_normal(std::span<const int> face, const std::vector<glm::dvec3>& points) {
   glm::dvec3 n(0.0);
   for (std::size_t i = 0; i < face.size(); ++i) {
@@ -123,9 +91,168 @@ glm::dvec3 newell_normal(std::span<const int> face, const std::vector<glm::dvec3
   return n;
 }
 
+// Every use of an edge by a face, grouped by edge: the uses of the edges whose
+// lower vertex is v are uses[first[v]..first[v + 1]), sorted by the higher
+// vertex and then by corner (a counting sort: linear in the corners). A use is
+// the corner where the face's edge starts (corner c runs from its vertex to
+// the next corner's).
+struct EdgeUse {
+  int high;
+  int corner;
+  int face;
+};
+
+class EdgeUses {
+ public:
+  EdgeUses(const FaceList& faces, std::size_t vertices) : faces_(faces), first_(vertices + 1, 0) {
+    auto for_each_use = [&faces](const auto& use) {
+      for (std::size_t f = 0; f < faces.size(); ++f) {
+        const std::size_t begin = faces.start(f), end = faces.start(f + 1);
+        for (std::size_t c = begin; c < end; ++c) {
+          const int a = faces.corner(c), b = faces.corner(c + 1 < end ? c + 1 : begin);
+          use(std::min(a, b), EdgeUse{std::max(a, b), static_cast<int>(c), static_cast<int>(f)});
+        }
+      }
+    };
+    for_each_use([this](int low, const EdgeUse&) { ++first_[low + 1]; });
+    std::partial_sum(first_.begin(), first_.end(), first_.begin());
+    uses_.resize(faces.corners());  // each written once below
+    core::BigVector<std::size_t> at(first_.begin(), first_.end() - 1);
+    for_each_use([&](int low, const EdgeUse& use) { uses_[at[low]++] = use; });
+    // Each bucket in corner order already; a stable sort by the higher vertex.
+    for (std::size_t v = 0; v + 1 < first_.size(); ++v) {
+      const auto begin = uses_.begin() + first_[v], end = uses_.begin() + first_[v + 1];
+      auto by_high = [](const EdgeUse& a, const EdgeUse& b) { return a.high < b.high; };
+      if (end - begin <= 16) {
+        for (auto i = begin; i != end; ++i)  // insertion sort: buckets are small
+          for (auto j = i; j != begin && by_high(*j, *(j - 1)); --j) std::iter_swap(j, j - 1);
+      } else {
+        std::stable_sort(begin, end, by_high);
+      }
+    }
+  }
+
+  // Calls visit(low, high, uses) for every edge.
+  template <class Visit>
+  void for_each_edge(const Visit& visit) const {
+    for (std::size_t v = 0; v + 1 < first_.size(); ++v) {
+      for (std::size_t i = first_[v], end = first_[v + 1]; i < end;) {
+        std::size_t j = i + 1;
+        while (j < end && uses_[j].high == uses_[i].high) ++j;
+        visit(static_cast<int>(v), uses_[i].high,
+              std::span<const EdgeUse>(uses_.data() + i, j - i));
+        i = j;
+      }
+    }
+  }
+  // Calls visit(low, high, first, second) for each edge used by exactly two faces.
+  template <class Visit>
+  void for_each_shared_edge(const Visit& visit) const {
+    for_each_edge([&visit](int low, int high, std::span<const EdgeUse> uses) {
+      if (uses.size() == 2) visit(low, high, uses[0], uses[1]);
+    });
+  }
+  // Whether the use runs from its lower vertex to its higher one.
+  bool forward(const EdgeUse& use) const { return faces_.corner(use.corner) < use.high; }
+  // The corner after the use's corner in its face.
+  int next_corner(const EdgeUse& use) const {
+    const auto c = static_cast<std::size_t>(use.corner) + 1;
+    return static_cast<int>(c < faces_.start(use.face + 1) ? c : faces_.start(use.face));
+  }
+
+ private:
+  const FaceList& faces_;
+  core::BigVector<std::size_t> first_;
+  core::BigBuffer<EdgeUse> uses_;
+};
+
+// Step 5 for a mesh whose every edge is used by one face, or by two faces in
+// opposite directions, and whose every vertex is one fan (step 4 made it so):
+// each corner's halfedge (the corner's edge as its face runs it), into `link`
+// (its old contents are scratch). Edges are numbered in the order of their
+// first corner, each running as that corner's face runs, as OpenMesh's
+// add_face would make them. Returns the number of edges.
+int number_halfedges(const EdgeUses& uses, core::BigBuffer<int>& link) {
+  // First the corner across each corner's edge (-2 - that corner, or -1 at
+  // the boundary), then the corner's halfedge.
+  std::fill(link.begin(), link.end(), -1);
+  uses.for_each_shared_edge([&link](int, int, const EdgeUse& a, const EdgeUse& b) {
+    link[a.corner] = -2 - b.corner;
+    link[b.corner] = -2 - a.corner;
+  });
+  int edges = 0;
+  for (std::size_t c = 0; c < link.size(); ++c) {
+    if (link[c] >= 0) continue;
+    const int across = link[c];
+    link[c] = 2 * edges;
+    if (across <= -2) link[-2 - across] = 2 * edges + 1;
+    ++edges;
+  }
+  return edges;
+}
+
+// The halfedge structure written directly from number_halfedges' numbering;
+// a boundary vertex's halfedge is its one boundary halfedge out.
+void build_halfedges(Polyhedron& mesh, const FaceList& faces, const core::BigBuffer<int>& link,
+                     int edges, const core::BigVector<int>& handle) {
+  using H = Polyhedron::HalfedgeHandle;
+  using V = Polyhedron::VertexHandle;
+  mesh.resize(mesh.n_vertices(), edges, faces.size());
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const Polyhedron::FaceHandle fh(static_cast<int>(f));
+    const std::size_t begin = faces.start(f), end = faces.start(f + 1);
+    mesh.set_halfedge_handle(fh, H(link[end - 1]));  // its vertices then start at the first
+    for (std::size_t c = begin; c < end; ++c) {
+      const std::size_t next = c + 1 < end ? c + 1 : begin;
+      const H h(link[c]);
+      mesh.set_vertex_handle(h, V(handle[faces.corner(next)]));
+      mesh.set_face_handle(h, fh);
+      mesh.set_next_halfedge_handle(h, H(link[next]));
+      mesh.set_halfedge_handle(V(handle[faces.corner(c)]), h);
+    }
+  }
+  // The boundary: the halfedges without a face, each out of the vertex its
+  // inner twin runs to.
+  for (int e = 0; e < edges; ++e) {
+    const H inner(2 * e), outer(2 * e + 1);
+    if (!mesh.is_boundary(outer)) continue;
+    mesh.set_vertex_handle(outer, mesh.to_vertex_handle(mesh.prev_halfedge_handle(inner)));
+    mesh.set_halfedge_handle(mesh.to_vertex_handle(inner), outer);
+  }
+  for (int e = 0; e < edges; ++e) {
+    const H outer(2 * e + 1);
+    if (mesh.is_boundary(outer))
+      mesh.set_next_halfedge_handle(outer, mesh.halfedge_handle(mesh.to_vertex_handle(outer)));
+  }
+}
+
+// Step 5 otherwise: OpenMesh's add_face face by face; a face it refuses (an
+// edge of three or more faces, or two faces running one way) is added with
+// vertices of its own.
+void add_faces(Polyhedron& mesh, const FaceList& faces, const core::BigVector<int>& handle,
+               const std::vector<glm::dvec3>& points, const std::vector<glm::dvec3>& normals,
+               int& split_faces) {
+  const bool errors_were_enabled = omerr().is_enabled();
+  omerr().disable();  // add_face reports refused faces on stderr; they are handled here
+  std::vector<Polyhedron::VertexHandle> fh;
+  for (const auto face : faces) {
+    fh.clear();
+    for (int v : face) fh.push_back(Polyhedron::VertexHandle(handle[v]));
+    if (mesh.add_face(fh).is_valid()) continue;
+    ++split_faces;
+    for (std::size_t i = 0; i < face.size(); ++i) {
+      fh[i] = mesh.add_vertex(to_openmesh(points[face[i]]));
+      const double length = normals.empty() ? 0.0 : glm::length(normals[face[i]]);
+      if (length > 0.0) mesh.set_normal(fh[i], to_openmesh(normals[face[i]] / length));
+    }
+    mesh.add_face(fh);
+  }
+  if (errors_were_enabled) omerr().enable();
+}
+
 }  // namespace
 
-Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* report) {
+Polyhedron weld(FaceSoup soup, const WeldOptions& options, WeldReport* report) {
   WeldReport local;
   WeldReport& r = report ? *report : local;
   r = {};
@@ -136,44 +263,46 @@ Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* re
   if (!(tolerance > 0.0)) tolerance = 1e-12;
   // Coordinates near the limits of double overflow the diagonal.
   if (!std::isfinite(tolerance)) tolerance = std::numeric_limits<double>::max() / 16;
-  // Step 1.
-  std::vector<int> first_of;
-  std::vector<int> vertex_of;
-  if (options.merge) {
-    vertex_of = merge_points(soup, tolerance, first_of, r.merged_points);
-  } else {
-    vertex_of.resize(soup.points.size());
-    std::iota(vertex_of.begin(), vertex_of.end(), 0);
-    first_of = vertex_of;
+  // The group whose flips each point's normal follows, before step 2 rewrites the faces.
+  std::vector<int> group_of_point;
+  if (!soup.normals.empty()) {
+    group_of_point.assign(soup.points.size(), -1);
+    for (std::size_t f = 0; f < soup.faces.size(); ++f) {
+      for (int i : soup.faces[f]) group_of_point[i] = soup.groups.empty() ? 0 : soup.groups[f];
+    }
   }
-  std::vector<glm::dvec3> points(first_of.size());
-  for (std::size_t v = 0; v < first_of.size(); ++v) points[v] = soup.points[first_of[v]];
-  // Step 2.
+  // Step 1 (without merging, the points are the soup's).
+  std::vector<int> vertex_of;
+  std::vector<glm::dvec3> points;
+  if (options.merge) {
+    std::vector<int> first_of;
+    vertex_of = merge_points(soup, tolerance, first_of, r.merged_points);
+    points.resize(first_of.size());
+    for (std::size_t v = 0; v < first_of.size(); ++v) points[v] = soup.points[first_of[v]];
+  } else {
+    points = std::move(soup.points);
+  }
+  auto vertex = [&vertex_of](int i) { return vertex_of.empty() ? i : vertex_of[i]; };
+  // Step 2, in place: each face's corners become its distinct vertices.
   double area_epsilon = 1e-14 * diagonal * diagonal;
   if (!std::isfinite(area_epsilon)) area_epsilon = std::numeric_limits<double>::max();
-  FaceList faces;
-  std::vector<int> groups;
-  std::vector<int> source_face;
-  {
-    std::size_t corners = 0;
-    for (const auto& face : soup.faces) corners += face.size();
-    faces.reserve(soup.faces.size(), corners);
-  }
-  groups.reserve(soup.faces.size());
-  source_face.reserve(soup.faces.size());
-  std::vector<int> sorted, cleaned;
-  for (std::size_t f = 0; f < soup.faces.size(); ++f) {
-    cleaned.clear();
-    for (int i : soup.faces[f]) {
-      const int v = vertex_of[i];
-      if (cleaned.empty() || cleaned.back() != v) cleaned.push_back(v);
+  FaceList& faces = soup.faces;
+  std::vector<int> groups;  // per kept face, when the soup has groups
+  groups.reserve(soup.groups.empty() ? 0 : faces.size());
+  std::vector<int> sorted;
+  faces.filter([&](std::size_t f, std::span<int> face) -> std::size_t {
+    std::size_t n = 0;  // the cleaned face is a subsequence: written over the face
+    for (int i : face) {
+      const int v = vertex(i);
+      if (n == 0 || face[n - 1] != v) face[n++] = v;
     }
-    while (cleaned.size() > 1 && cleaned.front() == cleaned.back()) cleaned.pop_back();
+    while (n > 1 && face[0] == face[n - 1]) --n;
+    const std::span<int> cleaned = face.first(n);
     // A vertex visited twice (a pinched polygon) also makes the face unusable.
     bool repeated = false;
-    if (cleaned.size() <= 8) {
-      for (std::size_t i = 0; i < cleaned.size() && !repeated; ++i)
-        for (std::size_t j = i + 1; j < cleaned.size(); ++j)
+    if (n <= 8) {
+      for (std::size_t i = 0; i < n && !repeated; ++i)
+        for (std::size_t j = i + 1; j < n; ++j)
           if (cleaned[i] == cleaned[j]) {
             repeated = true;
             break;
@@ -183,44 +312,15 @@ Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* re
       std::sort(sorted.begin(), sorted.end());
       repeated = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
     }
-    if (cleaned.size() < 3 || repeated ||
-        glm::length(newell_normal(cleaned, points)) <= area_epsilon) {
+    if (n < 3 || repeated || glm::length(newell_normal(cleaned, points)) <= area_epsilon) {
       ++r.degenerate_faces;
-      continue;
+      return 0;
     }
-    faces.add(cleaned);
-    groups.push_back(soup.groups.empty() ? 0 : soup.groups[f]);
-    source_face.push_back(static_cast<int>(f));
-  }
-  // Step 3. Every use of an edge, sorted so that the uses of one edge are
-  // adjacent: (key = min << 32 | max, face, forward).
-  struct EdgeUse {
-    std::uint64_t key;
-    int face;
-    bool forward;
-    bool operator<(const EdgeUse& o) const { return key < o.key; }
-  };
-  std::vector<EdgeUse> uses;
-  uses.reserve(faces.corners());
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    const auto face = faces[f];
-    for (std::size_t i = 0; i < face.size(); ++i) {
-      const auto a = static_cast<std::uint32_t>(face[i]);
-      const auto b = static_cast<std::uint32_t>(face[(i + 1) % face.size()]);
-      uses.push_back({static_cast<std::uint64_t>(std::min(a, b)) << 32 | std::max(a, b),
-                      static_cast<int>(f), a < b});
-    }
-  }
-  tbb::parallel_sort(uses.begin(), uses.end());
-  // Calls visit(first, second) for each edge used by exactly two faces.
-  auto for_each_manifold_edge = [&uses](const auto& visit) {
-    for (std::size_t i = 0; i < uses.size();) {
-      std::size_t j = i;
-      while (j < uses.size() && uses[j].key == uses[i].key) ++j;
-      if (j - i == 2) visit(uses[i], uses[i + 1]);
-      i = j;
-    }
-  };
+    if (!soup.groups.empty()) groups.push_back(soup.groups[f]);
+    return n;
+  });
+  // Step 3.
+  std::optional<EdgeUses> uses(std::in_place, faces, points.size());
   int group_count = 0;
   for (int g : groups) group_count = std::max(group_count, g + 1);
   std::vector<int> flip(group_count, 0);
@@ -228,10 +328,10 @@ Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* re
     // Shared edges between different groups, with parity 1 where both faces
     // traverse the edge the same way (one of the groups must be reversed).
     std::vector<std::vector<std::pair<int, int>>> links(group_count);  // (other group, parity)
-    for_each_manifold_edge([&](const EdgeUse& e1, const EdgeUse& e2) {
+    uses->for_each_shared_edge([&](int, int, const EdgeUse& e1, const EdgeUse& e2) {
       const int g1 = groups[e1.face], g2 = groups[e2.face];
       if (g1 == g2) return;
-      const int parity = e1.forward == e2.forward ? 1 : 0;
+      const int parity = uses->forward(e1) == uses->forward(e2) ? 1 : 0;
       links[g1].push_back({g2, parity});
       links[g2].push_back({g1, parity});
     });
@@ -285,96 +385,86 @@ Polyhedron weld(const FaceSoup& soup, const WeldOptions& options, WeldReport* re
     for (std::size_t f = 0; f < faces.size(); ++f) {
       if (flip[groups[f]]) std::reverse(faces[f].begin(), faces[f].end());
     }
+    if (r.flipped_groups > 0) uses.emplace(faces, points.size());  // corners moved
   }
-  // Vertex normals: the welded surface normals, flipped with their group.
-  std::vector<glm::dvec3> normals(points.size(), glm::dvec3(0.0));
-  if (!soup.normals.empty()) {
-    std::vector<int> group_of_point(soup.points.size(), -1);
-    for (std::size_t f = 0; f < soup.faces.size(); ++f) {
-      for (int i : soup.faces[f]) group_of_point[i] = soup.groups.empty() ? 0 : soup.groups[f];
-    }
-    for (std::size_t i = 0; i < soup.points.size(); ++i) {
-      const int g = group_of_point[i];
-      if (g < 0) continue;
-      const double sign = (g < group_count && flip[g]) ? -1.0 : 1.0;
-      normals[vertex_of[i]] += sign * soup.normals[i];
-    }
+  // Vertex normals: the welded surface normals, flipped with their group (or
+  // none, for OpenMesh to compute).
+  std::vector<glm::dvec3> normals(soup.normals.empty() ? 0 : points.size(), glm::dvec3(0.0));
+  for (std::size_t i = 0; i < soup.normals.size(); ++i) {
+    const int g = group_of_point[i];
+    if (g < 0) continue;
+    const double sign = (g < group_count && flip[g]) ? -1.0 : 1.0;
+    normals[vertex(static_cast<int>(i))] += sign * soup.normals[i];
   }
   // Step 4: a vertex where separate fans of faces meet (the teapot's handle
   // touches its body at one control point) becomes one vertex per fan. Each
   // corner (a face at one of its vertices) joins the corners of the same
-  // vertex across every manifold edge; the classes are the fans. (Reversing
-  // faces above kept every edge's key, so `uses` still holds.)
+  // vertex across every edge of two faces; the classes are the fans. Whether
+  // every edge is used once, or twice in opposite directions, is noted for
+  // step 5.
+  bool manifold = true;
+  core::BigBuffer<int> parent(faces.corners());  // then step 5's halfedge of each corner
   {
-    std::vector<int> first_corner(faces.size() + 1, 0);
-    for (std::size_t f = 0; f < faces.size(); ++f) {
-      first_corner[f + 1] = first_corner[f] + static_cast<int>(faces[f].size());
-    }
-    std::vector<int> parent(first_corner.back());
     std::iota(parent.begin(), parent.end(), 0);
     auto find = [&parent](int x) {
       while (parent[x] != x) x = parent[x] = parent[parent[x]];
       return x;
     };
-    auto corner = [&](int f, int v) {
-      const auto face = faces[f];
-      return first_corner[f] +
-             static_cast<int>(std::find(face.begin(), face.end(), v) - face.begin());
-    };
-    for_each_manifold_edge([&](const EdgeUse& e1, const EdgeUse& e2) {
-      const int a = static_cast<int>(e1.key >> 32), b = static_cast<int>(e1.key & 0xffffffffu);
-      for (int v : {a, b}) parent[find(corner(e1.face, v))] = find(corner(e2.face, v));
+    uses->for_each_edge([&](int, int, std::span<const EdgeUse> edge) {
+      if (edge.size() > 2 || (edge.size() == 2 && uses->forward(edge[0]) == uses->forward(edge[1])))
+        manifold = false;
+      if (edge.size() != 2) return;
+      // Each use's corners at the edge's two ends: its own and the next.
+      const int a0 = edge[0].corner, b0 = uses->next_corner(edge[0]);
+      const int a1 = edge[1].corner, b1 = uses->next_corner(edge[1]);
+      const bool same_start = faces.corner(a0) == faces.corner(a1);
+      parent[find(a0)] = find(same_start ? a1 : b1);
+      parent[find(b0)] = find(same_start ? b1 : a1);
     });
-    std::vector<int> fan_of_vertex(points.size(), -1);  // the first fan's root keeps the vertex
+    core::BigVector<int> fan_of_vertex(points.size(), -1);  // the first fan's root keeps the vertex
     std::unordered_map<int, int> copy_of_fan;
-    for (std::size_t f = 0; f < faces.size(); ++f) {
-      for (std::size_t i = 0; i < faces[f].size(); ++i) {
-        int& v = faces[f][i];
-        const int root = find(first_corner[f] + static_cast<int>(i));
-        if (fan_of_vertex[v] < 0) fan_of_vertex[v] = root;
-        if (fan_of_vertex[v] == root) continue;
-        auto [it, inserted] = copy_of_fan.emplace(root, static_cast<int>(points.size()));
-        if (inserted) {
-          points.push_back(points[v]);
-          normals.push_back(normals[v]);
-          ++r.split_vertices;
-        }
-        v = it->second;
+    for (std::size_t c = 0; c < faces.corners(); ++c) {
+      int& v = faces.corner(c);
+      const int root = find(static_cast<int>(c));
+      if (fan_of_vertex[v] < 0) fan_of_vertex[v] = root;
+      if (fan_of_vertex[v] == root) continue;
+      auto [it, inserted] = copy_of_fan.emplace(root, static_cast<int>(points.size()));
+      if (inserted) {
+        points.push_back(points[v]);
+        if (!normals.empty()) normals.push_back(normals[v]);
+        ++r.split_vertices;
       }
+      v = it->second;
     }
   }
+  // Step 5: the used vertices in order, then the faces.
   Polyhedron mesh;
   mesh.request_vertex_normals();
   mesh.request_face_normals();
-  mesh.reserve(points.size(), faces.corners() / 2 + faces.corners() / 8, faces.size());
-  std::vector<char> used(points.size(), 0);
-  for (const auto& face : faces) {
-    for (int v : face) used[v] = 1;
-  }
-  std::vector<Polyhedron::VertexHandle> handles(points.size());
+  core::BigVector<char> is_used(points.size(), 0);  // only dropped faces used it: left out
+  for (std::size_t c = 0; c < faces.corners(); ++c) is_used[faces.corner(c)] = 1;
+  core::BigVector<int> handle(points.size(), -1);
+  int used = 0;
   for (std::size_t v = 0; v < points.size(); ++v) {
-    if (!used[v]) continue;  // only faces that were dropped used it
-    handles[v] = mesh.add_vertex(to_openmesh(points[v]));
-    const double length = glm::length(normals[v]);
-    if (length > 0.0) mesh.set_normal(handles[v], to_openmesh(normals[v] / length));
+    if (is_used[v]) handle[v] = used++;
   }
-  // Step 5.
-  const bool errors_were_enabled = omerr().is_enabled();
-  omerr().disable();  // add_face reports refused faces on stderr; they are handled here
-  std::vector<Polyhedron::VertexHandle> fh;
-  for (const auto& face : faces) {
-    fh.clear();
-    for (int v : face) fh.push_back(handles[v]);
-    if (mesh.add_face(fh).is_valid()) continue;
-    ++r.split_faces;
-    for (std::size_t i = 0; i < face.size(); ++i) {
-      fh[i] = mesh.add_vertex(to_openmesh(points[face[i]]));
-      const double length = glm::length(normals[face[i]]);
-      if (length > 0.0) mesh.set_normal(fh[i], to_openmesh(normals[face[i]] / length));
-    }
-    mesh.add_face(fh);
+  core::BigBuffer<int>& link = parent;
+  const int edges = manifold ? number_halfedges(*uses, link)
+                             : static_cast<int>(faces.corners() / 2 + faces.corners() / 8);
+  if (manifold) uses.reset();  // its memory back before the mesh takes its own
+  reserve_polyhedron(mesh, used, edges, faces.size());
+  mesh.resize(used, 0, 0);
+  for (std::size_t v = 0; v < points.size(); ++v) {
+    if (handle[v] < 0) continue;
+    const Polyhedron::VertexHandle vh(handle[v]);
+    mesh.set_point(vh, to_openmesh(points[v]));
+    const double length = normals.empty() ? 0.0 : glm::length(normals[v]);
+    if (length > 0.0) mesh.set_normal(vh, to_openmesh(normals[v] / length));
   }
-  if (errors_were_enabled) omerr().enable();
+  if (manifold)
+    build_halfedges(mesh, faces, link, edges, handle);
+  else
+    add_faces(mesh, faces, handle, points, normals, r.split_faces);
   mesh.update_face_normals();
   if (soup.normals.empty()) mesh.update_vertex_normals();
   return mesh;

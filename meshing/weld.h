@@ -4,6 +4,7 @@
 
 #include <glm/glm.hpp>
 
+#include "meshing/face_list.h"
 #include "meshing/polyhedron.h"
 
 namespace sightline::meshing {
@@ -13,7 +14,7 @@ namespace sightline::meshing {
 struct FaceSoup {
   std::vector<glm::dvec3> points;
   std::vector<glm::dvec3> normals;      // one per point (surface normals), or empty
-  std::vector<std::vector<int>> faces;  // indices into points, counter-clockwise
+  FaceList faces;                       // indices into points, counter-clockwise
   std::vector<int> groups;              // per face: the patch it came from, or empty
 };
 
@@ -43,8 +44,10 @@ struct WeldReport {
 // removed from each face and faces without area dropped (a quad at a pole
 // becomes a triangle), orientation made consistent, a vertex where separate
 // fans of faces touch split into one per fan, and faces that would make an
-// edge non-manifold added with vertices of their own.
-Polyhedron weld(const FaceSoup& soup, const WeldOptions& options = {},
+// edge non-manifold added with vertices of their own. The soup is taken by
+// value: a soup moved in lends its arrays to the work (a big file's soup is
+// not copied).
+Polyhedron weld(FaceSoup soup, const WeldOptions& options = {},
                 WeldReport* report = nullptr);
 
 }  // namespace sightline::meshing

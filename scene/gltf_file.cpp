@@ -300,7 +300,7 @@ class MeshReader {
       for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
     }
     auto triangle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-      soup.faces.push_back({static_cast<int>(a), static_cast<int>(b), static_cast<int>(c)});
+      soup.faces.add({static_cast<int>(a), static_cast<int>(b), static_cast<int>(c)});
     };
     if (mode == TINYGLTF_MODE_TRIANGLES) {
       if (order.size() % 3 != 0)
@@ -320,7 +320,7 @@ class MeshReader {
     weld.orient = false;  // glTF's front faces are counter-clockwise already
     Node node;
     node.content = MeshData{std::shared_ptr<const meshing::Polyhedron>(
-        new meshing::Polyhedron(meshing::weld(soup, weld)))};
+        new meshing::Polyhedron(meshing::weld(std::move(soup), weld)))};
     if (p.material >= 0) {
       if (static_cast<std::size_t>(p.material) >= model_.materials.size())
         throw error(path + ": material " + std::to_string(p.material) +

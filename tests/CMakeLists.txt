@@ -35,6 +35,7 @@ sightline_test_suite(meshing
     meshing/plane_equation_test.cpp
     meshing/mesh_file_test.cpp
     meshing/raster_test.cpp
+    meshing/weld_test.cpp
   LIBRARIES sightline::meshing)
 target_compile_definitions(sightline_meshing_tests PRIVATE
   SIGHTLINE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -4,6 +4,7 @@
 // (TeapotEvaluationOnly counts points, not triangles). Heightfield reading at
 // the end.
 #include <benchmark/benchmark.h>
+#include <OpenMesh/Core/IO/MeshIO.hh>
 
 #include <cmath>
 #include <filesystem>
@@ -175,6 +176,49 @@ BENCHMARK_CAPTURE(ReadMesh, ply_binary_parse, meshing::MeshFormat::ply,
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(ReadMesh, ply_binary_build, meshing::MeshFormat::ply,
                   meshing::MeshEncoding::binary, true)
+    ->Unit(benchmark::kMillisecond);
+
+// Loading a mesh file from the page cache into a polyhedron, in bytes of the
+// file per second: sightline's read_mesh (mapped, parsed, welded with the
+// halfedges written directly) against the peer, OpenMesh's own reader
+// (OpenMesh::IO::read_mesh, which skips the checks of every index and number).
+void LoadMeshFile(benchmark::State& state, const char* name, meshing::MeshEncoding encoding,
+                  bool openmesh) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / name;
+  if (!std::filesystem::exists(path)) {
+    meshing::MeshWriteOptions options;
+    options.encoding = encoding;
+    meshing::write_mesh(grid_mesh(), path, options);
+  }
+  for (auto _ : state) {
+    if (openmesh) {
+      meshing::Polyhedron mesh;
+      if (!OpenMesh::IO::read_mesh(mesh, path.string())) state.SkipWithError("OpenMesh failed");
+      benchmark::DoNotOptimize(mesh.n_faces());
+    } else {
+      benchmark::DoNotOptimize(meshing::read_mesh(path).n_faces());
+    }
+  }
+  const auto bytes = std::filesystem::file_size(path);
+  state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(bytes));
+  state.counters["file_MB"] = bytes / 1e6;
+}
+BENCHMARK_CAPTURE(LoadMeshFile, ply_ascii, "sightline_bench_text.ply", meshing::MeshEncoding::ascii,
+                  false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(LoadMeshFile, ply_ascii_openmesh, "sightline_bench_text.ply",
+                  meshing::MeshEncoding::ascii, true)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(LoadMeshFile, ply_binary, "sightline_bench_binary.ply",
+                  meshing::MeshEncoding::binary, false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(LoadMeshFile, ply_binary_openmesh, "sightline_bench_binary.ply",
+                  meshing::MeshEncoding::binary, true)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(LoadMeshFile, obj, "sightline_bench.obj", meshing::MeshEncoding::ascii, false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(LoadMeshFile, obj_openmesh, "sightline_bench.obj", meshing::MeshEncoding::ascii,
+                  true)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

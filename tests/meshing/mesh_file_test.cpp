@@ -16,6 +16,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+std::vector<int> corners(std::span<const int> face) {
+  return {face.begin(), face.end()};
+}
+
 fs::path scratch(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("sightline_mesh_" + std::to_string(getpid()));
   fs::create_directories(dir);
@@ -103,7 +107,7 @@ TEST(MeshFile, BinaryPlyOfBothByteOrdersAndExtraProperties) {
   ASSERT_EQ(soup.points.size(), 3u);
   EXPECT_EQ(soup.points[1], glm::dvec3(1, 0, 0));
   ASSERT_EQ(soup.faces.size(), 1u);
-  EXPECT_EQ(soup.faces[0], (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(corners(soup.faces[0]), (std::vector<int>{0, 1, 2}));
 }
 
 TEST(MeshFile, ObjNegativeIndicesAndTextureSlashes) {
@@ -112,9 +116,9 @@ TEST(MeshFile, ObjNegativeIndicesAndTextureSlashes) {
       "f -3/1/1 -2/2/1 3/-1/-1\nf 1//1 2//1 3//-1\nf 1/1 2/2 3/2\nf 3 2 1\n",
       MeshFormat::obj, "t.obj");
   ASSERT_EQ(soup.faces.size(), 4u);
-  EXPECT_EQ(soup.faces[0], (std::vector<int>{0, 1, 2}));
-  EXPECT_EQ(soup.faces[1], (std::vector<int>{0, 1, 2}));
-  EXPECT_EQ(soup.faces[3], (std::vector<int>{2, 1, 0}));
+  EXPECT_EQ(corners(soup.faces[0]), (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(corners(soup.faces[1]), (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(corners(soup.faces[3]), (std::vector<int>{2, 1, 0}));
 }
 
 struct BadMesh {
