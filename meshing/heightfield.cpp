@@ -56,8 +56,8 @@ Polyhedron heightfield_mesh(const Raster& heights, const HeightfieldMeshOptions&
   const double dx = 2.0 * s.x / (w - 1), dy = 2.0 * s.y / (h - 1);
   auto z = [&](int i, int j) { return s.z * double(heights.at(i, j)); };
   Polyhedron mesh;
-  mesh.reserve(std::size_t(w) * h, std::size_t(3) * w * h,
-               std::size_t(options.quads ? 1 : 2) * w * h);
+  reserve_polyhedron(mesh, std::size_t(w) * h, std::size_t(3) * w * h,
+                     std::size_t(options.quads ? 1 : 2) * w * h);
   std::vector<Polyhedron::VertexHandle> vertices;
   vertices.reserve(std::size_t(w) * h);
   for (int j = 0; j < h; ++j) {
@@ -86,7 +86,7 @@ Polyhedron heightfield_mesh(const Raster& heights, const HeightfieldMeshOptions&
       }
     }
   }
-  mesh.update_face_normals();
+  update_normals(mesh, false);
   return mesh;
 }
 

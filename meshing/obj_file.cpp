@@ -50,8 +50,31 @@ void check_values(const std::vector<std::string_view>& t, std::initializer_list<
 
 }  // namespace
 
+namespace {
+
+// The number of lines that start with the keyword `v` and with `f`: room for
+// the points and faces reserved before parsing, so that a big file's arrays
+// are not copied as they grow.
+std::pair<std::size_t, std::size_t> count_vertex_and_face_lines(std::string_view text) {
+  std::size_t vertices = 0, faces = 0;
+  for (std::size_t at = 0; at + 1 < text.size();) {
+    const bool keyword = core::is_space(text[at + 1]);
+    vertices += keyword && text[at] == 'v';
+    faces += keyword && text[at] == 'f';
+    const void* end = std::memchr(text.data() + at, '\n', text.size() - at);
+    if (!end) break;
+    at = static_cast<std::size_t>(static_cast<const char*>(end) - text.data()) + 1;
+  }
+  return {vertices, faces};
+}
+
+}  // namespace
+
 FaceSoup parse_obj(std::string_view text, std::string_view source) {
   FaceSoup soup;
+  const auto [vertex_lines, face_lines] = count_vertex_and_face_lines(text);
+  soup.points.reserve(vertex_lines);
+  soup.faces.reserve(face_lines, 3 * face_lines);
   Tokens tokens(text, source, true);
   std::vector<std::string_view> t;
   std::size_t texture_coordinates = 0, normals = 0;

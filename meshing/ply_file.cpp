@@ -144,6 +144,17 @@ class PlyReader {
     while (end < data_.size() && !core::is_space(data_[end])) ++end;
     const std::string_view token = data_.substr(at_, end - at_);
     at_ = end;
+    // Most tokens of a mesh are short whole numbers (counts, indices): read
+    // exactly as digits; anything else goes to from_chars.
+    if (token.size() <= 9) {
+      std::uint32_t digits = 0;
+      bool whole = true;
+      for (const char c : token) {
+        whole = whole && c >= '0' && c <= '9';
+        digits = digits * 10 + static_cast<std::uint32_t>(c - '0');
+      }
+      if (whole) return digits;
+    }
     double value = 0.0;
     const char* begin = token.data();
     if (token[0] == '+') ++begin;

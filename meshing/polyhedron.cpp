@@ -1,5 +1,8 @@
 #include "meshing/polyhedron.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "core/big_vector.h"
 
 namespace sightline::meshing {
@@ -24,6 +27,26 @@ void reserve_polyhedron(Polyhedron& mesh, std::size_t vertices, std::size_t edge
   if (mesh.has_face_normals())
     core::advise_huge_pages(&mesh.normal(f), faces * sizeof(Polyhedron::Normal));
   mesh.resize(0, 0, 0);
+}
+
+void update_normals(Polyhedron& mesh, bool vertices) {
+  // Each element's normal is written by one task and read only after the loop.
+  constexpr std::size_t kGrain = 1 << 14;
+  tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(mesh.n_faces()), kGrain),
+                    [&mesh](const tbb::blocked_range<int>& range) {
+                      for (int f = range.begin(); f != range.end(); ++f) {
+                        const Polyhedron::FaceHandle fh(f);
+                        mesh.set_normal(fh, mesh.calc_face_normal(fh));
+                      }
+                    });
+  if (!vertices) return;
+  tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(mesh.n_vertices()), kGrain),
+                    [&mesh](const tbb::blocked_range<int>& range) {
+                      for (int v = range.begin(); v != range.end(); ++v) {
+                        const Polyhedron::VertexHandle vh(v);
+                        mesh.set_normal(vh, mesh.calc_vertex_normal(vh));
+                      }
+                    });
 }
 
 }  // namespace sightline::meshing

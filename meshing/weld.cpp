@@ -465,8 +465,7 @@ Polyhedron weld(FaceSoup soup, const WeldOptions& options, WeldReport* report) {
     build_halfedges(mesh, faces, link, edges, handle);
   else
     add_faces(mesh, faces, handle, points, normals, r.split_faces);
-  mesh.update_face_normals();
-  if (soup.normals.empty()) mesh.update_vertex_normals();
+  update_normals(mesh, soup.normals.empty());
   return mesh;
 }
 

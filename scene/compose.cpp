@@ -312,6 +312,15 @@ Composition compose(const PlacedScene& placed, const visibility::View* view) {
                        meshing::mesh_bytes(vertices, faces));
   }
   auto mesh = share ? nullptr : std::make_shared<meshing::Polyhedron>();
+  if (mesh) {
+    std::size_t vertices = 0, edges = 0, faces = 0;
+    for (const PlacedObject* o : with_mesh) {
+      vertices += o->mesh->n_vertices();
+      edges += o->mesh->n_edges();
+      faces += o->mesh->n_faces();
+    }
+    meshing::reserve_polyhedron(*mesh, vertices, edges, faces);
+  }
   std::uint32_t faces = 0;
   for (int i : kept) {
     const PlacedObject& o = placed.objects[i];
@@ -334,7 +343,7 @@ Composition compose(const PlacedScene& placed, const visibility::View* view) {
     world.objects.push_back(std::move(w));
   }
   if (mesh) {
-    mesh->update_face_normals();
+    meshing::update_normals(*mesh, false);
     world.mesh = std::move(mesh);
   } else {
     world.mesh = with_mesh[0]->mesh;
