@@ -8,8 +8,17 @@ configure_file(demo_scenes.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/apps/demo_
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
   ${_scenes}/composed.json ${_scenes}/floor.obj ${_scenes}/box.off ${_scenes}/spiral.json)
 
+# The version and git revision for --version, refreshed at every build.
+set(_version_header ${CMAKE_CURRENT_BINARY_DIR}/generated/apps/version.h)
+add_custom_target(sightline_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUTPUT=${_version_header} -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${_version_header}
+  COMMENT "sightline version and revision")
+
 add_executable(sightline
   main.cpp
+  help.cpp
   huge_pages.cpp
   curve_eval.cpp
   plot.cpp
@@ -22,6 +31,7 @@ add_executable(sightline
   option_values.cpp)
 target_include_directories(sightline PRIVATE ${PROJECT_SOURCE_DIR}
                                              ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_dependencies(sightline sightline_version)
 target_link_libraries(sightline PRIVATE
   sightline::scene sightline::visibility sightline::fractals sightline::curves
   CLI11::CLI11 sightline_warnings)

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.h"
+#include "apps/help.h"
 #include "core/input_error.h"
 #include "curves/bernstein.h"
 #include "curves/cox_de_boor.h"
@@ -125,11 +126,16 @@ std::string evaluate_entry(const scene::CurveEntry& entry, const EvalOptions& op
 void register_curve(CLI::App& app) {
   auto* curve = app.add_subcommand("curve", "Work with curve files (JSON)");
   curve->require_subcommand(1);
+  set_examples(curve, {"sightline curve eval out/bezier.json --at 0,0.5,1",
+                       "sightline curve eval out/knot_kinds.json --samples 3"});
   auto options = std::make_shared<EvalOptions>();
   auto* eval = curve->add_subcommand(
       "eval",
       "Evaluate the curves of a curve file and print JSON: domain, points, derivatives, basis");
   eval->add_option("FILE", options->file, "Curve file (JSON)")->required();
+  set_examples(eval, {"sightline curve eval out/bezier.json --at 0,0.5,1",
+                      "sightline curve eval out/nurbs_circle.json --samples 5 --derivatives 1",
+                      "sightline curve eval out/open_basis.json --at 2.5 --basis"});
   auto* at = eval->add_option("--at", options->at, "Parameters u1,u2,... (within the domain)")
                  ->delimiter(',');
   eval->add_option("--samples", options->samples, "N parameters evenly spaced over the domain")

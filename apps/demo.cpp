@@ -12,6 +12,7 @@
 
 #include "apps/commands.h"
 #include "apps/demo_scenes.h"
+#include "apps/help.h"
 #include "apps/plot.h"
 #include "core/atomic_write.h"
 #include "core/input_error.h"
@@ -430,6 +431,7 @@ void register_demo(CLI::App& app) {
       "Write the gallery (curve files and their plots, hidden-line drawings; SVG and PNG) into a "
       "directory");
   demo->add_option("--out", *out, "Output directory (created if missing)")->capture_default_str();
+  set_examples(demo, {"sightline demo", "sightline demo --out gallery"});
   demo->callback([out] {
     const std::filesystem::path dir(*out);
     std::error_code error;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.h"
+#include "apps/help.h"
 #include "apps/option_values.h"
 #include "core/input_error.h"
 #include "core/input_file.h"
@@ -444,6 +446,44 @@ void register_fractal(CLI::App& app) {
   register_escape(fractal, true);
   register_self_similar(fractal);
   register_ifs(fractal);
+  const std::map<std::string, std::vector<std::string>> examples = {
+      {"terrain",
+       {"sightline fractal terrain --size 513 --hurst 0.8 --seed 7 -o terrain.ply",
+        "sightline fractal terrain --method noise --size 513 --scale 1,1,0.3 -o hills.ply",
+        "sightline render hills.ply --sun -1,-1,2,1,0.9,0.8 --eye 2,-3,1.6 -o hills.png"}},
+      {"clouds",
+       {"sightline fractal clouds -o clouds.png",
+        "sightline fractal clouds --hurst 0.7 --threshold 0 --seed 3 -o cover.exr"}},
+      {"mandelbrot",
+       {"sightline fractal mandelbrot -o mandelbrot.png",
+        "sightline fractal mandelbrot --center -0.7453,0.1127 --scale 0.01 --palette fire -o "
+        "seahorse.png"}},
+      {"julia",
+       {"sightline fractal julia --c -0.8,0.156 -o julia.png",
+        "sightline fractal julia --c -0.123,0.745 --method inverse -o rabbit.png"}},
+      {"sierpinski",
+       {"sightline fractal sierpinski --depth 6 -o gasket.svg",
+        "sightline fractal sierpinski --depth 8 -o gasket.ply"}},
+      {"sierpinski-tetrahedron",
+       {"sightline fractal sierpinski-tetrahedron --depth 4 -o tetrahedron.obj",
+        "sightline hlr tetrahedron.obj --hidden dashed -o tetrahedron.svg"}},
+      {"koch",
+       {"sightline fractal koch --depth 5 -o koch.svg",
+        "sightline fractal koch --depth 7 -o koch.png"}},
+      {"snowflake",
+       {"sightline fractal snowflake --depth 4 -o snowflake.svg",
+        "sightline fractal snowflake --depth 3 -o snowflake.obj"}},
+      {"tree",
+       {"sightline fractal tree --depth 6 -o tree.ply",
+        "sightline fractal tree --branches 2 --angle 25 --depth 8 -o tree.obj",
+        "sightline render tree.obj --eye 4,-6,3 -o tree.png"}},
+      {"ifs",
+       {"sightline fractal ifs -o fern.png",
+        "sightline fractal ifs --method deterministic --depth 12 -o fern_levels.png"}},
+  };
+  set_examples(fractal, examples.at("terrain"));
+  for (CLI::App* kind : fractal->get_subcommands([](CLI::App*) { return true; }))
+    set_examples(kind, examples.at(kind->get_name()));
 }
 
 }  // namespace sightline::apps

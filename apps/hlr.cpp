@@ -12,6 +12,7 @@
 
 #include "apps/camera_options.h"
 #include "apps/commands.h"
+#include "apps/help.h"
 #include "apps/option_values.h"
 #include "core/input_error.h"
 #include "scene/compose.h"
@@ -143,6 +144,9 @@ void register_hlr(CLI::App& app) {
       "a mesh file (.obj .off .ply .stl), a surface or curve file (.json), Bezier patches "
       "(.bpt), an elevation image or --teapot. Options given here override the scene file's.");
   cmd->add_option("INPUT", c->input, "Scene, mesh, surface, curve or Bezier patch file");
+  set_examples(cmd, {"sightline hlr --teapot --hidden dashed -o teapot.svg",
+                     "sightline hlr out/scenes/composed.json --page a4 -o scene.svg",
+                     "sightline hlr out/terrain.obj --eye 3,-4,2.5 --halo 2 -o terrain.png"});
   cmd->add_option("-o,--output", c->output, "Output drawing: .svg or .png")->required();
   cmd->add_flag("--teapot", c->teapot, "Draw the built-in Utah teapot (the default)");
   cmd->add_option("--grid", c->grid,

@@ -6,6 +6,8 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.h"
+#include "apps/help.h"
+#include "apps/version.h"
 #include "core/input_error.h"
 
 int main(int argc, char** argv) {
@@ -13,6 +15,8 @@ int main(int argc, char** argv) {
       "sightline: spline and surface modeling with visible-line output.\n"
       "Run 'sightline SUBCOMMAND --help' for the options of each subcommand."};
   app.name("sightline");
+  app.set_version_flag("--version",
+                       "sightline " SIGHTLINE_VERSION " (git revision " SIGHTLINE_REVISION ")");
   app.require_subcommand(1);
   sightline::apps::register_demo(app);
   sightline::apps::register_curve(app);
@@ -21,6 +25,8 @@ int main(int argc, char** argv) {
   sightline::apps::register_hlr(app);
   sightline::apps::register_fractal(app);
   sightline::apps::register_render(app);
+  sightline::apps::set_examples(&app, {"sightline demo", "sightline hlr --teapot -o teapot.svg",
+                                       "sightline render out/scenes/composed.json -o scene.png"});
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& success) {  // --help, --version

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.h"
+#include "apps/help.h"
 #include "visibility/figure_file.h"
 
 namespace sightline::apps {
@@ -43,6 +44,9 @@ void register_plot(CLI::App& app) {
   auto* plot = app.add_subcommand(
       "plot", "Plot curves with control polygons, convex hulls, knots and blending functions");
   plot->add_option("FILE", command->files, "Curve files (JSON)")->required();
+  set_examples(plot, {"sightline plot out/knot_kinds.json -o knots.svg",
+                      "sightline plot out/periodic_basis.json --basis --levels -o basis.png",
+                      "sightline plot out/bezier.json out/nurbs_circle.json -o both.svg"});
   plot->add_option("-o,--output", command->output, "Output OUT.svg or OUT.png")->required();
   plot->add_flag("--basis", command->options.basis,
                  "Add a panel of each curve's blending functions");

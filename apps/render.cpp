@@ -15,6 +15,7 @@
 
 #include "apps/camera_options.h"
 #include "apps/commands.h"
+#include "apps/help.h"
 #include "apps/option_values.h"
 #include "core/input_error.h"
 #include "core/input_file.h"
@@ -207,6 +208,11 @@ void register_render(CLI::App& app) {
       "image or --teapot, by a chosen hidden-surface solver. Options given here override the "
       "scene file's.");
   cmd->add_option("INPUT", c->input, "Scene, mesh, surface, Bezier patch or heightfield file");
+  set_examples(cmd,
+               {"sightline render --teapot --shading flat --color 0.9,0.5,0.2 -o teapot.png",
+                "sightline render out/scenes/composed.json --solver warnock --stats -o scene.png",
+                "sightline render out/terrain.obj --sun -1,-1,2,1,0.9,0.8 --bits 32 -o "
+                "terrain.exr"});
   cmd->add_option("-o,--output", c->output, "Output image: .png, .exr, .tif")->required();
   cmd->add_flag("--teapot", c->teapot, "Render the built-in Utah teapot (the default)");
   cmd->add_option("--grid", c->grid, "UxV cells per patch when tessellating (default 8x8)");

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.h"
+#include "apps/help.h"
 #include "apps/option_values.h"
 #include "core/input_error.h"
 #include "meshing/bezier_patch_file.h"
@@ -45,6 +46,9 @@ void register_tessellate(CLI::App& app) {
       "Tessellate surfaces (surface file .json, Bezier patches .bpt, --teapot) into a mesh file, "
       "or convert a mesh file (.obj .off .ply .stl)");
   cmd->add_option("INPUT", c->input, "Surface file, Bezier patch file or mesh file");
+  set_examples(cmd, {"sightline tessellate --teapot --grid 8x8 -o teapot.obj",
+                     "sightline tessellate out/teapot.bpt --tol 0.01 --triangles -o teapot.ply",
+                     "sightline tessellate teapot.ply -o teapot.stl"});
   cmd->add_option("-o,--output", c->output, "Output mesh: .obj, .off, .ply or .stl")->required();
   cmd->add_flag("--teapot", c->teapot, "Tessellate the built-in Utah teapot (the default)");
   auto* grid = cmd->add_option("--grid", c->grid, "UxV cells per patch (uniform; default 8x8)");

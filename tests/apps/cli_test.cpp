@@ -444,3 +444,65 @@ TEST(Render, EverySolverGivesTheSameFacesAndOneStatsLine) {
     EXPECT_LE(differ, 10);
   }
 }
+
+namespace help {
+
+// The lines of a --help text's section that starts with `title` (up to the
+// first empty line), without their indentation.
+std::vector<std::string> section(const std::string& text, const std::string& title) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  std::string line;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    if (inside && line.find_first_not_of(' ') == std::string::npos) break;
+    if (inside) lines.push_back(line.substr(line.find_first_not_of(' ')));
+    if (line == title) inside = true;
+  }
+  return lines;
+}
+
+// Every command of the program, found from the "Subcommands:" sections.
+void commands(const std::string& command, std::vector<std::string>& out) {
+  out.push_back(command);
+  const auto r = run(command + " --help");
+  for (const auto& line : section(r.out, "Subcommands:"))
+    commands(command + (command.empty() ? "" : " ") + line.substr(0, line.find(' ')), out);
+}
+
+}  // namespace help
+
+TEST(Help, EveryCommandEndsWithExamplesThatWorkWhenPasted) {
+  std::vector<std::string> commands;
+  help::commands("", commands);
+  EXPECT_GE(commands.size(), 18u);  // the program, 7 subcommands, eval and 10 fractal kinds
+  const fs::path dir = scratch() / "examples";
+  fs::create_directories(dir);
+  const std::string cd = "cd " + dir.string() + " && ";
+  ASSERT_EQ(run("demo --out " + (dir / "out").string()).status, 0);  // what examples may read
+  for (const auto& command : commands) {
+    SCOPED_TRACE("sightline " + command);
+    const auto r = run(command + " --help");
+    ASSERT_EQ(r.status, 0);
+    EXPECT_NE(r.out.find("Exit status: 0 on success; 2 on bad input"), std::string::npos);
+    const auto examples = help::section(r.out, "Examples:");
+    EXPECT_GE(examples.size(), 2u);
+    EXPECT_LE(examples.size(), 3u);
+    for (const auto& example : examples) {
+      ASSERT_EQ(example.rfind("sightline ", 0), 0u) << example;
+      const int raw = std::system((cd + std::string(SIGHTLINE_BINARY) + example.substr(9) +
+                                   " >/dev/null 2>" + (dir / "err.txt").string())
+                                      .c_str());
+      EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << example;
+    }
+  }
+}
+
+TEST(Help, VersionNamesTheReleaseAndTheRevision) {
+  const auto r = run("--version");
+  ASSERT_EQ(r.status, 0);
+  EXPECT_EQ(r.out.rfind("sightline 0.", 0), 0u) << r.out;
+  const auto at = r.out.find("(git revision ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_GT(r.out.find(')', at), at + 15) << r.out;  // a revision, not an empty one
+}
