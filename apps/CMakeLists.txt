@@ -19,6 +19,7 @@ add_custom_target(sightline_version
 add_executable(sightline
   main.cpp
   help.cpp
+  progress_display.cpp
   huge_pages.cpp
   curve_eval.cpp
   plot.cpp

@@ -194,7 +194,10 @@ fractals::Palette parse_palette(const std::string& name) {
   throw core::InputError("--palette " + name + ": use ultra, fire or gray");
 }
 
-void register_escape(CLI::App* fractal, bool is_julia) {
+enum class EscapeSet { mandelbrot, julia };
+
+void register_escape(CLI::App* fractal, EscapeSet set) {
+  const bool is_julia = set == EscapeSet::julia;
   struct Options {
     Common common;
     std::string size = "1024x768", center, c = "-0.8,0.156", palette = "ultra", method = "escape";
@@ -442,8 +445,8 @@ void register_fractal(CLI::App& app) {
   fractal->require_subcommand(1);
   register_terrain(fractal);
   register_clouds(fractal);
-  register_escape(fractal, false);
-  register_escape(fractal, true);
+  register_escape(fractal, EscapeSet::mandelbrot);
+  register_escape(fractal, EscapeSet::julia);
   register_self_similar(fractal);
   register_ifs(fractal);
   const std::map<std::string, std::vector<std::string>> examples = {

@@ -1,12 +1,15 @@
 // sightline: the command-line program. Registers the subcommands, turns bad
 // input (core::InputError, a bad command line) into one line on stderr and
 // exit status 2, and any other failure into exit status 1.
+#include <algorithm>
 #include <iostream>
+#include <string_view>
 
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.h"
 #include "apps/help.h"
+#include "apps/progress_display.h"
 #include "apps/version.h"
 #include "core/input_error.h"
 
@@ -18,6 +21,16 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version",
                        "sightline " SIGHTLINE_VERSION " (git revision " SIGHTLINE_REVISION ")");
   app.require_subcommand(1);
+  // Progress of work over a second on stderr, unless --quiet (read before
+  // parsing: subcommands run while the command line is parsed).
+  bool quiet_flag = false;  // acted on before parsing, below
+  app.add_flag("-q,--quiet", quiet_flag, "No progress on stderr (anywhere on the command line)");
+  app.fallthrough();
+  sightline::apps::ProgressDisplay progress;
+  const bool quiet = std::any_of(argv + 1, argv + argc, [](const char* a) {
+    return std::string_view(a) == "--quiet" || std::string_view(a) == "-q";
+  });
+  if (!quiet) sightline::core::set_progress_reporter(&progress);
   sightline::apps::register_demo(app);
   sightline::apps::register_curve(app);
   sightline::apps::register_plot(app);

@@ -70,8 +70,10 @@ glm::dvec3 colour_option(const std::string& text, const std::string& option) {
   return c;
 }
 
-visibility::Light light_option(const std::string& text, const std::string& option,
-                               bool directional) {
+enum class LightKind { point, sun };
+
+visibility::Light light_option(const std::string& text, const std::string& option, LightKind kind) {
+  const bool directional = kind == LightKind::sun;
   const auto v = numbers(text, option, 3, 6,
                          directional ? "1,-1,2 or 1,-1,2,1,0.9,0.8" : "3,-4,5 or 3,-4,5,1,0.9,0.8");
   visibility::Light light;
@@ -102,10 +104,10 @@ visibility::ShadingOptions shading_options(const RenderCommand& c, const scene::
   s.model =
       c.shading == "flat" ? visibility::ShadingModel::flat : visibility::ShadingModel::gouraud;
   for (const auto& l : c.lights) {
-    s.lights.push_back(light_option(l, "--light", false));
+    s.lights.push_back(light_option(l, "--light", LightKind::point));
     s.lights.back().attenuation = {a[0], a[1], a[2]};
   }
-  for (const auto& l : c.suns) s.lights.push_back(light_option(l, "--sun", true));
+  for (const auto& l : c.suns) s.lights.push_back(light_option(l, "--sun", LightKind::sun));
   if (s.lights.empty()) s.lights = file.lights;
   return s;
 }

@@ -12,6 +12,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/input_error.h"
+#include "core/progress.h"
 #include "fractals/iterate.h"
 
 namespace sightline::fractals {
@@ -56,9 +57,11 @@ meshing::Raster escape_image(const PlaneView& view, const EscapeOptions& options
         core::format_number(work) + " iterations; the limit is 1e13 (about an hour here)");
   }
   meshing::Raster image(view.width, view.height, 1);
+  core::ProgressTask progress("escape time", view.height);
   tbb::parallel_for(0, view.height, [&](int y) {
     for (int x = 0; x < view.width; ++x)
       image.at(x, y) = float(escape(view.to_plane(x + 0.5, y + 0.5)));
+    progress.advance();
   });
   return image;
 }

@@ -86,7 +86,7 @@ Polyhedron heightfield_mesh(const Raster& heights, const HeightfieldMeshOptions&
       }
     }
   }
-  update_normals(mesh, false);
+  update_normals(mesh, NormalsToUpdate::faces);
   return mesh;
 }
 

@@ -25,12 +25,14 @@ inline std::string operator+(const Where& where, std::string_view text) {
   return where.str().append(text);
 }
 
-// Whitespace-separated tokens with their line numbers; '#' starts a comment
-// when `comments` is set.
+// Whether '#' starts a comment in a text format (OBJ, OFF) or not (PLY, STL).
+enum class HashComments { yes, no };
+
+// Whitespace-separated tokens with their line numbers.
 class Tokens {
  public:
-  Tokens(std::string_view text, std::string_view source, bool comments)
-      : text_(text), source_(source), comments_(comments) {}
+  Tokens(std::string_view text, std::string_view source, HashComments comments)
+      : text_(text), source_(source), comments_(comments == HashComments::yes) {}
 
   bool next_line(std::vector<std::string_view>& tokens) {
     tokens.clear();

@@ -75,7 +75,7 @@ FaceSoup parse_obj(std::string_view text, std::string_view source) {
   const auto [vertex_lines, face_lines] = count_vertex_and_face_lines(text);
   soup.points.reserve(vertex_lines);
   soup.faces.reserve(face_lines, 3 * face_lines);
-  Tokens tokens(text, source, true);
+  Tokens tokens(text, source, HashComments::yes);
   std::vector<std::string_view> t;
   std::size_t texture_coordinates = 0, normals = 0;
   while (tokens.next_line(t)) {

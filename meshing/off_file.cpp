@@ -17,7 +17,7 @@ using core::InputError;
 
 FaceSoup parse_off(std::string_view text, std::string_view source) {
   FaceSoup soup;
-  Tokens tokens(text, source, true);
+  Tokens tokens(text, source, HashComments::yes);
   std::vector<std::string_view> t;
   if (!tokens.next_line(t)) throw core::InputError(std::string(source) + ": the file is empty");
   // The keyword may stand alone or share its line with the counts ("OFF 8 6 12").

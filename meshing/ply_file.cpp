@@ -182,7 +182,7 @@ FaceSoup parse_ply(std::string_view bytes, std::string_view source) {
     throw core::InputError(src + ": the header has no end_header");
   std::size_t data_start = bytes.find('\n', header_end);
   data_start = data_start == std::string_view::npos ? bytes.size() : data_start + 1;
-  Tokens tokens(bytes.substr(0, header_end), source, false);
+  Tokens tokens(bytes.substr(0, header_end), source, HashComments::no);
   std::vector<std::string_view> t;
   int format = -1;
   std::vector<PlyElement> elements;

@@ -29,7 +29,7 @@ void reserve_polyhedron(Polyhedron& mesh, std::size_t vertices, std::size_t edge
   mesh.resize(0, 0, 0);
 }
 
-void update_normals(Polyhedron& mesh, bool vertices) {
+void update_normals(Polyhedron& mesh, NormalsToUpdate which) {
   // Each element's normal is written by one task and read only after the loop.
   constexpr std::size_t kGrain = 1 << 14;
   tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(mesh.n_faces()), kGrain),
@@ -39,7 +39,7 @@ void update_normals(Polyhedron& mesh, bool vertices) {
                         mesh.set_normal(fh, mesh.calc_face_normal(fh));
                       }
                     });
-  if (!vertices) return;
+  if (which == NormalsToUpdate::faces) return;
   tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(mesh.n_vertices()), kGrain),
                     [&mesh](const tbb::blocked_range<int>& range) {
                       for (int v = range.begin(); v != range.end(); ++v) {

@@ -35,9 +35,13 @@ inline glm::dvec3 to_glm(const OpenMesh::Vec3d& v) {
 void reserve_polyhedron(Polyhedron& mesh, std::size_t vertices, std::size_t edges,
                         std::size_t faces);
 
-// OpenMesh's update_face_normals, then (when `vertices`) update_vertex_normals,
-// with the same values, the faces and vertices shared among the cores.
-void update_normals(Polyhedron& mesh, bool vertices = true);
+// Which normals update_normals computes.
+enum class NormalsToUpdate { faces, faces_and_vertices };
+
+// OpenMesh's update_face_normals, then (for faces_and_vertices)
+// update_vertex_normals, with the same values, the faces and vertices shared
+// among the cores.
+void update_normals(Polyhedron& mesh, NormalsToUpdate which);
 
 // Bytes a polyhedron of `vertices` and `faces` takes in OpenMesh, plus the
 // text of its file: the estimate core::check_memory is given for a mesh.

@@ -59,7 +59,7 @@ FaceSoup parse_stl(std::string_view bytes, std::string_view source) {
                            std::to_string(bytes.size()) +
                            " bytes do not match 84 + 50 x the triangle count)");
   }
-  Tokens tokens(bytes, source, false);
+  Tokens tokens(bytes, source, HashComments::no);
   std::vector<std::string_view> t;
   tokens.next_line(t);      // solid NAME
   std::size_t corners = 0;  // of the loop being read

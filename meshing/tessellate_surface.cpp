@@ -8,6 +8,7 @@
 #include "meshing/tessellate_surface.h"
 
 #include "core/input_error.h"
+#include "core/progress.h"
 
 #include <algorithm>
 #include <cmath>
@@ -75,9 +76,12 @@ void emit(const Grid& grid,
 
 // The largest angle in degrees between normals of grid neighbours along u
 // (along_u) or along v.
+enum class Along { u, v };
+
 double max_normal_angle(const Grid& grid,
                         const std::function<void(double, double, glm::dvec3&, glm::dvec3&)>& eval,
-                        bool along_u) {
+                        Along direction) {
+  const bool along_u = direction == Along::u;
   std::vector<glm::dvec3> normals;
   for (double u : grid.us) {
     for (double v : grid.vs) {
@@ -197,8 +201,8 @@ Polyhedron tessellate(std::span<const curves::BezierPatch> patches,
     // measured angle a at n cells asks for about n a / max_angle cells.
     for (int round = 0; round < 4; ++round) {
       const Grid grid{uniform(0, 1, nu), uniform(0, 1, nv)};
-      const double au = max_normal_angle(grid, eval, true);
-      const double av = max_normal_angle(grid, eval, false);
+      const double au = max_normal_angle(grid, eval, Along::u);
+      const double av = max_normal_angle(grid, eval, Along::v);
       if (au <= options.max_angle && av <= options.max_angle) break;
       nu = refine(nu, au, options.max_angle);
       nv = refine(nv, av, options.max_angle);
@@ -243,9 +247,11 @@ Polyhedron tessellate(std::span<const curves::BezierPatch> patches,
   for (int p = 0; p < count; ++p) total += static_cast<double>(cells[2 * p]) * cells[2 * p + 1];
   check_size(total, options);
   FaceSoup soup;
+  core::ProgressTask progress("tessellation", total);
   for (int p = 0; p < count; ++p) {
     const Grid grid{uniform(0, 1, cells[2 * p]), uniform(0, 1, cells[2 * p + 1])};
     emit(grid, evaluator(patches[p]), p, options.triangles, soup, r.samples);
+    progress.advance(static_cast<double>(cells[2 * p]) * cells[2 * p + 1]);
   }
   // Step 4.
   return weld(std::move(soup), {}, &r.weld);

@@ -465,7 +465,8 @@ Polyhedron weld(FaceSoup soup, const WeldOptions& options, WeldReport* report) {
     build_halfedges(mesh, faces, link, edges, handle);
   else
     add_faces(mesh, faces, handle, points, normals, r.split_faces);
-  update_normals(mesh, soup.normals.empty());
+  update_normals(
+      mesh, soup.normals.empty() ? NormalsToUpdate::faces_and_vertices : NormalsToUpdate::faces);
   return mesh;
 }
 

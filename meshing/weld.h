@@ -13,9 +13,9 @@ namespace sightline::meshing {
 // produces patch by patch (and what a triangle-soup file such as STL holds).
 struct FaceSoup {
   std::vector<glm::dvec3> points;
-  std::vector<glm::dvec3> normals;      // one per point (surface normals), or empty
-  FaceList faces;                       // indices into points, counter-clockwise
-  std::vector<int> groups;              // per face: the patch it came from, or empty
+  std::vector<glm::dvec3> normals;  // one per point (surface normals), or empty
+  FaceList faces;                   // indices into points, counter-clockwise
+  std::vector<int> groups;          // per face: the patch it came from, or empty
 };
 
 struct WeldOptions {
@@ -47,7 +47,6 @@ struct WeldReport {
 // edge non-manifold added with vertices of their own. The soup is taken by
 // value: a soup moved in lends its arrays to the work (a big file's soup is
 // not copied).
-Polyhedron weld(FaceSoup soup, const WeldOptions& options = {},
-                WeldReport* report = nullptr);
+Polyhedron weld(FaceSoup soup, const WeldOptions& options = {}, WeldReport* report = nullptr);
 
 }  // namespace sightline::meshing

@@ -343,7 +343,7 @@ Composition compose(const PlacedScene& placed, const visibility::View* view) {
     world.objects.push_back(std::move(w));
   }
   if (mesh) {
-    meshing::update_normals(*mesh, false);
+    meshing::update_normals(*mesh, meshing::NormalsToUpdate::faces);
     world.mesh = std::move(mesh);
   } else {
     world.mesh = with_mesh[0]->mesh;

@@ -12,6 +12,10 @@ function(sightline_test_suite folder)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+sightline_test_suite(core
+  SOURCES core/progress_test.cpp
+  LIBRARIES sightline::core TBB::tbb)
+
 sightline_test_suite(curves
   SOURCES
     curves/bernstein_test.cpp

@@ -5,6 +5,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include "core/progress.h"
 #include "visibility/clip.h"
 
 namespace sightline::visibility {
@@ -33,6 +34,7 @@ LineDrawing trace_segments(const View& view, std::span<const WorldSegment> segme
   };
   std::vector<ChunkOutput> outputs(chunks);
   tbb::enumerable_thread_specific<SegmentVisibility> workers(make_visibility);
+  core::ProgressTask progress("hidden lines", static_cast<double>(chunks));
   tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
     SegmentVisibility& visibility = workers.local();
     ChunkOutput& out = outputs[c];
@@ -67,6 +69,7 @@ LineDrawing trace_segments(const View& view, std::span<const WorldSegment> segme
         }
       }
     }
+    progress.advance();
   });
   for (auto& out : outputs) {
     drawing.visible.insert(drawing.visible.end(), out.visible.begin(), out.visible.end());

@@ -506,3 +506,17 @@ TEST(Help, VersionNamesTheReleaseAndTheRevision) {
   ASSERT_NE(at, std::string::npos) << r.out;
   EXPECT_GT(r.out.find(')', at), at + 15) << r.out;  // a revision, not an empty one
 }
+
+TEST(Progress, WorkOverASecondShowsPlainLinesInALogAndNothingWithQuiet) {
+  // The filled Julia set of the rabbit at 12000 iterations: its interior takes seconds.
+  const std::string command =
+      "fractal julia --c -0.123,0.745 --iterations 12000 -o " + (scratch() / "slow.png").string();
+  const auto shown = run(command);
+  ASSERT_EQ(shown.status, 0) << shown.err;
+  EXPECT_NE(shown.err.find("sightline: escape time "), std::string::npos) << shown.err;
+  EXPECT_NE(shown.err.find("sightline: escape time done in "), std::string::npos) << shown.err;
+  EXPECT_EQ(shown.err.find('\r'), std::string::npos);  // not a terminal: no bar redrawn
+  const auto quiet = run(command + " --quiet");
+  ASSERT_EQ(quiet.status, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+}
