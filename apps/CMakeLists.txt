@@ -18,6 +18,8 @@ add_custom_target(sightline_version
 
 add_executable(sightline
   main.cpp
+  program.cpp
+  gallery_page.cpp
   help.cpp
   progress_display.cpp
   huge_pages.cpp

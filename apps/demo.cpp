@@ -6,14 +6,18 @@
 // through the same pipeline as `sightline render`.
 #include <filesystem>
 #include <memory>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.h"
 #include "apps/demo_scenes.h"
+#include "apps/gallery_page.h"
 #include "apps/help.h"
 #include "apps/plot.h"
+#include "apps/program.h"
 #include "core/atomic_write.h"
 #include "core/input_error.h"
 #include "curves/sampling.h"
@@ -47,6 +51,31 @@
 namespace sightline::apps {
 
 namespace {
+
+// Runs a sightline command line (words separated by single spaces) in the
+// gallery's folder, as the page shows it.
+void run_in(const std::filesystem::path& dir, const std::string& command) {
+  std::vector<std::string> words;
+  std::istringstream in(command);
+  for (std::string word; in >> word;) words.push_back(word);
+  const auto home = std::filesystem::current_path();
+  std::filesystem::current_path(dir);
+  try {
+    run_command(words);
+  } catch (...) {
+    std::filesystem::current_path(home);
+    throw;
+  }
+  std::filesystem::current_path(home);
+}
+
+// run_in, and the picture it made added to `section` with its command.
+void make(const std::filesystem::path& dir, const std::string& command, GalleryPicture picture,
+          GallerySection& section) {
+  run_in(dir, command);
+  picture.command = "sightline " + command;
+  section.pictures.push_back(std::move(picture));
+}
 
 struct Example {
   const char* name;
@@ -186,7 +215,7 @@ f 24 21 25 28
 
 // The hidden-line drawings: the teapot's feature lines with the hidden ones
 // dashed (Appel), its haloed wireframe, and the boxes by Roberts' algorithm.
-void write_hidden_line_gallery(const std::filesystem::path& dir) {
+void write_hidden_line_gallery(const std::filesystem::path& dir, GallerySection& section) {
   visibility::Camera camera;
   camera.eye = {7.5, -10.0, 6.5};
   camera.target = {0.2, 0.0, 1.35};
@@ -205,6 +234,10 @@ void write_hidden_line_gallery(const std::filesystem::path& dir) {
   feature.keep_hidden = true;
   both(visibility::draw_appel(meshing::tessellate(meshing::teapot(), fine), view, feature),
        "teapot_hidden_lines", {});
+  section.pictures.push_back({"teapot_hidden_lines.svg", "The Utah teapot, hidden lines dashed",
+                              "16 x 16 cells a patch; feature lines (silhouettes, creases, "
+                              "borders) by Appel's quantitative invisibility, perspective.",
+                              "", "teapot.bpt"});
   meshing::TessellationOptions coarse;
   coarse.grid_u = coarse.grid_v = 6;
   visibility::HlrOptions all;
@@ -213,6 +246,10 @@ void write_hidden_line_gallery(const std::filesystem::path& dir) {
   halo.halo = 3.0;
   both(visibility::draw_appel(meshing::tessellate(meshing::teapot(), coarse), view, all),
        "teapot_haloed_wireframe", halo);
+  section.pictures.push_back({"teapot_haloed_wireframe.svg", "The teapot's wireframe, haloed",
+                              "Every edge of 6 x 6 cells a patch, visible ones only, each "
+                              "broken for 3 px where a nearer line crosses it.",
+                              "", "teapot.bpt"});
   core::atomic_write_text(dir / "boxes.obj", kBoxesObj);
   const auto boxes = meshing::mesh_from_bytes(kBoxesObj, meshing::MeshFormat::obj, "boxes.obj");
   visibility::Camera box_camera = camera;
@@ -223,16 +260,17 @@ void write_hidden_line_gallery(const std::filesystem::path& dir) {
   roberts.keep_hidden = true;
   both(visibility::draw_roberts(boxes, visibility::make_view(box_camera), roberts), "boxes_roberts",
        {});
+  section.pictures.push_back({"boxes_roberts.svg", "Convex solids by Roberts' algorithm",
+                              "Three boxes on a floor: each edge tested against every solid, "
+                              "hidden parts dashed.",
+                              "", "boxes.obj"});
 }
 
-// The fractals: terrain, the tree and the Sierpinski tetrahedron as hidden-line
-// drawings (Appel); the escape-time sets, inverse iteration, clouds and the
-// fern as images; the gasket and the snowflake as figures.
-void write_fractal_gallery(const std::filesystem::path& dir) {
-  auto both = [&](const visibility::LineDrawing& drawing, const std::string& name) {
-    visibility::write_line_drawing(drawing, dir / (name + ".svg"), {});
-    visibility::write_line_drawing(drawing, dir / (name + ".png"), {});
-  };
+// The fractals: terrain as a hidden-line drawing (Appel, every grid line);
+// then, made by the commands the page shows, the tree and the Sierpinski
+// tetrahedron (feature lines, hidden ones removed), the escape-time sets,
+// inverse iteration, clouds, the fern, the gasket and the snowflake.
+void write_fractal_gallery(const std::filesystem::path& dir, GallerySection& section) {
   // Diamond-square terrain, 65 x 65 quads, every grid line with hidden lines removed.
   const auto heights = fractals::diamond_square(6, {0.75, 0.6, 7});
   meshing::write_heightfield(fractals::diamond_square(9, {0.75, 0.6, 7}),
@@ -249,74 +287,71 @@ void write_fractal_gallery(const std::filesystem::path& dir) {
   camera.height = 640;
   visibility::HlrOptions all;
   all.edges.all_edges = true;
-  both(visibility::draw_appel(terrain, visibility::make_view(camera), all), "terrain_hidden_lines");
-  // The tree and the tetrahedron: feature lines, hidden ones removed.
-  const visibility::HlrOptions feature;
-  visibility::Camera tree_camera = camera;
-  tree_camera.eye = {5.5, -7.0, 3.2};
-  tree_camera.target = {0.0, 0.0, 1.55};
-  tree_camera.fov = 28.0;
-  tree_camera.width = 720;
-  tree_camera.height = 800;
-  both(
-      visibility::draw_appel(fractals::fractal_tree(), visibility::make_view(tree_camera), feature),
-      "fractal_tree");
-  visibility::Camera tetra_camera = camera;
-  tetra_camera.eye = {3.0, -1.1, 1.9};
-  tetra_camera.target = {0.0, 0.0, 0.3};
-  tetra_camera.fov = 26.0;
-  tetra_camera.width = 800;
-  tetra_camera.height = 720;
-  both(visibility::draw_appel(fractals::sierpinski_tetrahedron(4),
-                              visibility::make_view(tetra_camera), feature),
-       "sierpinski_tetrahedron");
-  // The self-squaring sets.
-  const fractals::PlaneView whole{{-0.6, 0.0}, 2.6, 960, 720};
-  meshing::write_raster(
-      fractals::colorize_escape(fractals::mandelbrot(whole), fractals::Palette::ultra),
-      dir / "mandelbrot.png");
-  const fractals::PlaneView seahorse{{-0.743, 0.131}, 0.01, 960, 540};
-  meshing::write_raster(
-      fractals::colorize_escape(fractals::mandelbrot(seahorse), fractals::Palette::ultra),
-      dir / "mandelbrot_seahorse.png");
-  const glm::dvec2 c{-0.8, 0.156};
-  const fractals::PlaneView plane{{0.0, 0.0}, 2.0, 960, 640};
-  meshing::write_raster(
-      fractals::colorize_escape(fractals::julia(c, plane), fractals::Palette::fire),
-      dir / "julia.png");
-  meshing::write_raster(
-      fractals::ink_image(
-          fractals::point_density(fractals::julia_modified_inverse_iteration(c, plane, 6), plane),
-          {0.01, 0.03, 0.12}),
-      dir / "julia_inverse_iteration.png");
-  // Clouds and the fern.
-  meshing::write_raster(fractals::clouds({}, {{-1.5, -1.0}, {1.5, 1.0}}, 960, 640),
-                        dir / "clouds.png");
-  const auto fern = fractals::ifs_random(fractals::barnsley_fern(), 3'000'000);
-  meshing::write_raster(
-      fractals::ink_image(fractals::point_density(fern, {{0.25, 5.0}, 10.6, 540, 960})),
-      dir / "fern.png");
-  // The gasket and the snowflake.
-  std::vector<std::vector<glm::dvec2>> triangles;
-  for (const auto& t : fractals::sierpinski_gasket(6)) triangles.push_back({t[0], t[1], t[2]});
-  visibility::PlaneFigureOptions filled;
-  filled.filled = true;
-  filled.title = "Sierpinski gasket, depth 6: 729 triangles";
-  const auto gasket = visibility::plane_figure(triangles, filled);
-  visibility::write_figure(gasket, dir / "sierpinski.svg");
-  visibility::write_figure(gasket, dir / "sierpinski.png");
-  visibility::PlaneFigureOptions outline;
-  outline.title = "Koch snowflake, depth 5: 3072 sides";
-  const auto snowflake = visibility::plane_figure({fractals::koch_snowflake(5)}, outline);
-  visibility::write_figure(snowflake, dir / "koch_snowflake.svg");
-  visibility::write_figure(snowflake, dir / "koch_snowflake.png");
+  const auto drawing = visibility::draw_appel(terrain, visibility::make_view(camera), all);
+  visibility::write_line_drawing(drawing, dir / "terrain_hidden_lines.svg", {});
+  visibility::write_line_drawing(drawing, dir / "terrain_hidden_lines.png", {});
+  section.pictures.push_back(
+      {"terrain_hidden_lines.svg", "Diamond-square terrain, hidden lines removed",
+       "65 x 65 quads (H = 0.75), every grid line, Appel's algorithm.", "", "terrain.obj"});
+  run_in(dir, "fractal tree -o fractal_tree.obj");
+  make(dir,
+       "hlr fractal_tree.obj --eye 5.5,-7,3.2 --target 0,0,1.55 --fov 28 --size 720x800 -o "
+       "fractal_tree.svg",
+       {"fractal_tree.svg", "A 3D fractal tree",
+        "Tapered prisms, 3 branches per level, 6 levels, one polyhedron; feature lines.", "",
+        "fractal_tree.obj"},
+       section);
+  run_in(dir,
+         "hlr fractal_tree.obj --eye 5.5,-7,3.2 --target 0,0,1.55 --fov 28 --size 720x800 -o "
+         "fractal_tree.png");
+  run_in(dir, "fractal sierpinski-tetrahedron --depth 4 -o sierpinski_tetrahedron.obj");
+  make(dir,
+       "hlr sierpinski_tetrahedron.obj --eye 3,-1.1,1.9 --target 0,0,0.3 --fov 26 --size 800x720 "
+       "-o sierpinski_tetrahedron.svg",
+       {"sierpinski_tetrahedron.svg", "The Sierpinski tetrahedron",
+        "4^4 = 256 tetrahedra as one polyhedron; feature lines, hidden ones removed.", "",
+        "sierpinski_tetrahedron.obj"},
+       section);
+  run_in(dir,
+         "hlr sierpinski_tetrahedron.obj --eye 3,-1.1,1.9 --target 0,0,0.3 --fov 26 --size "
+         "800x720 -o sierpinski_tetrahedron.png");
+  make(dir, "fractal mandelbrot --size 960x720 -o mandelbrot.png",
+       {"mandelbrot.png", "The Mandelbrot set",
+        "Escape time with smooth colouring, 1000 iterations.", "", ""},
+       section);
+  make(dir,
+       "fractal mandelbrot --center -0.743,0.131 --scale 0.01 --size 960x540 -o "
+       "mandelbrot_seahorse.png",
+       {"mandelbrot_seahorse.png", "Seahorse valley", "A window 0.01 high at -0.743 + 0.131i.", "",
+        ""},
+       section);
+  make(dir, "fractal julia --c -0.8,0.156 --scale 2 --size 960x640 --palette fire -o julia.png",
+       {"julia.png", "A Julia set of z^2 + c", "c = -0.8 + 0.156i, escape time.", "", ""}, section);
+  make(dir,
+       "fractal julia --c -0.8,0.156 --scale 2 --size 960x640 --method inverse -o "
+       "julia_inverse_iteration.png",
+       {"julia_inverse_iteration.png", "The same Julia set by inverse iteration",
+        "The modified inverse iteration: the backward orbit, a few points per pixel.", "", ""},
+       section);
+  make(dir, "fractal clouds --size 960x640 -o clouds.png",
+       {"clouds.png", "Clouds", "Thresholded 2D fractional Brownian motion.", "", ""}, section);
+  make(dir, "fractal ifs --points 3000000 --size 540x960 -o fern.png",
+       {"fern.png", "Barnsley's fern", "An iterated function system, the chaos game.", "", ""},
+       section);
+  make(dir, "fractal sierpinski --depth 6 -o sierpinski.svg",
+       {"sierpinski.svg", "The Sierpinski gasket", "Depth 6: 729 triangles.", "", ""}, section);
+  run_in(dir, "fractal sierpinski --depth 6 -o sierpinski.png");
+  make(dir, "fractal snowflake --depth 5 -o koch_snowflake.svg",
+       {"koch_snowflake.svg", "The Koch snowflake", "Depth 5: 3072 sides.", "", ""}, section);
+  run_in(dir, "fractal snowflake --depth 5 -o koch_snowflake.png");
 }
 
 // Shaded images through the same pipeline as `sightline render`: the teapot
 // (Gouraud and flat, a warm point light and a cool fill), diamond-square
 // terrain in low sun, and the seven hidden-surface solvers on one scene with
 // the work each did.
-void write_shaded_gallery(const std::filesystem::path& dir) {
+void write_shaded_gallery(const std::filesystem::path& dir, GallerySection& shaded,
+                          GallerySection& solvers) {
   meshing::TessellationOptions fine;
   fine.grid_u = fine.grid_v = 12;
   const auto teapot = meshing::tessellate(meshing::teapot(), fine);
@@ -344,6 +379,12 @@ void write_shaded_gallery(const std::filesystem::path& dir) {
   s.model = visibility::ShadingModel::flat;
   meshing::write_raster(visibility::render(teapot, view, zbuffer, s).image,
                         dir / "teapot_flat.png");
+  shaded.pictures.push_back({"teapot_shaded.png", "The teapot, Gouraud shading",
+                             "A warm point light and a cool fill light, ambient and diffuse "
+                             "reflection, z-buffer.",
+                             "", ""});
+  shaded.pictures.push_back({"teapot_flat.png", "The teapot, flat shading",
+                             "One colour per face: the same lights.", "", ""});
 
   // Terrain: fBm noise (H = 0.9) on 513 x 513 samples, 524288 triangles,
   // as `fractal terrain --method noise --size 513 --sigma 0.3 --hurst 0.9
@@ -370,6 +411,10 @@ void write_shaded_gallery(const std::filesystem::path& dir) {
   meshing::write_raster(
       visibility::render(terrain, visibility::make_view(above), zbuffer, sun).image,
       dir / "terrain_shaded.png");
+  shaded.pictures.push_back({"terrain_shaded.png", "Fractal terrain in a low sun",
+                             "fBm noise, H = 0.9, 513 x 513 samples (524,288 triangles), "
+                             "Gouraud, z-buffer.",
+                             "", ""});
 
   // The seven solvers on the teapot (its handle and spout pierce the body),
   // each image written, with one line of work per solver.
@@ -382,7 +427,13 @@ void write_shaded_gallery(const std::filesystem::path& dir) {
   std::string work;
   for (const auto& solver : visibility::hidden_surface_solvers()) {
     const auto r = visibility::render(coarse, small_view, solver, s);
-    meshing::write_raster(r.image, dir / ("hidden_surface_" + std::string(solver.name) + ".png"));
+    const std::string file = "hidden_surface_" + std::string(solver.name) + ".png";
+    meshing::write_raster(r.image, dir / file);
+    std::string stats;
+    for (const auto& [key_name, value] : r.stats.work)
+      stats += " " + key_name + "=" + std::to_string(value);
+    solvers.pictures.push_back({file, std::string(solver.name) + ": " + std::string(solver.summary),
+                                "Work:" + stats + ".", "", ""});
     work += "solver=" + std::string(solver.name) +
             " triangles=" + std::to_string(r.scene.triangles.size());
     for (const auto& [key_name, value] : r.stats.work)
@@ -398,7 +449,7 @@ void write_shaded_gallery(const std::filesystem::path& dir) {
 // A composed scene (the README's example): its files written into
 // DIR/scenes, then read back as `hlr` and `render` read them, drawn with
 // hidden lines (each object on its layer) and shaded.
-void write_scene_gallery(const std::filesystem::path& dir) {
+void write_scene_gallery(const std::filesystem::path& dir, GallerySection& section) {
   const std::filesystem::path folder = dir / "scenes";
   std::filesystem::create_directories(folder);
   for (const auto& file : kDemoSceneFiles) core::atomic_write_text(folder / file.name, file.text);
@@ -420,6 +471,15 @@ void write_scene_gallery(const std::filesystem::path& dir) {
       visibility::render(composed.world, view, visibility::hidden_surface_solvers()[0], shading)
           .image,
       dir / "scene_shaded.png");
+  section.pictures.push_back(
+      {"scene_hidden_lines.svg", "A composed scene, one pen per object",
+       "The teapot, a revolved vase, boxes, a spiral and a terrain on a floor; each object on its "
+       "own Inkscape layer.",
+       "sightline hlr scenes/composed.json -o scene_hidden_lines.svg", "scenes/composed.json"});
+  section.pictures.push_back({"scene_shaded.png", "The same scene, shaded",
+                              "Each object's material, the scene's lights, z-buffer (as "
+                              "sightline render scenes/composed.json renders it).",
+                              "", "scenes/composed.json"});
 }
 
 }  // namespace
@@ -440,6 +500,9 @@ void register_demo(CLI::App& app) {
       throw core::InputError(dir.string() + ": cannot create the output directory" +
                              (error ? ": " + error.message() : std::string()));
     }
+    GallerySection plots{"Curves", {}}, hidden{"Hidden lines", {}}, scenes{"Scenes", {}},
+        fractal{"Fractals", {}}, shaded{"Shading", {}},
+        solvers{"One scene, every hidden-surface solver", {}};
     for (const auto& example : kExamples) {
       const std::string file = std::string(example.name) + ".json";
       std::vector<visibility::PlotCurve> curves;
@@ -454,6 +517,12 @@ void register_demo(CLI::App& app) {
       core::atomic_write_text(dir / file, std::string(example.json) + "\n");
       visibility::write_figure(figure, dir / (std::string(example.name) + ".svg"));
       visibility::write_figure(figure, dir / (std::string(example.name) + ".png"), 1.5);
+      plots.pictures.push_back(
+          {std::string(example.name) + ".svg", example.title,
+           "Control polygon, convex hull (CGAL) and the curve's points at its knots" +
+               std::string(example.basis ? ", with the blending functions" : "") +
+               ", as sightline plot draws the file.",
+           "", file});
     }
     // The teapot: its patches, its figure, and its tessellation.
     const auto patches = meshing::teapot();
@@ -461,13 +530,18 @@ void register_demo(CLI::App& app) {
     const auto figure = teapot_figure();
     visibility::write_figure(figure, dir / "teapot.svg");
     visibility::write_figure(figure, dir / "teapot.png", 1.5);
+    plots.pictures.push_back({"teapot.svg", "The Utah teapot's 32 bicubic Bezier patches",
+                              "Iso-parameter lines of every patch, front view, one colour a part.",
+                              "", "teapot.bpt"});
     meshing::TessellationOptions options;
     options.tolerance = 0.005;
     meshing::write_mesh(meshing::tessellate(patches, options), dir / "teapot.obj");
-    write_hidden_line_gallery(dir);
-    write_fractal_gallery(dir);
-    write_shaded_gallery(dir);
-    write_scene_gallery(dir);
+    write_hidden_line_gallery(dir, hidden);
+    write_scene_gallery(dir, scenes);
+    write_fractal_gallery(dir, fractal);
+    write_shaded_gallery(dir, shaded, solvers);
+    core::atomic_write_text(dir / "index.html",
+                            gallery_page({plots, hidden, scenes, fractal, shaded, solvers}));
   });
 }
 

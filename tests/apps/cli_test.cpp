@@ -520,3 +520,40 @@ TEST(Progress, WorkOverASecondShowsPlainLinesInALogAndNothingWithQuiet) {
   ASSERT_EQ(quiet.status, 0) << quiet.err;
   EXPECT_EQ(quiet.err, "");
 }
+
+TEST(Demo, ThePageShowsEveryPictureAndEachCommandMakesItsPictureAgain) {
+  const fs::path dir = scratch() / "page";
+  ASSERT_EQ(run("demo --quiet --out " + dir.string()).status, 0);
+  const std::string page = slurp(dir / "index.html");
+  ASSERT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_EQ(page.find("<script"), std::string::npos);  // nothing needed to see the pictures
+  // Every picture and every linked file is there.
+  std::size_t pictures = 0;
+  for (const std::string attribute : {"src=\"", "href=\""}) {
+    for (auto at = page.find(attribute); at != std::string::npos;
+         at = page.find(attribute, at + 1)) {
+      const auto begin = at + attribute.size();
+      const std::string file = page.substr(begin, page.find('"', begin) - begin);
+      EXPECT_TRUE(fs::is_regular_file(dir / file)) << file;
+      pictures += attribute == "src=\"";
+    }
+  }
+  EXPECT_GE(pictures, 30u);
+  // Each command shown, run again in the folder, writes the same bytes.
+  int commands = 0;
+  for (auto at = page.find("<code>sightline "); at != std::string::npos;
+       at = page.find("<code>sightline ", at + 1)) {
+    const auto begin = at + 16;
+    const std::string command = page.substr(begin, page.find("</code>", begin) - begin);
+    if (command.find(" -o ") == std::string::npos) continue;
+    const std::string output = command.substr(command.rfind(" -o ") + 4);
+    const std::string before = slurp(dir / output);
+    const int raw = std::system(("cd " + dir.string() + " && " + SIGHTLINE_BINARY + " " + command +
+                                 " --quiet >/dev/null 2>&1")
+                                    .c_str());
+    ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << command;
+    EXPECT_EQ(slurp(dir / output), before) << command;
+    ++commands;
+  }
+  EXPECT_GE(commands, 10);
+}
