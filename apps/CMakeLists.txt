@@ -1,12 +1,17 @@
-# The demo's scene files are embedded from examples/scenes/ at configure time.
+# The demo's scene files are embedded from examples/scenes/ at configure time
+# (every file there; a new or changed file reconfigures).
 set(_scenes ${PROJECT_SOURCE_DIR}/examples/scenes)
-file(READ ${_scenes}/composed.json COMPOSED_JSON)
-file(READ ${_scenes}/floor.obj FLOOR_OBJ)
-file(READ ${_scenes}/box.off BOX_OFF)
-file(READ ${_scenes}/spiral.json SPIRAL_JSON)
+file(GLOB _scene_files CONFIGURE_DEPENDS ${_scenes}/*)
+list(SORT _scene_files)
+set(DEMO_SCENE_FILES "")
+foreach(_file ${_scene_files})
+  get_filename_component(_name ${_file} NAME)
+  file(READ ${_file} _text)
+  string(APPEND DEMO_SCENE_FILES
+         "    {\"${_name}\", R\"sightline_scene(${_text})sightline_scene\"},\n")
+endforeach()
 configure_file(demo_scenes.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/apps/demo_scenes.h @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-  ${_scenes}/composed.json ${_scenes}/floor.obj ${_scenes}/box.off ${_scenes}/spiral.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_scene_files})
 
 # The version and git revision for --version, refreshed at every build.
 set(_version_header ${CMAKE_CURRENT_BINARY_DIR}/generated/apps/version.h)

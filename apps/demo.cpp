@@ -5,6 +5,7 @@
 // through the same generators as `sightline fractal`, and shaded images
 // through the same pipeline as `sightline render`.
 #include <filesystem>
+#include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -53,20 +54,26 @@ namespace sightline::apps {
 namespace {
 
 // Runs a sightline command line (words separated by single spaces) in the
-// gallery's folder, as the page shows it.
-void run_in(const std::filesystem::path& dir, const std::string& command) {
+// gallery's folder, as the page shows it; returns what it wrote to std::cerr
+// (its summary line).
+std::string run_in(const std::filesystem::path& dir, const std::string& command) {
   std::vector<std::string> words;
   std::istringstream in(command);
   for (std::string word; in >> word;) words.push_back(word);
+  std::ostringstream said;
+  std::streambuf* const cerr = std::cerr.rdbuf(said.rdbuf());
   const auto home = std::filesystem::current_path();
   std::filesystem::current_path(dir);
   try {
     run_command(words);
   } catch (...) {
     std::filesystem::current_path(home);
+    std::cerr.rdbuf(cerr);
     throw;
   }
   std::filesystem::current_path(home);
+  std::cerr.rdbuf(cerr);
+  return said.str();
 }
 
 // run_in, and the picture it made added to `section` with its command.
@@ -162,108 +169,31 @@ visibility::Figure teapot_figure() {
   return visibility::plot_curves(curves, options);
 }
 
-// Three boxes on a floor, for Roberts' algorithm (convex solids only).
-constexpr const char* kBoxesObj = R"obj(# three boxes on a floor
-v -4 -4 0
-v 4 -4 0
-v 4 4 0
-v -4 4 0
-f 1 2 3 4
-v -2.5 -2 0
-v -0.5 -2 0
-v -0.5 0 0
-v -2.5 0 0
-v -2.5 -2 2
-v -0.5 -2 2
-v -0.5 0 2
-v -2.5 0 2
-f 5 8 7 6
-f 9 10 11 12
-f 5 6 10 9
-f 6 7 11 10
-f 7 8 12 11
-f 8 5 9 12
-v 0.5 -1 0
-v 2.5 -1 0
-v 2.5 1 0
-v 0.5 1 0
-v 0.5 -1 1
-v 2.5 -1 1
-v 2.5 1 1
-v 0.5 1 1
-f 13 16 15 14
-f 17 18 19 20
-f 13 14 18 17
-f 14 15 19 18
-f 15 16 20 19
-f 16 13 17 20
-v -1.5 1 0
-v 0 1 0
-v 0 2.5 0
-v -1.5 2.5 0
-v -1.5 1 3.5
-v 0 1 3.5
-v 0 2.5 3.5
-v -1.5 2.5 3.5
-f 21 24 23 22
-f 25 26 27 28
-f 21 22 26 25
-f 22 23 27 26
-f 23 24 28 27
-f 24 21 25 28
-)obj";
-
-// The hidden-line drawings: the teapot's feature lines with the hidden ones
-// dashed (Appel), its haloed wireframe, and the boxes by Roberts' algorithm.
+// The hidden-line drawings, each made by `hlr` from its scene file: the
+// teapot's feature lines with the hidden ones dashed (Appel), its haloed
+// wireframe, the boxes by Roberts' algorithm, and the 2M-triangle terrain.
 void write_hidden_line_gallery(const std::filesystem::path& dir, GallerySection& section) {
-  visibility::Camera camera;
-  camera.eye = {7.5, -10.0, 6.5};
-  camera.target = {0.2, 0.0, 1.35};
-  camera.fov = 24.0;
-  camera.width = 960;
-  camera.height = 640;
-  const visibility::View view = visibility::make_view(camera);
-  auto both = [&](const visibility::LineDrawing& drawing, const std::string& name,
-                  const visibility::LineOutputOptions& output) {
-    visibility::write_line_drawing(drawing, dir / (name + ".svg"), output);
-    visibility::write_line_drawing(drawing, dir / (name + ".png"), output);
+  const struct {
+    const char* scene;
+    const char* picture;
+    const char* title;
+    const char* caption;
+  } drawings[] = {
+      {"teapot", "teapot_hidden_lines", "The Utah teapot, hidden lines dashed",
+       "16 x 16 cells a patch; feature lines (silhouettes, creases, borders) by Appel's "
+       "quantitative invisibility, in perspective."},
+      {"teapot_wireframe", "teapot_haloed_wireframe", "The teapot's wireframe, haloed",
+       "Every edge of 6 x 6 cells a patch, the visible ones, each broken for 3 px where a nearer "
+       "line crosses it."},
+      {"boxes", "boxes_roberts", "Convex solids by Roberts' algorithm",
+       "Three boxes on a floor: each edge tested against every solid, hidden parts dashed."},
   };
-  meshing::TessellationOptions fine;
-  fine.grid_u = fine.grid_v = 16;
-  visibility::HlrOptions feature;
-  feature.keep_hidden = true;
-  both(visibility::draw_appel(meshing::tessellate(meshing::teapot(), fine), view, feature),
-       "teapot_hidden_lines", {});
-  section.pictures.push_back({"teapot_hidden_lines.svg", "The Utah teapot, hidden lines dashed",
-                              "16 x 16 cells a patch; feature lines (silhouettes, creases, "
-                              "borders) by Appel's quantitative invisibility, perspective.",
-                              "", "teapot.bpt"});
-  meshing::TessellationOptions coarse;
-  coarse.grid_u = coarse.grid_v = 6;
-  visibility::HlrOptions all;
-  all.edges.all_edges = true;
-  visibility::LineOutputOptions halo;
-  halo.halo = 3.0;
-  both(visibility::draw_appel(meshing::tessellate(meshing::teapot(), coarse), view, all),
-       "teapot_haloed_wireframe", halo);
-  section.pictures.push_back({"teapot_haloed_wireframe.svg", "The teapot's wireframe, haloed",
-                              "Every edge of 6 x 6 cells a patch, visible ones only, each "
-                              "broken for 3 px where a nearer line crosses it.",
-                              "", "teapot.bpt"});
-  core::atomic_write_text(dir / "boxes.obj", kBoxesObj);
-  const auto boxes = meshing::mesh_from_bytes(kBoxesObj, meshing::MeshFormat::obj, "boxes.obj");
-  visibility::Camera box_camera = camera;
-  box_camera.eye = {9.0, -11.0, 8.0};
-  box_camera.target = {0.0, 0.0, 1.0};
-  box_camera.fov = 40.0;
-  visibility::HlrOptions roberts;
-  roberts.keep_hidden = true;
-  both(visibility::draw_roberts(boxes, visibility::make_view(box_camera), roberts), "boxes_roberts",
-       {});
-  section.pictures.push_back({"boxes_roberts.svg", "Convex solids by Roberts' algorithm",
-                              "Three boxes on a floor: each edge tested against every solid, "
-                              "hidden parts dashed.",
-                              "", "boxes.obj"});
+  for (const auto& d : drawings) {
+    const std::string scene = std::string("scenes/") + d.scene + ".json";
+    make(dir, "hlr " + scene + " -o " + d.picture + ".svg",
+         {std::string(d.picture) + ".svg", d.title, d.caption, "", scene}, section);
+    run_in(dir, "hlr " + scene + " -o " + d.picture + ".png");
+  }
 }
 
 // The fractals: terrain as a hidden-line drawing (Appel, every grid line);
@@ -346,140 +276,72 @@ void write_fractal_gallery(const std::filesystem::path& dir, GallerySection& sec
   run_in(dir, "fractal snowflake --depth 5 -o koch_snowflake.png");
 }
 
-// Shaded images through the same pipeline as `sightline render`: the teapot
-// (Gouraud and flat, a warm point light and a cool fill), diamond-square
-// terrain in low sun, and the seven hidden-surface solvers on one scene with
-// the work each did.
+// Shaded images, each made by `render` from its scene file: the teapot
+// (Gouraud and flat, a warm point light and a cool fill), fBm terrain of 2M
+// triangles in a low sun (and as a hidden-line drawing), and the seven
+// hidden-surface solvers on one scene, each with the work it did.
 void write_shaded_gallery(const std::filesystem::path& dir, GallerySection& shaded,
                           GallerySection& solvers) {
-  meshing::TessellationOptions fine;
-  fine.grid_u = fine.grid_v = 12;
-  const auto teapot = meshing::tessellate(meshing::teapot(), fine);
-  visibility::Camera camera;
-  camera.eye = {5.2, -7.5, 5.0};
-  camera.target = {0.25, 0.0, 1.35};
-  camera.fov = 30.0;
-  camera.width = 960;
-  camera.height = 720;
-  visibility::ShadingOptions s;
-  s.ambient = glm::dvec3(0.12, 0.13, 0.16);
-  s.material.k_a = s.material.k_d = glm::dvec3(0.72, 0.26, 0.11);
-  s.background = glm::dvec3(0.93, 0.94, 0.96);
-  visibility::Light key, fill;
-  key.position = {7.0, -3.0, 9.0};
-  key.intensity = glm::dvec3(1.0, 0.93, 0.82);
-  fill.directional = true;
-  fill.direction = {-1.0, -0.6, 0.25};
-  fill.intensity = glm::dvec3(0.22, 0.3, 0.45);
-  s.lights = {key, fill};
-  const auto zbuffer = visibility::hidden_surface_solvers()[0];
-  const visibility::View view = visibility::make_view(camera);
-  meshing::write_raster(visibility::render(teapot, view, zbuffer, s).image,
-                        dir / "teapot_shaded.png");
-  s.model = visibility::ShadingModel::flat;
-  meshing::write_raster(visibility::render(teapot, view, zbuffer, s).image,
-                        dir / "teapot_flat.png");
-  shaded.pictures.push_back({"teapot_shaded.png", "The teapot, Gouraud shading",
-                             "A warm point light and a cool fill light, ambient and diffuse "
-                             "reflection, z-buffer.",
-                             "", ""});
-  shaded.pictures.push_back({"teapot_flat.png", "The teapot, flat shading",
-                             "One colour per face: the same lights.", "", ""});
-
-  // Terrain: fBm noise (H = 0.9) on 513 x 513 samples, 524288 triangles,
-  // as `fractal terrain --method noise --size 513 --sigma 0.3 --hurst 0.9
-  // --seed 11 --frequency 1.2 --scale 1,1,0.45`.
-  meshing::HeightfieldMeshOptions flatter;
-  flatter.scale = {1.0, 1.0, 0.45};
-  const auto terrain = meshing::heightfield_mesh(
-      fractals::fbm_noise_heightfield({{0.9, 0.3, 11}, 1.2, 0}, {}, 513, 513), flatter);
-  visibility::Camera above;
-  above.eye = {0.2, -2.2, 0.9};
-  above.target = {0.0, 0.2, -0.1};
-  above.fov = 50.0;
-  above.width = 960;
-  above.height = 640;
-  visibility::ShadingOptions sun;
-  sun.ambient = glm::dvec3(0.12, 0.14, 0.18);
-  sun.material.k_a = sun.material.k_d = glm::dvec3(0.40, 0.36, 0.27);
-  sun.background = glm::dvec3(0.62, 0.74, 0.88);
-  visibility::Light low_sun;
-  low_sun.directional = true;
-  low_sun.direction = {-0.5, -0.6, 0.6};
-  low_sun.intensity = glm::dvec3(1.0, 0.94, 0.84);
-  sun.lights = {low_sun};
-  meshing::write_raster(
-      visibility::render(terrain, visibility::make_view(above), zbuffer, sun).image,
-      dir / "terrain_shaded.png");
-  shaded.pictures.push_back({"terrain_shaded.png", "Fractal terrain in a low sun",
-                             "fBm noise, H = 0.9, 513 x 513 samples (524,288 triangles), "
-                             "Gouraud, z-buffer.",
-                             "", ""});
-
-  // The seven solvers on the teapot (its handle and spout pierce the body),
-  // each image written, with one line of work per solver.
-  const auto coarse = meshing::tessellate(meshing::teapot(), {});
-  visibility::Camera small = camera;
-  small.width = 320;
-  small.height = 240;
-  const visibility::View small_view = visibility::make_view(small);
-  s.model = visibility::ShadingModel::gouraud;
+  const std::string teapot = "render scenes/teapot_lit.json --background 0.93,0.94,0.96";
+  make(dir, teapot + " -o teapot_shaded.png",
+       {"teapot_shaded.png", "The teapot, Gouraud shading",
+        "12 x 12 cells a patch; a warm point light and a cool sun, ambient and diffuse "
+        "reflection, z-buffer.",
+        "", "scenes/teapot_lit.json"},
+       shaded);
+  make(dir, teapot + " --shading flat -o teapot_flat.png",
+       {"teapot_flat.png", "The teapot, flat shading",
+        "One intensity per face, lit at its centroid: the same lights.", "",
+        "scenes/teapot_lit.json"},
+       shaded);
+  make(dir, "render scenes/terrain.json --background 0.62,0.74,0.88 -o terrain_shaded.png",
+       {"terrain_shaded.png", "Fractal terrain in a low sun",
+        "fBm gradient noise, H = 0.9, 1025 x 1025 samples (2,097,152 triangles), Gouraud, "
+        "z-buffer.",
+        "", "scenes/terrain.json"},
+       shaded);
+  make(dir, "hlr scenes/terrain.json -o terrain_feature_lines.png",
+       {"terrain_feature_lines.png", "The same terrain as a hidden-line drawing",
+        "Its silhouettes, borders and creases over 30 degrees, hidden ones removed (Appel); "
+        "drawn as PNG (the SVG of so many lines is heavy for a browser).",
+        "", "scenes/terrain.json"},
+       shaded);
+  // The seven solvers on the teapot (its handle and spout pierce the body).
   std::string work;
   for (const auto& solver : visibility::hidden_surface_solvers()) {
-    const auto r = visibility::render(coarse, small_view, solver, s);
-    const std::string file = "hidden_surface_" + std::string(solver.name) + ".png";
-    meshing::write_raster(r.image, dir / file);
-    std::string stats;
-    for (const auto& [key_name, value] : r.stats.work)
-      stats += " " + key_name + "=" + std::to_string(value);
-    solvers.pictures.push_back({file, std::string(solver.name) + ": " + std::string(solver.summary),
-                                "Work:" + stats + ".", "", ""});
-    work += "solver=" + std::string(solver.name) +
-            " triangles=" + std::to_string(r.scene.triangles.size());
-    for (const auto& [key_name, value] : r.stats.work)
-      work += " " + key_name + "=" + std::to_string(value);
-    work += "\n";
-    if (solver.name == "zbuffer")
-      meshing::write_raster(visibility::face_id_image(r.scene, r.buffer),
-                            dir / "hidden_surface_face_ids.png");
+    const std::string name(solver.name);
+    const std::string file = "hidden_surface_" + name + ".png";
+    const std::string line =
+        run_in(dir, teapot + " --grid 8x8 --size 320x240 --stats --solver " + name + " -o " + file);
+    // The work, without the timings.
+    const auto from = line.find(" triangles="), to = line.find(" load_ms=");
+    const std::string done = from != std::string::npos && to != std::string::npos
+                                 ? line.substr(from + 1, to - from - 1)
+                                 : std::string();
+    work += "solver=" + name + " " + done + "\n";
+    solvers.pictures.push_back(
+        {file, name + " (" + std::string(space_name(solver.space)) + ")",
+         std::string(solver.summary) + ". Work: " + done + ".",
+         "sightline " + teapot + " --grid 8x8 --size 320x240 --solver " + name + " -o " + file,
+         "scenes/teapot_lit.json"});
   }
   core::atomic_write_text(dir / "hidden_surface_solvers.txt", work);
 }
 
-// A composed scene (the README's example): its files written into
-// DIR/scenes, then read back as `hlr` and `render` read them, drawn with
-// hidden lines (each object on its layer) and shaded.
+// A composed scene (the README's example), drawn with hidden lines (each
+// object on its layer) and shaded, by the commands the page shows.
 void write_scene_gallery(const std::filesystem::path& dir, GallerySection& section) {
-  const std::filesystem::path folder = dir / "scenes";
-  std::filesystem::create_directories(folder);
-  for (const auto& file : kDemoSceneFiles) core::atomic_write_text(folder / file.name, file.text);
-  const std::filesystem::path path = folder / "composed.json";
-  const scene::Scene s = scene::read_scene_file(path);
-  const scene::PlacedScene placed = scene::place(s, path.string());
-  const visibility::View view =
-      visibility::make_view(visibility::frame_camera(s.camera, placed.box));
-  const scene::Composition composed = scene::compose(placed, &view);
-  visibility::HlrOptions options;
-  options.keep_hidden = s.drawing.hidden_dashed.value_or(false);
-  const auto drawing = visibility::draw_appel(composed.world, view, options);
-  visibility::write_line_drawing(drawing, dir / "scene_hidden_lines.svg");
-  visibility::write_line_drawing(drawing, dir / "scene_hidden_lines.png");
-  visibility::ShadingOptions shading;
-  shading.ambient = s.lights.ambient.value_or(shading.ambient);
-  shading.lights = s.lights.lights;
-  meshing::write_raster(
-      visibility::render(composed.world, view, visibility::hidden_surface_solvers()[0], shading)
-          .image,
-      dir / "scene_shaded.png");
-  section.pictures.push_back(
-      {"scene_hidden_lines.svg", "A composed scene, one pen per object",
-       "The teapot, a revolved vase, boxes, a spiral and a terrain on a floor; each object on its "
-       "own Inkscape layer.",
-       "sightline hlr scenes/composed.json -o scene_hidden_lines.svg", "scenes/composed.json"});
-  section.pictures.push_back({"scene_shaded.png", "The same scene, shaded",
-                              "Each object's material, the scene's lights, z-buffer (as "
-                              "sightline render scenes/composed.json renders it).",
-                              "", "scenes/composed.json"});
+  make(dir, "hlr scenes/composed.json -o scene_hidden_lines.svg",
+       {"scene_hidden_lines.svg", "A composed scene, one pen per object",
+        "The teapot, a revolved vase, two boxes, a spiral and a terrain on a floor, each object "
+        "on its own Inkscape layer; hidden lines dashed.",
+        "", "scenes/composed.json"},
+       section);
+  run_in(dir, "hlr scenes/composed.json -o scene_hidden_lines.png");
+  make(dir, "render scenes/composed.json -o scene_shaded.png",
+       {"scene_shaded.png", "The same scene, shaded",
+        "Each object's material and the scene's lights, z-buffer.", "", "scenes/composed.json"},
+       section);
 }
 
 }  // namespace
@@ -536,6 +398,10 @@ void register_demo(CLI::App& app) {
     meshing::TessellationOptions options;
     options.tolerance = 0.005;
     meshing::write_mesh(meshing::tessellate(patches, options), dir / "teapot.obj");
+    // The scene files first: the pictures below are made from them.
+    std::filesystem::create_directories(dir / "scenes");
+    for (const auto& scene_file : kDemoSceneFiles)
+      core::atomic_write_text(dir / "scenes" / scene_file.name, scene_file.text);
     write_hidden_line_gallery(dir, hidden);
     write_scene_gallery(dir, scenes);
     write_fractal_gallery(dir, fractal);

@@ -14,20 +14,33 @@ namespace sightline::visibility {
 
 std::span<const HiddenSurfaceSolver> hidden_surface_solvers() {
   static constexpr std::array<HiddenSurfaceSolver, 7> solvers = {{
-      {"zbuffer", "depth buffer (Catmull 1974)", solve_z_buffer},
+      {"zbuffer", "depth buffer (Catmull 1974)", solve_z_buffer, SolverSpace::image},
       {"depth-sort", "Newell, Newell and Sancha: sorted by depth, tested, split, painted",
-       solve_depth_sort},
+       solve_depth_sort, SolverSpace::both},
       {"bsp", "a binary space-partitioning tree, built once, drawn back to front (Fuchs 1980)",
-       solve_bsp_tree},
+       solve_bsp_tree, SolverSpace::object},
       {"scanline", "Watkins' scan lines: edge tables, in/out flags, spans cut where planes cross",
-       solve_watkins_scanline},
-      {"warnock", "Warnock's area subdivision down to single pixels", solve_warnock},
+       solve_watkins_scanline, SolverSpace::image},
+      {"warnock", "Warnock's area subdivision down to single pixels", solve_warnock,
+       SolverSpace::image},
       {"weiler-atherton", "clipping by the front-most polygon into inside and outside lists",
-       solve_weiler_atherton},
+       solve_weiler_atherton, SolverSpace::object},
       {"raycast", "a ray per pixel centre through a bounding volume hierarchy (Appel 1968)",
-       solve_ray_casting},
+       solve_ray_casting, SolverSpace::image},
   }};
   return solvers;
+}
+
+std::string_view space_name(SolverSpace space) {
+  switch (space) {
+    case SolverSpace::object:
+      return "object space";
+    case SolverSpace::image:
+      return "image space";
+    case SolverSpace::both:
+      return "object and image space";
+  }
+  return "";
 }
 
 std::optional<HiddenSurfaceSolver> find_solver(std::string_view name) {

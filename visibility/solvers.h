@@ -13,10 +13,19 @@ namespace sightline::visibility {
 // each pixel centre. Every solver answers with the shared fill rule of
 // scan_convert.h, so that all of them give the same buffer up to ties (two
 // faces meeting within rounding of a pixel centre).
+// Where a solver decides visibility, as Hearn and Baker classify the methods:
+// comparing objects and their parts (object space), pixel by pixel (image
+// space), or both (the depth sort orders objects, then settles pixels).
+enum class SolverSpace { object, image, both };
+
+// "object space", "image space" or "object and image space".
+std::string_view space_name(SolverSpace space);
+
 struct HiddenSurfaceSolver {
   std::string_view name;     // as `render --solver` spells it
   std::string_view summary;  // one line for --help
   VisibilityBuffer (*solve)(const ProjectedScene&, SolverStats&);
+  SolverSpace space;
 };
 
 // Every solver, the z-buffer first (the reference of the tests).
