@@ -53,13 +53,9 @@ namespace sightline::apps {
 
 namespace {
 
-// Runs a sightline command line (words separated by single spaces) in the
-// gallery's folder, as the page shows it; returns what it wrote to std::cerr
-// (its summary line).
-std::string run_in(const std::filesystem::path& dir, const std::string& command) {
-  std::vector<std::string> words;
-  std::istringstream in(command);
-  for (std::string word; in >> word;) words.push_back(word);
+// Runs a sightline command line in the gallery's folder, as the page shows
+// it; returns what it wrote to std::cerr (its summary line).
+std::string run_in(const std::filesystem::path& dir, const std::vector<std::string>& words) {
   std::ostringstream said;
   std::streambuf* const cerr = std::cerr.rdbuf(said.rdbuf());
   const auto home = std::filesystem::current_path();
@@ -76,28 +72,58 @@ std::string run_in(const std::filesystem::path& dir, const std::string& command)
   return said.str();
 }
 
+// The words of a command line written with single spaces and no quotes.
+std::vector<std::string> words_of(const std::string& command) {
+  std::vector<std::string> words;
+  std::istringstream in(command);
+  for (std::string word; in >> word;) words.push_back(word);
+  return words;
+}
+
+std::string run_in(const std::filesystem::path& dir, const std::string& command) {
+  return run_in(dir, words_of(command));
+}
+
+// The command line as a shell reads it back: words with spaces or shell
+// characters in single quotes.
+std::string shell_line(const std::vector<std::string>& words) {
+  std::string line = "sightline";
+  for (const auto& w : words) {
+    const bool plain = w.find_first_of(" \t'\"\\$`!*?(){}[];&|<>#~") == std::string::npos;
+    std::string quoted;
+    for (const char c : w) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    line += " " + (plain ? w : "'" + quoted + "'");
+  }
+  return line;
+}
+
 // run_in, and the picture it made added to `section` with its command.
-void make(const std::filesystem::path& dir, const std::string& command, GalleryPicture picture,
-          GallerySection& section) {
-  run_in(dir, command);
-  picture.command = "sightline " + command;
+void make(const std::filesystem::path& dir, const std::vector<std::string>& words,
+          GalleryPicture picture, GallerySection& section) {
+  run_in(dir, words);
+  picture.command = shell_line(words);
   section.pictures.push_back(std::move(picture));
 }
 
+void make(const std::filesystem::path& dir, const std::string& command, GalleryPicture picture,
+          GallerySection& section) {
+  make(dir, words_of(command), std::move(picture), section);
+}
+
+// A curve file of the gallery and the `plot` options it is drawn with.
 struct Example {
   const char* name;
   const char* title;
-  bool basis;
-  bool levels;
+  std::vector<std::string> plot_options;
   const char* json;
 };
 
 const Example kExamples[] = {
-    {"bezier", "A cubic Bezier curve and its Bernstein blending functions", true, false, R"json({
+    {"bezier", "A cubic Bezier curve and its Bernstein blending functions", {"--basis"}, R"json({
   "type": "bezier", "name": "cubic Bezier",
   "points": [[0, 0], [1, 2.2], [3, 2.6], [4, 0.4]]
 })json"},
-    {"knot_kinds", "One control polygon, three knot vectors (order 4)", false, false, R"json([
+    {"knot_kinds", "One control polygon, three knot vectors (order 4)", {}, R"json([
   {"type": "bspline", "name": "open (clamped)", "order": 4, "knots": "open",
    "points": [[0, 0], [1, 2], [2.5, 2.4], [3.5, 0.2], [5, 0.4], [6, 2.4], [7, 1.6]]},
   {"type": "bspline", "name": "periodic (uniform)", "order": 4, "knots": "periodic",
@@ -106,18 +132,23 @@ const Example kExamples[] = {
    "knots": [0, 0, 0, 0, 0.5, 0.6, 2.5, 4, 4, 4, 4],
    "points": [[0, 0], [1, 2], [2.5, 2.4], [3.5, 0.2], [5, 0.4], [6, 2.4], [7, 1.6]]}
 ])json"},
-    {"periodic_basis", "Order 3, periodic knots {0, ..., 6}: every level of Cox-de Boor", true,
-     true,
+    {"periodic_basis",
+     "Order 3, periodic knots {0, ..., 6}: every level of Cox-de Boor",
+     {"--basis", "--levels"},
      R"json({
   "type": "bspline", "name": "periodic quadratic", "order": 3, "knots": "periodic",
   "points": [[0, 0], [1, 2], [3, 2], [4, 0]]
 })json"},
-    {"open_basis", "Order 4 (cubic), open knots: the curve ends at its end points", true, false,
+    {"open_basis",
+     "Order 4 (cubic), open knots: the curve ends at its end points",
+     {"--basis"},
      R"json({
   "type": "bspline", "name": "open cubic", "degree": 3, "knots": "open",
   "points": [[0, 0], [0.5, 1.8], [2, 2.4], [3, 0.6], [4.5, 0.2], [5.5, 1.8], [7, 2]]
 })json"},
-    {"nurbs_circle", "A rational quadratic B-spline (NURBS) that is an exact circle", false, false,
+    {"nurbs_circle",
+     "A rational quadratic B-spline (NURBS) that is an exact circle",
+     {},
      R"json({
   "type": "bspline", "name": "NURBS circle", "order": 3,
   "knots": [0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4],
@@ -125,8 +156,10 @@ const Example kExamples[] = {
   "weights": [1, 0.70710678118654752, 1, 0.70710678118654752, 1, 0.70710678118654752, 1,
               0.70710678118654752, 1]
 })json"},
-    {"interpolation", "Interpolation (through the points) vs approximation (near them)", false,
-     false, R"json([
+    {"interpolation",
+     "Interpolation (through the points) vs approximation (near them)",
+     {},
+     R"json([
   {"type": "catmull-rom", "name": "Catmull-Rom",
    "points": [[0, 0], [1, 1.6], [2.2, 1.9], [3, 0.4], [4.2, 0.1], [5, 1.5], [6.2, 2]]},
   {"type": "interpolating", "name": "C2 cubic interpolation",
@@ -366,25 +399,19 @@ void register_demo(CLI::App& app) {
         fractal{"Fractals", {}}, shaded{"Shading", {}},
         solvers{"One scene, every hidden-surface solver", {}};
     for (const auto& example : kExamples) {
-      const std::string file = std::string(example.name) + ".json";
-      std::vector<visibility::PlotCurve> curves;
-      for (const auto& entry : scene::parse_curve_file(example.json, file)) {
-        curves.push_back(to_plot_curve(entry));
-      }
-      visibility::PlotOptions options;
-      options.title = example.title;
-      options.basis = example.basis;
-      options.levels = example.levels;
-      const auto figure = visibility::plot_curves(curves, options);
+      const std::string name = example.name, file = name + ".json";
       core::atomic_write_text(dir / file, std::string(example.json) + "\n");
-      visibility::write_figure(figure, dir / (std::string(example.name) + ".svg"));
-      visibility::write_figure(figure, dir / (std::string(example.name) + ".png"), 1.5);
-      plots.pictures.push_back(
-          {std::string(example.name) + ".svg", example.title,
-           "Control polygon, convex hull (CGAL) and the curve's points at its knots" +
-               std::string(example.basis ? ", with the blending functions" : "") +
-               ", as sightline plot draws the file.",
-           "", file});
+      std::vector<std::string> plot = {"plot", file, "--title", example.title};
+      plot.insert(plot.end(), example.plot_options.begin(), example.plot_options.end());
+      auto with = [&plot](std::vector<std::string> more) {
+        more.insert(more.begin(), plot.begin(), plot.end());
+        return more;
+      };
+      make(dir, with({"-o", name + ".svg"}),
+           {name + ".svg", example.title,
+            "Control polygon, convex hull (CGAL) and the curve's points at its knots.", "", file},
+           plots);
+      run_in(dir, with({"--scale", "1.5", "-o", name + ".png"}));
     }
     // The teapot: its patches, its figure, and its tessellation.
     const auto patches = meshing::teapot();
