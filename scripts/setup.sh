@@ -1,6 +1,8 @@
 #!/bin/sh
 # Installs every Debian 12 package sightline needs to build, test and run.
 # Idempotent: installs only what is missing. Run as root or through sudo.
+# With --tests, also the packages only the tests use (headless Chromium, which
+# loads the demo's gallery page).
 # (libosmesa6-dev and libembree-dev are the peers of the hidden-surface
 # benchmarks, sightline_peers_bench; nothing else links them.)
 set -eu
@@ -15,6 +17,9 @@ packages="
   librsvg2-bin
   libosmesa6-dev libembree-dev
 "
+if [ "${1:-}" = "--tests" ]; then
+  packages="$packages chromium"
+fi
 
 missing=""
 for p in $packages; do

@@ -557,3 +557,58 @@ TEST(Demo, ThePageShowsEveryPictureAndEachCommandMakesItsPictureAgain) {
   }
   EXPECT_GE(commands, 10);
 }
+
+namespace chromium {
+
+// The page with a check added that, once everything has loaded, writes into
+// the title how many images there are and which did not decode.
+std::string checked(const std::string& page) {
+  const std::string check =
+      "<script>\nwindow.addEventListener('load', () => {\n"
+      "  const images = Array.from(document.images);\n"
+      "  const broken = images.filter(i => !(i.complete && i.naturalWidth > 0))\n"
+      "                       .map(i => i.getAttribute('src'));\n"
+      "  document.title = 'images=' + images.length + ' broken=' + broken.length + ' ' +\n"
+      "                   broken.join(',');\n"
+      "});\n</script>\n</body>";
+  std::string out = page;
+  out.replace(out.rfind("</body>"), 7, check);
+  return out;
+}
+
+// The title of `page` (in `dir`) after headless Chromium has loaded it.
+std::string title(const fs::path& dir, const std::string& page) {
+  const fs::path file = dir / "chromium_check.html";
+  std::ofstream(file) << checked(page);
+  const fs::path dom = dir / "chromium_dom.html";
+  const std::string command =
+      "chromium --headless --no-sandbox --disable-gpu "
+      "--virtual-time-budget=30000 --dump-dom file://" +
+      fs::absolute(file).string() + " >" + dom.string() + " 2>/dev/null";
+  if (std::system(command.c_str()) != 0) return "chromium failed";
+  const std::string text = slurp(dom);
+  const auto begin = text.find("<title>"), end = text.find("</title>");
+  return begin == std::string::npos || end == std::string::npos
+             ? "no title"
+             : text.substr(begin + 7, end - begin - 7);
+}
+
+}  // namespace chromium
+
+TEST(Demo, EveryPictureOnThePageDecodesInHeadlessChromium) {
+  ASSERT_EQ(std::system("command -v chromium >/dev/null"), 0)
+      << "headless Chromium is needed: scripts/setup.sh --tests installs it";
+  const fs::path dir = scratch() / "browser";
+  ASSERT_EQ(run("demo --quiet --out " + dir.string()).status, 0);
+  const std::string page = slurp(dir / "index.html");
+  std::size_t images = 0;
+  for (auto at = page.find("<img "); at != std::string::npos; at = page.find("<img ", at + 1))
+    ++images;
+  EXPECT_EQ(chromium::title(dir, page), "images=" + std::to_string(images) + " broken=0 ");
+  // The check itself sees a picture that does not decode.
+  std::ofstream(dir / "not_a_picture.png") << "not a PNG";
+  EXPECT_EQ(chromium::title(dir,
+                            "<!DOCTYPE html><html><body><img src=\"not_a_picture.png\">"
+                            "<img src=\"bezier.svg\"></body></html>"),
+            "images=2 broken=1 not_a_picture.png");
+}
