@@ -1,9 +1,9 @@
-// sightline demo [--out DIR]: the gallery. Writes each built-in example curve
-// file and its plots (SVG and PNG) into DIR, through the same reader and
-// plotter as `sightline plot`, hidden-line drawings of the teapot and of
-// boxes on a floor through the same code as `sightline hlr`, the fractals
-// through the same generators as `sightline fractal`, and shaded images
-// through the same pipeline as `sightline render`.
+// sightline demo [--out DIR]: the gallery. Writes the scene files of
+// examples/scenes into DIR/scenes and the built-in curve files into DIR, makes
+// almost every picture by running the sightline command line that the page
+// shows (plot, hlr, render, fractal; in DIR, through apps/program), and
+// writes DIR/index.html, one page with every picture, its command and the
+// files it was made from.
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -17,37 +17,21 @@
 #include "apps/demo_scenes.h"
 #include "apps/gallery_page.h"
 #include "apps/help.h"
-#include "apps/plot.h"
 #include "apps/program.h"
 #include "core/atomic_write.h"
 #include "core/input_error.h"
 #include "curves/sampling.h"
-#include "fractals/clouds.h"
-#include "fractals/escape_time.h"
-#include "fractals/fbm_noise.h"
-#include "fractals/fractal_tree.h"
-#include "fractals/ifs.h"
-#include "fractals/inverse_iteration.h"
-#include "fractals/koch.h"
 #include "fractals/midpoint_displacement.h"
-#include "fractals/point_density.h"
-#include "fractals/sierpinski.h"
 #include "meshing/bezier_patch_file.h"
 #include "meshing/heightfield.h"
 #include "meshing/mesh_file.h"
-#include "meshing/raster.h"
 #include "meshing/teapot.h"
 #include "meshing/tessellate_surface.h"
-#include "scene/compose.h"
-#include "scene/curve_file.h"
-#include "scene/scene_file.h"
 #include "visibility/appel.h"
+#include "visibility/curve_plot.h"
 #include "visibility/figure_file.h"
-#include "visibility/framing.h"
 #include "visibility/line_drawing_file.h"
-#include "visibility/plane_figure.h"
-#include "visibility/render.h"
-#include "visibility/roberts.h"
+#include "visibility/solvers.h"
 
 namespace sightline::apps {
 
@@ -383,8 +367,9 @@ void register_demo(CLI::App& app) {
   auto out = std::make_shared<std::string>("out");
   auto* demo = app.add_subcommand(
       "demo",
-      "Write the gallery (curve files and their plots, hidden-line drawings; SVG and PNG) into a "
-      "directory");
+      "Write the gallery into a directory: curve plots, hidden-line drawings, shaded images and "
+      "fractals (SVG and PNG), the scene files they are made from, and index.html, a page that "
+      "shows them with the command that makes each");
   demo->add_option("--out", *out, "Output directory (created if missing)")->capture_default_str();
   set_examples(demo, {"sightline demo", "sightline demo --out gallery"});
   demo->callback([out] {
