@@ -4,6 +4,7 @@
 // shows (plot, hlr, render, fractal; in DIR, through apps/program), and
 // writes DIR/index.html, one page with every picture, its command and the
 // files it was made from.
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -84,7 +85,9 @@ std::string shell_line(const std::vector<std::string>& words) {
 // run_in, and the picture it made added to `section` with its command.
 void make(const std::filesystem::path& dir, const std::vector<std::string>& words,
           GalleryPicture picture, GallerySection& section) {
+  const auto start = std::chrono::steady_clock::now();
   run_in(dir, words);
+  picture.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   picture.command = shell_line(words);
   section.pictures.push_back(std::move(picture));
 }
@@ -328,8 +331,11 @@ void write_shaded_gallery(const std::filesystem::path& dir, GallerySection& shad
   for (const auto& solver : visibility::hidden_surface_solvers()) {
     const std::string name(solver.name);
     const std::string file = "hidden_surface_" + name + ".png";
+    const auto start = std::chrono::steady_clock::now();
     const std::string line =
         run_in(dir, teapot + " --grid 8x8 --size 320x240 --stats --solver " + name + " -o " + file);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // The work, without the timings.
     const auto from = line.find(" triangles="), to = line.find(" load_ms=");
     const std::string done = from != std::string::npos && to != std::string::npos
@@ -340,7 +346,7 @@ void write_shaded_gallery(const std::filesystem::path& dir, GallerySection& shad
         {file, name + " (" + std::string(space_name(solver.space)) + ")",
          std::string(solver.summary) + ". Work: " + done + ".",
          "sightline " + teapot + " --grid 8x8 --size 320x240 --solver " + name + " -o " + file,
-         "scenes/teapot_lit.json"});
+         "scenes/teapot_lit.json", seconds});
   }
   core::atomic_write_text(dir / "hidden_surface_solvers.txt", work);
 }
@@ -418,8 +424,14 @@ void register_demo(CLI::App& app) {
     write_scene_gallery(dir, scenes);
     write_fractal_gallery(dir, fractal);
     write_shaded_gallery(dir, shaded, solvers);
-    core::atomic_write_text(dir / "index.html",
-                            gallery_page({plots, hidden, scenes, fractal, shaded, solvers}));
+    const std::vector<GallerySection> sections = {plots, hidden, scenes, fractal, shaded, solvers};
+    core::atomic_write_text(dir / "index.html", gallery_page(sections));
+    // The time of each picture's command, for scripts/demo_bench.sh.
+    std::string times;
+    for (const auto& section : sections)
+      for (const auto& p : section.pictures)
+        if (p.seconds >= 0) times += std::to_string(p.seconds) + "\t" + p.file + "\n";
+    core::atomic_write_text(dir / "demo_times.tsv", times);
   });
 }
 

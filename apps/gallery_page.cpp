@@ -1,5 +1,7 @@
 #include "apps/gallery_page.h"
 
+#include <cstdio>
+
 namespace sightline::apps {
 
 namespace {
@@ -57,6 +59,11 @@ std::string gallery_page(const std::vector<GallerySection>& sections) {
               "\" alt=\"" + escaped(p.title) + "\"></a>\n<figcaption><b>" + escaped(p.title) +
               "</b>" + escaped(p.caption);
       if (!p.command.empty()) html += "<br><code>" + escaped(p.command) + "</code>";
+      if (p.seconds >= 0) {
+        char took[48];
+        std::snprintf(took, sizeof took, " (%.2f s)", p.seconds);
+        html += took;
+      }
       if (!p.input.empty())
         html += "<br>reads <a href=\"" + escaped(p.input) + "\">" + escaped(p.input) + "</a>";
       html += "</figcaption>\n</figure>\n";

@@ -12,6 +12,7 @@ struct GalleryPicture {
   std::string caption;  // how it was made
   std::string command;  // the command line that makes it, run in the folder; "" if none
   std::string input;    // the scene or other file the command reads, linked; "" if none
+  double seconds = -1;  // how long the command took, or -1 when not timed
 };
 
 struct GallerySection {
