@@ -36,7 +36,8 @@ fs::path scratch() {
   return dir;
 }
 
-Run run(const std::string& arguments) {
+// The program run with these arguments exactly, progress lines and all.
+Run run_as_typed(const std::string& arguments) {
   const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
   const std::string command =
       std::string(SIGHTLINE_BINARY) + " " + arguments + " >" + out.string() + " 2>" + err.string();
@@ -46,6 +47,12 @@ Run run(const std::string& arguments) {
     return std::string(std::istreambuf_iterator<char>(in), {});
   };
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+}
+
+// The program run with --quiet: stderr holds its messages and summary lines
+// only, however slow the machine (work over a second would add progress).
+Run run(const std::string& arguments) {
+  return run_as_typed(arguments + " --quiet");
 }
 
 fs::path write(const std::string& name, const std::string& text) {
@@ -511,19 +518,19 @@ TEST(Progress, WorkOverASecondShowsPlainLinesInALogAndNothingWithQuiet) {
   // The filled Julia set of the rabbit at 12000 iterations: its interior takes seconds.
   const std::string command =
       "fractal julia --c -0.123,0.745 --iterations 12000 -o " + (scratch() / "slow.png").string();
-  const auto shown = run(command);
+  const auto shown = run_as_typed(command);
   ASSERT_EQ(shown.status, 0) << shown.err;
   EXPECT_NE(shown.err.find("sightline: escape time "), std::string::npos) << shown.err;
   EXPECT_NE(shown.err.find("sightline: escape time done in "), std::string::npos) << shown.err;
   EXPECT_EQ(shown.err.find('\r'), std::string::npos);  // not a terminal: no bar redrawn
-  const auto quiet = run(command + " --quiet");
+  const auto quiet = run_as_typed(command + " --quiet");
   ASSERT_EQ(quiet.status, 0) << quiet.err;
   EXPECT_EQ(quiet.err, "");
 }
 
 TEST(Demo, ThePageShowsEveryPictureAndEachCommandMakesItsPictureAgain) {
   const fs::path dir = scratch() / "page";
-  ASSERT_EQ(run("demo --quiet --out " + dir.string()).status, 0);
+  ASSERT_EQ(run("demo --out " + dir.string()).status, 0);
   const std::string page = slurp(dir / "index.html");
   ASSERT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
   EXPECT_EQ(page.find("<script"), std::string::npos);  // nothing needed to see the pictures
@@ -599,7 +606,7 @@ TEST(Demo, EveryPictureOnThePageDecodesInHeadlessChromium) {
   ASSERT_EQ(std::system("command -v chromium >/dev/null"), 0)
       << "headless Chromium is needed: scripts/setup.sh --tests installs it";
   const fs::path dir = scratch() / "browser";
-  ASSERT_EQ(run("demo --quiet --out " + dir.string()).status, 0);
+  ASSERT_EQ(run("demo --out " + dir.string()).status, 0);
   const std::string page = slurp(dir / "index.html");
   std::size_t images = 0;
   for (auto at = page.find("<img "); at != std::string::npos; at = page.find("<img ", at + 1))
