@@ -589,7 +589,7 @@ std::string title(const fs::path& dir, const std::string& page) {
   std::ofstream(file) << checked(page);
   const fs::path dom = dir / "chromium_dom.html";
   const std::string command =
-      "chromium --headless --no-sandbox --disable-gpu "
+      "chromium --headless --no-sandbox --disable-gpu --disable-dev-shm-usage "
       "--virtual-time-budget=30000 --dump-dom file://" +
       fs::absolute(file).string() + " >" + dom.string() + " 2>/dev/null";
   if (std::system(command.c_str()) != 0) return "chromium failed";
