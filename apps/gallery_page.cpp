@@ -2,32 +2,13 @@
 
 #include <cstdio>
 
+#include "visibility/svg_writer.h"
+
 namespace sightline::apps {
 
 namespace {
 
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+using visibility::svg_escaped;  // XML escaping serves HTML text and attributes alike
 
 constexpr const char* kStyle = R"css(
 body { font: 15px/1.45 system-ui, sans-serif; margin: 2em auto; max-width: 1200px; padding: 0 1em;
@@ -53,19 +34,20 @@ std::string gallery_page(const std::vector<GallerySection>& sections) {
       "command, run in this folder, makes it again; the files a picture was made from are "
       "linked.</p>\n";
   for (const auto& section : sections) {
-    html += "<h2>" + escaped(section.title) + "</h2>\n<div class=\"grid\">\n";
+    html += "<h2>" + svg_escaped(section.title) + "</h2>\n<div class=\"grid\">\n";
     for (const auto& p : section.pictures) {
-      html += "<figure>\n<a href=\"" + escaped(p.file) + "\"><img src=\"" + escaped(p.file) +
-              "\" alt=\"" + escaped(p.title) + "\"></a>\n<figcaption><b>" + escaped(p.title) +
-              "</b>" + escaped(p.caption);
-      if (!p.command.empty()) html += "<br><code>" + escaped(p.command) + "</code>";
+      html += "<figure>\n<a href=\"" + svg_escaped(p.file) + "\"><img src=\"" +
+              svg_escaped(p.file) + "\" alt=\"" + svg_escaped(p.title) +
+              "\"></a>\n<figcaption><b>" + svg_escaped(p.title) + "</b>" + svg_escaped(p.caption);
+      if (!p.command.empty()) html += "<br><code>" + svg_escaped(p.command) + "</code>";
       if (p.seconds >= 0) {
         char took[48];
         std::snprintf(took, sizeof took, " (%.2f s)", p.seconds);
         html += took;
       }
       if (!p.input.empty())
-        html += "<br>reads <a href=\"" + escaped(p.input) + "\">" + escaped(p.input) + "</a>";
+        html +=
+            "<br>reads <a href=\"" + svg_escaped(p.input) + "\">" + svg_escaped(p.input) + "</a>";
       html += "</figcaption>\n</figure>\n";
     }
     html += "</div>\n";

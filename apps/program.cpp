@@ -1,7 +1,5 @@
 #include "apps/program.h"
 
-#include <algorithm>
-
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.h"

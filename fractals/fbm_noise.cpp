@@ -190,7 +190,6 @@ meshing::Raster fbm_noise_heightfield(const NoiseOptions& options, const Window&
   // computes it), with the four corner gradients hashed once per lattice cell.
   core::ProgressTask progress("terrain (noise)", rows);
   tbb::parallel_for(0, rows, [&](int j) {
-    progress.advance();
     const double y = j == rows - 1 ? window.lo.y : window.hi.y - j * dy;
     std::vector<double> sum(std::size_t(columns), 0.0);
     for (const Octave& octave : octaves) {
@@ -212,6 +211,7 @@ meshing::Raster fbm_noise_heightfield(const NoiseOptions& options, const Window&
       }
     }
     for (int i = 0; i < columns; ++i) heights.at(i, j) = float(sum[std::size_t(i)]);
+    progress.advance();
   });
   return heights;
 }

@@ -250,6 +250,183 @@ void add_faces(Polyhedron& mesh, const FaceList& faces, const core::BigVector<in
   if (errors_were_enabled) omerr().enable();
 }
 
+// Step 2 for one face: its corners become its distinct vertices, written over
+// it (a subsequence of the corners). Returns how many stay, or 0 when the
+// face is unusable: fewer than 3 vertices, a vertex visited twice (a pinched
+// polygon), or no area.
+std::size_t clean_face(std::span<int> face, const std::vector<int>& vertex_of,
+                       const std::vector<glm::dvec3>& points, double area_epsilon,
+                       std::vector<int>& scratch) {
+  std::size_t n = 0;
+  for (int i : face) {
+    const int v = vertex_of.empty() ? i : vertex_of[i];
+    if (n == 0 || face[n - 1] != v) face[n++] = v;
+  }
+  while (n > 1 && face[0] == face[n - 1]) --n;
+  const std::span<int> cleaned = face.first(n);
+  bool repeated = false;
+  if (n <= 8) {
+    for (std::size_t i = 0; i < n && !repeated; ++i)
+      for (std::size_t j = i + 1; j < n; ++j)
+        if (cleaned[i] == cleaned[j]) {
+          repeated = true;
+          break;
+        }
+  } else {
+    scratch.assign(cleaned.begin(), cleaned.end());
+    std::sort(scratch.begin(), scratch.end());
+    repeated = std::adjacent_find(scratch.begin(), scratch.end()) != scratch.end();
+  }
+  if (n < 3 || repeated || glm::length(newell_normal(cleaned, points)) <= area_epsilon) return 0;
+  return n;
+}
+
+// Step 3: which groups to reverse (1) so that neighbours agree and each
+// connected component encloses a positive signed volume. A shared edge
+// between two groups traversed the same way by both faces means one of them
+// is reversed (parity 1).
+std::vector<int> orientation_flips(const FaceList& faces, const std::vector<int>& groups,
+                                   int group_count, const EdgeUses& uses,
+                                   const std::vector<glm::dvec3>& points) {
+  std::vector<int> flip(group_count, 0);
+  std::vector<std::vector<std::pair<int, int>>> links(group_count);  // (other group, parity)
+  uses.for_each_shared_edge([&](int, int, const EdgeUse& e1, const EdgeUse& e2) {
+    const int g1 = groups[e1.face], g2 = groups[e2.face];
+    if (g1 == g2) return;
+    const int parity = uses.forward(e1) == uses.forward(e2) ? 1 : 0;
+    links[g1].push_back({g2, parity});
+    links[g2].push_back({g1, parity});
+  });
+  std::vector<int> component(group_count, -1);
+  int components = 0;
+  for (int start = 0; start < group_count; ++start) {
+    if (component[start] >= 0) continue;
+    std::queue<int> queue;
+    queue.push(start);
+    component[start] = components;
+    while (!queue.empty()) {
+      const int g = queue.front();
+      queue.pop();
+      for (const auto& [other, parity] : links[g]) {
+        if (component[other] >= 0) continue;
+        component[other] = components;
+        flip[other] = flip[g] ^ parity;
+        queue.push(other);
+      }
+    }
+    ++components;
+  }
+  // Signed volume of each component about its centroid.
+  std::vector<glm::dvec3> centroid(components, glm::dvec3(0.0));
+  std::vector<double> weight(components, 0.0);
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    for (int v : faces[f]) {
+      centroid[component[groups[f]]] += points[v];
+      weight[component[groups[f]]] += 1.0;
+    }
+  }
+  for (int c = 0; c < components; ++c) {
+    if (weight[c] > 0) centroid[c] /= weight[c];
+  }
+  std::vector<double> volume(components, 0.0);
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const int c = component[groups[f]];
+    const auto face = faces[f];
+    const glm::dvec3 o = centroid[c];
+    double v = 0.0;
+    for (std::size_t i = 1; i + 1 < face.size(); ++i) {
+      v += glm::dot(points[face[0]] - o, glm::cross(points[face[i]] - o, points[face[i + 1]] - o));
+    }
+    volume[c] += flip[groups[f]] ? -v : v;
+  }
+  for (int g = 0; g < group_count; ++g) {
+    if (volume[component[g]] < 0.0) flip[g] ^= 1;
+  }
+  return flip;
+}
+
+// Step 4: a vertex where separate fans of faces meet (the teapot's handle
+// touches its body at one control point) becomes one vertex per fan. Each
+// corner (a face at one of its vertices) joins the corners of the same vertex
+// across every edge of two faces; the classes are the fans. `parent` is one
+// int per corner of scratch. Returns whether every edge is used once, or
+// twice in opposite directions (step 5's direct build).
+bool split_fans(FaceList& faces, const EdgeUses& uses, std::vector<glm::dvec3>& points,
+                std::vector<glm::dvec3>& normals, core::BigBuffer<int>& parent,
+                int& split_vertices) {
+  bool manifold = true;
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&parent](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  uses.for_each_edge([&](int, int, std::span<const EdgeUse> edge) {
+    if (edge.size() > 2 || (edge.size() == 2 && uses.forward(edge[0]) == uses.forward(edge[1])))
+      manifold = false;
+    if (edge.size() != 2) return;
+    // Each use's corners at the edge's two ends: its own and the next.
+    const int a0 = edge[0].corner, b0 = uses.next_corner(edge[0]);
+    const int a1 = edge[1].corner, b1 = uses.next_corner(edge[1]);
+    const bool same_start = faces.corner(a0) == faces.corner(a1);
+    parent[find(a0)] = find(same_start ? a1 : b1);
+    parent[find(b0)] = find(same_start ? b1 : a1);
+  });
+  core::BigVector<int> fan_of_vertex(points.size(), -1);  // the first fan's root keeps the vertex
+  std::unordered_map<int, int> copy_of_fan;
+  for (std::size_t c = 0; c < faces.corners(); ++c) {
+    int& v = faces.corner(c);
+    const int root = find(static_cast<int>(c));
+    if (fan_of_vertex[v] < 0) fan_of_vertex[v] = root;
+    if (fan_of_vertex[v] == root) continue;
+    auto [it, inserted] = copy_of_fan.emplace(root, static_cast<int>(points.size()));
+    if (inserted) {
+      points.push_back(points[v]);
+      if (!normals.empty()) normals.push_back(normals[v]);
+      ++split_vertices;
+    }
+    v = it->second;
+  }
+  return manifold;
+}
+
+// Step 5: the used vertices in order (a vertex only dropped faces used is left
+// out), then the faces: the halfedges written directly for a manifold mesh,
+// add_face otherwise. `uses` is released before the mesh takes its memory;
+// `scratch` is one int per corner.
+Polyhedron build_polyhedron(const FaceList& faces, std::optional<EdgeUses>& uses, bool manifold,
+                            const std::vector<glm::dvec3>& points,
+                            const std::vector<glm::dvec3>& normals, core::BigBuffer<int>& scratch,
+                            int& split_faces) {
+  Polyhedron mesh;
+  mesh.request_vertex_normals();
+  mesh.request_face_normals();
+  core::BigVector<char> is_used(points.size(), 0);
+  for (std::size_t c = 0; c < faces.corners(); ++c) is_used[faces.corner(c)] = 1;
+  core::BigVector<int> handle(points.size(), -1);
+  int used = 0;
+  for (std::size_t v = 0; v < points.size(); ++v) {
+    if (is_used[v]) handle[v] = used++;
+  }
+  core::BigBuffer<int>& link = scratch;
+  const int edges = manifold ? number_halfedges(*uses, link)
+                             : static_cast<int>(faces.corners() / 2 + faces.corners() / 8);
+  if (manifold) uses.reset();
+  reserve_polyhedron(mesh, used, edges, faces.size());
+  mesh.resize(used, 0, 0);
+  for (std::size_t v = 0; v < points.size(); ++v) {
+    if (handle[v] < 0) continue;
+    const Polyhedron::VertexHandle vh(handle[v]);
+    mesh.set_point(vh, to_openmesh(points[v]));
+    const double length = normals.empty() ? 0.0 : glm::length(normals[v]);
+    if (length > 0.0) mesh.set_normal(vh, to_openmesh(normals[v] / length));
+  }
+  if (manifold)
+    build_halfedges(mesh, faces, link, edges, handle);
+  else
+    add_faces(mesh, faces, handle, points, normals, split_faces);
+  return mesh;
+}
+
 }  // namespace
 
 Polyhedron weld(FaceSoup soup, const WeldOptions& options, WeldReport* report) {
@@ -282,41 +459,17 @@ Polyhedron weld(FaceSoup soup, const WeldOptions& options, WeldReport* report) {
   } else {
     points = std::move(soup.points);
   }
-  auto vertex = [&vertex_of](int i) { return vertex_of.empty() ? i : vertex_of[i]; };
-  // Step 2, in place: each face's corners become its distinct vertices.
+  // Step 2, in place.
   double area_epsilon = 1e-14 * diagonal * diagonal;
   if (!std::isfinite(area_epsilon)) area_epsilon = std::numeric_limits<double>::max();
   FaceList& faces = soup.faces;
   std::vector<int> groups;  // per kept face, when the soup has groups
   groups.reserve(soup.groups.empty() ? 0 : faces.size());
-  std::vector<int> sorted;
-  faces.filter([&](std::size_t f, std::span<int> face) -> std::size_t {
-    std::size_t n = 0;  // the cleaned face is a subsequence: written over the face
-    for (int i : face) {
-      const int v = vertex(i);
-      if (n == 0 || face[n - 1] != v) face[n++] = v;
-    }
-    while (n > 1 && face[0] == face[n - 1]) --n;
-    const std::span<int> cleaned = face.first(n);
-    // A vertex visited twice (a pinched polygon) also makes the face unusable.
-    bool repeated = false;
-    if (n <= 8) {
-      for (std::size_t i = 0; i < n && !repeated; ++i)
-        for (std::size_t j = i + 1; j < n; ++j)
-          if (cleaned[i] == cleaned[j]) {
-            repeated = true;
-            break;
-          }
-    } else {
-      sorted.assign(cleaned.begin(), cleaned.end());
-      std::sort(sorted.begin(), sorted.end());
-      repeated = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
-    }
-    if (n < 3 || repeated || glm::length(newell_normal(cleaned, points)) <= area_epsilon) {
-      ++r.degenerate_faces;
-      return 0;
-    }
-    if (!soup.groups.empty()) groups.push_back(soup.groups[f]);
+  std::vector<int> scratch;
+  faces.filter([&](std::size_t f, std::span<int> face) {
+    const std::size_t n = clean_face(face, vertex_of, points, area_epsilon, scratch);
+    if (n == 0) ++r.degenerate_faces;
+    if (n > 0 && !soup.groups.empty()) groups.push_back(soup.groups[f]);
     return n;
   });
   // Step 3.
@@ -325,63 +478,8 @@ Polyhedron weld(FaceSoup soup, const WeldOptions& options, WeldReport* report) {
   for (int g : groups) group_count = std::max(group_count, g + 1);
   std::vector<int> flip(group_count, 0);
   if (options.orient && !soup.groups.empty()) {
-    // Shared edges between different groups, with parity 1 where both faces
-    // traverse the edge the same way (one of the groups must be reversed).
-    std::vector<std::vector<std::pair<int, int>>> links(group_count);  // (other group, parity)
-    uses->for_each_shared_edge([&](int, int, const EdgeUse& e1, const EdgeUse& e2) {
-      const int g1 = groups[e1.face], g2 = groups[e2.face];
-      if (g1 == g2) return;
-      const int parity = uses->forward(e1) == uses->forward(e2) ? 1 : 0;
-      links[g1].push_back({g2, parity});
-      links[g2].push_back({g1, parity});
-    });
-    std::vector<int> component(group_count, -1);
-    int components = 0;
-    for (int start = 0; start < group_count; ++start) {
-      if (component[start] >= 0) continue;
-      std::queue<int> queue;
-      queue.push(start);
-      component[start] = components;
-      while (!queue.empty()) {
-        const int g = queue.front();
-        queue.pop();
-        for (const auto& [other, parity] : links[g]) {
-          if (component[other] >= 0) continue;
-          component[other] = components;
-          flip[other] = flip[g] ^ parity;
-          queue.push(other);
-        }
-      }
-      ++components;
-    }
-    // Signed volume of each component about its centroid.
-    std::vector<glm::dvec3> centroid(components, glm::dvec3(0.0));
-    std::vector<double> weight(components, 0.0);
-    for (std::size_t f = 0; f < faces.size(); ++f) {
-      for (int v : faces[f]) {
-        centroid[component[groups[f]]] += points[v];
-        weight[component[groups[f]]] += 1.0;
-      }
-    }
-    for (int c = 0; c < components; ++c) {
-      if (weight[c] > 0) centroid[c] /= weight[c];
-    }
-    std::vector<double> volume(components, 0.0);
-    for (std::size_t f = 0; f < faces.size(); ++f) {
-      const int c = component[groups[f]];
-      const auto face = faces[f];
-      const glm::dvec3 o = centroid[c];
-      double v = 0.0;
-      for (std::size_t i = 1; i + 1 < face.size(); ++i) {
-        v +=
-            glm::dot(points[face[0]] - o, glm::cross(points[face[i]] - o, points[face[i + 1]] - o));
-      }
-      volume[c] += flip[groups[f]] ? -v : v;
-    }
-    for (int g = 0; g < group_count; ++g) {
-      if (volume[component[g]] < 0.0) flip[g] ^= 1;
-      r.flipped_groups += flip[g];
-    }
+    flip = orientation_flips(faces, groups, group_count, *uses, points);
+    for (int g = 0; g < group_count; ++g) r.flipped_groups += flip[g];
     for (std::size_t f = 0; f < faces.size(); ++f) {
       if (flip[groups[f]]) std::reverse(faces[f].begin(), faces[f].end());
     }
@@ -394,77 +492,14 @@ Polyhedron weld(FaceSoup soup, const WeldOptions& options, WeldReport* report) {
     const int g = group_of_point[i];
     if (g < 0) continue;
     const double sign = (g < group_count && flip[g]) ? -1.0 : 1.0;
-    normals[vertex(static_cast<int>(i))] += sign * soup.normals[i];
+    normals[vertex_of.empty() ? i : vertex_of[i]] += sign * soup.normals[i];
   }
-  // Step 4: a vertex where separate fans of faces meet (the teapot's handle
-  // touches its body at one control point) becomes one vertex per fan. Each
-  // corner (a face at one of its vertices) joins the corners of the same
-  // vertex across every edge of two faces; the classes are the fans. Whether
-  // every edge is used once, or twice in opposite directions, is noted for
-  // step 5.
-  bool manifold = true;
-  core::BigBuffer<int> parent(faces.corners());  // then step 5's halfedge of each corner
-  {
-    std::iota(parent.begin(), parent.end(), 0);
-    auto find = [&parent](int x) {
-      while (parent[x] != x) x = parent[x] = parent[parent[x]];
-      return x;
-    };
-    uses->for_each_edge([&](int, int, std::span<const EdgeUse> edge) {
-      if (edge.size() > 2 || (edge.size() == 2 && uses->forward(edge[0]) == uses->forward(edge[1])))
-        manifold = false;
-      if (edge.size() != 2) return;
-      // Each use's corners at the edge's two ends: its own and the next.
-      const int a0 = edge[0].corner, b0 = uses->next_corner(edge[0]);
-      const int a1 = edge[1].corner, b1 = uses->next_corner(edge[1]);
-      const bool same_start = faces.corner(a0) == faces.corner(a1);
-      parent[find(a0)] = find(same_start ? a1 : b1);
-      parent[find(b0)] = find(same_start ? b1 : a1);
-    });
-    core::BigVector<int> fan_of_vertex(points.size(), -1);  // the first fan's root keeps the vertex
-    std::unordered_map<int, int> copy_of_fan;
-    for (std::size_t c = 0; c < faces.corners(); ++c) {
-      int& v = faces.corner(c);
-      const int root = find(static_cast<int>(c));
-      if (fan_of_vertex[v] < 0) fan_of_vertex[v] = root;
-      if (fan_of_vertex[v] == root) continue;
-      auto [it, inserted] = copy_of_fan.emplace(root, static_cast<int>(points.size()));
-      if (inserted) {
-        points.push_back(points[v]);
-        if (!normals.empty()) normals.push_back(normals[v]);
-        ++r.split_vertices;
-      }
-      v = it->second;
-    }
-  }
-  // Step 5: the used vertices in order, then the faces.
-  Polyhedron mesh;
-  mesh.request_vertex_normals();
-  mesh.request_face_normals();
-  core::BigVector<char> is_used(points.size(), 0);  // only dropped faces used it: left out
-  for (std::size_t c = 0; c < faces.corners(); ++c) is_used[faces.corner(c)] = 1;
-  core::BigVector<int> handle(points.size(), -1);
-  int used = 0;
-  for (std::size_t v = 0; v < points.size(); ++v) {
-    if (is_used[v]) handle[v] = used++;
-  }
-  core::BigBuffer<int>& link = parent;
-  const int edges = manifold ? number_halfedges(*uses, link)
-                             : static_cast<int>(faces.corners() / 2 + faces.corners() / 8);
-  if (manifold) uses.reset();  // its memory back before the mesh takes its own
-  reserve_polyhedron(mesh, used, edges, faces.size());
-  mesh.resize(used, 0, 0);
-  for (std::size_t v = 0; v < points.size(); ++v) {
-    if (handle[v] < 0) continue;
-    const Polyhedron::VertexHandle vh(handle[v]);
-    mesh.set_point(vh, to_openmesh(points[v]));
-    const double length = normals.empty() ? 0.0 : glm::length(normals[v]);
-    if (length > 0.0) mesh.set_normal(vh, to_openmesh(normals[v] / length));
-  }
-  if (manifold)
-    build_halfedges(mesh, faces, link, edges, handle);
-  else
-    add_faces(mesh, faces, handle, points, normals, r.split_faces);
+  // Step 4 (its union-find memory then step 5's halfedge of each corner).
+  core::BigBuffer<int> per_corner(faces.corners());
+  const bool manifold = split_fans(faces, *uses, points, normals, per_corner, r.split_vertices);
+  // Step 5.
+  Polyhedron mesh =
+      build_polyhedron(faces, uses, manifold, points, normals, per_corner, r.split_faces);
   update_normals(
       mesh, soup.normals.empty() ? NormalsToUpdate::faces_and_vertices : NormalsToUpdate::faces);
   return mesh;

@@ -63,11 +63,16 @@ TEST(Progress, LongWorkReportsGrowingFractionsThenItsEnd) {
   EXPECT_EQ(recorder.finished, std::vector<std::string>{"work"});
 }
 
-TEST(Progress, WithoutAReporterNothingIsCalled) {
+TEST(Progress, ATaskKeepsTheReporterOfItsStart) {
+  // Started without a reporter (a library user's default), a task reports to
+  // none, even to one installed while it runs.
   ProgressTask task("work", 2);
+  Recorder recorder;
+  Installed installed(&recorder);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
   task.advance();
-  task.advance();  // no reporter installed: nothing to crash into
-  SUCCEED();
+  task.advance();
+  EXPECT_TRUE(recorder.fractions.empty());
 }
 
 }  // namespace
