@@ -1,7 +1,7 @@
 // sightline demo [--out DIR]: the gallery. Writes the scene files of
-// examples/scenes into DIR/scenes and the built-in curve files into DIR, makes
-// almost every picture by running the sightline command line that the page
-// shows (plot, hlr, render, fractal; in DIR, through apps/program), and
+// examples/scenes into DIR/scenes and the built-in curve and patch files into
+// DIR, makes every picture by running the sightline command line that the
+// page shows (plot, hlr, render, fractal; in DIR, through apps/program), and
 // writes DIR/index.html, one page with every picture, its command and the
 // files it was made from.
 #include <chrono>
@@ -21,17 +21,8 @@
 #include "apps/program.h"
 #include "core/atomic_write.h"
 #include "core/input_error.h"
-#include "curves/sampling.h"
-#include "fractals/midpoint_displacement.h"
 #include "meshing/bezier_patch_file.h"
-#include "meshing/heightfield.h"
-#include "meshing/mesh_file.h"
 #include "meshing/teapot.h"
-#include "meshing/tessellate_surface.h"
-#include "visibility/appel.h"
-#include "visibility/curve_plot.h"
-#include "visibility/figure_file.h"
-#include "visibility/line_drawing_file.h"
 #include "visibility/solvers.h"
 
 namespace sightline::apps {
@@ -101,16 +92,27 @@ void make(const std::filesystem::path& dir, const std::string& command, GalleryP
 struct Example {
   const char* name;
   const char* title;
+  const char* caption;
   std::vector<std::string> plot_options;
   const char* json;
 };
 
 const Example kExamples[] = {
-    {"bezier", "A cubic Bezier curve and its Bernstein blending functions", {"--basis"}, R"json({
+    {"bezier",
+     "A cubic Bezier curve and its Bernstein blending functions",
+     "Control polygon, convex hull (CGAL), and the four Bernstein polynomials of degree 3 that "
+     "weight the control points.",
+     {"--basis"},
+     R"json({
   "type": "bezier", "name": "cubic Bezier",
   "points": [[0, 0], [1, 2.2], [3, 2.6], [4, 0.4]]
 })json"},
-    {"knot_kinds", "One control polygon, three knot vectors (order 4)", {}, R"json([
+    {"knot_kinds",
+     "One control polygon, three knot vectors (order 4)",
+     "The same seven control points with open, periodic and non-uniform knots; dots mark the curve "
+     "at its knots.",
+     {},
+     R"json([
   {"type": "bspline", "name": "open (clamped)", "order": 4, "knots": "open",
    "points": [[0, 0], [1, 2], [2.5, 2.4], [3.5, 0.2], [5, 0.4], [6, 2.4], [7, 1.6]]},
   {"type": "bspline", "name": "periodic (uniform)", "order": 4, "knots": "periodic",
@@ -121,6 +123,8 @@ const Example kExamples[] = {
 ])json"},
     {"periodic_basis",
      "Order 3, periodic knots {0, ..., 6}: every level of Cox-de Boor",
+     "Every level B_{k,1} .. B_{k,3} of the Cox-de Boor recursion over the whole knot range, the "
+     "domain shaded.",
      {"--basis", "--levels"},
      R"json({
   "type": "bspline", "name": "periodic quadratic", "order": 3, "knots": "periodic",
@@ -128,13 +132,39 @@ const Example kExamples[] = {
 })json"},
     {"open_basis",
      "Order 4 (cubic), open knots: the curve ends at its end points",
+     "Clamped knots: the first and last blending functions reach 1 at the ends, so the curve "
+     "starts and ends at its end points.",
      {"--basis"},
      R"json({
   "type": "bspline", "name": "open cubic", "degree": 3, "knots": "open",
   "points": [[0, 0], [0.5, 1.8], [2, 2.4], [3, 0.6], [4.5, 0.2], [5.5, 1.8], [7, 2]]
 })json"},
+    {"continuity",
+     "Joints: C2, C1, C0 from knots of multiplicity 1, 2, 3 (order 4); G1 from collinear control "
+     "points",
+     "A cubic B-spline with knots of multiplicity 1, 2, 3 and 3 (the last between collinear "
+     "control points) and four cubic Bezier curves joined end to end; each joint is marked with "
+     "its parametric (C) and geometric (G) continuity, measured from the derivatives on either "
+     "side (plot --joints).",
+     {"--joints", "--no-hull"},
+     R"json([
+  {"type": "bspline", "name": "cubic B-spline", "order": 4,
+   "knots": [0, 0, 0, 0, 1, 2, 2, 3, 3, 3, 4, 4, 4, 5, 5, 5, 5],
+   "points": [[0, 0], [1, 2], [2.5, 2.5], [3.5, 0.5], [5, 0], [6, 2], [7, 3], [8, 1], [9, 0.5],
+              [10, 1.5], [12, 3.5], [13, 2.5], [14, 0.5]]},
+  {"type": "bezier", "name": "Bezier a",
+   "points": [[0, -5], [1, -3.5], [2, -4.5], [3, -4.5]]},
+  {"type": "bezier", "name": "Bezier b (C2 with a)",
+   "points": [[3, -4.5], [4, -4.5], [5, -3.5], [6, -4]]},
+  {"type": "bezier", "name": "Bezier c (C1 with b)",
+   "points": [[6, -4], [7, -4.5], [8, -5.5], [9, -5]]},
+  {"type": "bezier", "name": "Bezier d (G1 with c)",
+   "points": [[9, -5], [11, -4], [12, -3.5], [13, -5]]}
+])json"},
     {"nurbs_circle",
      "A rational quadratic B-spline (NURBS) that is an exact circle",
+     "Nine control points, weights 1 and 1/sqrt(2), double knots: exactly a circle, not an "
+     "approximation.",
      {},
      R"json({
   "type": "bspline", "name": "NURBS circle", "order": 3,
@@ -145,6 +175,8 @@ const Example kExamples[] = {
 })json"},
     {"interpolation",
      "Interpolation (through the points) vs approximation (near them)",
+     "Catmull-Rom and C2 cubic interpolation pass through the data points; the cubic B-spline with "
+     "them as control points only approaches them.",
      {},
      R"json([
   {"type": "catmull-rom", "name": "Catmull-Rom",
@@ -155,39 +187,6 @@ const Example kExamples[] = {
    "points": [[0, 0], [1, 1.6], [2.2, 1.9], [3, 0.4], [4.2, 0.1], [5, 1.5], [6.2, 2]]}
 ])json"},
 };
-
-// The teapot's patches as iso-parameter lines seen from the front (x, z),
-// one colour per part: the surfaces before any hidden-line removal.
-visibility::Figure teapot_figure() {
-  const auto patches = meshing::teapot();
-  const struct {
-    const char* name;
-    int first, last;
-  } parts[] = {{"rim", 0, 3},     {"body", 4, 11}, {"handle", 12, 15},
-               {"spout", 16, 19}, {"lid", 20, 27}, {"bottom", 28, 31}};
-  std::vector<visibility::PlotCurve> curves;
-  for (const auto& part : parts) {
-    visibility::PlotCurve plot;
-    plot.name = part.name;
-    for (int p = part.first; p <= part.last; ++p) {
-      for (int k = 0; k <= 4; ++k) {
-        for (const auto& iso : {patches[p].iso_u(k / 4.0), patches[p].iso_v(k / 4.0)}) {
-          std::vector<glm::dvec2> line;
-          for (const auto& s : curves::sample_adaptive(iso, 2e-3))
-            line.push_back({s.point.x, s.point.z});
-          plot.extra_polylines.push_back(std::move(line));
-        }
-      }
-    }
-    curves.push_back(std::move(plot));
-  }
-  visibility::PlotOptions options;
-  options.title =
-      "The Utah teapot: 32 bicubic patches, iso-parameter lines (front view, all lines)";
-  options.convex_hull = options.control_polygon = options.knots = false;
-  options.y_label = "z";
-  return visibility::plot_curves(curves, options);
-}
 
 // The hidden-line drawings, each made by `hlr` from its scene file: the
 // teapot's feature lines with the hidden ones dashed (Appel), its haloed
@@ -216,55 +215,38 @@ void write_hidden_line_gallery(const std::filesystem::path& dir, GallerySection&
   }
 }
 
-// The fractals: terrain as a hidden-line drawing (Appel, every grid line);
-// then, made by the commands the page shows, the tree and the Sierpinski
-// tetrahedron (feature lines, hidden ones removed), the escape-time sets,
-// inverse iteration, clouds, the fern, the gasket and the snowflake.
+// The fractals, each made by the command the page shows: terrain as a
+// hidden-line drawing (Appel, every grid line) and as a heightfield, the tree
+// and the Sierpinski tetrahedron (feature lines, hidden ones removed), the
+// escape-time sets, inverse iteration, clouds, the fern, the gasket and the
+// snowflake.
 void write_fractal_gallery(const std::filesystem::path& dir, GallerySection& section) {
-  // Diamond-square terrain, 65 x 65 quads, every grid line with hidden lines removed.
-  const auto heights = fractals::diamond_square(6, {0.75, 0.6, 7});
-  meshing::write_heightfield(fractals::diamond_square(9, {0.75, 0.6, 7}),
-                             dir / "terrain_heightfield.png");
-  meshing::HeightfieldMeshOptions grid;
-  grid.quads = true;
-  const auto terrain = meshing::heightfield_mesh(heights, grid);
-  meshing::write_mesh(terrain, dir / "terrain.obj");
-  visibility::Camera camera;
-  camera.eye = {1.9, -2.6, 2.3};
-  camera.target = {0.0, 0.05, -0.2};
-  camera.fov = 38.0;
-  camera.width = 960;
-  camera.height = 640;
-  visibility::HlrOptions all;
-  all.edges.all_edges = true;
-  const auto drawing = visibility::draw_appel(terrain, visibility::make_view(camera), all);
-  visibility::write_line_drawing(drawing, dir / "terrain_hidden_lines.svg", {});
-  visibility::write_line_drawing(drawing, dir / "terrain_hidden_lines.png", {});
-  section.pictures.push_back(
-      {"terrain_hidden_lines.svg", "Diamond-square terrain, hidden lines removed",
-       "65 x 65 quads (H = 0.75), every grid line, Appel's algorithm.", "", "terrain.obj"});
-  run_in(dir, "fractal tree -o fractal_tree.obj");
+  make(dir, "hlr scenes/terrain_wireframe.json -o terrain_hidden_lines.svg",
+       {"terrain_hidden_lines.svg", "Diamond-square terrain, hidden lines removed",
+        "65 x 65 samples (H = 0.75) as quads, every grid line, Appel's algorithm.", "",
+        "scenes/terrain_wireframe.json"},
+       section);
+  run_in(dir, "hlr scenes/terrain_wireframe.json -o terrain_hidden_lines.png");
+  run_in(dir, "fractal terrain --size 65 --hurst 0.75 --sigma 0.6 --seed 7 --quads -o terrain.obj");
   make(dir,
-       "hlr fractal_tree.obj --eye 5.5,-7,3.2 --target 0,0,1.55 --fov 28 --size 720x800 -o "
-       "fractal_tree.svg",
+       "fractal terrain --size 513 --hurst 0.75 --sigma 0.6 --seed 7 -o terrain_heightfield.png",
+       {"terrain_heightfield.png", "The heightfield itself",
+        "Diamond-square, 513 x 513 samples, written as a 16-bit grey PNG (the lowest point black, "
+        "the highest white); hillshade and render read it back as terrain.",
+        "", ""},
+       section);
+  make(dir, "hlr scenes/tree.json -o fractal_tree.svg",
        {"fractal_tree.svg", "A 3D fractal tree",
         "Tapered prisms, 3 branches per level, 6 levels, one polyhedron; feature lines.", "",
-        "fractal_tree.obj"},
+        "scenes/tree.json"},
        section);
-  run_in(dir,
-         "hlr fractal_tree.obj --eye 5.5,-7,3.2 --target 0,0,1.55 --fov 28 --size 720x800 -o "
-         "fractal_tree.png");
-  run_in(dir, "fractal sierpinski-tetrahedron --depth 4 -o sierpinski_tetrahedron.obj");
-  make(dir,
-       "hlr sierpinski_tetrahedron.obj --eye 3,-1.1,1.9 --target 0,0,0.3 --fov 26 --size 800x720 "
-       "-o sierpinski_tetrahedron.svg",
+  run_in(dir, "hlr scenes/tree.json -o fractal_tree.png");
+  make(dir, "hlr scenes/sierpinski_tetrahedron.json -o sierpinski_tetrahedron.svg",
        {"sierpinski_tetrahedron.svg", "The Sierpinski tetrahedron",
         "4^4 = 256 tetrahedra as one polyhedron; feature lines, hidden ones removed.", "",
-        "sierpinski_tetrahedron.obj"},
+        "scenes/sierpinski_tetrahedron.json"},
        section);
-  run_in(dir,
-         "hlr sierpinski_tetrahedron.obj --eye 3,-1.1,1.9 --target 0,0,0.3 --fov 26 --size "
-         "800x720 -o sierpinski_tetrahedron.png");
+  run_in(dir, "hlr scenes/sierpinski_tetrahedron.json -o sierpinski_tetrahedron.png");
   make(dir, "fractal mandelbrot --size 960x720 -o mandelbrot.png",
        {"mandelbrot.png", "The Mandelbrot set",
         "Escape time with smooth colouring, 1000 iterations.", "", ""},
@@ -399,23 +381,37 @@ void register_demo(CLI::App& app) {
         return more;
       };
       make(dir, with({"-o", name + ".svg"}),
-           {name + ".svg", example.title,
-            "Control polygon, convex hull (CGAL) and the curve's points at its knots.", "", file},
-           plots);
+           {name + ".svg", example.title, example.caption, "", file}, plots);
       run_in(dir, with({"--scale", "1.5", "-o", name + ".png"}));
     }
-    // The teapot: its patches, its figure, and its tessellation.
+    // The teapot: its patches, one file a part, plotted from the front, and
+    // its tessellation.
     const auto patches = meshing::teapot();
     core::atomic_write_text(dir / "teapot.bpt", meshing::format_bezier_patches(patches));
-    const auto figure = teapot_figure();
-    visibility::write_figure(figure, dir / "teapot.svg");
-    visibility::write_figure(figure, dir / "teapot.png", 1.5);
-    plots.pictures.push_back({"teapot.svg", "The Utah teapot's 32 bicubic Bezier patches",
-                              "Iso-parameter lines of every patch, front view, one colour a part.",
-                              "", "teapot.bpt"});
-    meshing::TessellationOptions options;
-    options.tolerance = 0.005;
-    meshing::write_mesh(meshing::tessellate(patches, options), dir / "teapot.obj");
+    std::vector<std::string> teapot_plot = {"plot"};
+    std::filesystem::create_directories(dir / "teapot");
+    for (const auto& part : meshing::teapot_parts()) {
+      const std::string file = "teapot/" + std::string(part.name) + ".bpt";
+      core::atomic_write_text(dir / file, meshing::format_bezier_patches(std::span(patches).subspan(
+                                              part.first, static_cast<std::size_t>(part.count))));
+      teapot_plot.push_back(file);
+    }
+    teapot_plot.insert(teapot_plot.end(),
+                       {"--axes", "xz", "--title",
+                        "The Utah teapot: 32 bicubic patches, iso-parameter lines (front view, "
+                        "all lines)"});
+    auto teapot_with = [&teapot_plot](std::vector<std::string> more) {
+      more.insert(more.begin(), teapot_plot.begin(), teapot_plot.end());
+      return more;
+    };
+    make(dir, teapot_with({"-o", "teapot.svg"}),
+         {"teapot.svg", "The Utah teapot's 32 bicubic Bezier patches",
+          "Iso-parameter lines of every patch, front view, one file and one colour a part "
+          "(teapot/*.bpt).",
+          "", "teapot.bpt"},
+         plots);
+    run_in(dir, teapot_with({"--scale", "1.5", "-o", "teapot.png"}));
+    run_in(dir, "tessellate teapot.bpt --tol 0.005 -o teapot.obj");
     // The scene files first: the pictures below are made from them.
     std::filesystem::create_directories(dir / "scenes");
     for (const auto& scene_file : kDemoSceneFiles)

@@ -6,7 +6,8 @@
 namespace sightline::apps {
 
 // What the plot shows of a curve-file entry: the curve and its control points,
-// or, for the interpolating types, the data points it passes through.
-visibility::PlotCurve to_plot_curve(const scene::CurveEntry& entry);
+// or, for the interpolating types, the data points it passes through; drawn
+// by the coordinates `axes` picks.
+visibility::PlotCurve to_plot_curve(const scene::CurveEntry& entry, visibility::PlotAxes axes);
 
 }  // namespace sightline::apps

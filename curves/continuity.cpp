@@ -64,6 +64,40 @@ std::vector<KnotContinuity> knot_continuity(const KnotVector& knots) {
   return result;
 }
 
+template <glm::length_t N>
+std::vector<CurveJoint<N>> knot_joints(const BSplineCurve<N>& curve, double tolerance) {
+  // The derivatives of a piece with respect to u: those of its Bezier curve
+  // (t in [0, 1]) divided by (end - start)^k.
+  const auto derivatives = [](const BezierPiece<N>& piece, double t) {
+    auto d = piece.curve.derivatives(t, 2);
+    const double scale = 1.0 / (piece.end - piece.start);
+    d[1] *= scale;
+    d[2] *= scale * scale;
+    return d;
+  };
+  const auto pieces = curve.to_bezier();
+  std::vector<CurveJoint<N>> joints;
+  for (std::size_t i = 1; i < pieces.size(); ++i) {
+    const auto left = derivatives(pieces[i - 1], 1.0);
+    const auto right = derivatives(pieces[i], 0.0);
+    joints.push_back({pieces[i].start, right[0],
+                      classify_joint<N>(std::span(left), std::span(right), tolerance)});
+  }
+  return joints;
+}
+
+template <glm::length_t N>
+JointContinuity classify_joint(const BSplineCurve<N>& a, const BSplineCurve<N>& b,
+                               double tolerance) {
+  const auto left = a.derivatives(a.domain().second, 2);
+  const auto right = b.derivatives(b.domain().first, 2);
+  return classify_joint<N>(std::span(left), std::span(right), tolerance);
+}
+
+template std::vector<CurveJoint<2>> knot_joints(const BSplineCurve<2>&, double);
+template std::vector<CurveJoint<3>> knot_joints(const BSplineCurve<3>&, double);
+template JointContinuity classify_joint(const BSplineCurve<2>&, const BSplineCurve<2>&, double);
+template JointContinuity classify_joint(const BSplineCurve<3>&, const BSplineCurve<3>&, double);
 template JointContinuity classify_joint<2>(std::span<const glm::dvec2>, std::span<const glm::dvec2>,
                                            double);
 template JointContinuity classify_joint<3>(std::span<const glm::dvec3>, std::span<const glm::dvec3>,

@@ -5,6 +5,7 @@
 
 #include <glm/glm.hpp>
 
+#include "curves/bspline_curve.h"
 #include "curves/knot_vector.h"
 
 namespace sightline::curves {
@@ -34,5 +35,28 @@ struct KnotContinuity {
   int parametric;
 };
 std::vector<KnotContinuity> knot_continuity(const KnotVector& knots);
+
+// A joint of a curve: its parameter, its point and the continuity there.
+template <glm::length_t N>
+struct CurveJoint {
+  double u;
+  glm::vec<N, double> point;
+  JointContinuity continuity;
+};
+
+// The continuity of a B-spline at each distinct knot inside its domain,
+// measured by classify_joint from the derivatives of the pieces on either side
+// (its Bezier pieces, so the left side is the left piece's limit). Unlike
+// knot_continuity this sees what the control points add: a cubic's triple
+// knot is C0 by multiplicity, and G1 when the control points on either side of
+// the point it passes through are collinear with it.
+template <glm::length_t N>
+std::vector<CurveJoint<N>> knot_joints(const BSplineCurve<N>& curve, double tolerance = 1e-9);
+
+// The joint where curve `a` ends (C, C', C'' at the end of its domain) and
+// curve `b` starts (at the start of its domain).
+template <glm::length_t N>
+JointContinuity classify_joint(const BSplineCurve<N>& a, const BSplineCurve<N>& b,
+                               double tolerance = 1e-9);
 
 }  // namespace sightline::curves

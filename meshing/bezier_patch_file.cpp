@@ -140,7 +140,7 @@ std::vector<curves::BezierPatch> read_bezier_patches(const std::filesystem::path
   return parse_bezier_patches(core::read_input_file(path, "Bezier patch"), path.string());
 }
 
-std::string format_bezier_patches(const std::vector<curves::BezierPatch>& patches) {
+std::string format_bezier_patches(std::span<const curves::BezierPatch> patches) {
   std::string out = std::to_string(patches.size()) + "\n";
   char buffer[96];
   for (const auto& patch : patches) {

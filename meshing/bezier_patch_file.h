@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,6 +21,6 @@ std::vector<curves::BezierPatch> parse_bezier_patches(std::string_view text,
 std::vector<curves::BezierPatch> read_bezier_patches(const std::filesystem::path& path);
 
 // The patches in the same format, with 17 significant digits.
-std::string format_bezier_patches(const std::vector<curves::BezierPatch>& patches);
+std::string format_bezier_patches(std::span<const curves::BezierPatch> patches);
 
 }  // namespace sightline::meshing

@@ -341,6 +341,12 @@ const int kPatches[32][16] = {
 
 }  // namespace
 
+std::span<const TeapotPart> teapot_parts() {
+  static constexpr TeapotPart kParts[] = {{"rim", 0, 4},    {"body", 4, 8}, {"handle", 12, 4},
+                                          {"spout", 16, 4}, {"lid", 20, 8}, {"bottom", 28, 4}};
+  return kParts;
+}
+
 PatchTable teapot_table() {
   PatchTable table;
   for (const auto& p : kPoints) table.points.emplace_back(p[0], p[1], p[2]);

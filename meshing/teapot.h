@@ -1,5 +1,6 @@
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "curves/bezier_patch.h"
@@ -11,6 +12,15 @@ namespace sightline::meshing {
 // handle): rim 0-3, body 4-11, handle 12-15, spout 16-19, lid 20-27, bottom
 // 28-31.
 std::vector<curves::BezierPatch> teapot();
+
+// The teapot's parts, in the order of its patches: rim, body, handle, spout,
+// lid and bottom, each `count` patches from patch `first`.
+struct TeapotPart {
+  const char* name;
+  int first;
+  int count;
+};
+std::span<const TeapotPart> teapot_parts();
 
 // The 290 distinct control points the patches share, and each patch's 16
 // indices into them (row-major, i along u).

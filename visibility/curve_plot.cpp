@@ -25,6 +25,7 @@ const Color kPalette[] = {{0.122, 0.467, 0.706}, {0.839, 0.153, 0.157}, {0.173, 
 const Color kInk{0.15, 0.15, 0.15};
 const Color kGrid{0.90, 0.90, 0.90};
 const Color kMuted{0.45, 0.45, 0.45};
+const Color kJoint{1.0, 0.86, 0.2};
 
 Stroke solid(Color color, double width) {
   return Stroke{color, width, {}, 1.0};
@@ -140,7 +141,7 @@ struct LegendEntry {
   std::string text;
   std::string subscript;
   Color color;
-  enum class Kind { line, dashed, point, area, knot } kind = Kind::line;
+  enum class Kind { line, dashed, point, area, knot, joint, text } kind = Kind::line;
 };
 
 void draw_legend(Figure& figure, const Frame& frame, const std::vector<LegendEntry>& entries) {
@@ -170,6 +171,16 @@ void draw_legend(Figure& figure, const Frame& frame, const std::vector<LegendEnt
       case LegendEntry::Kind::knot:
         figure.items.push_back(Circle{{x + 13, mid}, 3.0, std::nullopt, entry.color});
         break;
+      case LegendEntry::Kind::joint: {
+        Path mark = line({{x + 13, mid - 5}, {x + 18, mid}, {x + 13, mid + 5}, {x + 8, mid}},
+                         entry.color, 1.3);
+        mark.closed = true;
+        mark.fill = kJoint;
+        figure.items.push_back(mark);
+        break;
+      }
+      case LegendEntry::Kind::text:
+        break;
     }
     figure.items.push_back(
         text({x + 34, mid + 4.5}, entry.text, 13, Anchor::start, kInk, entry.subscript));
@@ -178,8 +189,57 @@ void draw_legend(Figure& figure, const Frame& frame, const std::vector<LegendEnt
 }
 
 template <glm::length_t N>
-glm::dvec2 xy(const glm::vec<N, double>& p) {
+glm::dvec2 pick(const glm::vec<N, double>& p, PlotAxes axes) {
+  const auto z = [&p] {
+    if constexpr (N == 3) return p.z;
+    return 0.0;
+  };
+  switch (axes) {
+    case PlotAxes::xz:
+      return {p.x, z()};
+    case PlotAxes::yz:
+      return {p.y, z()};
+    case PlotAxes::xy:
+      break;
+  }
   return {p.x, p.y};
+}
+
+template <class Curve>
+std::vector<glm::dvec2> sampled(const Curve& curve, PlotAxes axes, double tolerance) {
+  std::vector<glm::dvec2> polyline;
+  for (const auto& s : curves::sample_adaptive(curve, tolerance))
+    polyline.push_back(pick(s.point, axes));
+  return polyline;
+}
+
+// C, C', C'' as 3D vectors (z = 0 in 2D).
+template <glm::length_t N>
+std::array<glm::dvec3, 3> xyz(const std::vector<glm::vec<N, double>>& d) {
+  std::array<glm::dvec3, 3> out{};
+  for (std::size_t k = 0; k < out.size() && k < d.size(); ++k) {
+    for (int i = 0; i < static_cast<int>(N); ++i) out[k][i] = d[k][i];
+  }
+  return out;
+}
+
+// How a joint reads on the plot: "C2", "C1", "C0", "C0 G1" (geometric
+// continuity higher than the parametric), "break" (not even C0).
+std::string joint_text(const curves::JointContinuity& c) {
+  if (c.parametric < 0) return "break";
+  std::string text = "C" + std::to_string(c.parametric);
+  if (c.geometric > c.parametric) text += " G" + std::to_string(c.geometric);
+  return text;
+}
+
+void draw_joint(Figure& figure, const glm::dvec2& at, const curves::JointContinuity& c) {
+  Path mark = line({at + glm::dvec2(0, -5), at + glm::dvec2(5, 0), at + glm::dvec2(0, 5),
+                    at + glm::dvec2(-5, 0)},
+                   kInk, 1.3);
+  mark.closed = true;
+  mark.fill = kJoint;
+  figure.items.push_back(mark);
+  figure.items.push_back(text(at + glm::dvec2(0, -10), joint_text(c), 12, Anchor::middle));
 }
 
 template <glm::length_t N>
@@ -224,6 +284,7 @@ double draw_curve_panel(Figure& figure, std::span<const PlotCurve> curves,
   draw_axes(figure, frame, options.x_label, options.y_label, options.title);
 
   std::vector<LegendEntry> legend;
+  bool any_hull = false;
   for (std::size_t i = 0; i < curves.size(); ++i) {
     const auto& c = curves[i];
     const Color color = palette(i);
@@ -234,6 +295,7 @@ double draw_curve_panel(Figure& figure, std::span<const PlotCurve> curves,
         std::any_of(curves.begin(), curves.begin() + i,
                     [&](const PlotCurve& other) { return other.points == c.points; });
     if (options.convex_hull && mapped.size() >= 3 && !repeated) {
+      any_hull = true;
       Path hull = line(curves::convex_hull(c.points), color, 0.8, {3, 3});
       for (auto& p : hull.points) p = frame.map(p);
       hull.closed = true;
@@ -241,7 +303,7 @@ double draw_curve_panel(Figure& figure, std::span<const PlotCurve> curves,
       hull.fill_opacity = 0.07;
       figure.items.push_back(hull);
     }
-    if (options.control_polygon && !c.interpolates && !repeated) {
+    if (options.control_polygon && !c.interpolates && !repeated && !mapped.empty()) {
       figure.items.push_back(line(mapped, kMuted, 1.1, {6, 4}));
     }
     for (const auto& extra : c.extra_polylines) {
@@ -272,8 +334,23 @@ double draw_curve_panel(Figure& figure, std::span<const PlotCurve> curves,
     }
     legend.push_back({c.name, {}, color, LegendEntry::Kind::line});
   }
-  const bool any_control =
-      std::any_of(curves.begin(), curves.end(), [](const PlotCurve& c) { return !c.interpolates; });
+  // The joints last, over every curve.
+  bool any_joint = false;
+  if (options.joints) {
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+      for (const auto& joint : curves[i].joints)
+        draw_joint(figure, frame.map(joint.point), joint.continuity);
+      any_joint = any_joint || !curves[i].joints.empty();
+      if (i == 0) continue;
+      const auto c = curves::classify_joint<3>(curves[i - 1].end, curves[i].start);
+      if (c.parametric < 0) continue;  // the curves do not meet
+      draw_joint(figure, frame.map({curves[i].start[0].x, curves[i].start[0].y}), c);
+      any_joint = true;
+    }
+  }
+  const bool any_control = std::any_of(curves.begin(), curves.end(), [](const PlotCurve& c) {
+    return !c.interpolates && !c.points.empty();
+  });
   const bool any_data =
       std::any_of(curves.begin(), curves.end(), [](const PlotCurve& c) { return c.interpolates; });
   if (options.control_polygon && any_control) {
@@ -281,13 +358,14 @@ double draw_curve_panel(Figure& figure, std::span<const PlotCurve> curves,
     legend.push_back({"control points", {}, kInk, LegendEntry::Kind::point});
   }
   if (any_data) legend.push_back({"data points", {}, kInk, LegendEntry::Kind::knot});
-  if (options.convex_hull)
-    legend.push_back({"convex hull", {}, palette(0), LegendEntry::Kind::area});
+  if (any_hull) legend.push_back({"convex hull", {}, palette(0), LegendEntry::Kind::area});
   const bool any_knots = std::any_of(curves.begin(), curves.end(),
                                      [](const PlotCurve& c) { return !c.knot_points.empty(); });
   if (options.knots && any_knots) {
     legend.push_back({"knot points", {}, palette(0), LegendEntry::Kind::knot});
   }
+  if (any_joint) legend.push_back({"joint: C parametric,", {}, kInk, LegendEntry::Kind::joint});
+  if (any_joint) legend.push_back({"G geometric continuity", {}, kInk, LegendEntry::Kind::text});
   draw_legend(figure, frame, legend);
   return frame.top + frame.height;
 }
@@ -385,39 +463,72 @@ void draw_basis_panel(Figure& figure, const PlotCurve& c, int r, double top) {
 }  // namespace
 
 template <glm::length_t N>
-PlotCurve plot_curve(const curves::BezierCurve<N>& curve, std::string name, double tolerance) {
+PlotCurve plot_curve(const curves::BezierCurve<N>& curve, std::string name, PlotAxes axes,
+                     double tolerance) {
   PlotCurve plot;
   plot.name = std::move(name);
   if (tolerance <= 0.0) tolerance = default_tolerance<N>(curve.points());
-  for (const auto& s : curves::sample_adaptive(curve, tolerance))
-    plot.polyline.push_back(xy<N>(s.point));
-  for (const auto& p : curve.points()) plot.points.push_back(xy<N>(p));
+  plot.polyline = sampled(curve, axes, tolerance);
+  for (const auto& p : curve.points()) plot.points.push_back(pick<N>(p, axes));
   plot.bezier_degree = curve.degree();
+  plot.start = xyz<N>(curve.derivatives(0.0, 2));
+  plot.end = xyz<N>(curve.derivatives(1.0, 2));
   return plot;
 }
 
 template <glm::length_t N>
-PlotCurve plot_curve(const curves::BSplineCurve<N>& curve, std::string name, double tolerance) {
+PlotCurve plot_curve(const curves::BSplineCurve<N>& curve, std::string name, PlotAxes axes,
+                     double tolerance) {
   PlotCurve plot;
   plot.name = std::move(name);
   if (tolerance <= 0.0) tolerance = default_tolerance<N>(curve.points());
-  for (const auto& s : curves::sample_adaptive(curve, tolerance))
-    plot.polyline.push_back(xy<N>(s.point));
-  for (const auto& p : curve.points()) plot.points.push_back(xy<N>(p));
+  plot.polyline = sampled(curve, axes, tolerance);
+  for (const auto& p : curve.points()) plot.points.push_back(pick<N>(p, axes));
   const auto [start, end] = curve.domain();
   const auto& kv = curve.knots();
   for (int j = 0; j < kv.size(); ++j) {
     if (kv[j] < start || kv[j] > end || (j > 0 && kv[j] == kv[j - 1])) continue;
-    plot.knot_points.push_back(xy<N>(curve.evaluate(kv[j])));
+    plot.knot_points.push_back(pick<N>(curve.evaluate(kv[j]), axes));
   }
   plot.knots = kv;
+  for (const auto& joint : curves::knot_joints(curve))
+    plot.joints.push_back({pick<N>(joint.point, axes), joint.continuity});
+  plot.start = xyz<N>(curve.derivatives(start, 2));
+  plot.end = xyz<N>(curve.derivatives(end, 2));
   return plot;
 }
 
-template PlotCurve plot_curve(const curves::BezierCurve<2>&, std::string, double);
-template PlotCurve plot_curve(const curves::BezierCurve<3>&, std::string, double);
-template PlotCurve plot_curve(const curves::BSplineCurve<2>&, std::string, double);
-template PlotCurve plot_curve(const curves::BSplineCurve<3>&, std::string, double);
+template PlotCurve plot_curve(const curves::BezierCurve<2>&, std::string, PlotAxes, double);
+template PlotCurve plot_curve(const curves::BezierCurve<3>&, std::string, PlotAxes, double);
+template PlotCurve plot_curve(const curves::BSplineCurve<2>&, std::string, PlotAxes, double);
+template PlotCurve plot_curve(const curves::BSplineCurve<3>&, std::string, PlotAxes, double);
+
+namespace {
+
+// The iso-parameter lines at `lines` + 1 even steps over [u0, u1] x [v0, v1].
+template <class Surface>
+void add_iso_lines(PlotCurve& plot, const Surface& surface, std::pair<double, double> u,
+                   std::pair<double, double> v, PlotAxes axes, int lines) {
+  lines = std::max(lines, 1);
+  for (int k = 0; k <= lines; ++k) {
+    const double t = static_cast<double>(k) / lines;
+    for (const auto& iso : {surface.iso_u(u.first + t * (u.second - u.first)),
+                            surface.iso_v(v.first + t * (v.second - v.first))}) {
+      plot.extra_polylines.push_back(sampled(iso, axes, default_tolerance<3>(iso.points())));
+    }
+  }
+}
+
+}  // namespace
+
+void add_iso_lines(PlotCurve& plot, const curves::BezierPatch& patch, PlotAxes axes, int lines) {
+  add_iso_lines(plot, patch, {0.0, 1.0}, {0.0, 1.0}, axes, lines);
+}
+
+void add_iso_lines(PlotCurve& plot, const curves::BSplineSurface& surface, PlotAxes axes,
+                   int lines) {
+  add_iso_lines(plot, surface, surface.domain_u(), surface.domain_v(), axes, lines);
+}
 
 Figure plot_curves(std::span<const PlotCurve> curves, const PlotOptions& options) {
   Figure figure;

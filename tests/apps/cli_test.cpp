@@ -111,12 +111,52 @@ std::string slurp(const fs::path& p) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+TEST(Plot, JointsAreMarkedWithTheirContinuity) {
+  // Two cubic Bezier curves meeting with proportional tangents (G1, not C1),
+  // and a cubic B-spline with a double knot (C1).
+  const auto f = write("joints.json", R"([
+    {"type": "bezier", "points": [[0, 0], [1, 1], [2, 1], [3, 1]]},
+    {"type": "bezier", "points": [[3, 1], [5, 1], [6, 0], [7, 1]]},
+    {"type": "bspline", "order": 4, "knots": [0, 0, 0, 0, 1, 1, 2, 2, 2, 2],
+     "points": [[0, 3], [1, 4], [2, 3], [3, 4], [4, 3], [5, 4]]}])");
+  const fs::path out = scratch() / "joints.svg";
+  auto r = run("plot " + f.string() + " --joints -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string svg = slurp(out);
+  EXPECT_NE(svg.find(">C0 G1<"), std::string::npos);
+  EXPECT_NE(svg.find(">C1<"), std::string::npos);
+  // The B-spline starts where no curve ends: no joint with the curve before it.
+  EXPECT_EQ(svg.find(">break<"), std::string::npos);
+  r = run("plot " + f.string() + " -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp(out).find(">C1<"), std::string::npos);
+}
+
+TEST(Plot, SurfacesAreDrawnAsIsoLinesInTheChosenAxes) {
+  // One bicubic patch in the plane y = 0, x in [0, 90], z in [100, 200].
+  std::string bpt = "1\n3 3\n";
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i)
+      bpt += std::to_string(30 * i) + " 0 " + std::to_string(100 + 100 * j / 3.0) + "\n";
+  const auto f = write("plane.bpt", bpt);
+  const fs::path out = scratch() / "plane.svg";
+  auto r = run("plot " + f.string() + " --axes xz --iso-lines 2 -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::string svg = slurp(out);
+  EXPECT_NE(svg.find(">200<"), std::string::npos);        // a tick of the z axis
+  EXPECT_NE(svg.find(">plane<"), std::string::npos);      // the legend names the file
+  r = run("plot " + f.string() + " -o " + out.string());  // xy: a line at y = 0
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp(out).find(">200<"), std::string::npos);
+  EXPECT_EQ(run("plot " + f.string() + " --axes zz -o " + out.string()).status, 2);
+}
+
 TEST(Demo, WritesTheGallery) {
   const fs::path dir = scratch() / "gallery";
   const auto r = run("demo --out " + dir.string());
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* name :
-       {"bezier", "knot_kinds", "periodic_basis", "open_basis", "nurbs_circle", "interpolation"}) {
+  for (const char* name : {"bezier", "knot_kinds", "periodic_basis", "open_basis", "continuity",
+                           "nurbs_circle", "interpolation"}) {
     for (const char* ext : {".json", ".svg", ".png"})
       EXPECT_TRUE(fs::exists(dir / (std::string(name) + ext))) << name << ext;
   }
