@@ -5,9 +5,11 @@
 // writes DIR/index.html, one page with every picture, its command and the
 // files it was made from.
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -21,6 +23,7 @@
 #include "apps/program.h"
 #include "core/atomic_write.h"
 #include "core/input_error.h"
+#include "core/progress.h"
 #include "meshing/bezier_patch_file.h"
 #include "meshing/teapot.h"
 #include "visibility/solvers.h"
@@ -361,6 +364,9 @@ void register_demo(CLI::App& app) {
   demo->add_option("--out", *out, "Output directory (created if missing)")->capture_default_str();
   set_examples(demo, {"sightline demo", "sightline demo --out gallery"});
   demo->callback([out] {
+    const auto start = std::chrono::steady_clock::now();
+    std::optional<core::ProgressTask> progress;  // the demo's five parts: curves, ..., shading
+    progress.emplace("demo", 5.0);
     const std::filesystem::path dir(*out);
     std::error_code error;
     std::filesystem::create_directories(dir, error);
@@ -416,10 +422,15 @@ void register_demo(CLI::App& app) {
     std::filesystem::create_directories(dir / "scenes");
     for (const auto& scene_file : kDemoSceneFiles)
       core::atomic_write_text(dir / "scenes" / scene_file.name, scene_file.text);
+    progress->advance();
     write_hidden_line_gallery(dir, hidden);
+    progress->advance();
     write_scene_gallery(dir, scenes);
+    progress->advance();
     write_fractal_gallery(dir, fractal);
+    progress->advance();
     write_shaded_gallery(dir, shaded, solvers);
+    progress->advance();
     const std::vector<GallerySection> sections = {plots, hidden, scenes, fractal, shaded, solvers};
     core::atomic_write_text(dir / "index.html", gallery_page(sections));
     // The time of each picture's command, for scripts/demo_bench.sh.
@@ -428,6 +439,14 @@ void register_demo(CLI::App& app) {
       for (const auto& p : section.pictures)
         if (p.seconds >= 0) times += std::to_string(p.seconds) + "\t" + p.file + "\n";
     core::atomic_write_text(dir / "demo_times.tsv", times);
+    progress.reset();  // its last line before the summary
+    std::size_t pictures = 0;
+    for (const auto& section : sections) pictures += section.pictures.size();
+    std::cerr << "sightline demo: " << pictures << " pictures and the files they are made from in "
+              << dir.string() << " ("
+              << std::lround(std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+                                 .count())
+              << " s); open " << (dir / "index.html").string() << "\n";
   });
 }
 

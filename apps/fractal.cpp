@@ -150,7 +150,7 @@ void register_terrain(CLI::App* fractal) {
       write_mesh_reporting(fractals::terrain_mesh(t, what), o->common);
       return;
     }
-    fractals::check_terrain(t, what, false);
+    fractals::check_terrain(t, what, fractals::TerrainOutput::heightfield);
     fractals::TerrainHeights heights = fractals::terrain_heights(t);
     for (float& v : heights.heights.values) v = float(v * t.scale.z);
     meshing::write_heightfield(heights.heights, o->common.output);

@@ -28,9 +28,10 @@ void ProgressDisplay::update(std::string_view task, double fraction, double seco
   std::fflush(stderr);
 }
 
-void ProgressDisplay::finish(std::string_view task, double seconds) {
-  std::fprintf(stderr, "%ssightline: %.*s done in %.1f s\n", terminal_ ? "\r\033[K" : "",
-               static_cast<int>(task.size()), task.data(), seconds);
+void ProgressDisplay::finish(std::string_view task, double seconds, core::TaskEnd end) {
+  std::fprintf(stderr, "%ssightline: %.*s %s %.1f s\n", terminal_ ? "\r\033[K" : "",
+               static_cast<int>(task.size()), task.data(),
+               end == core::TaskEnd::done ? "done in" : "stopped after", seconds);
   task_.clear();
   quarter_ = 0;
 }

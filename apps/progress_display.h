@@ -14,7 +14,7 @@ class ProgressDisplay : public core::ProgressReporter {
  public:
   ProgressDisplay();
   void update(std::string_view task, double fraction, double seconds) override;
-  void finish(std::string_view task, double seconds) override;
+  void finish(std::string_view task, double seconds, core::TaskEnd end) override;
 
  private:
   bool terminal_;

@@ -19,10 +19,14 @@ ProgressTask::ProgressTask(std::string name, double total)
     : name_(std::move(name)),
       total_(total > 0.0 ? total : 1.0),
       reporter_(g_reporter.load()),
-      start_(std::chrono::steady_clock::now()) {}
+      start_(std::chrono::steady_clock::now()),
+      exceptions_(std::uncaught_exceptions()) {}
 
 ProgressTask::~ProgressTask() {
-  if (reporter_ && shown_.load()) reporter_->finish(name_, seconds());
+  if (reporter_ && shown_.load()) {
+    reporter_->finish(name_, seconds(),
+                      std::uncaught_exceptions() > exceptions_ ? TaskEnd::stopped : TaskEnd::done);
+  }
 }
 
 double ProgressTask::seconds() const {

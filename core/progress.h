@@ -7,6 +7,10 @@
 
 namespace sightline::core {
 
+// How a task ended: its work done, or stopped by an exception (bad input
+// found, a work limit reached) before that.
+enum class TaskEnd { done, stopped };
+
 // How a program shows the progress of long work (a bar on a terminal, plain
 // lines in a log). The libraries only report, through ProgressTask; nothing is
 // shown unless a program installs a reporter. Calls may come from any thread,
@@ -18,7 +22,7 @@ class ProgressReporter {
   // only once a task has run for a second, at most ten times a second.
   virtual void update(std::string_view task, double fraction, double seconds) = 0;
   // The task has ended after `seconds` (called only if update was).
-  virtual void finish(std::string_view task, double seconds) = 0;
+  virtual void finish(std::string_view task, double seconds, TaskEnd end) = 0;
 };
 
 // Installs the reporter for every task that starts from now on (nullptr: none,
@@ -28,7 +32,8 @@ void set_progress_reporter(ProgressReporter* reporter);
 // One piece of long work with a known amount of it ("visibility", the number
 // of edge chunks): advance() as parts are done, from any thread. Reporting
 // costs an atomic add per advance and a look at the clock every 1/256 of the
-// work; without a reporter, only the add.
+// work; without a reporter, only the add. A task that ends while an exception
+// unwinds past it ends as stopped.
 class ProgressTask {
  public:
   ProgressTask(std::string name, double total);
@@ -50,6 +55,7 @@ class ProgressTask {
   std::atomic<double> next_look_{0.0};
   std::atomic<bool> shown_{false};
   std::atomic_flag busy_ = ATOMIC_FLAG_INIT;
+  int exceptions_;  // in flight when the task started
   double last_shown_ = -1.0;  // seconds, guarded by busy_
 };
 

@@ -23,7 +23,7 @@ int diamond_square_levels(int size) {
 
 }  // namespace
 
-void check_terrain(const TerrainOptions& options, const std::string& what, bool mesh_output) {
+void check_terrain(const TerrainOptions& options, const std::string& what, TerrainOutput output) {
   check_fbm_options(options.fbm);
   if (options.size < 2 || options.size > meshing::kMaxRasterSide)
     throw core::InputError("--size " + std::to_string(options.size) +
@@ -33,8 +33,9 @@ void check_terrain(const TerrainOptions& options, const std::string& what, bool 
     if (options.window) throw core::InputError("--window needs --method noise");
   }
   const double samples = double(options.size) * options.size;
-  core::check_memory(what,
-                     mesh_output ? meshing::mesh_bytes(samples, 2.0 * samples) : 16.0 * samples);
+  core::check_memory(what, output == TerrainOutput::mesh
+                               ? meshing::mesh_bytes(samples, 2.0 * samples)
+                               : 16.0 * samples);
 }
 
 TerrainHeights terrain_heights(const TerrainOptions& options) {
@@ -57,7 +58,7 @@ TerrainHeights terrain_heights(const TerrainOptions& options) {
 }
 
 meshing::Polyhedron terrain_mesh(const TerrainOptions& options, const std::string& what) {
-  check_terrain(options, what, true);
+  check_terrain(options, what, TerrainOutput::mesh);
   const TerrainHeights t = terrain_heights(options);
   return meshing::heightfield_mesh(t.heights, t.placement);
 }

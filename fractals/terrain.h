@@ -44,8 +44,11 @@ TerrainHeights terrain_heights(const TerrainOptions& options);
 // budget (core::check_memory, naming `what`). Throws as terrain_heights does.
 meshing::Polyhedron terrain_mesh(const TerrainOptions& options, const std::string& what);
 
-// Checks the options and the memory a mesh (or, with `mesh_output` false, a
-// heightfield image) of them would take, before any work.
-void check_terrain(const TerrainOptions& options, const std::string& what, bool mesh_output);
+// What is made of a terrain: its mesh, or only its heightfield image.
+enum class TerrainOutput { mesh, heightfield };
+
+// Checks the options and the memory the output of them would take, before
+// any work.
+void check_terrain(const TerrainOptions& options, const std::string& what, TerrainOutput output);
 
 }  // namespace sightline::fractals

@@ -4,6 +4,7 @@
 // their line numbers, and checked numbers. Private to meshing's readers.
 
 #include <cstddef>
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -11,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "core/input_file.h"
+#include "core/progress.h"
 
 namespace sightline::meshing {
 
@@ -25,6 +27,27 @@ inline std::string operator+(const Where& where, std::string_view text) {
   return where.str().append(text);
 }
 
+// A reader's progress through the bytes of its file, as the task "reading
+// NAME": told the offset reached as often as is convenient, it reports once a
+// MiB.
+class ReadProgress {
+ public:
+  ReadProgress(std::string_view source, std::size_t size)
+      : task_("reading " + std::filesystem::path(source).filename().string(),
+              static_cast<double>(size)) {}
+  void reached(std::size_t offset) {
+    if (offset < next_) return;
+    task_.advance(static_cast<double>(offset - done_));
+    done_ = offset;
+    next_ = offset + kStep;
+  }
+
+ private:
+  static constexpr std::size_t kStep = std::size_t{1} << 20;
+  core::ProgressTask task_;
+  std::size_t done_ = 0, next_ = kStep;
+};
+
 // Whether '#' starts a comment in a text format (OBJ, OFF) or not (PLY, STL).
 enum class HashComments { yes, no };
 
@@ -32,10 +55,14 @@ enum class HashComments { yes, no };
 class Tokens {
  public:
   Tokens(std::string_view text, std::string_view source, HashComments comments)
-      : text_(text), source_(source), comments_(comments == HashComments::yes) {}
+      : text_(text),
+        source_(source),
+        comments_(comments == HashComments::yes),
+        progress_(source, text.size()) {}
 
   bool next_line(std::vector<std::string_view>& tokens) {
     tokens.clear();
+    progress_.reached(at_);
     while (at_ < text_.size()) {
       std::size_t end = text_.find('\n', at_);
       if (end == std::string_view::npos) end = text_.size();
@@ -65,6 +92,7 @@ class Tokens {
   }
   std::string_view text_, source_;
   bool comments_;
+  ReadProgress progress_;
   std::size_t at_ = 0;
   int line_ = 0;
 };

@@ -78,7 +78,14 @@ T load(const unsigned char* bytes) {
 class PlyReader {
  public:
   PlyReader(std::string_view data, std::string_view source, int format, std::size_t offset)
-      : data_(data), source_(source), format_(format), offset_(offset) {}
+      : data_(data),
+        source_(source),
+        format_(format),
+        offset_(offset),
+        progress_(source, offset + data.size()) {}
+
+  // Reports the progress: the data read up to `position` (call between records).
+  void report(std::size_t position) { progress_.reached(offset_ + position); }
 
   double read(PlyType type) {
     if (format_ == 0) return ascii();
@@ -167,6 +174,7 @@ class PlyReader {
   std::string_view data_, source_;
   int format_;  // 0 ascii, 1 little endian, 2 big endian
   std::size_t offset_;
+  ReadProgress progress_;
   std::size_t at_ = 0;
   int line_ = 1;
 };
@@ -300,6 +308,7 @@ FaceSoup parse_ply(std::string_view bytes, std::string_view source) {
       const char* base = reader.take(record * static_cast<std::size_t>(e.count));
       for (long long k = 0; k < e.count; ++k) {
         const char* at = base + record * static_cast<std::size_t>(k);
+        reader.report(start + record * static_cast<std::size_t>(k));
         glm::dvec3 point;
         for (int c = 0; c < 3; ++c) {
           point[c] = reader.decode(at + offset[c], e.properties[xyz[c]].type);
@@ -314,6 +323,7 @@ FaceSoup parse_ply(std::string_view bytes, std::string_view source) {
       continue;
     }
     for (long long k = 0; k < e.count; ++k) {
+      reader.report(reader.position());
       glm::dvec3 point(0.0);
       for (std::size_t i = 0; i < e.properties.size(); ++i) {
         const auto& p = e.properties[i];

@@ -33,7 +33,9 @@ FaceSoup parse_stl(std::string_view bytes, std::string_view source) {
     const std::uint32_t count = little_u32(bytes.data() + 80);
     if (84 + 50ull * count == bytes.size()) {
       soup.points.reserve(3ull * count);
+      ReadProgress progress(source, bytes.size());
       for (std::uint32_t f = 0; f < count; ++f) {
+        progress.reached(84 + 50ull * f);
         const char* record = bytes.data() + 84 + 50ull * f;
         for (int v = 0; v < 3; ++v) {
           glm::dvec3 p;

@@ -23,6 +23,7 @@
 #include <unordered_map>
 
 #include "core/big_vector.h"
+#include "core/progress.h"
 
 namespace sightline::meshing {
 
@@ -433,6 +434,7 @@ Polyhedron weld(FaceSoup soup, const WeldOptions& options, WeldReport* report) {
   WeldReport local;
   WeldReport& r = report ? *report : local;
   r = {};
+  core::ProgressTask progress("building the mesh", 6.0);  // steps 1-5 and the normals
   glm::dvec3 lo(INFINITY), hi(-INFINITY);
   for (const auto& p : soup.points) lo = glm::min(lo, p), hi = glm::max(hi, p);
   const double diagonal = soup.points.empty() ? 1.0 : glm::length(hi - lo);
@@ -459,6 +461,7 @@ Polyhedron weld(FaceSoup soup, const WeldOptions& options, WeldReport* report) {
   } else {
     points = std::move(soup.points);
   }
+  progress.advance();
   // Step 2, in place.
   double area_epsilon = 1e-14 * diagonal * diagonal;
   if (!std::isfinite(area_epsilon)) area_epsilon = std::numeric_limits<double>::max();
@@ -472,6 +475,7 @@ Polyhedron weld(FaceSoup soup, const WeldOptions& options, WeldReport* report) {
     if (n > 0 && !soup.groups.empty()) groups.push_back(soup.groups[f]);
     return n;
   });
+  progress.advance();
   // Step 3.
   std::optional<EdgeUses> uses(std::in_place, faces, points.size());
   int group_count = 0;
@@ -494,14 +498,18 @@ Polyhedron weld(FaceSoup soup, const WeldOptions& options, WeldReport* report) {
     const double sign = (g < group_count && flip[g]) ? -1.0 : 1.0;
     normals[vertex_of.empty() ? i : vertex_of[i]] += sign * soup.normals[i];
   }
+  progress.advance();
   // Step 4 (its union-find memory then step 5's halfedge of each corner).
   core::BigBuffer<int> per_corner(faces.corners());
   const bool manifold = split_fans(faces, *uses, points, normals, per_corner, r.split_vertices);
+  progress.advance();
   // Step 5.
   Polyhedron mesh =
       build_polyhedron(faces, uses, manifold, points, normals, per_corner, r.split_faces);
+  progress.advance();
   update_normals(
       mesh, soup.normals.empty() ? NormalsToUpdate::faces_and_vertices : NormalsToUpdate::faces);
+  progress.advance();
   return mesh;
 }
 

@@ -20,6 +20,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/progress.h"
 #include "meshing/plane_equation.h"
 #include "visibility/clip.h"
 #include "visibility/scan_convert.h"
@@ -94,6 +95,11 @@ BspTree::BspTree(std::span<const std::array<glm::dvec3, 3>> triangles) {
     }
   }
   const double tolerance = pool.empty() ? 0.0 : 1e-9 * glm::length(hi - lo);
+  // Progress: each polygon carries a share of the work, 1 for a triangle,
+  // split between the parts of a split; a share is done when its polygon
+  // lies in a node's plane.
+  std::vector<double> share(pool.size(), 1.0);
+  core::ProgressTask progress("bsp tree build", static_cast<double>(pool.size()));
   polygon_start_.push_back(0);
   if (pool.empty()) return;
   struct Work {
@@ -142,6 +148,7 @@ BspTree::BspTree(std::span<const std::array<glm::dvec3, 3>> triangles) {
         polygon_start_.push_back(static_cast<std::uint32_t>(points_.size()));
         polygon_id_.push_back(ids[i]);
         ++node.count;
+        progress.advance(share[i]);
       } else if (side == kFront) {
         in_front.push_back(i);
       } else if (side == kBack) {
@@ -150,10 +157,13 @@ BspTree::BspTree(std::span<const std::array<glm::dvec3, 3>> triangles) {
         split(pool[i], plane, tolerance, front, back);
         check_solver_work("bsp", ++splits_, max_solver_splits(triangles.size()), "polygon splits",
                           triangles.size());
+        const int parts = (front.size() >= 3) + (back.size() >= 3);
+        if (parts == 0) progress.advance(share[i]);
         for (Polygon* part : {&front, &back}) {
           if (part->size() < 3) continue;
           pool.push_back(*part);
           ids.push_back(ids[i]);
+          share.push_back(share[i] / parts);
           (part == &front ? in_front : behind)
               .push_back(static_cast<std::uint32_t>(pool.size() - 1));
         }
@@ -211,12 +221,14 @@ VisibilityBuffer BspTree::draw(const View& view, SolverStats& stats) const {
   //    own polygons after its far side.
   std::vector<std::pair<std::int32_t, bool>> stack;
   if (!nodes_.empty()) stack.emplace_back(0, false);
+  core::ProgressTask progress("bsp tree drawing", static_cast<double>(polygon_count()));
   while (!stack.empty()) {
     const auto [index, emit] = stack.back();
     stack.pop_back();
     const Node& node = nodes_[index];
     if (emit) {
       for (std::uint32_t i = node.first; i < node.first + node.count; ++i) paint(i);
+      progress.advance(node.count);
       continue;
     }
     ++visited;

@@ -16,6 +16,8 @@
 #include <iterator>
 #include <numbers>
 
+#include "core/progress.h"
+
 namespace sightline::visibility {
 
 namespace {
@@ -110,6 +112,8 @@ std::vector<Polyline> chain_layer(std::span<const LinePiece> pieces_in, const Ch
       pen = p.b;
     }
   }
+  // Progress: steps 1-3 are the first half, the ordering the second.
+  core::ProgressTask progress("chaining lines", 2.0);
   // 1. Merge overlaps; 2. drop short pieces.
   std::vector<LinePiece> merged = merge_overlaps(pieces_in, options.join_distance);
   const std::size_t after_merge = merged.size();
@@ -146,7 +150,9 @@ std::vector<Polyline> chain_layer(std::span<const LinePiece> pieces_in, const Ch
   };
   std::vector<char> used(merged.size(), 0);
   std::vector<Polyline> polylines;
-  auto walk = [&](int first, bool from_a) {
+  enum class Start { at_a, at_b };  // the end of the first piece the walk starts from
+  auto walk = [&](int first, Start start) {
+    const bool from_a = start == Start::at_a;
     Polyline line;
     line.kind = merged[first].kind;
     // `tail` is the piece end at the line's current end.
@@ -175,12 +181,13 @@ std::vector<Polyline> chain_layer(std::span<const LinePiece> pieces_in, const Ch
   for (int i = 0; i < count; ++i) {
     if (used[i]) continue;
     if (group_size(2 * i) != 2)
-      walk(i, true);
+      walk(i, Start::at_a);
     else if (group_size(2 * i + 1) != 2)
-      walk(i, false);
+      walk(i, Start::at_b);
   }
   for (int i = 0; i < count; ++i)
-    if (!used[i]) walk(i, true);
+    if (!used[i]) walk(i, Start::at_a);
+  progress.advance();
 
   // 4. Order greedily by nearest end point, through a grid of end points.
   if (options.order_for_pen && polylines.size() > 1) {
@@ -209,7 +216,9 @@ std::vector<Polyline> chain_layer(std::span<const LinePiece> pieces_in, const Ch
     ordered.reserve(n);
     glm::dvec2 pen(0.0);
     const double cell_w = std::min(extent.x, extent.y) / side;
+    constexpr int kReportEvery = 1024;  // polylines
     for (int k = 0; k < n; ++k) {
+      if (k % kReportEvery == kReportEvery - 1) progress.advance(double(kReportEvery) / n);
       const glm::ivec2 c = cell_of(pen);
       int best = -1;
       double best_d = 1e300;

@@ -41,16 +41,21 @@ constexpr double kLegend = 210.0;
 constexpr double kTitle = 42.0;
 constexpr double kBottom = 48.0;
 
-// Heckbert's nice number: 1, 2 or 5 times a power of ten near x.
-double nice_number(double x, bool round) {
+// Heckbert's nice number: 1, 2 or 5 times a power of ten, the nearest to x
+// or the least at or above it.
+enum class Nice { nearest, at_least };
+double nice_number(double x, Nice nice) {
   const double exponent = std::floor(std::log10(x));
   const double f = x / std::pow(10.0, exponent);
-  double nice;
-  if (round)
-    nice = f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10;
-  else
-    nice = f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10;
-  return nice * std::pow(10.0, exponent);
+  const double m = nice == Nice::nearest ? (f < 1.5 ? 1
+                                            : f < 3 ? 2
+                                            : f < 7 ? 5
+                                                    : 10)
+                                         : (f <= 1   ? 1
+                                            : f <= 2 ? 2
+                                            : f <= 5 ? 5
+                                                     : 10);
+  return m * std::pow(10.0, exponent);
 }
 
 struct Ticks {
@@ -60,7 +65,8 @@ struct Ticks {
 
 Ticks nice_ticks(double lo, double hi, int count) {
   Ticks ticks;
-  const double step = nice_number(nice_number(hi - lo, false) / (count - 1), true);
+  const double step =
+      nice_number(nice_number(hi - lo, Nice::at_least) / (count - 1), Nice::nearest);
   ticks.decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
   for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step) {
     ticks.values.push_back(std::abs(v) < 1e-12 * step ? 0.0 : v);

@@ -18,6 +18,7 @@
 #include <set>
 #include <vector>
 
+#include "core/progress.h"
 #include "visibility/polygon_piece.h"
 
 namespace sightline::visibility {
@@ -26,21 +27,26 @@ namespace {
 
 struct DepthSort {
   const ProjectedScene& scene;
-  std::vector<PolygonPiece> pieces;
-  std::vector<char> marked;
+  std::vector<PolygonPiece> pieces{};
+  std::vector<char> marked{};
+  // Progress: each piece's share of the work, 1 for a triangle, split
+  // between the parts of a split; done when the piece is painted.
+  std::vector<double> share{};
+  core::ProgressTask progress{"depth-sort solver", static_cast<double>(scene.triangles.size())};
   // The sorted list (farthest depth first) and the polygons moved ahead of
   // it, the last moved on top.
-  std::set<std::pair<double, std::uint32_t>> sorted;
-  std::vector<std::uint32_t> moved;
+  std::set<std::pair<double, std::uint32_t>> sorted{};
+  std::vector<std::uint32_t> moved{};
   std::uint64_t comparisons = 0, tests[5] = {0, 0, 0, 0, 0}, moves = 0, splits = 0, unresolved = 0;
 
   glm::dvec3 plane(std::uint32_t i) const { return scene.triangles[pieces[i].triangle].plane; }
 
-  void insert(PolygonPiece piece) {
+  void insert(PolygonPiece piece, double work = 1.0) {
     const auto id = static_cast<std::uint32_t>(pieces.size());
     sorted.insert({-piece.z_max, id});
     pieces.push_back(std::move(piece));
     marked.push_back(0);
+    share.push_back(work);
   }
   void remove(std::uint32_t id) {
     if (!moved.empty() && moved.back() == id) {
@@ -76,8 +82,10 @@ struct DepthSort {
     remove(a);
     check_solver_work("depth-sort", ++splits, max_solver_splits(scene.triangles.size()), "splits",
                       scene.triangles.size());
-    if (front.p.size() >= 3) insert(std::move(front));
-    if (back.p.size() >= 3) insert(std::move(back));
+    const int parts = (front.p.size() >= 3) + (back.p.size() >= 3);
+    if (parts == 0) progress.advance(share[a]);
+    if (front.p.size() >= 3) insert(std::move(front), share[a] / parts);
+    if (back.p.size() >= 3) insert(std::move(back), share[a] / parts);
     return true;
   }
 
@@ -117,6 +125,7 @@ struct DepthSort {
       // 5. Paint P.
       painted += paint_piece(scene, pieces[p], buffer);
       remove(p);
+      progress.advance(share[p]);
     }
   }
 };
@@ -126,9 +135,10 @@ struct DepthSort {
 VisibilityBuffer solve_depth_sort(const ProjectedScene& scene, SolverStats& stats) {
   const Camera& camera = scene.view.camera;
   VisibilityBuffer buffer(camera.width, camera.height);
-  DepthSort d{scene, {}, {}, {}, {}};
+  DepthSort d{scene};
   // 1. The sorted list.
   d.pieces.reserve(scene.triangles.size());
+  d.share.reserve(scene.triangles.size());
   for (std::size_t k = 0; k < scene.triangles.size(); ++k)
     d.insert(whole_triangle(scene, static_cast<std::uint32_t>(k)));
   std::uint64_t painted = 0;

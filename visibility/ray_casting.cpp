@@ -12,6 +12,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "core/progress.h"
+
 namespace sightline::visibility {
 
 Ray pixel_ray(const View& view, double px, double py) {
@@ -30,6 +32,7 @@ VisibilityBuffer cast_rays(const Bvh& bvh, const View& view, SolverStats& stats)
   constexpr int kTile = 16;
   const int tiles_x = (buffer.width + kTile - 1) / kTile,
             tiles_y = (buffer.height + kTile - 1) / kTile;
+  core::ProgressTask progress("ray casting", tiles_x * tiles_y);
   tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 8), [&](const auto& tiles) {
     RayStats work;
     std::uint64_t found = 0;
@@ -47,6 +50,7 @@ VisibilityBuffer cast_rays(const Bvh& bvh, const View& view, SolverStats& stats)
           buffer.depth[i] = view.to_image(view.to_view(ray.origin + hit->t * ray.direction)).z;
         }
     }
+    progress.advance(tiles.size());
     hits += found;
     nodes += work.nodes;
     tests += work.triangles;

@@ -3,8 +3,6 @@
 #include <chrono>
 #include <limits>
 
-#include "core/progress.h"
-
 namespace sightline::visibility {
 
 std::vector<Light> default_lights(const View& view) {
@@ -61,17 +59,13 @@ Rendering render(const World& world, const View& view, const HiddenSurfaceSolver
     return std::chrono::duration<double, std::milli>(to - from).count();
   };
   Rendering r;
-  // The solvers report no steps of their own: the phases are the steps.
-  core::ProgressTask progress(std::string("rendering (") + std::string(solver.name) + ")", 3.0);
   const auto start = clock::now();
   SceneOptions options;
   options.line_queries = false;
   r.scene = project_scene(mesh, view, options);
   const auto projected = clock::now();
-  progress.advance();
   r.buffer = solver.solve(r.scene, r.stats);
   const auto solved = clock::now();
-  progress.advance();
   if (shading.lights.empty()) {
     ShadingOptions lit = shading;
     lit.lights = default_lights(view);
@@ -80,7 +74,6 @@ Rendering render(const World& world, const View& view, const HiddenSurfaceSolver
     r.image = shade(mesh, r.scene, r.buffer, shading, materials);
   }
   const auto shaded = clock::now();
-  progress.advance();
   r.project_ms = ms(start, projected);
   r.solve_ms = ms(projected, solved) - r.stats.build_ms;
   r.shade_ms = ms(solved, shaded);

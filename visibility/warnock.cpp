@@ -16,6 +16,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/progress.h"
 #include "visibility/scan_convert.h"
 
 namespace sightline::visibility {
@@ -27,6 +28,7 @@ enum class Relation { disjoint, intersecting, surrounding };
 struct Warnock {
   const ProjectedScene& scene;
   VisibilityBuffer& buffer;
+  core::ProgressTask progress;  // pixels settled
   std::uint64_t windows = 0, subdivisions = 0, pixel_windows = 0, classifications = 0;
 
   // The triangle's relation to the centres [x0 + 1/2, x1 - 1/2] x [y0 + 1/2, y1 - 1/2].
@@ -82,9 +84,26 @@ struct Warnock {
   }
 
   void subdivide(const PixelRect& w, const std::vector<std::uint32_t>& parent) {
+    std::vector<std::uint32_t> list;
+    if (settle(w, parent, list)) {
+      progress.advance(double(w.x1 - w.x0) * double(w.y1 - w.y0));
+      return;
+    }
+    // 6. Four quarters (two halves for a window one pixel wide or high).
+    ++subdivisions;
+    const int mx = w.x1 - w.x0 > 1 ? (w.x0 + w.x1) / 2 : w.x1;
+    const int my = w.y1 - w.y0 > 1 ? (w.y0 + w.y1) / 2 : w.y1;
+    for (const PixelRect& q : {PixelRect{w.x0, w.y0, mx, my}, PixelRect{mx, w.y0, w.x1, my},
+                               PixelRect{w.x0, my, mx, w.y1}, PixelRect{mx, my, w.x1, w.y1}})
+      if (!q.empty()) subdivide(q, list);
+  }
+
+  // Steps 1-5 for window w: true when they settle it, false when it must be
+  // subdivided over `list`, the triangles that meet it.
+  bool settle(const PixelRect& w, const std::vector<std::uint32_t>& parent,
+              std::vector<std::uint32_t>& list) {
     ++windows;
     // 1. Classification.
-    std::vector<std::uint32_t> list;
     std::vector<std::uint32_t> surrounders;
     for (std::uint32_t k : parent) {
       ++classifications;
@@ -94,7 +113,7 @@ struct Warnock {
       if (r == Relation::surrounding) surrounders.push_back(k);
     }
     // 2. Empty.
-    if (list.empty()) return;
+    if (list.empty()) return true;
     // 3. One triangle.
     if (list.size() == 1 && surrounders.empty()) {
       const ProjectedTriangle& t = scene.triangles[list[0]];
@@ -104,7 +123,7 @@ struct Warnock {
           buffer.depth[buffer.index(x, row)] = t.depth_at({x + 0.5, row + 0.5});
         }
       });
-      return;
+      return true;
     }
     // 4. A surrounder in front of everything else.
     if (!surrounders.empty()) {
@@ -118,7 +137,10 @@ struct Warnock {
           front = false;
           break;
         }
-      if (front) return fill(w, s);
+      if (front) {
+        fill(w, s);
+        return true;
+      }
     }
     // 5. A single pixel.
     if (w.x1 - w.x0 == 1 && w.y1 - w.y0 == 1) {
@@ -141,15 +163,9 @@ struct Warnock {
         buffer.triangle[buffer.index(w.x0, w.y0)] = best;
         buffer.depth[buffer.index(w.x0, w.y0)] = best_z;
       }
-      return;
+      return true;
     }
-    // 6. Four quarters (two halves for a window one pixel wide or high).
-    ++subdivisions;
-    const int mx = w.x1 - w.x0 > 1 ? (w.x0 + w.x1) / 2 : w.x1;
-    const int my = w.y1 - w.y0 > 1 ? (w.y0 + w.y1) / 2 : w.y1;
-    for (const PixelRect& q : {PixelRect{w.x0, w.y0, mx, my}, PixelRect{mx, w.y0, w.x1, my},
-                               PixelRect{w.x0, my, mx, w.y1}, PixelRect{mx, my, w.x1, w.y1}})
-      if (!q.empty()) subdivide(q, list);
+    return false;
   }
 };
 
@@ -158,7 +174,8 @@ struct Warnock {
 VisibilityBuffer solve_warnock(const ProjectedScene& scene, SolverStats& stats) {
   const Camera& camera = scene.view.camera;
   VisibilityBuffer buffer(camera.width, camera.height);
-  Warnock w{scene, buffer};
+  Warnock w{scene, buffer,
+            core::ProgressTask("warnock solver", double(camera.width) * double(camera.height))};
   std::vector<std::uint32_t> all(scene.triangles.size());
   for (std::size_t k = 0; k < all.size(); ++k) all[k] = static_cast<std::uint32_t>(k);
   w.subdivide({0, 0, camera.width, camera.height}, all);

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/progress.h"
 #include "visibility/scan_convert.h"
 
 namespace sightline::visibility {
@@ -118,19 +119,28 @@ VisibilityBuffer solve_watkins_scanline(const ProjectedScene& scene, SolverStats
   Watkins w{scene, buffer, {}, std::vector<std::int32_t>(scene.triangles.size(), -1)};
   std::vector<ActiveEdge> active;
   std::uint64_t active_edges = 0;
-  for (int row = 0; row < rows; ++row) {
+  core::ProgressTask progress("scanline solver", rows);
+  for (int row = 0; row < rows; ++row, progress.advance()) {
     const double yc = row + 0.5;
-    // 2. The active edge table, in x order (insertion sort: the order
-    //    changes little from row to row).
+    // 2. The active edge table, in x order: the edges that stay by insertion
+    //    sort (their order changes little from row to row), the row's new
+    //    edges sorted on their own and merged in (inserting them one by one
+    //    would cost active x new moves a row on a finely tessellated scene).
     active.erase(std::remove_if(active.begin(), active.end(),
                                 [&](const ActiveEdge& e) { return !e.edge.active(yc); }),
                  active.end());
-    active.insert(active.end(), edge_table[row].begin(), edge_table[row].end());
-    std::vector<ActiveEdge>().swap(edge_table[row]);
     for (auto& e : active) e.x = e.edge.x_at(yc);
     for (std::size_t i = 1; i < active.size(); ++i)
       for (std::size_t j = i; j > 0 && active[j].x < active[j - 1].x; --j)
         std::swap(active[j], active[j - 1]);
+    auto& arriving = edge_table[row];
+    for (auto& e : arriving) e.x = e.edge.x_at(yc);
+    const auto by_x = [](const ActiveEdge& a, const ActiveEdge& b) { return a.x < b.x; };
+    std::stable_sort(arriving.begin(), arriving.end(), by_x);
+    const auto staying = static_cast<std::ptrdiff_t>(active.size());
+    active.insert(active.end(), arriving.begin(), arriving.end());
+    std::inplace_merge(active.begin(), active.begin() + staying, active.end(), by_x);
+    std::vector<ActiveEdge>().swap(arriving);
     active_edges += active.size();
     // 3. The crossings and the spans between them.
     for (std::size_t i = 0; i < active.size(); ++i) {

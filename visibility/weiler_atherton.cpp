@@ -21,6 +21,7 @@
 #include <set>
 #include <vector>
 
+#include "core/progress.h"
 #include "visibility/polygon_piece.h"
 
 namespace sightline::visibility {
@@ -47,9 +48,20 @@ bool has_area(const PolygonPiece& piece) {
   return area > 1e-12 * scale && area > 1e-18;
 }
 
+// The projected area of the pieces, overlaps counted as often as they overlap.
+double total_area(const std::vector<PolygonPiece>& pieces) {
+  double area = 0.0;
+  for (const auto& piece : pieces) area += std::abs(doubled_area(piece));
+  return 0.5 * area;
+}
+
 struct WeilerAtherton {
   const ProjectedScene& scene;
   std::vector<PolygonPiece> visible;
+  // Progress: the part of the projected area of all polygons that the outer
+  // loop has settled (each round takes away the region of its clip polygon).
+  core::ProgressTask progress{"weiler-atherton solver", 1.0};
+  double remaining_area = 0.0, all_area = 0.0;
   std::uint64_t tests = 0, clips = 0, inside_pieces = 0, outside_pieces = 0, recursions = 0,
                 splits = 0, unresolved = 0;
 
@@ -170,6 +182,11 @@ struct WeilerAtherton {
       }
       // 5. The outside list.
       list = std::move(outside);
+      if (level == 0 && all_area > 0.0) {
+        const double left = total_area(list);
+        progress.advance((remaining_area - left) / all_area);
+        remaining_area = left;
+      }
     }
   }
 };
@@ -184,6 +201,7 @@ VisibilityBuffer solve_weiler_atherton(const ProjectedScene& scene, SolverStats&
   all.reserve(scene.triangles.size());
   for (std::size_t k = 0; k < scene.triangles.size(); ++k)
     all.push_back(whole_triangle(scene, static_cast<std::uint32_t>(k)));
+  w.remaining_area = w.all_area = total_area(all);
   w.process(std::move(all), -1, 0);
   // 6. Paint.
   std::uint64_t painted = 0;

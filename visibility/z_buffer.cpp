@@ -6,6 +6,7 @@
 //      keep the triangle where it is nearer than the buffer.
 #include "visibility/z_buffer.h"
 
+#include "core/progress.h"
 #include "visibility/scan_convert.h"
 
 namespace sightline::visibility {
@@ -19,7 +20,10 @@ VisibilityBuffer solve_z_buffer(const ProjectedScene& scene, SolverStats& stats)
   std::int32_t* ids = buffer.triangle.data();
   double* depth = buffer.depth.data();
   const std::size_t width = static_cast<std::size_t>(camera.width);
+  constexpr std::size_t kReportEvery = 4096;  // triangles
+  core::ProgressTask progress("zbuffer solver", static_cast<double>(scene.triangles.size()));
   for (std::size_t k = 0; k < scene.triangles.size(); ++k) {
+    if (k % kReportEvery == kReportEvery - 1) progress.advance(kReportEvery);
     const ProjectedTriangle& t = scene.triangles[k];
     const auto id = static_cast<std::int32_t>(k);
     // 2. The covered runs of each row.

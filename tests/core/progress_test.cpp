@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -17,15 +18,17 @@ struct Recorder : ProgressReporter {
   std::mutex mutex;
   std::vector<double> fractions;
   std::vector<std::string> finished;
+  std::vector<TaskEnd> ends;
   void update(std::string_view task, double fraction, double seconds) override {
     std::lock_guard lock(mutex);
     EXPECT_EQ(task, "work");
     EXPECT_GE(seconds, 1.0);
     fractions.push_back(fraction);
   }
-  void finish(std::string_view task, double) override {
+  void finish(std::string_view task, double, TaskEnd end) override {
     std::lock_guard lock(mutex);
     finished.emplace_back(task);
+    ends.push_back(end);
   }
 };
 
@@ -61,6 +64,33 @@ TEST(Progress, LongWorkReportsGrowingFractionsThenItsEnd) {
   EXPECT_LE(recorder.fractions.back(), 1.0);
   EXPECT_GT(recorder.fractions.front(), 0.0);
   EXPECT_EQ(recorder.finished, std::vector<std::string>{"work"});
+  EXPECT_EQ(recorder.ends, std::vector<TaskEnd>{TaskEnd::done});
+}
+
+TEST(Progress, ATaskLeftByAnExceptionEndsAsStopped) {
+  Recorder recorder;
+  Installed installed(&recorder);
+  try {
+    ProgressTask task("work", 4);
+    for (int i = 0; i < 2; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(600));
+      task.advance();
+    }
+    throw std::runtime_error("bad input");
+  } catch (const std::runtime_error&) {
+  }
+  ASSERT_EQ(recorder.ends.size(), 1u);
+  EXPECT_EQ(recorder.ends[0], TaskEnd::stopped);
+  // A task that starts and ends while an exception is handled ends as done.
+  try {
+    throw std::runtime_error("outer");
+  } catch (const std::runtime_error&) {
+    ProgressTask task("work", 2);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+    task.advance(2);
+  }
+  ASSERT_EQ(recorder.ends.size(), 2u);
+  EXPECT_EQ(recorder.ends[1], TaskEnd::done);
 }
 
 TEST(Progress, ATaskKeepsTheReporterOfItsStart) {
