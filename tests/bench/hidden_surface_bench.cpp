@@ -1,12 +1,12 @@
 // Hidden-surface solvers: every solver on a 10k-triangle scene (the teapot)
 // at 512 x 512; the z-buffer and the ray caster on diamond-square terrain of
-// 2.1M and 8.4M triangles at 1920 x 1080 (items_per_second counts triangles
-// for the z-buffer, rays for the ray caster). The simplest correct
-// alternative in the same run: the ray caster without its hierarchy is the
-// z-buffer's loop turned inside out, so the brute-force baseline is the
-// z-buffer itself; the projection and shading are timed beside the solve so
-// that a whole frame can be compared with a GPU-style pipeline
-// (sightline_peers_bench: Mesa's llvmpipe and Embree on the same terrain).
+// 2.1M and 8.4M triangles at 1920 x 1080, the scan line and Warnock beside
+// the z-buffer on the 2.1M (items_per_second counts triangles, rays for the
+// ray caster). The simplest correct alternative in the same run: the ray caster
+// without its hierarchy is the z-buffer's loop turned inside out, so the brute-force baseline is
+// the z-buffer itself; the projection and shading are timed beside the solve so that a whole frame
+// can be compared with a GPU-style pipeline (sightline_peers_bench: Mesa's llvmpipe and Embree on
+// the same terrain).
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -18,6 +18,7 @@
 #include "visibility/bvh.h"
 #include "visibility/ray_casting.h"
 #include "visibility/render.h"
+#include "visibility/solvers.h"
 #include "visibility/z_buffer.h"
 
 namespace {
@@ -94,6 +95,26 @@ void ZBufferTerrain(benchmark::State& state) {
   state.counters["triangles"] = static_cast<double>(p.scene.triangles.size());
 }
 BENCHMARK(ZBufferTerrain)->Arg(10)->Arg(11)->ArgName("level")->Unit(benchmark::kMillisecond);
+
+// The image-space solvers that need no structure built first, on the same
+// terrain: the z-buffer (the simplest correct alternative) beside Watkins'
+// scan line and Warnock's subdivision, whose work grows with the triangles
+// that reach each row or window.
+void ImageSpaceTerrain(benchmark::State& state) {
+  const char* const names[] = {"zbuffer", "scanline", "warnock"};
+  const auto solver = visibility::find_solver(names[state.range(0)]);
+  const Prepared& p = terrain_scene(static_cast<int>(state.range(1)));
+  for (auto _ : state) {
+    visibility::SolverStats stats;
+    benchmark::DoNotOptimize(solver->solve(p.scene, stats));
+  }
+  state.SetLabel(std::string(solver->name));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(p.scene.triangles.size()));
+}
+BENCHMARK(ImageSpaceTerrain)
+    ->ArgsProduct({{0, 1, 2}, {10}})
+    ->ArgNames({"solver", "level"})
+    ->Unit(benchmark::kMillisecond);
 
 // A whole frame: projection (transform, near clip, planes), z-buffer and
 // diffuse shading, as a GPU pipeline does it.
