@@ -188,7 +188,7 @@ meshing::Raster fbm_noise_heightfield(const NoiseOptions& options, const Window&
   // 3. Row by row, octave by octave: the same sums in the same order as
   // fbm_noise at each sample (x_i = lo.x + i dx exactly as any other window
   // computes it), with the four corner gradients hashed once per lattice cell.
-  core::ProgressTask progress("terrain (noise)", rows);
+  core::ProgressTask progress("fBm noise", rows);
   tbb::parallel_for(0, rows, [&](int j) {
     const double y = j == rows - 1 ? window.lo.y : window.hi.y - j * dy;
     std::vector<double> sum(std::size_t(columns), 0.0);

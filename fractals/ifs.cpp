@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/input_error.h"
+#include "core/progress.h"
 #include "fractals/counter_hash.h"
 #include "fractals/iterate.h"
 
@@ -92,7 +93,10 @@ std::vector<glm::dvec2> ifs_random(const Ifs& ifs, std::size_t points, std::uint
   std::vector<glm::dvec2> result;
   result.reserve(points);
   glm::dvec2 p{0.0, 0.0};
+  constexpr std::size_t kReportEvery = std::size_t{1} << 20;
+  core::ProgressTask progress("chaos game", static_cast<double>(points + kTransient));
   for (std::size_t k = 0; k < points + kTransient; ++k) {
+    if (k % kReportEvery == kReportEvery - 1) progress.advance(kReportEvery);
     const double u = unit_interval(counter_hash(seed, k)) * total;
     std::size_t i = 0;
     while (i + 1 < cumulative.size() && !(u < cumulative[i])) ++i;

@@ -10,6 +10,7 @@
 
 #include "core/input_error.h"
 #include "core/input_file.h"
+#include "core/progress.h"
 
 namespace sightline::meshing {
 
@@ -60,7 +61,8 @@ Polyhedron heightfield_mesh(const Raster& heights, const HeightfieldMeshOptions&
                      std::size_t(options.quads ? 1 : 2) * w * h);
   std::vector<Polyhedron::VertexHandle> vertices;
   vertices.reserve(std::size_t(w) * h);
-  for (int j = 0; j < h; ++j) {
+  core::ProgressTask progress("heightfield mesh", 2.0 * h);  // rows of vertices, then of faces
+  for (int j = 0; j < h; ++j, progress.advance()) {
     for (int i = 0; i < w; ++i) {
       const auto v = mesh.add_vertex(
           {options.center.x - s.x + dx * i, options.center.y + s.y - dy * j, z(i, j)});
@@ -74,7 +76,7 @@ Polyhedron heightfield_mesh(const Raster& heights, const HeightfieldMeshOptions&
     }
   }
   auto at = [&](int i, int j) { return vertices[std::size_t(j) * w + i]; };
-  for (int j = 0; j + 1 < h; ++j) {
+  for (int j = 0; j + 1 < h; ++j, progress.advance()) {
     for (int i = 0; i + 1 < w; ++i) {
       // Counter-clockwise seen from above: top-left, bottom-left, bottom-right, top-right.
       const auto tl = at(i, j), bl = at(i, j + 1), br = at(i + 1, j + 1), tr = at(i + 1, j);

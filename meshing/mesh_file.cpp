@@ -23,6 +23,7 @@
 #include "core/atomic_write.h"
 #include "core/input_error.h"
 #include "core/input_file.h"
+#include "core/progress.h"
 #include "meshing/obj_file.h"
 #include "meshing/off_file.h"
 #include "meshing/ply_file.h"
@@ -124,20 +125,35 @@ std::string format_mesh(const Polyhedron& mesh, MeshFormat format,
   std::string out;
   const bool normals = mesh.has_vertex_normals();
   auto point = [&](auto v) { return mesh.point(v); };
+  // Progress by the vertex and face lines or records written (STL: faces,
+  // then triangles).
+  const double elements = double(mesh.n_faces()) * (format == MeshFormat::stl ? 2 : 1) +
+                          double(mesh.n_vertices()) * (format == MeshFormat::obj && normals ? 2
+                                                       : format == MeshFormat::stl          ? 0
+                                                                                            : 1);
+  core::ProgressTask progress("writing the mesh", elements);
+  std::size_t written = 0;
+  constexpr std::size_t kReportEvery = 65536;
+  const auto wrote = [&] {
+    if (++written % kReportEvery == 0) progress.advance(kReportEvery);
+  };
   switch (format) {
     case MeshFormat::obj:
       out += "# sightline\n";
       for (auto v : mesh.vertices()) {
+        wrote();
         const auto p = point(v);
         out += "v " + number(p[0]) + " " + number(p[1]) + " " + number(p[2]) + "\n";
       }
       if (normals) {
         for (auto v : mesh.vertices()) {
+          wrote();
           const auto n = mesh.normal(v);
           out += "vn " + number(n[0]) + " " + number(n[1]) + " " + number(n[2]) + "\n";
         }
       }
       for (auto f : mesh.faces()) {
+        wrote();
         out += "f";
         for (auto v : f.vertices()) {
           const std::string i = std::to_string(v.idx() + 1);
@@ -150,10 +166,12 @@ std::string format_mesh(const Polyhedron& mesh, MeshFormat format,
       out += "OFF\n" + std::to_string(mesh.n_vertices()) + " " + std::to_string(mesh.n_faces()) +
              " " + std::to_string(mesh.n_edges()) + "\n";
       for (auto v : mesh.vertices()) {
+        wrote();
         const auto p = point(v);
         out += number(p[0]) + " " + number(p[1]) + " " + number(p[2]) + "\n";
       }
       for (auto f : mesh.faces()) {
+        wrote();
         out += std::to_string(f.valence());
         for (auto v : f.vertices()) out += " " + std::to_string(v.idx());
         out += "\n";
@@ -169,6 +187,7 @@ std::string format_mesh(const Polyhedron& mesh, MeshFormat format,
              "\nproperty list uchar int vertex_indices\nend_header\n";
       if (ascii) {
         for (auto v : mesh.vertices()) {
+          wrote();
           const auto p = point(v);
           out += number(p[0]) + " " + number(p[1]) + " " + number(p[2]);
           if (normals) {
@@ -178,6 +197,7 @@ std::string format_mesh(const Polyhedron& mesh, MeshFormat format,
           out += "\n";
         }
         for (auto f : mesh.faces()) {
+          wrote();
           out += std::to_string(f.valence());
           for (auto v : f.vertices()) out += " " + std::to_string(v.idx());
           out += "\n";
@@ -194,10 +214,12 @@ std::string format_mesh(const Polyhedron& mesh, MeshFormat format,
         out.append(static_cast<const char*>(data), size);
       };
       for (auto v : mesh.vertices()) {
+        wrote();
         put(point(v).data(), 24);
         if (normals) put(mesh.normal(v).data(), 24);
       }
       for (auto f : mesh.faces()) {
+        wrote();
         if (f.valence() > 255)
           throw core::InputError(
               "a face of " + std::to_string(f.valence()) +
@@ -214,6 +236,7 @@ std::string format_mesh(const Polyhedron& mesh, MeshFormat format,
     case MeshFormat::stl: {
       std::vector<std::array<OpenMesh::Vec3d, 3>> triangles;
       for (auto f : mesh.faces()) {
+        wrote();
         std::vector<OpenMesh::Vec3d> p;
         for (auto v : f.vertices()) p.push_back(point(v));
         for (std::size_t i = 1; i + 1 < p.size(); ++i) triangles.push_back({p[0], p[i], p[i + 1]});
@@ -226,6 +249,7 @@ std::string format_mesh(const Polyhedron& mesh, MeshFormat format,
       const std::uint32_t count = static_cast<std::uint32_t>(triangles.size());
       put(&count, 4);
       for (const auto& tri : triangles) {
+        wrote();
         const OpenMesh::Vec3d n = OpenMesh::cross(tri[1] - tri[0], tri[2] - tri[0]);
         const double length = n.norm();
         const float normal[3] = {static_cast<float>(length > 0 ? n[0] / length : 0),

@@ -16,6 +16,7 @@
 #include "core/atomic_write.h"
 #include "core/input_error.h"
 #include "core/input_file.h"
+#include "core/progress.h"
 #include "meshing/image_container.h"
 #include "meshing/raster_codec.h"
 
@@ -128,9 +129,19 @@ void write_raster(const Raster& raster, const std::filesystem::path& path,
     pixels = clamped.data();
   }
   const RasterCodec& codec = raster_codec();
+  struct Written {
+    core::ProgressTask task;
+    float portion = 0.0f;
+  } written{core::ProgressTask("writing " + path.filename().string(), 1.0)};
+  const WriteProgress progress = [](void* context, float portion) {
+    auto* w = static_cast<Written*>(context);
+    w->task.advance(portion - w->portion);
+    w->portion = portion;
+  };
   core::atomic_write(path, [&](const std::filesystem::path& temporary) {
-    const std::string why = codec.write(raster, pixels, format_name(extension), type,
-                                        options.description, srgb, temporary.string());
+    const std::string why =
+        codec.write(raster, pixels, format_name(extension), type, options.description, srgb,
+                    temporary.string(), progress, &written);
     if (!why.empty()) throw core::InputError(path.string() + ": " + why);
   });
 }

@@ -99,13 +99,26 @@ OIIO::TypeDesc type_desc(StoredType type) {
 }
 
 std::string write(const Raster& raster, const float* pixels, const char* format, StoredType type,
-                  const std::string& description, bool srgb, const std::string& path) {
+                  const std::string& description, bool srgb, const std::string& path,
+                  WriteProgress progress, void* progress_context) {
   OIIO::ImageSpec spec(raster.width, raster.height, raster.channels, type_desc(type));
   if (!description.empty()) spec.attribute("ImageDescription", description);
   if (srgb) spec.attribute("oiio:ColorSpace", "sRGB");
   if (raster.channels == 4) spec.alpha_channel = 3;
   auto out = OIIO::ImageOutput::create(format);
-  if (!out || !out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels) ||
+  // OpenImageIO's progress callback tells the portion written; false goes on.
+  struct Report {
+    WriteProgress progress;
+    void* context;
+  } report{progress, progress_context};
+  const OIIO::ProgressCallback callback = [](void* data, float portion) {
+    const auto* r = static_cast<const Report*>(data);
+    if (r->progress) r->progress(r->context, portion);
+    return false;
+  };
+  if (!out || !out->open(path, spec) ||
+      !out->write_image(OIIO::TypeDesc::FLOAT, pixels, OIIO::AutoStride, OIIO::AutoStride,
+                        OIIO::AutoStride, callback, &report) ||
       !out->close()) {
     const std::string why = one_line(out ? out->geterror() : OIIO::geterror());
     return "cannot write the image" + (why.empty() ? std::string() : ": " + why);

@@ -13,12 +13,16 @@ namespace sightline::meshing {
 // time an image is read or written: commands that touch no image start at once.
 enum class StoredType { uint8, uint16, half, float32 };
 
+// Told the portion of an image written so far (0..1), with its context.
+using WriteProgress = void (*)(void* context, float portion);
+
 struct RasterCodec {
   // Writes `pixels` (the raster's values, ready to store) to `path` as
-  // `format` ("png", "openexr", "tiff"). Returns "" or what went wrong.
+  // `format` ("png", "openexr", "tiff"), telling `progress` (if any) how far
+  // it got. Returns "" or what went wrong.
   std::string (*write)(const Raster& raster, const float* pixels, const char* format,
                        StoredType type, const std::string& description, bool srgb,
-                       const std::string& path);
+                       const std::string& path, WriteProgress progress, void* progress_context);
   // Decodes an image's bytes, checking the header against the limits of
   // raster.h before any pixel is decoded. Returns "" or what went wrong.
   std::string (*read)(std::string_view bytes, const char* format, const char* extension,
