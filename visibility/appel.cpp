@@ -120,6 +120,12 @@ bool AppelScratch::faces_around_hiding(const ProjectedScene& scene, int v, const
 
 void AppelScratch::quantitative_invisibility(const ProjectedScene& scene, const ProjectedSegment& s,
                                              std::vector<QiRun>& runs) {
+  const auto touching = [&](int face) { return face >= 0 && scene.touching[face]; };
+  if (touching(s.face0) || touching(s.face1)) {
+    trace_by_triangles(scene, s, runs);
+    carry_.valid = false;  // the next edge makes its own ray test
+    return;
+  }
   // A segment that runs along the outline of a face's projection lies in its
   // closed projection; the half-open rule sees it on one side of the line
   // only, so such a segment is traced with the line moved to either side and
@@ -153,14 +159,7 @@ void AppelScratch::trace_side(const ProjectedScene& scene, const ProjectedSegmen
   runs.clear();
   collinear_ = false;
   const auto& triangles = scene.triangles;
-  if (triangle_stamp_.size() < triangles.size()) triangle_stamp_.assign(triangles.size(), 0);
-  if (edge_stamp_.size() < scene.coverage_edges.size())
-    edge_stamp_.assign(scene.coverage_edges.size(), 0);
-  if (++round_ == 0) {
-    std::fill(triangle_stamp_.begin(), triangle_stamp_.end(), 0);
-    std::fill(edge_stamp_.begin(), edge_stamp_.end(), 0);
-    round_ = 1;
-  }
+  new_round(scene);
   const glm::dvec2 a = xy(s.a), b = xy(s.b);
   const double tol_a = ProjectedScene::depth_tolerance(s.a.z);
   const double tol_b = ProjectedScene::depth_tolerance(s.b.z);
@@ -179,6 +178,11 @@ void AppelScratch::trace_side(const ProjectedScene& scene, const ProjectedSegmen
   // undecided for the propagation between edges (it then falls back on a
   // ray test).
   bool undecided_a = false, undecided_b = false;
+  // Where the segment's line crosses the line p -> q, as a parameter of the segment.
+  auto crossing_parameter = [&](const glm::dvec2& p, const glm::dvec2& q) {
+    const double denominator = cross(b - a, q - p);
+    return std::clamp(denominator != 0.0 ? cross(p - a, q - p) / denominator : 0.5, 0.0, 1.0);
+  };
   auto within = [](const glm::dvec2& p, const glm::dvec2& q, const glm::dvec2& x) {
     return x.x >= std::min(p.x, q.x) && x.x <= std::max(p.x, q.x) && x.y >= std::min(p.y, q.y) &&
            x.y <= std::max(p.y, q.y);
@@ -201,11 +205,15 @@ void AppelScratch::trace_side(const ProjectedScene& scene, const ProjectedSegmen
     // A vertex on the segment's line counts as lying to the side the line is
     // moved away from (right for side 1, left for side -1).
     if ((side * orient2d(a, b, p) > 0) == (side * orient2d(a, b, q) > 0)) return;
-    const double denominator = cross(b - a, q - p);
-    const double tc =
-        std::clamp(denominator != 0.0 ? cross(p - a, q - p) / denominator : 0.5, 0.0, 1.0);
+    const double tc = crossing_parameter(p, q);
     const double d = da + tc * (db - da);
-    if (d <= ProjectedScene::depth_tolerance(s.a.z + tc * (s.b.z - s.a.z))) return;
+    const double tol = ProjectedScene::depth_tolerance(s.a.z + tc * (s.b.z - s.a.z));
+    if (d < -tol) return;  // in front of the plane where it crosses
+    // On the plane where it crosses (it touches the triangle's outline in
+    // space, as an edge running under an object standing on it): counted when
+    // it is behind the plane on the crossing's inside side, toward b when
+    // entering, toward a when leaving.
+    if (d <= tol && !(left_b ? db > tol_b : da > tol_a)) return;
     events_.push_back({tc, left_b ? 1 : -1});
   };
   // Faces wholly beyond the segment's far end cannot hide any of it.
@@ -248,6 +256,18 @@ void AppelScratch::trace_side(const ProjectedScene& scene, const ProjectedSegmen
     if (s.vertex_b >= 0 && std::abs(db) <= tol_b && !has_corner(t, s.vertex_b) && covers(t, b))
       undecided_b = true;
     if ((da > tol_a) == (db > tol_b) || !(da > tol_a ? db < -tol_b : da < -tol_a)) return;
+    // Where the segment passes through the plane on one of the triangle's
+    // coverage edges, the crossing of that edge counts the change (see 2a).
+    for (int e = 0; e < 3; ++e) {
+      if (!(t.coverage_edges & (1u << e))) continue;
+      const glm::dvec2 p = xy(t.p[e]), q = xy(t.p[(e + 1) % 3]);
+      if ((orient2d(p, q, a) > 0) == (orient2d(p, q, b) > 0)) continue;
+      if ((side * orient2d(a, b, p) > 0) == (side * orient2d(a, b, q) > 0)) continue;
+      const double tc = crossing_parameter(p, q);
+      if (std::abs(da + tc * (db - da)) <=
+          ProjectedScene::depth_tolerance(s.a.z + tc * (s.b.z - s.a.z)))
+        return;
+    }
     const double tp = da / (da - db);
     if (covers(t, a + tp * (b - a))) events_.push_back({tp, da < db ? 1 : -1});
   };
@@ -300,7 +320,35 @@ void AppelScratch::trace_side(const ProjectedScene& scene, const ProjectedSegmen
     ++ray_tests_;
   }
 
-  // 4. Propagate: the QI of the stretch between event k-1 and event k.
+  // 4. Propagate.
+  runs_from_events(after, qi, runs);
+  const std::size_t m = events_.size();
+  const std::vector<int>& values = value_buffer_;
+  // 5. What the next edge of a chain needs: the QI just before the far end.
+  carry_.valid = s.vertex_b >= 0 && !undecided_b;
+  if (carry_.valid) {
+    std::size_t k = 0;
+    while (k < m && events_[k].t < 1.0 - kVertexWindow) ++k;
+    carry_.qi = values[k];
+    carry_.vertex = s.vertex_b;
+    carry_.segment = s;
+  }
+}
+
+void AppelScratch::new_round(const ProjectedScene& scene) {
+  if (triangle_stamp_.size() < scene.triangles.size())
+    triangle_stamp_.assign(scene.triangles.size(), 0);
+  if (edge_stamp_.size() < scene.coverage_edges.size())
+    edge_stamp_.assign(scene.coverage_edges.size(), 0);
+  if (++round_ == 0) {
+    std::fill(triangle_stamp_.begin(), triangle_stamp_.end(), 0);
+    std::fill(edge_stamp_.begin(), edge_stamp_.end(), 0);
+    round_ = 1;
+  }
+}
+
+void AppelScratch::runs_from_events(std::size_t after, int qi, std::vector<QiRun>& runs) {
+  // The QI of the stretch between event k-1 and event k, from stretch `after`.
   const std::size_t m = events_.size();
   std::vector<int>& values = value_buffer_;
   values.assign(m + 1, 0);
@@ -316,15 +364,65 @@ void AppelScratch::trace_side(const ProjectedScene& scene, const ProjectedSegmen
     }
     runs.push_back({lo, hi, values[k]});
   }
-  // 5. What the next edge of a chain needs: the QI just before the far end.
-  carry_.valid = s.vertex_b >= 0 && !undecided_b;
-  if (carry_.valid) {
-    std::size_t k = 0;
-    while (k < m && events_[k].t < 1.0 - kVertexWindow) ++k;
-    carry_.qi = values[k];
-    carry_.vertex = s.vertex_b;
-    carry_.segment = s;
-  }
+}
+
+void AppelScratch::trace_by_triangles(const ProjectedScene& scene, const ProjectedSegment& s,
+                                      std::vector<QiRun>& runs) {
+  // The definition, triangle by triangle: each nearby triangle of another face
+  // hides the part of the segment that lies in its closed projection and
+  // strictly behind its plane, one interval of t; the QI is the number of
+  // intervals over each point.
+  runs.clear();
+  events_.clear();
+  new_round(scene);
+  const glm::dvec2 a = xy(s.a), b = xy(s.b);
+  const double tol_a = ProjectedScene::depth_tolerance(s.a.z);
+  const double tol_b = ProjectedScene::depth_tolerance(s.b.z);
+  // Where the segment's line crosses the line through p and q, the same for
+  // both directions of a shared edge.
+  auto crossing = [&](glm::dvec2 p, glm::dvec2 q) {
+    if (q.x < p.x || (q.x == p.x && q.y < p.y)) std::swap(p, q);
+    const double denominator = cross(b - a, q - p);
+    return std::clamp(denominator != 0.0 ? cross(p - a, q - p) / denominator : 0.5, 0.0, 1.0);
+  };
+  int qi = 0;  // at the start
+  scene.grid.for_each_near_segment_below(a, b, std::max(s.a.z, s.b.z), [&](std::uint32_t k) {
+    if (triangle_stamp_[k] == round_) return;
+    triangle_stamp_[k] = round_;
+    const ProjectedTriangle& t = scene.triangles[k];
+    if (t.face == s.face0 || t.face == s.face1) return;
+    // Behind the plane: [lo, hi].
+    const double da = s.a.z - t.depth_at(a), db = s.b.z - t.depth_at(b);
+    const bool behind_a = da > tol_a, behind_b = db > tol_b;
+    if (!behind_a && !behind_b) return;
+    double lo = 0.0, hi = 1.0;
+    if (behind_a != behind_b) {
+      const double tp = std::clamp(da / (da - db), 0.0, 1.0);
+      (behind_a ? hi : lo) = tp;
+    }
+    // In the closed projection: cut by each edge's half-plane.
+    for (int e = 0; e < 3 && lo < hi; ++e) {
+      const glm::dvec2 p = xy(t.p[e]), q = xy(t.p[(e + 1) % 3]);
+      const int oa = orient2d(p, q, a), ob = orient2d(p, q, b);
+      if (oa >= 0 && ob >= 0) continue;
+      if (oa < 0 && ob < 0) return;
+      const double tc = crossing(p, q);
+      if (oa < 0)
+        lo = std::max(lo, tc);
+      else
+        hi = std::min(hi, tc);
+    }
+    if (!(lo < hi)) return;
+    if (lo > 0.0)
+      events_.push_back({lo, 1});
+    else
+      ++qi;
+    if (hi < 1.0) events_.push_back({hi, -1});
+  });
+  // The QI at the start holds until the first event.
+  std::sort(events_.begin(), events_.end(),
+            [](const Event& x, const Event& y) { return x.t < y.t; });
+  runs_from_events(0, qi, runs);
 }
 
 LineDrawing draw_appel(const ProjectedScene& scene, std::span<const WorldSegment> segments,

@@ -27,7 +27,10 @@ struct QiRun {
 // this one `continues` it (carried across their shared vertex with the
 // changes of the faces around it), and otherwise, or wherever that vertex is
 // degenerate, from a ray test (counting the faces whose projection holds the
-// point and which lie strictly nearer). One object per thread.
+// point and which lie strictly nearer). A segment on a face that touches
+// another component (an edge of a floor under a box standing on it) is
+// counted triangle by triangle instead: there the faces on either side of an
+// edge it crosses need not hide it alike. One object per thread.
 class AppelScratch {
  public:
   void quantitative_invisibility(const ProjectedScene& scene, const ProjectedSegment& segment,
@@ -40,6 +43,11 @@ class AppelScratch {
   static constexpr double kVertexWindow = 1e-9;
   void trace_side(const ProjectedScene& scene, const ProjectedSegment& s, int side,
                   std::vector<QiRun>& runs);
+  void trace_by_triangles(const ProjectedScene& scene, const ProjectedSegment& s,
+                          std::vector<QiRun>& runs);
+  // Runs from events_ (sorted) and the QI of the stretch before event `after`.
+  void runs_from_events(std::size_t after, int qi, std::vector<QiRun>& runs);
+  void new_round(const ProjectedScene& scene);  // fresh stamps for one segment
   bool collinear_ = false;
   std::vector<QiRun> other_;
   bool faces_around_hiding(const ProjectedScene& scene, int vertex, const glm::dvec3& at,

@@ -93,8 +93,8 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   ProjectedScene scene;
   scene.view = view;
   // First, while nothing else is held: the faces that interpenetrate.
-  const std::vector<char> pierceable =
-      options.line_queries ? intersecting_faces(mesh) : std::vector<char>();
+  if (options.line_queries) scene.touching = intersecting_faces(mesh);
+  const std::vector<char>& pierceable = scene.touching;
   scene.facing = face_facing(mesh, view);
   core::BigBuffer<glm::dvec3> view_points(mesh.n_vertices());  // filled below
   tbb::parallel_for(std::size_t{0}, mesh.n_vertices(), [&](std::size_t v) {

@@ -68,6 +68,10 @@ struct ProjectedScene {
   // positions in this vector.
   std::vector<std::uint32_t> intersecting;
   ImageGrid intersecting_grid;
+  // Per mesh face: whether it shares a point with a face it is not joined to
+  // (intersecting_faces): passes through it or touches it, as a floor does
+  // under an object standing on it. Empty without line queries.
+  std::vector<char> touching;
   // For mesh face f, across[face_start[f] .. face_start[f + 1]) names, for
   // each of its polygon edges, the triangle edge on the other side as
   // 4 * triangle + edge (-1 for none). A line that lies on a face leaves the

@@ -40,6 +40,20 @@ inline void add_floor(Polyhedron& mesh, double s, double z = 0.0) {
   add_polygon(mesh, {{-s, -s, z}, {s, -s, z}, {s, s, z}, {-s, s, z}});
 }
 
+// A floor of cells x cells unit squares centred on the origin at height z,
+// facing +z, its grid lines the edges of the squares (one welded mesh).
+inline void add_floor_grid(Polyhedron& mesh, int cells, double z = 0.0) {
+  std::vector<Polyhedron::VertexHandle> v;
+  const double half = 0.5 * cells;
+  for (int j = 0; j <= cells; ++j)
+    for (int i = 0; i <= cells; ++i)
+      v.push_back(mesh.add_vertex(meshing::to_openmesh(glm::dvec3(i - half, j - half, z))));
+  const auto at = [&](int i, int j) { return v[std::size_t(j) * (cells + 1) + i]; };
+  for (int j = 0; j < cells; ++j)
+    for (int i = 0; i < cells; ++i)
+      mesh.add_face({at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+}
+
 // A tetrahedron over four points (reoriented so that its faces point out).
 inline void add_tetrahedron(Polyhedron& mesh, std::array<glm::dvec3, 4> p) {
   if (glm::dot(glm::cross(p[1] - p[0], p[2] - p[0]), p[3] - p[0]) > 0.0) std::swap(p[1], p[2]);

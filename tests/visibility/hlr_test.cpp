@@ -219,6 +219,54 @@ TEST(HiddenLines, AppelAgreesWithTheSamplingReferenceOnTheTeapot) {
   }
 }
 
+// Objects resting on a floor, not welded to it: boxes standing on a grid of
+// unit squares, placed where their bottom edges meet the floor's grid lines
+// at single points, run along them, or put their corners on the grid's
+// vertices, turned about z or not, and standing apart, touching or passing
+// through each other; every edge of the scene drawn, seen from random eyes
+// above the floor. Their edges touch other components' faces and edges in
+// space, where the faces on either side of an edge need not hide alike.
+TEST(HiddenLines, BoxesStandingOnAFloorGridAgreeWithTheReference) {
+  int samples = 0;
+  for (int seed = 1; seed <= 40; ++seed) {
+    SCOPED_TRACE(seed);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::uniform_int_distribution<int> pick(0, 3);
+    Polyhedron mesh;
+    test::add_floor_grid(mesh, 8);
+    for (int b = 0; b < 3; ++b) {
+      // Half sizes and centres on the grid's half steps (edges on grid lines,
+      // corners on vertices, lines through the middle), or anywhere.
+      const bool aligned = pick(rng) != 0;
+      auto step = [&](double range) {
+        return aligned ? 0.5 * std::round(2.0 * range * u(rng)) : range * u(rng);
+      };
+      const glm::dvec3 half(aligned ? 0.5 * (1 + pick(rng) % 2) : 0.3 + 0.5 * std::abs(u(rng)),
+                            aligned ? 0.5 * (1 + pick(rng) % 2) : 0.3 + 0.5 * std::abs(u(rng)),
+                            0.3 + 0.6 * std::abs(u(rng)));
+      const double angle = aligned ? 0.0 : 3.0 * u(rng);
+      glm::dmat4 m = glm::translate(glm::dmat4(1.0), {step(1.5), step(1.5), 0.0});
+      m = glm::rotate(m, angle, glm::dvec3(0, 0, 1));
+      test::add_box(mesh, {-half.x, -half.y, 0.0}, half, m);
+    }
+    Camera c;
+    const double azimuth = 3.2 * u(rng), elevation = 0.25 + 0.5 * std::abs(u(rng));
+    c.eye = 8.0 * glm::dvec3(std::cos(azimuth) * std::cos(elevation),
+                             std::sin(azimuth) * std::cos(elevation), std::sin(elevation));
+    c.target = {0.2 * u(rng), 0.2 * u(rng), 0.3};
+    c.fov = 45.0;
+    if (seed % 4 == 0) {
+      c.projection = Projection::orthographic;
+      c.ortho_height = 7.0;
+    }
+    const Agreement a = compare_with_reference(mesh, make_view(c), {true, 30.0}, 40);
+    samples += a.samples;
+    EXPECT_EQ(a.disagreements, 0);
+  }
+  EXPECT_GT(samples, 40 * 1000);
+}
+
 // Views from inside the scene: the eye among boxes on a floor, edges and faces
 // crossing the near plane are clipped.
 TEST(HiddenLines, ViewsFromInsideTheSceneAgreeWithTheReference) {
@@ -274,6 +322,8 @@ TEST(EdgeSelection, ACubeSeenFromACornerHasSixSilhouettesAndThreeCreases) {
 
 }  // namespace
 }  // namespace sightline::visibility
+
+#include "meshing/mesh_file.h"
 
 namespace sightline::visibility {
 namespace {
@@ -332,6 +382,8 @@ TEST(EdgeSelection, AnEdgeOfThreeFacesIsOneNonManifoldEdge) {
 }  // namespace
 }  // namespace sightline::visibility
 
+#include "meshing/mesh_file.h"
+
 namespace sightline::visibility {
 namespace {
 
@@ -360,6 +412,8 @@ TEST(HiddenLines, LinesBehindTheEyeAreClippedNotWrapped) {
 
 }  // namespace
 }  // namespace sightline::visibility
+
+#include "meshing/mesh_file.h"
 
 namespace sightline::visibility {
 namespace {
