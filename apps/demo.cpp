@@ -209,6 +209,9 @@ void write_hidden_line_gallery(const std::filesystem::path& dir, GallerySection&
        "line crosses it."},
       {"boxes", "boxes_roberts", "Convex solids by Roberts' algorithm",
        "Three boxes on a floor: each edge tested against every solid, hidden parts dashed."},
+      {"terrain_contours", "terrain_contours", "Contour lines, hidden where ridges hide them",
+       "fBm hills (257 x 257 samples) with a contour every 0.02 of height, computed on the "
+       "faces and hidden by the terrain itself (Appel); silhouettes and borders."},
   };
   for (const auto& d : drawings) {
     const std::string scene = std::string("scenes/") + d.scene + ".json";

@@ -41,6 +41,7 @@ struct HlrCommand {
   double min_length = 0.05;
   std::string page;
   double margin = 10.0;
+  double contours = 0.0;  // interval; 0: none (or the scene file's)
   CameraOptions camera;
   // The drawing options given on the command line (they override the scene file's).
   std::vector<CLI::Option*> given;
@@ -98,6 +99,7 @@ void run(const HlrCommand& c) {
     throw core::InputError("give either INPUT or --teapot, not both");
   auto [scene, source] = scene::input_scene(c.input);
   if (!c.grid.empty()) scene::set_tessellation(scene, grid_options(c.grid));
+  if (c.contours > 0.0) scene::set_contours(scene, {c.contours, 0.0});
   const scene::DrawingOptions drawing_given = drawing_options(c, scene.drawing);
   const visibility::LineOutputOptions output = output_options(drawing_given);
   const std::string algorithm_name = drawing_given.algorithm.value_or("appel");
@@ -146,7 +148,7 @@ void register_hlr(CLI::App& app) {
   cmd->add_option("INPUT", c->input, "Scene, mesh, surface, curve or Bezier patch file");
   set_examples(cmd, {"sightline hlr --teapot --hidden dashed -o teapot.svg",
                      "sightline hlr out/scenes/composed.json --page a4 -o scene.svg",
-                     "sightline hlr out/terrain.obj --eye 3,-4,2.5 --halo 2 -o terrain.png"});
+                     "sightline hlr out/terrain.obj --contours 0.05 --edges feature -o map.svg"});
   cmd->add_option("-o,--output", c->output, "Output drawing: .svg or .png")->required();
   cmd->add_flag("--teapot", c->teapot, "Draw the built-in Utah teapot (the default)");
   cmd->add_option("--grid", c->grid,
@@ -189,6 +191,10 @@ void register_hlr(CLI::App& app) {
       cmd->add_option("--page", c->page, "Fit on a page: a4, a3, a5, letter, legal or WxH (mm)"));
   given.push_back(
       cmd->add_option("--margin", c->margin, "Page margin in millimetres")->capture_default_str());
+  cmd->add_option("--contours", c->contours,
+                  "Contour lines every H world units of height (z = 0, H, 2H, ...) on every "
+                  "object, drawn in the layer visible-contour")
+      ->check(CLI::PositiveNumber);
   add_camera_options(*cmd, c->camera);
   cmd->callback([c] { run(*c); });
 }

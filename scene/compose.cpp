@@ -89,10 +89,12 @@ class Placer {
 
   PlacedNode place(const Node& node, const std::string& path, const glm::dmat4& parent,
                    const std::optional<visibility::Material>& material,
-                   const std::optional<std::string>& layer) {
+                   const std::optional<std::string>& layer,
+                   const std::optional<visibility::ContourOptions>& contours) {
     const glm::dmat4 to_world = parent * node.transform;
     const auto own_material = node.material ? node.material : material;
     const auto own_layer = node.layer ? node.layer : layer;
+    const auto own_contours = node.contours ? node.contours : contours;
     PlacedNode placed;
     if (const auto* gltf = std::get_if<GltfFile>(&node.content)) {
       // The model's hierarchy as a group in the node's place.
@@ -106,13 +108,13 @@ class Placer {
           throw e.in(std::string(source_) + ": " + path + ".gltf");
         }
       model.content = Group{*nodes};
-      return place(model, path, parent, material, layer);
+      return place(model, path, parent, material, layer, contours);
     }
     if (const auto* group = std::get_if<Group>(&node.content)) {
       for (std::size_t i = 0; i < group->children.size(); ++i) {
         placed.children.push_back(place(group->children[i],
                                         path + ".group[" + std::to_string(i) + "]", to_world,
-                                        own_material, own_layer));
+                                        own_material, own_layer, own_contours));
         placed.box.add(placed.children.back().box);
       }
       return placed;
@@ -121,6 +123,7 @@ class Placer {
     object.name = node.name.empty() ? path : node.name;
     object.layer = own_layer;
     object.material = own_material;
+    object.contours = own_contours;
     object.to_world = to_world;
     const std::string at = path + "." + content_name(node.content);
     try {
@@ -281,7 +284,7 @@ PlacedScene place(const Scene& scene, std::string_view source) {
   Placer placer(source, out);
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     out.roots.push_back(placer.place(scene.objects[i], "objects[" + std::to_string(i) + "]",
-                                     glm::dmat4(1.0), std::nullopt, std::nullopt));
+                                     glm::dmat4(1.0), std::nullopt, std::nullopt, std::nullopt));
     out.box.add(out.roots.back().box);
   }
   return out;
@@ -327,6 +330,7 @@ Composition compose(const PlacedScene& placed, const visibility::View* view) {
     visibility::WorldObject w;
     w.name = o.name;
     w.material = o.material;
+    w.contours = o.contours;
     if (o.layer) {
       auto [it, inserted] = layer_index.emplace(*o.layer, static_cast<int>(world.layers.size()));
       if (inserted) world.layers.push_back(*o.layer);

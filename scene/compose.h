@@ -25,6 +25,7 @@ struct PlacedObject {
   std::string name;  // the node's name, or its path in the scene ("objects[2].group[0]")
   std::optional<std::string> layer;
   std::optional<visibility::Material> material;
+  std::optional<visibility::ContourOptions> contours;
   glm::dmat4 to_world{1.0};
   std::shared_ptr<const meshing::Polyhedron> mesh;  // null for curves
   std::vector<std::vector<glm::dvec3>> polylines;   // curves, in world coordinates

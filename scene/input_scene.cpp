@@ -30,6 +30,13 @@ void set_tessellation(std::vector<Node>& nodes, const meshing::TessellationOptio
   }
 }
 
+void set_contours(std::vector<Node>& nodes, const visibility::ContourOptions& options) {
+  for (Node& n : nodes) {
+    n.contours = options;
+    if (auto* g = std::get_if<Group>(&n.content)) set_contours(g->children, options);
+  }
+}
+
 }  // namespace
 
 InputScene input_scene(const std::string& input) {
@@ -51,6 +58,10 @@ InputScene input_scene(const std::string& input) {
 
 void set_tessellation(Scene& scene, const meshing::TessellationOptions& options) {
   set_tessellation(scene.objects, options);
+}
+
+void set_contours(Scene& scene, const visibility::ContourOptions& options) {
+  set_contours(scene.objects, options);
 }
 
 }  // namespace sightline::scene

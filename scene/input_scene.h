@@ -26,4 +26,8 @@ InputScene input_scene(const std::string& input);
 // (a command's --grid over the scene file's own).
 void set_tessellation(Scene& scene, const meshing::TessellationOptions& options);
 
+// Contour lines with `options` on every object of the scene (a command's
+// --contours over the scene file's own).
+void set_contours(Scene& scene, const visibility::ContourOptions& options);
+
 }  // namespace sightline::scene

@@ -23,6 +23,7 @@
 #include "meshing/tessellate_surface.h"
 #include "scene/curve_file.h"
 #include "scene/surface_file.h"
+#include "visibility/contour_lines.h"
 #include "visibility/framing.h"
 #include "visibility/shading.h"
 
@@ -102,12 +103,13 @@ using Content =
 
 // A node of the scene tree. The transform maps the node's own coordinates to
 // its parent's (a group's transform applies after its children's own); an
-// unset material or layer is the nearest ancestor's.
+// unset material, layer or contours is the nearest ancestor's.
 struct Node {
   std::string name;
   glm::dmat4 transform{1.0};
   std::optional<visibility::Material> material;
   std::optional<std::string> layer;
+  std::optional<visibility::ContourOptions> contours;  // contour lines of its faces (hlr)
   Content content = Group{};
 };
 

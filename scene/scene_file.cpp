@@ -380,6 +380,17 @@ visibility::Material parse_material(const json& v, const std::string& path) {
   return {factor("ambient") * c, factor("diffuse") * c};
 }
 
+visibility::ContourOptions parse_contours(const json& v, const std::string& path) {
+  const Fields f(v, path, {"interval", "base"});
+  if (!f.has("interval"))
+    throw core::InputError(path + ": expected {\"interval\": h} with h > 0 (and \"base\")");
+  visibility::ContourOptions c;
+  c.interval =
+      in_range(f["interval"], f.at("interval"), 0.0, 1e300, true, "the interval must be positive");
+  if (f.has("base")) c.base = finite(f["base"], f.at("base"));
+  return c;
+}
+
 // grid [u, v], or tol with an optional angle, into `options`.
 void parse_tessellation(const Fields& f, meshing::TessellationOptions& options) {
   if (f.has("grid") && f.has("tol"))
@@ -565,13 +576,14 @@ struct Reader {
   int depth = 0;  // of group nesting
 
   Node node(const json& v, const std::string& path) {
-    std::vector<std::string_view> known{"name", "transform", "material", "layer"};
+    std::vector<std::string_view> known{"name", "transform", "material", "layer", "contours"};
     known.insert(known.end(), std::begin(kContentKeys), std::end(kContentKeys));
     const Fields f(v, path, known);
     Node n;
     if (f.has("name")) n.name = text(f["name"], f.at("name"));
     if (f.has("transform")) n.transform = parse_transform(f["transform"], f.at("transform"));
     if (f.has("material")) n.material = parse_material(f["material"], f.at("material"));
+    if (f.has("contours")) n.contours = parse_contours(f["contours"], f.at("contours"));
     if (f.has("layer")) {
       n.layer = text(f["layer"], f.at("layer"));
       if (n.layer->empty()) throw core::InputError(f.at("layer") + ": the layer name is empty");

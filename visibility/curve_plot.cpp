@@ -196,15 +196,13 @@ void draw_legend(Figure& figure, const Frame& frame, const std::vector<LegendEnt
 
 template <glm::length_t N>
 glm::dvec2 pick(const glm::vec<N, double>& p, PlotAxes axes) {
-  const auto z = [&p] {
-    if constexpr (N == 3) return p.z;
-    return 0.0;
-  };
+  double z = 0.0;
+  if constexpr (N == 3) z = p.z;
   switch (axes) {
     case PlotAxes::xz:
-      return {p.x, z()};
+      return {p.x, z};
     case PlotAxes::yz:
-      return {p.y, z()};
+      return {p.y, z};
     case PlotAxes::xy:
       break;
   }

@@ -152,6 +152,8 @@ std::string_view edge_kind_name(EdgeKind kind) {
       return "edge";
     case EdgeKind::curve:
       return "curve";
+    case EdgeKind::contour:
+      return "contour";
   }
   return "edge";
 }

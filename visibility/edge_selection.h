@@ -18,7 +18,15 @@ enum class Facing : std::uint8_t { front, back, edge_on };
 
 // Why an edge is drawn, in order of precedence (`curve`: a 3D curve or
 // polyline drawn through the scene, not a mesh edge).
-enum class EdgeKind : std::uint8_t { boundary, non_manifold, silhouette, crease, smooth, curve };
+enum class EdgeKind : std::uint8_t {
+  boundary,
+  non_manifold,
+  silhouette,
+  crease,
+  smooth,
+  curve,
+  contour
+};
 
 // The name of the kind as used in SVG layers and summaries ("silhouette", ...).
 std::string_view edge_kind_name(EdgeKind kind);

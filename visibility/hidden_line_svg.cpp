@@ -11,7 +11,8 @@ namespace sightline::visibility {
 namespace {
 
 constexpr EdgeKind kLayerOrder[] = {EdgeKind::silhouette,   EdgeKind::crease, EdgeKind::boundary,
-                                    EdgeKind::non_manifold, EdgeKind::smooth, EdgeKind::curve};
+                                    EdgeKind::non_manifold, EdgeKind::smooth, EdgeKind::curve,
+                                    EdgeKind::contour};
 
 // The label as an XML id: letters, digits, '-' and '_' kept, the rest '_'.
 std::string layer_id(const std::string& label) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/input_error.h"
 #include "visibility/line_drawing.h"
 
 namespace sightline::visibility {
@@ -47,6 +48,17 @@ std::vector<WorldSegment> world_lines(const World& world, std::span<const Facing
     append_polyline_segments(p.points, EdgeKind::curve, lines);
     const int layer = p.object < world.objects.size() ? world.objects[p.object].layer : -1;
     for (std::size_t i = first; i < lines.size(); ++i) lines[i].layer = layer;
+  }
+  for (const WorldObject& o : world.objects) {
+    if (!o.contours || !world.mesh) continue;
+    std::vector<WorldSegment> contours;
+    try {
+      contours = contour_lines(*world.mesh, o.first_face, o.end_face, *o.contours);
+    } catch (const core::InputError& e) {
+      throw e.in(o.name);
+    }
+    for (WorldSegment& s : contours) s.layer = o.layer;
+    lines.insert(lines.end(), contours.begin(), contours.end());
   }
   return lines;
 }

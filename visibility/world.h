@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "meshing/polyhedron.h"
+#include "visibility/contour_lines.h"
 #include "visibility/edge_selection.h"
 #include "visibility/shading.h"
 
@@ -19,8 +20,9 @@ namespace sightline::visibility {
 // shaded with, and its faces [first_face, end_face) in the world's mesh.
 struct WorldObject {
   std::string name;
-  int layer = -1;                    // index into World::layers; -1: layers by edge kind
-  std::optional<Material> material;  // none: the shading options' material
+  int layer = -1;                          // index into World::layers; -1: layers by edge kind
+  std::optional<Material> material;        // none: the shading options' material
+  std::optional<ContourOptions> contours;  // contour lines of its faces, if any
   std::uint32_t first_face = 0;
   std::uint32_t end_face = 0;
 };
@@ -54,8 +56,10 @@ int object_of_face(const World& world, int face);
 std::vector<MaterialRange> material_ranges(const World& world);
 
 // The lines of a hidden-line drawing of the world: the mesh edges that
-// select_edges chooses (each on its object's layer) followed by the segments
-// of the polylines (EdgeKind::curve, on their object's layer).
+// select_edges chooses (each on its object's layer), the segments of the
+// polylines (EdgeKind::curve, on their object's layer), then the contour
+// lines of the objects that have them (EdgeKind::contour). Throws
+// core::InputError, naming the object, as contour_lines does.
 std::vector<WorldSegment> world_lines(const World& world, std::span<const Facing> facing,
                                       const EdgeSelectionOptions& options = {});
 

@@ -417,6 +417,24 @@ TEST(Hlr, TeapotAsLayeredPlotterSvgWithASummary) {
     EXPECT_NE(r.err.find(key), std::string::npos) << key << " in " << r.err;
 }
 
+TEST(Hlr, ContoursAreDrawnInTheirOwnLayerAndTheSceneFileAsksForThem) {
+  const fs::path out = scratch() / "teapot_contours.svg";
+  auto r = run("hlr --teapot --contours 0.25 --hidden dashed -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::string svg = slurp(out);
+  EXPECT_NE(svg.find("id=\"visible-contour\" inkscape:groupmode=\"layer\""), std::string::npos);
+  EXPECT_NE(svg.find("<g id=\"hidden\" class=\"hidden\""), std::string::npos);
+  // The same from a scene file, on the object's own pen.
+  const auto scene = write("contours_scene.json", R"({"objects": [
+    {"name": "pot", "teapot": {}, "layer": "blue", "contours": {"interval": 0.25}}]})");
+  r = run("hlr " + scene.string() + " -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  svg = slurp(out);
+  EXPECT_NE(svg.find("inkscape:label=\"blue\""), std::string::npos);
+  r = run("hlr " + scene.string() + " --contours 100 -o " + out.string());  // one level: z = 0
+  ASSERT_EQ(r.status, 0) << r.err;
+}
+
 TEST(Hlr, PageOutputIsInMillimetresAndCentred) {
   const fs::path out = scratch() / "teapot_a4.svg";
   const auto r = run("hlr --teapot --page a4 --margin 15 --stroke 0.3 -o " + out.string());

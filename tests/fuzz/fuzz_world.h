@@ -24,7 +24,12 @@ inline void draw_small_world(const scene::PlacedScene& placed) {
   camera.eye = camera.target + reach * glm::dvec3(4.0, -6.0, 3.0);
   if (!(glm::length(camera.eye - camera.target) < 1e200)) return;
   const visibility::View view = visibility::make_view(camera);
-  const scene::Composition composed = scene::compose(placed, &view);
+  // Contour lines within a thousand levels an object: the fuzzers look for
+  // crashes, not for drawings of ten million pieces.
+  scene::PlacedScene small = placed;
+  for (auto& o : small.objects)
+    if (o.contours && !(o.box.extent().z <= 1000.0 * o.contours->interval)) o.contours.reset();
+  const scene::Composition composed = scene::compose(small, &view);
   (void)visibility::draw_appel(composed.world, view);
 }
 

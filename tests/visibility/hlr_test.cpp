@@ -8,11 +8,14 @@
 #include <gtest/gtest.h>
 
 #include "core/input_error.h"
+#include "meshing/heightfield.h"
+#include "meshing/mesh_file.h"
 #include "meshing/teapot.h"
 #include "meshing/tessellate_surface.h"
 #include "tests/support/hidden_line_reference.h"
 #include "tests/support/scenes.h"
 #include "visibility/appel.h"
+#include "visibility/contour_lines.h"
 #include "visibility/edge_selection.h"
 #include "visibility/roberts.h"
 
@@ -97,10 +100,9 @@ struct Agreement {
   std::size_t ray_tests = 0, edges = 0;
 };
 
-Agreement compare_with_reference(const Polyhedron& mesh, const View& view,
-                                 const EdgeSelectionOptions& edge_options, int per_edge) {
-  const ProjectedScene scene = project_scene(mesh, view);
-  const auto edges = select_edges(mesh, scene.facing, edge_options);
+Agreement compare_segments_with_reference(const Polyhedron& mesh, const View& view,
+                                          const ProjectedScene& scene,
+                                          std::span<const WorldSegment> edges, int per_edge) {
   AppelScratch scratch;
   std::vector<QiRun> runs;
   Agreement result;
@@ -152,6 +154,42 @@ Agreement compare_with_reference(const Polyhedron& mesh, const View& view,
   result.ray_tests = scratch.ray_tests();
   result.edges = edges.size();
   return result;
+}
+
+Agreement compare_with_reference(const Polyhedron& mesh, const View& view,
+                                 const EdgeSelectionOptions& edge_options, int per_edge) {
+  const ProjectedScene scene = project_scene(mesh, view);
+  const auto edges = select_edges(mesh, scene.facing, edge_options);
+  return compare_segments_with_reference(mesh, view, scene, edges, per_edge);
+}
+
+// Contour lines lie on their faces, which never hide them; the terrain's own
+// ridges and the boxes on it do. Low views of a rough terrain with boxes
+// standing on it, against the sampling reference.
+TEST(HiddenLines, ContourLinesAgreeWithTheSamplingReference) {
+  int samples = 0;
+  for (int seed = 1; seed <= 6; ++seed) {
+    SCOPED_TRACE(seed);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    meshing::Raster heights(17, 17, 1);
+    for (auto& z : heights.values) z = float(0.15 * u(rng));
+    Polyhedron mesh = meshing::heightfield_mesh(heights, {{0, 0}, {2, 2, 1}, seed % 2 == 0});
+    const auto terrain_faces = static_cast<std::uint32_t>(mesh.n_faces());
+    test::add_box(mesh, {-0.4, -0.3, -0.2}, {0.3, 0.4, 0.5});
+    Camera c;
+    const double azimuth = 3.2 * u(rng);
+    c.eye = {4.0 * std::cos(azimuth), 4.0 * std::sin(azimuth), 0.8 + 0.3 * u(rng)};
+    c.target = {0, 0, 0};
+    c.fov = 50.0;
+    const View view = make_view(c);
+    const ProjectedScene scene = project_scene(mesh, view);
+    const auto contours = contour_lines(mesh, 0, terrain_faces, {0.05, 0.0});
+    const Agreement a = compare_segments_with_reference(mesh, view, scene, contours, 6);
+    samples += a.samples;
+    EXPECT_EQ(a.disagreements, 0);
+  }
+  EXPECT_GT(samples, 3000);
 }
 
 TEST(HiddenLines, AppelAgreesWithTheSamplingReferenceOnRandomBoxes) {
@@ -323,8 +361,6 @@ TEST(EdgeSelection, ACubeSeenFromACornerHasSixSilhouettesAndThreeCreases) {
 }  // namespace
 }  // namespace sightline::visibility
 
-#include "meshing/mesh_file.h"
-
 namespace sightline::visibility {
 namespace {
 
@@ -349,8 +385,6 @@ TEST(HiddenLines, AConcaveFaceHidesOnlyWhatItCovers) {
 
 }  // namespace
 }  // namespace sightline::visibility
-
-#include "meshing/mesh_file.h"
 
 namespace sightline::visibility {
 namespace {
@@ -382,8 +416,6 @@ TEST(EdgeSelection, AnEdgeOfThreeFacesIsOneNonManifoldEdge) {
 }  // namespace
 }  // namespace sightline::visibility
 
-#include "meshing/mesh_file.h"
-
 namespace sightline::visibility {
 namespace {
 
@@ -412,8 +444,6 @@ TEST(HiddenLines, LinesBehindTheEyeAreClippedNotWrapped) {
 
 }  // namespace
 }  // namespace sightline::visibility
-
-#include "meshing/mesh_file.h"
 
 namespace sightline::visibility {
 namespace {
