@@ -136,6 +136,14 @@ class Placer {
             object.box.add(line.back());
           }
         }
+      } else if (const auto* polylines = std::get_if<Polylines>(&node.content)) {
+        for (const auto& given : polylines->lines) {
+          auto& line = object.polylines.emplace_back();
+          for (const glm::dvec3& p : given) {
+            line.push_back(glm::dvec3(to_world * glm::dvec4(p, 1.0)));
+            object.box.add(line.back());
+          }
+        }
       } else {
         object.mesh = mesh_of(node.content);
         object.box = world_box(*object.mesh, to_world);
@@ -200,7 +208,7 @@ class Placer {
           } else if constexpr (std::is_same_v<T, Snowflake>) {
             return built([&] { return fractals::budgeted_snowflake(c.depth, what); });
           } else {
-            throw std::logic_error("mesh_of: curves and groups have no mesh");
+            throw std::logic_error("mesh_of: curves, polylines and groups have no mesh");
           }
         },
         content);
@@ -268,6 +276,7 @@ std::string content_name(const Content& content) {
         if constexpr (std::is_same_v<T, Teapot>) return "teapot";
         if constexpr (std::is_same_v<T, Surfaces>) return "surface";
         if constexpr (std::is_same_v<T, Curves>) return "curves";
+        if constexpr (std::is_same_v<T, Polylines>) return "polylines";
         if constexpr (std::is_same_v<T, Terrain>) return "terrain";
         if constexpr (std::is_same_v<T, Heightfield>) return "heightfield";
         if constexpr (std::is_same_v<T, Tree>) return "tree";

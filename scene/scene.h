@@ -69,6 +69,12 @@ struct Curves {
   double tolerance = 1e-4;
 };
 
+// Polylines given point by point (plotted data, paths), in the object's
+// coordinates: drawn as curves are, with their hidden parts removed.
+struct Polylines {
+  std::vector<std::vector<glm::dvec3>> lines;
+};
+
 // The generators of `sightline fractal`, with its options.
 struct Terrain {
   fractals::TerrainOptions options;
@@ -98,8 +104,8 @@ struct Group {
 };
 
 using Content =
-    std::variant<MeshFile, MeshData, GltfFile, Teapot, Surfaces, Curves, Terrain, Heightfield, Tree,
-                 SierpinskiTetrahedron, SierpinskiGasket, Snowflake, Group>;
+    std::variant<MeshFile, MeshData, GltfFile, Teapot, Surfaces, Curves, Polylines, Terrain,
+                 Heightfield, Tree, SierpinskiTetrahedron, SierpinskiGasket, Snowflake, Group>;
 
 // A node of the scene tree. The transform maps the node's own coordinates to
 // its parent's (a group's transform applies after its children's own); an

@@ -30,10 +30,10 @@ using core::format_number;
 using core::InputError;
 
 // The content keys of an object, in the order the README lists them.
-constexpr std::string_view kContentKeys[] = {"mesh",        "gltf",      "teapot",
-                                             "surface",     "curves",    "terrain",
-                                             "heightfield", "tree",      "sierpinski-tetrahedron",
-                                             "sierpinski",  "snowflake", "group"};
+constexpr std::string_view kContentKeys[] = {
+    "mesh",       "gltf",      "teapot",      "surface", "curves",
+    "polylines",  "terrain",   "heightfield", "tree",    "sierpinski-tetrahedron",
+    "sierpinski", "snowflake", "group"};
 
 // Levenshtein distance, for suggesting the key that was meant.
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -472,6 +472,32 @@ Curves parse_curves(const json& v, const std::string& path, const std::filesyste
   return c;
 }
 
+// A list of polylines, each a list of at least two points [x, y, z] (or
+// [x, y] in the plane z = 0).
+Polylines parse_polylines(const json& v, const std::string& path) {
+  Polylines p;
+  const json& lines = list(v, path);
+  if (lines.empty()) throw core::InputError(path + ": the list holds no polylines");
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string at = path + "[" + std::to_string(i) + "]";
+    const json& points = list(lines[i], at);
+    if (points.size() < 2)
+      throw core::InputError(at + ": a polyline needs at least 2 points, got " +
+                             std::to_string(points.size()));
+    auto& line = p.lines.emplace_back();
+    line.reserve(points.size());
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const std::string where = at + "[" + std::to_string(k) + "]";
+      const auto xyz = numbers(points[k], where);
+      if (xyz.size() != 2 && xyz.size() != 3)
+        throw core::InputError(where + ": expected [x, y, z] or [x, y], got " +
+                               std::to_string(xyz.size()) + " numbers");
+      line.push_back({xyz[0], xyz[1], xyz.size() == 3 ? xyz[2] : 0.0});
+    }
+  }
+  return p;
+}
+
 fractals::TerrainOptions parse_terrain(const json& v, const std::string& path) {
   const Fields f(v, path,
                  {"size", "hurst", "seed", "method", "sigma", "scale", "window", "frequency",
@@ -620,6 +646,8 @@ struct Reader {
       n.content = parse_surfaces(c, at, folder, source);
     } else if (key == "curves") {
       n.content = parse_curves(c, at, folder, source);
+    } else if (key == "polylines") {
+      n.content = parse_polylines(c, at);
     } else if (key == "terrain") {
       n.content = Terrain{parse_terrain(c, at)};
     } else if (key == "heightfield") {

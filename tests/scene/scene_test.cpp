@@ -159,6 +159,12 @@ TEST(SceneFile, ErrorsNameTheJsonPathAndTheRule) {
       {R"([1, 2])", "test.json: the scene is a list; expected an object"},
       {R"({"objects": [{"mesh": "box.off", "layer": ""}]})",
        "objects[0].layer: the layer name is empty"},
+      {R"({"objects": [{"polylines": [[[0, 0, 0]]]}]})",
+       "test.json: objects[0].polylines[0]: a polyline needs at least 2 points, got 1"},
+      {R"({"objects": [{"polylines": [[[0, 0, 0], [1, 2, 3, 4]]]}]})",
+       "objects[0].polylines[0][1]: expected [x, y, z] or [x, y], got 4 numbers"},
+      {R"({"objects": [{"polylines": []}]})", "objects[0].polylines: the list holds no polylines"},
+      {R"({"objects": [{"polylines": [[[0, 0, 0], [1, "a", 0]]]}]})", "objects[0].polylines[0][1]"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.text);
@@ -299,6 +305,34 @@ TEST(Compose, LinesLieOnTheirObjectsLayers) {
     const int want = object == 1 ? 0 : (object == 3 || object == 4) ? 1 : -1;
     ASSERT_EQ(s.layer, want) << "object " << object;
   }
+}
+
+// A polyline object behind the unit box (x, y in [-0.5, 0.5], z in [0, 1]),
+// seen orthographically along +y at 100 pixels a unit: its part with |x| <
+// 0.5 is hidden, the rest visible; moved by its transform.
+TEST(Compose, PolylinesAreDrawnWithTheirHiddenPartsRemoved) {
+  const Composition c = compose(place(parse(R"({"objects": [
+    {"mesh": "box.off"},
+    {"polylines": [[[-1.5, 0, 0.5], [0, 0, 0.5], [1.5, 0, 0.5]]], "layer": "data",
+     "transform": [{"translate": [0, 3, 0]}]}]})")));
+  ASSERT_EQ(c.world.polylines.size(), 1u);
+  EXPECT_EQ(c.world.polylines[0].points[1], glm::dvec3(0, 3, 0.5));
+  visibility::Camera camera;
+  camera.eye = {0, -10, 0.5};
+  camera.target = {0, 0, 0.5};
+  camera.projection = visibility::Projection::orthographic;
+  camera.ortho_height = 4.0;
+  camera.width = camera.height = 400;
+  visibility::HlrOptions options;
+  options.keep_hidden = true;
+  const auto drawing = visibility::draw_appel(c.world, visibility::make_view(camera), options);
+  double visible = 0.0, hidden = 0.0;
+  for (const auto& p : drawing.visible)
+    if (p.kind == visibility::EdgeKind::curve) visible += glm::length(p.b - p.a);
+  for (const auto& p : drawing.hidden)
+    if (p.kind == visibility::EdgeKind::curve) hidden += glm::length(p.b - p.a);
+  EXPECT_NEAR(visible, 200.0, 1e-9);
+  EXPECT_NEAR(hidden, 100.0, 1e-9);
 }
 
 TEST(Compose, AMirroredBoxStaysOutwardAndClosed) {
