@@ -11,6 +11,8 @@
 //      the inverse transpose, faces reversed under a mirroring transform.
 #include "scene/compose.h"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 #include <type_traits>
@@ -53,6 +55,47 @@ std::vector<glm::dvec3> sample_curve(const CurveEntry& entry, double relative) {
       },
       entry.curve);
   return out;
+}
+
+// The curves of an object sampled within `pixels` of the view's image: the
+// tolerance in world units is a pixel's size at the nearest depth of the
+// object's box (halved, for the magnification off the view axis), in the
+// curve's own units divided by the transform's largest stretch (bounded by
+// the Frobenius norm of its linear part).
+std::vector<std::vector<glm::dvec3>> sample_for_view(const PlacedObject& o,
+                                                     const visibility::View& view, double pixels) {
+  const visibility::Camera& camera = view.camera;
+  double pixel = 0.0;
+  if (camera.projection == visibility::Projection::orthographic) {
+    pixel = camera.ortho_height / camera.height;
+  } else {
+    double depth = INFINITY;
+    for (int k = 0; k < 8; ++k) {
+      const glm::dvec3 corner(k & 1 ? o.box.hi.x : o.box.lo.x, k & 2 ? o.box.hi.y : o.box.lo.y,
+                              k & 4 ? o.box.hi.z : o.box.lo.z);
+      depth = std::min(depth, glm::dot(corner - camera.eye, view.forward));
+    }
+    depth = std::max(depth, view.near);
+    pixel = 2.0 * depth * std::tan(0.5 * glm::radians(camera.fov)) / camera.height;
+  }
+  const glm::dmat3 linear(o.to_world);
+  double stretch = 0.0;
+  for (int c = 0; c < 3; ++c) stretch += glm::dot(linear[c], linear[c]);
+  const double tolerance = 0.5 * pixels * pixel / std::sqrt(std::max(stretch, 1e-300));
+  std::vector<std::vector<glm::dvec3>> lines;
+  for (const CurveEntry& entry : o.curves) {
+    auto& line = lines.emplace_back();
+    std::visit(
+        [&](const auto& curve) {
+          for (const auto& s : curves::sample_adaptive(curve, std::max(tolerance, 1e-12))) {
+            glm::dvec3 p(0.0);
+            for (int k = 0; k < static_cast<int>(s.point.length()); ++k) p[k] = s.point[k];
+            line.push_back(glm::dvec3(o.to_world * glm::dvec4(p, 1.0)));
+          }
+        },
+        entry.curve);
+  }
+  return lines;
 }
 
 std::string tessellation_key(const meshing::TessellationOptions& t) {
@@ -128,8 +171,8 @@ class Placer {
     const std::string at = path + "." + content_name(node.content);
     try {
       if (const auto* curves = std::get_if<Curves>(&node.content)) {
-        const auto entries = curves->file.empty() ? curves->curves : read_curve_file(curves->file);
-        for (const CurveEntry& entry : entries) {
+        object.curves = curves->file.empty() ? curves->curves : read_curve_file(curves->file);
+        for (const CurveEntry& entry : object.curves) {
           auto& line = object.polylines.emplace_back();
           for (const glm::dvec3& p : sample_curve(entry, curves->tolerance)) {
             line.push_back(glm::dvec3(to_world * glm::dvec4(p, 1.0)));
@@ -352,7 +395,9 @@ Composition compose(const PlacedScene& placed, const visibility::View* view) {
     }
     w.end_face = faces;
     const auto index = static_cast<std::uint32_t>(world.objects.size());
-    for (const auto& line : o.polylines) world.polylines.push_back({line, index});
+    const auto lines =
+        view && !o.curves.empty() ? sample_for_view(o, *view, kCurveTolerancePx) : o.polylines;
+    for (const auto& line : lines) world.polylines.push_back({line, index});
     world.objects.push_back(std::move(w));
   }
   if (mesh) {

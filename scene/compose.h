@@ -29,7 +29,8 @@ struct PlacedObject {
   glm::dmat4 to_world{1.0};
   std::shared_ptr<const meshing::Polyhedron> mesh;  // null for curves
   std::vector<std::vector<glm::dvec3>> polylines;   // curves, in world coordinates
-  core::Box3 box;                                   // world coordinates
+  std::vector<CurveEntry> curves;  // the curves behind `polylines`, resampled for a view
+  core::Box3 box;                  // world coordinates
 };
 
 // The scene tree with world boxes: a leaf names its object; a group's box
@@ -69,8 +70,13 @@ struct Composition {
 // they stay counter-clockwise seen from outside), the curves as polylines,
 // the layers by name in order of first use. With a view, objects and whole
 // groups whose box lies outside it (visibility::box_outside_view) are
-// skipped. A single object without a transform shares its mesh.
+// skipped, and curves are sampled within kCurveTolerancePx pixels of the
+// image (without one, within 1e-4 of their extent). A single object without a
+// transform shares its mesh.
 Composition compose(const PlacedScene& placed, const visibility::View* view = nullptr);
+
+// How far a curve's polyline may stray from the curve in the image, pixels.
+constexpr double kCurveTolerancePx = 0.1;
 
 // Both steps, without culling: the world of a scene built in a program.
 visibility::World compose(const Scene& scene);

@@ -335,6 +335,52 @@ TEST(Compose, PolylinesAreDrawnWithTheirHiddenPartsRemoved) {
   EXPECT_NEAR(hidden, 100.0, 1e-9);
 }
 
+// A curve object is sampled for the view: within kCurveTolerancePx of the
+// exact circle in the image, and more finely when the camera comes nearer.
+TEST(Compose, CurvesAreSampledWithinATenthOfAPixelOfTheImage) {
+  const Scene scene = parse(R"({"objects": [{"curves": {"type": "bspline", "order": 3,
+    "knots": [0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4],
+    "points": [[1, 0], [1, 1], [0, 1], [-1, 1], [-1, 0], [-1, -1], [0, -1], [1, -1], [1, 0]],
+    "weights": [1, 0.70710678118654752, 1, 0.70710678118654752, 1, 0.70710678118654752, 1,
+                0.70710678118654752, 1]},
+    "transform": [{"scale": 2}, {"rotate": [1, 0, 0, 30]}]}]})");
+  const PlacedScene placed = place(scene);
+  std::size_t points[2] = {0, 0};
+  for (int near = 0; near < 2; ++near) {
+    visibility::Camera camera;
+    camera.eye = near ? glm::dvec3(0, -6, 3) : glm::dvec3(0, -60, 30);
+    camera.target = {0, 0, 0};
+    camera.fov = 30.0;
+    camera.width = camera.height = 800;
+    const visibility::View view = visibility::make_view(camera);
+    const Composition c = compose(placed, &view);
+    ASSERT_EQ(c.world.polylines.size(), 1u);
+    const auto& line = c.world.polylines[0].points;
+    points[near] = line.size();
+    // Every point of the exact circle (radius 2, tilted 30 degrees about x)
+    // lies within the tolerance of the drawn polyline in the image.
+    auto image = [&](const glm::dvec3& p) { return glm::dvec2(view.to_image(view.to_view(p))); };
+    std::vector<glm::dvec2> drawn;
+    for (const auto& p : line) drawn.push_back(image(p));
+    double worst = 0.0;
+    for (int k = 0; k < 2000; ++k) {
+      const double a = 2.0 * M_PI * k / 2000;
+      const double y = 2.0 * std::sin(a);
+      const glm::dvec3 p(2.0 * std::cos(a), y * std::cos(M_PI / 6), y * std::sin(M_PI / 6));
+      const glm::dvec2 q = image(p);
+      double best = INFINITY;
+      for (std::size_t i = 1; i < drawn.size(); ++i) {
+        const glm::dvec2 d = drawn[i] - drawn[i - 1];
+        const double t = std::clamp(glm::dot(q - drawn[i - 1], d) / glm::dot(d, d), 0.0, 1.0);
+        best = std::min(best, glm::length(drawn[i - 1] + t * d - q));
+      }
+      worst = std::max(worst, best);
+    }
+    EXPECT_LE(worst, kCurveTolerancePx) << (near ? "near" : "far");
+  }
+  EXPECT_GT(points[1], points[0]);
+}
+
 TEST(Compose, AMirroredBoxStaysOutwardAndClosed) {
   const Composition c = compose(place(parse(
       R"({"objects": [{"mesh": "box.off", "transform": [{"scale": [-1, 2, 1]}, {"rotate": [1, 1, 0, 37]}]}]})")));
