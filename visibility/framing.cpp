@@ -38,13 +38,37 @@ Camera frame_camera(const CameraRequest& request, const core::Box3& box) {
     camera.eye = *request.eye;
     return camera;
   }
-  // Fit the bounding sphere: its angular radius must fit the smaller half-angle.
+  const glm::dvec3 toward_eye = glm::normalize(glm::dvec3(4.0, -6.0, 3.0));
   const double radius = std::max(0.5 * glm::length(hi - lo), 1e-9);
-  const double aspect = double(camera.width) / camera.height;
-  const double half = std::atan(std::tan(glm::radians(camera.fov) / 2) * std::min(1.0, aspect));
   const double margin = 1.08;
-  const double distance = ortho ? 4.0 * radius : margin * radius / std::sin(half);
-  camera.eye = camera.target + distance * glm::normalize(glm::dvec3(4.0, -6.0, 3.0));
+  if (ortho) {
+    camera.eye = camera.target + 4.0 * radius * toward_eye;
+    return camera;
+  }
+  // The nearest eye from which every corner of the box lies inside the view,
+  // `margin` in from its edges: for a corner at `depth` toward the eye and
+  // (x, y) across the view, the eye's distance D must give
+  // (D - depth) tan(half-angle) >= margin |x| (and |y|).
+  const double aspect = double(camera.width) / camera.height;
+  const double tan_v = std::tan(glm::radians(camera.fov) / 2), tan_h = tan_v * aspect;
+  const glm::dvec3 right = glm::cross(-toward_eye, camera.up);
+  if (!(glm::length(right) > 1e-9) || !(tan_v > 0.0)) {
+    // No view basis (up along the view, or a bad field of view, which
+    // make_view refuses): the bounding sphere in the smaller half-angle.
+    const double half = std::atan(tan_v * std::min(1.0, aspect));
+    camera.eye = camera.target + margin * radius / std::sin(half) * toward_eye;
+    return camera;
+  }
+  const glm::dvec3 r = glm::normalize(right), u = glm::cross(r, -toward_eye);
+  double distance = 1e-9 * radius;
+  for (int k = 0; k < 8; ++k) {
+    const glm::dvec3 corner(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z);
+    const glm::dvec3 o = corner - camera.target;
+    const double depth = glm::dot(o, toward_eye);
+    distance = std::max({distance, depth + margin * std::abs(glm::dot(o, r)) / tan_h,
+                         depth + margin * std::abs(glm::dot(o, u)) / tan_v, depth + 1e-3 * radius});
+  }
+  camera.eye = camera.target + distance * toward_eye;
   return camera;
 }
 

@@ -25,8 +25,9 @@ CameraRequest overridden(const CameraRequest& base, const CameraRequest& over);
 
 // The camera the request asks for, framed on `box` where it says nothing:
 // the target is the box's centre; the eye looks at the target from the
-// direction (4, -6, 3), far enough back for the box's bounding sphere to fill
-// the view (perspective: the smaller half-angle; orthographic: four radii);
+// direction (4, -6, 3), in perspective from the nearest distance at which
+// every corner of the box lies inside the view with an 8% border
+// (orthographic: four radii of the box's sphere away);
 // up is +z, the field of view 35 degrees, the size 800 x 600. An empty box
 // frames the origin. The camera is not checked; make_view does that.
 Camera frame_camera(const CameraRequest& request, const core::Box3& box);
