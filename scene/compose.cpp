@@ -61,7 +61,7 @@ std::vector<glm::dvec3> sample_curve(const CurveEntry& entry, double relative) {
 // tolerance in world units is a pixel's size at the nearest depth of the
 // object's box (halved, for the magnification off the view axis), in the
 // curve's own units divided by the transform's largest stretch (bounded by
-// the Frobenius norm of its linear part).
+// the Frobenius norm of its linear part); never below 1e-6 of its extent.
 std::vector<std::vector<glm::dvec3>> sample_for_view(const PlacedObject& o,
                                                      const visibility::View& view, double pixels) {
   const visibility::Camera& camera = view.camera;
@@ -81,7 +81,10 @@ std::vector<std::vector<glm::dvec3>> sample_for_view(const PlacedObject& o,
   const glm::dmat3 linear(o.to_world);
   double stretch = 0.0;
   for (int c = 0; c < 3; ++c) stretch += glm::dot(linear[c], linear[c]);
-  const double tolerance = 0.5 * pixels * pixel / std::sqrt(std::max(stretch, 1e-300));
+  // Not finer than 1e-6 of the object's extent: a curve passing by the eye
+  // would otherwise be cut into millions of pieces.
+  const double tolerance = std::max(0.5 * pixels * pixel, 1e-6 * glm::length(o.box.extent())) /
+                           std::sqrt(std::max(stretch, 1e-300));
   std::vector<std::vector<glm::dvec3>> lines;
   for (const CurveEntry& entry : o.curves) {
     auto& line = lines.emplace_back();
