@@ -55,7 +55,7 @@ class ProgressTask {
   std::atomic<double> next_look_{0.0};
   std::atomic<bool> shown_{false};
   std::atomic_flag busy_ = ATOMIC_FLAG_INIT;
-  int exceptions_;  // in flight when the task started
+  int exceptions_;            // in flight when the task started
   double last_shown_ = -1.0;  // seconds, guarded by busy_
 };
 

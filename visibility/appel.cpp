@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <utility>
 
 #include "visibility/predicates.h"
 
@@ -66,6 +67,15 @@ bool covers_left_of(const ProjectedTriangle& t, const glm::dvec2& q, const glm::
     if (c < 0.0 || (c == 0.0 && cross(p1 - p0, along) <= 0.0)) return false;
   }
   return true;
+}
+
+// Where the line through a and b crosses the line through p and q, as a
+// parameter of a -> b clamped to [0, 1] (0.5 when they are parallel); the
+// same bits for both directions of an edge, so neighbours sharing it agree.
+double crossing_parameter(const glm::dvec2& a, const glm::dvec2& b, glm::dvec2 p, glm::dvec2 q) {
+  if (q.x < p.x || (q.x == p.x && q.y < p.y)) std::swap(p, q);
+  const double denominator = cross(b - a, q - p);
+  return std::clamp(denominator != 0.0 ? cross(p - a, q - p) / denominator : 0.5, 0.0, 1.0);
 }
 
 bool has_corner(const ProjectedTriangle& t, int vertex) {
@@ -178,11 +188,6 @@ void AppelScratch::trace_side(const ProjectedScene& scene, const ProjectedSegmen
   // undecided for the propagation between edges (it then falls back on a
   // ray test).
   bool undecided_a = false, undecided_b = false;
-  // Where the segment's line crosses the line p -> q, as a parameter of the segment.
-  auto crossing_parameter = [&](const glm::dvec2& p, const glm::dvec2& q) {
-    const double denominator = cross(b - a, q - p);
-    return std::clamp(denominator != 0.0 ? cross(p - a, q - p) / denominator : 0.5, 0.0, 1.0);
-  };
   auto within = [](const glm::dvec2& p, const glm::dvec2& q, const glm::dvec2& x) {
     return x.x >= std::min(p.x, q.x) && x.x <= std::max(p.x, q.x) && x.y >= std::min(p.y, q.y) &&
            x.y <= std::max(p.y, q.y);
@@ -205,7 +210,7 @@ void AppelScratch::trace_side(const ProjectedScene& scene, const ProjectedSegmen
     // A vertex on the segment's line counts as lying to the side the line is
     // moved away from (right for side 1, left for side -1).
     if ((side * orient2d(a, b, p) > 0) == (side * orient2d(a, b, q) > 0)) return;
-    const double tc = crossing_parameter(p, q);
+    const double tc = crossing_parameter(a, b, p, q);
     const double d = da + tc * (db - da);
     const double tol = ProjectedScene::depth_tolerance(s.a.z + tc * (s.b.z - s.a.z));
     if (d < -tol) return;  // in front of the plane where it crosses
@@ -263,7 +268,7 @@ void AppelScratch::trace_side(const ProjectedScene& scene, const ProjectedSegmen
       const glm::dvec2 p = xy(t.p[e]), q = xy(t.p[(e + 1) % 3]);
       if ((orient2d(p, q, a) > 0) == (orient2d(p, q, b) > 0)) continue;
       if ((side * orient2d(a, b, p) > 0) == (side * orient2d(a, b, q) > 0)) continue;
-      const double tc = crossing_parameter(p, q);
+      const double tc = crossing_parameter(a, b, p, q);
       if (std::abs(da + tc * (db - da)) <=
           ProjectedScene::depth_tolerance(s.a.z + tc * (s.b.z - s.a.z)))
         return;
@@ -378,13 +383,6 @@ void AppelScratch::trace_by_triangles(const ProjectedScene& scene, const Project
   const glm::dvec2 a = xy(s.a), b = xy(s.b);
   const double tol_a = ProjectedScene::depth_tolerance(s.a.z);
   const double tol_b = ProjectedScene::depth_tolerance(s.b.z);
-  // Where the segment's line crosses the line through p and q, the same for
-  // both directions of a shared edge.
-  auto crossing = [&](glm::dvec2 p, glm::dvec2 q) {
-    if (q.x < p.x || (q.x == p.x && q.y < p.y)) std::swap(p, q);
-    const double denominator = cross(b - a, q - p);
-    return std::clamp(denominator != 0.0 ? cross(p - a, q - p) / denominator : 0.5, 0.0, 1.0);
-  };
   int qi = 0;  // at the start
   scene.grid.for_each_near_segment_below(a, b, std::max(s.a.z, s.b.z), [&](std::uint32_t k) {
     if (triangle_stamp_[k] == round_) return;
@@ -406,7 +404,7 @@ void AppelScratch::trace_by_triangles(const ProjectedScene& scene, const Project
       const int oa = orient2d(p, q, a), ob = orient2d(p, q, b);
       if (oa >= 0 && ob >= 0) continue;
       if (oa < 0 && ob < 0) return;
-      const double tc = crossing(p, q);
+      const double tc = crossing_parameter(a, b, p, q);
       if (oa < 0)
         lo = std::max(lo, tc);
       else
