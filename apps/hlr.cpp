@@ -42,6 +42,8 @@ struct HlrCommand {
   std::string page;
   double margin = 10.0;
   double contours = 0.0;  // interval; 0: none (or the scene file's)
+  std::string iso;        // UxV iso-parameter cells per patch; empty: the scene file's
+  bool intersections = false;
   CameraOptions camera;
   // The drawing options given on the command line (they override the scene file's).
   std::vector<CLI::Option*> given;
@@ -61,6 +63,7 @@ scene::DrawingOptions drawing_options(const HlrCommand& c, scene::DrawingOptions
     if (name == "--algorithm") d.algorithm = c.algorithm;
     if (name == "--edges") d.all_edges = c.edges == "all";
     if (name == "--crease") d.crease = c.crease;
+    if (name == "--intersections") d.intersections = c.intersections;
     if (name == "--hidden") d.hidden_dashed = c.hidden == "dashed";
     if (name == "--halo") d.halo = c.halo;
     if (name == "--stroke") d.stroke = c.stroke;
@@ -100,6 +103,10 @@ void run(const HlrCommand& c) {
   auto [scene, source] = scene::input_scene(c.input);
   if (!c.grid.empty()) scene::set_tessellation(scene, grid_options(c.grid));
   if (c.contours > 0.0) scene::set_contours(scene, {c.contours, 0.0});
+  if (!c.iso.empty()) {
+    const auto [u, v] = parse_size(c.iso, "--iso", 1, meshing::kMaxIsoCells, "4x4");
+    scene::set_iso_lines(scene, u, v);
+  }
   const scene::DrawingOptions drawing_given = drawing_options(c, scene.drawing);
   const visibility::LineOutputOptions output = output_options(drawing_given);
   const std::string algorithm_name = drawing_given.algorithm.value_or("appel");
@@ -112,6 +119,7 @@ void run(const HlrCommand& c) {
   visibility::HlrOptions options;
   options.edges.all_edges = drawing_given.all_edges.value_or(false);
   options.edges.crease_angle = drawing_given.crease.value_or(30.0);
+  options.edges.intersections = drawing_given.intersections.value_or(false);
   options.keep_hidden = drawing_given.hidden_dashed.value_or(false);
   const visibility::LineDrawing drawing = algorithm->draw(composed.world, view, options);
   const auto drawn = clock::now();
@@ -148,7 +156,8 @@ void register_hlr(CLI::App& app) {
   cmd->add_option("INPUT", c->input, "Scene, mesh, surface, curve or Bezier patch file");
   set_examples(cmd, {"sightline hlr --teapot --hidden dashed -o teapot.svg",
                      "sightline hlr out/scenes/composed.json --page a4 -o scene.svg",
-                     "sightline hlr out/terrain.obj --contours 0.05 --edges feature -o map.svg"});
+                     "sightline hlr out/terrain.obj --contours 0.05 --edges feature -o map.svg",
+                     "sightline hlr --teapot --iso 4x4 --intersections -o iso.svg"});
   cmd->add_option("-o,--output", c->output, "Output drawing: .svg or .png")->required();
   cmd->add_flag("--teapot", c->teapot, "Draw the built-in Utah teapot (the default)");
   cmd->add_option("--grid", c->grid,
@@ -172,6 +181,9 @@ void register_hlr(CLI::App& app) {
       cmd->add_option("--crease", c->crease, "Crease angle between face normals, degrees")
           ->check(CLI::Range(0.0, 180.0))
           ->capture_default_str());
+  given.push_back(cmd->add_flag("--intersections", c->intersections,
+                                "Also draw the lines where faces cross (of one object or two), "
+                                "in the layer visible-intersection"));
   given.push_back(
       cmd->add_option("--hidden", c->hidden, "none, or dashed to draw hidden lines dashed")
           ->check(CLI::IsMember({"none", "dashed"}))
@@ -195,6 +207,10 @@ void register_hlr(CLI::App& app) {
                   "Contour lines every H world units of height (z = 0, H, 2H, ...) on every "
                   "object, drawn in the layer visible-contour")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--iso", c->iso,
+                  "Iso-parameter lines of the teapot and surfaces: UxV cells per patch (per knot "
+                  "span of a B-spline surface), on the tessellation's own grid lines, drawn in "
+                  "the layer visible-iso");
   add_camera_options(*cmd, c->camera);
   cmd->callback([c] { run(*c); });
 }

@@ -16,6 +16,7 @@
 #include <functional>
 #include <map>
 #include <numeric>
+#include <string>
 
 namespace sightline::meshing {
 
@@ -25,7 +26,64 @@ constexpr int kMaxCells = 1024;
 
 struct Grid {
   std::vector<double> us, vs;  // parameters of the grid lines
+  // Per grid line: whether it is an iso-parameter line (empty: none are).
+  std::vector<char> iso_us, iso_vs;
 };
+
+// Per line of a grid of spans with `cells` each: whether it is one of the
+// lines that divide each span into `iso` parts (none when iso is 0).
+std::vector<char> iso_lines(const std::vector<int>& cells, int iso) {
+  if (iso <= 0) return {};
+
+  std::vector<char> is_iso{1};
+  for (int c : cells)
+    for (int i = 1; i <= c; ++i) is_iso.push_back(i % (c / iso) == 0);
+  return is_iso;
+}
+
+// `cells` rounded up to a multiple of `iso` (unchanged when iso is 0).
+int multiple_of(int cells, int iso) {
+  return iso > 0 ? (cells + iso - 1) / iso * iso : cells;
+}
+
+// The soup's point pairs along iso-parameter lines as edges of the welded
+// mesh, each once. A point's vertex is the weld's; where a vertex was split
+// (fans meeting at a point), the edge is looked for among the vertices at
+// the same place.
+std::vector<std::array<int, 2>> iso_edges(const Polyhedron& mesh,
+                                          const std::vector<std::array<int, 2>>& lines,
+                                          const std::vector<int>& vertex_of_point) {
+  std::map<std::array<double, 3>, std::vector<int>> at_place;  // built when first needed
+  auto place = [&](int v) {
+    const auto p = mesh.point(Polyhedron::VertexHandle(v));
+    return std::array<double, 3>{p[0], p[1], p[2]};
+  };
+  auto edge_between = [&](int a, int b) {
+    auto h = mesh.find_halfedge(Polyhedron::VertexHandle(a), Polyhedron::VertexHandle(b));
+    if (h.is_valid()) return h;
+    if (at_place.empty())
+      for (auto v : mesh.vertices()) at_place[place(v.idx())].push_back(v.idx());
+    for (int x : at_place[place(a)])
+      for (int y : at_place[place(b)]) {
+        h = mesh.find_halfedge(Polyhedron::VertexHandle(x), Polyhedron::VertexHandle(y));
+        if (h.is_valid()) return h;
+      }
+    return h;
+  };
+  std::vector<char> taken(mesh.n_edges(), 0);
+  std::vector<std::array<int, 2>> out;
+  for (const auto& [s, t] : lines) {
+    const int a = vertex_of_point[s], b = vertex_of_point[t];
+    if (a < 0 || b < 0 || a == b) continue;  // a collapsed cell side (a pole)
+    const auto h = edge_between(a, b);
+    if (!h.is_valid()) continue;
+    const auto e = mesh.edge_handle(h);
+    if (taken[e.idx()]) continue;
+    taken[e.idx()] = 1;
+    out.push_back({mesh.from_vertex_handle(h).idx(), mesh.to_vertex_handle(h).idx()});
+  }
+  return out;
+}
 
 std::vector<double> uniform(double a, double b, int cells) {
   std::vector<double> t(cells + 1);
@@ -34,9 +92,10 @@ std::vector<double> uniform(double a, double b, int cells) {
 }
 
 // Step 3 for one grid of a surface given by `eval` (point and normal).
+// `lines` gets the point pairs along the grid's iso-parameter lines.
 void emit(const Grid& grid,
           const std::function<void(double, double, glm::dvec3&, glm::dvec3&)>& eval, int group,
-          bool triangles, FaceSoup& soup, int& samples) {
+          bool triangles, FaceSoup& soup, std::vector<std::array<int, 2>>& lines, int& samples) {
   const int nu = static_cast<int>(grid.us.size()), nv = static_cast<int>(grid.vs.size());
   const int base = static_cast<int>(soup.points.size());
   for (int i = 0; i < nu; ++i) {
@@ -49,6 +108,12 @@ void emit(const Grid& grid,
     }
   }
   auto at = [&](int i, int j) { return base + i * nv + j; };
+  for (int i = 0; i < static_cast<int>(grid.iso_us.size()); ++i)
+    if (grid.iso_us[i])
+      for (int j = 0; j + 1 < nv; ++j) lines.push_back({at(i, j), at(i, j + 1)});
+  for (int j = 0; j < static_cast<int>(grid.iso_vs.size()); ++j)
+    if (grid.iso_vs[j])
+      for (int i = 0; i + 1 < nu; ++i) lines.push_back({at(i, j), at(i + 1, j)});
   for (int i = 0; i + 1 < nu; ++i) {
     for (int j = 0; j + 1 < nv; ++j) {
       // (u_i, v_j) -> (u_i+1, v_j) -> (u_i+1, v_j+1) -> (u_i, v_j+1) turns
@@ -123,6 +188,14 @@ void check_size(double cells, const TessellationOptions& options) {
   throw core::InputError(buffer);
 }
 
+// Throws core::InputError for iso-parameter counts out of range.
+void check_iso(const TessellationOptions& options) {
+  for (int iso : {options.iso_u, options.iso_v})
+    if (iso < 0 || iso > kMaxIsoCells)
+      throw core::InputError("iso-parameter cells " + std::to_string(iso) +
+                             " per patch: expected 0 (none) to " + std::to_string(kMaxIsoCells));
+}
+
 struct UnionFind {
   std::vector<int> parent;
   explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
@@ -140,6 +213,17 @@ std::vector<std::array<long long, 3>> boundary_key(std::vector<glm::dvec3> row, 
   auto reversed = key;
   std::reverse(reversed.begin(), reversed.end());
   return std::min(key, reversed);
+}
+
+// Step 4: the soup welded, and its iso-parameter lines found in the mesh.
+Polyhedron welded(FaceSoup soup, const std::vector<std::array<int, 2>>& lines,
+                  TessellationReport& r) {
+  WeldOptions options;
+  options.map_points = !lines.empty();
+  Polyhedron mesh = weld(std::move(soup), options, &r.weld);
+  if (!lines.empty()) r.iso_edges = iso_edges(mesh, lines, r.weld.vertex_of_point);
+  r.weld.vertex_of_point = {};
+  return mesh;
 }
 
 }  // namespace
@@ -178,6 +262,7 @@ Polyhedron tessellate(std::span<const curves::BezierPatch> patches,
   TessellationReport local;
   TessellationReport& r = report ? *report : local;
   r = {};
+  check_iso(options);
   const int count = static_cast<int>(patches.size());
   std::vector<int> cells(2 * count);  // [2p] along u, [2p+1] along v
   auto evaluator = [&](const curves::BezierPatch& patch) {
@@ -191,8 +276,8 @@ Polyhedron tessellate(std::span<const curves::BezierPatch> patches,
   // Step 1.
   for (int p = 0; p < count; ++p) {
     if (!(options.tolerance > 0.0)) {
-      cells[2 * p] = std::clamp(options.grid_u, 1, kMaxCells);
-      cells[2 * p + 1] = std::clamp(options.grid_v, 1, kMaxCells);
+      cells[2 * p] = multiple_of(std::clamp(options.grid_u, 1, kMaxCells), options.iso_u);
+      cells[2 * p + 1] = multiple_of(std::clamp(options.grid_v, 1, kMaxCells), options.iso_v);
       continue;
     }
     auto [nu, nv] = cells_for_tolerance(patches[p], options.tolerance);
@@ -200,7 +285,7 @@ Polyhedron tessellate(std::span<const curves::BezierPatch> patches,
     // The normal turns about in proportion to the arc between samples, so a
     // measured angle a at n cells asks for about n a / max_angle cells.
     for (int round = 0; round < 4; ++round) {
-      const Grid grid{uniform(0, 1, nu), uniform(0, 1, nv)};
+      const Grid grid{uniform(0, 1, nu), uniform(0, 1, nv), {}, {}};
       const double au = max_normal_angle(grid, eval, Along::u);
       const double av = max_normal_angle(grid, eval, Along::v);
       if (au <= options.max_angle && av <= options.max_angle) break;
@@ -236,25 +321,35 @@ Polyhedron tessellate(std::span<const curves::BezierPatch> patches,
         if (!inserted) classes.join(node, it->second);
       }
     }
-    std::vector<int> largest(2 * count, 0);
+    // The largest count of each class, a multiple of every iso count in it.
+    std::vector<int> largest(2 * count, 0), step(2 * count, 1);
     for (int node = 0; node < 2 * count; ++node) {
-      largest[classes.find(node)] = std::max(largest[classes.find(node)], cells[node]);
+      const int root = classes.find(node);
+      largest[root] = std::max(largest[root], cells[node]);
+      const int iso = node % 2 == 0 ? options.iso_u : options.iso_v;
+      if (iso > 0) step[root] = std::lcm(step[root], iso);
     }
-    for (int node = 0; node < 2 * count; ++node) cells[node] = largest[classes.find(node)];
+    for (int node = 0; node < 2 * count; ++node) {
+      const int root = classes.find(node);
+      cells[node] = multiple_of(largest[root], step[root]);
+    }
   }
   // Step 3.
   double total = 0.0;
   for (int p = 0; p < count; ++p) total += static_cast<double>(cells[2 * p]) * cells[2 * p + 1];
   check_size(total, options);
   FaceSoup soup;
+  std::vector<std::array<int, 2>> lines;
   core::ProgressTask progress("tessellation", total);
   for (int p = 0; p < count; ++p) {
-    const Grid grid{uniform(0, 1, cells[2 * p]), uniform(0, 1, cells[2 * p + 1])};
-    emit(grid, evaluator(patches[p]), p, options.triangles, soup, r.samples);
-    progress.advance(static_cast<double>(cells[2 * p]) * cells[2 * p + 1]);
+    const int cu = cells[2 * p], cv = cells[2 * p + 1];
+    const Grid grid{uniform(0, 1, cu), uniform(0, 1, cv), iso_lines({cu}, options.iso_u),
+                    iso_lines({cv}, options.iso_v)};
+    emit(grid, evaluator(patches[p]), p, options.triangles, soup, lines, r.samples);
+    progress.advance(static_cast<double>(cu) * cv);
   }
   // Step 4.
-  return weld(std::move(soup), {}, &r.weld);
+  return welded(std::move(soup), lines, r);
 }
 
 Polyhedron tessellate(const curves::BSplineSurface& surface, const TessellationOptions& options,
@@ -262,6 +357,7 @@ Polyhedron tessellate(const curves::BSplineSurface& surface, const TessellationO
   TessellationReport local;
   TessellationReport& r = report ? *report : local;
   r = {};
+  check_iso(options);
   const auto eval = [&surface](double u, double v, glm::dvec3& p, glm::dvec3& n) {
     const auto d = surface.derivatives(u, v);
     p = d.point;
@@ -385,12 +481,16 @@ Polyhedron tessellate(const curves::BSplineSurface& surface, const TessellationO
       check_grid();
     }
   }
+  for (int& c : cu) c = multiple_of(c, options.iso_u);
+  for (int& c : cv) c = multiple_of(c, options.iso_v);
   r.grid_u = lines(bu, cu);
   r.grid_v = lines(bv, cv);
   check_size(static_cast<double>(r.grid_u.size() - 1) * (r.grid_v.size() - 1), options);
   FaceSoup soup;
-  emit(Grid{r.grid_u, r.grid_v}, eval, 0, options.triangles, soup, r.samples);
-  return weld(std::move(soup), {}, &r.weld);
+  std::vector<std::array<int, 2>> iso;
+  emit(Grid{r.grid_u, r.grid_v, iso_lines(cu, options.iso_u), iso_lines(cv, options.iso_v)}, eval,
+       0, options.triangles, soup, iso, r.samples);
+  return welded(std::move(soup), iso, r);
 }
 
 }  // namespace sightline::meshing

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <array>
 #include <span>
+#include <vector>
 
 #include "curves/bezier_patch.h"
 #include "curves/bspline_surface.h"
@@ -8,6 +10,9 @@
 #include "meshing/weld.h"
 
 namespace sightline::meshing {
+
+// The most iso-parameter cells along u or v of one patch.
+constexpr int kMaxIsoCells = 256;
 
 struct TessellationOptions {
   // Uniform: grid_u x grid_v cells per Bezier patch, or per knot span of a
@@ -23,6 +28,12 @@ struct TessellationOptions {
   // measured at each cell's centre and edge midpoints is within it.
   double tolerance = 0.0;
   double max_angle = 15.0;
+  // Iso-parameter lines (0: none): each patch, or each knot span of a
+  // B-spline surface, is divided into iso_u x iso_v parameter cells whose
+  // borders are edges of the mesh (TessellationReport::iso_edges); the grid's
+  // cells are rounded up to multiples of them. At most kMaxIsoCells.
+  int iso_u = 0;
+  int iso_v = 0;
   // Split every quad along its shorter diagonal.
   bool triangles = false;
   // The most faces a tessellation may make (about 400 bytes each while it is
@@ -30,11 +41,17 @@ struct TessellationOptions {
   std::size_t max_faces = 10'000'000;
 };
 
+// Edges of a mesh as pairs of vertex indices.
+using EdgeList = std::vector<std::array<int, 2>>;
+
 // What tessellation did.
 struct TessellationReport {
   WeldReport weld;
   int samples = 0;                     // surface evaluations
   std::vector<double> grid_u, grid_v;  // a B-spline surface's grid lines
+  // With iso-parameter lines: the edges along them, as pairs of vertex
+  // indices of the mesh, each edge once.
+  EdgeList iso_edges;
 };
 
 // A polyhedron of the patches, which may share boundaries (as the teapot's do):

@@ -397,13 +397,13 @@ bool split_fans(FaceList& faces, const EdgeUses& uses, std::vector<glm::dvec3>& 
 Polyhedron build_polyhedron(const FaceList& faces, std::optional<EdgeUses>& uses, bool manifold,
                             const std::vector<glm::dvec3>& points,
                             const std::vector<glm::dvec3>& normals, core::BigBuffer<int>& scratch,
-                            int& split_faces) {
+                            core::BigVector<int>& handle, int& split_faces) {
   Polyhedron mesh;
   mesh.request_vertex_normals();
   mesh.request_face_normals();
   core::BigVector<char> is_used(points.size(), 0);
   for (std::size_t c = 0; c < faces.corners(); ++c) is_used[faces.corner(c)] = 1;
-  core::BigVector<int> handle(points.size(), -1);
+  handle.assign(points.size(), -1);
   int used = 0;
   for (std::size_t v = 0; v < points.size(); ++v) {
     if (is_used[v]) handle[v] = used++;
@@ -504,8 +504,14 @@ Polyhedron weld(FaceSoup soup, const WeldOptions& options, WeldReport* report) {
   const bool manifold = split_fans(faces, *uses, points, normals, per_corner, r.split_vertices);
   progress.advance();
   // Step 5.
+  core::BigVector<int> handle;
   Polyhedron mesh =
-      build_polyhedron(faces, uses, manifold, points, normals, per_corner, r.split_faces);
+      build_polyhedron(faces, uses, manifold, points, normals, per_corner, handle, r.split_faces);
+  if (options.map_points) {
+    r.vertex_of_point.assign(vertex_of.empty() ? points.size() : vertex_of.size(), -1);
+    for (std::size_t i = 0; i < r.vertex_of_point.size(); ++i)
+      r.vertex_of_point[i] = handle[vertex_of.empty() ? i : vertex_of[i]];
+  }
   progress.advance();
   update_normals(
       mesh, soup.normals.empty() ? NormalsToUpdate::faces_and_vertices : NormalsToUpdate::faces);

@@ -28,6 +28,8 @@ struct WeldOptions {
   // Flip whole groups (patches) so that neighbours agree, then whole connected
   // components so that each encloses a positive signed volume (normals out).
   bool orient = true;
+  // Report the vertex each soup point became (WeldReport::vertex_of_point).
+  bool map_points = false;
 };
 
 // What welding did, for statistics and tests.
@@ -37,6 +39,10 @@ struct WeldReport {
   int flipped_groups = 0;    // groups reversed to orient the mesh
   int split_vertices = 0;    // vertices duplicated where separate fans of faces met
   int split_faces = 0;       // faces given their own vertices at non-manifold edges
+  // With WeldOptions::map_points, per soup point: the index of the vertex it
+  // became (where a vertex was split, the first fan's), or -1 for a point
+  // that no kept face uses.
+  std::vector<int> vertex_of_point;
 };
 
 // The polyhedron of the soup: coincident points welded into one vertex (its

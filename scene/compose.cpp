@@ -103,7 +103,8 @@ std::vector<std::vector<glm::dvec3>> sample_for_view(const PlacedObject& o,
 
 std::string tessellation_key(const meshing::TessellationOptions& t) {
   return std::to_string(t.grid_u) + "x" + std::to_string(t.grid_v) + " tol " +
-         core::format_number(t.tolerance) + " angle " + core::format_number(t.max_angle) +
+         core::format_number(t.tolerance) + " angle " + core::format_number(t.max_angle) + " iso " +
+         std::to_string(t.iso_u) + "x" + std::to_string(t.iso_v) +
          (t.triangles ? " triangles" : "");
 }
 
@@ -191,7 +192,9 @@ class Placer {
           }
         }
       } else {
-        object.mesh = mesh_of(node.content);
+        Geometry geometry = geometry_of(node.content);
+        object.mesh = std::move(geometry.mesh);
+        object.iso_edges = std::move(geometry.iso_edges);
         object.box = world_box(*object.mesh, to_world);
       }
     } catch (const core::InputError& e) {
@@ -205,56 +208,77 @@ class Placer {
   }
 
  private:
-  // The mesh cached under `key`, made by `make` (a new Polyhedron, built in
-  // place: OpenMesh meshes have no move constructor) the first time.
+  // A mesh and the edges of its iso-parameter lines (empty for none).
+  struct Geometry {
+    std::shared_ptr<const meshing::Polyhedron> mesh;
+    std::shared_ptr<const meshing::EdgeList> iso_edges;
+  };
+
+  // The geometry cached under `key`, made by `make` (which returns a new
+  // Polyhedron, built in place: OpenMesh meshes have no move constructor,
+  // and fills the edge list) the first time.
   template <class Make>
-  std::shared_ptr<const meshing::Polyhedron> shared(const std::string& key, Make make) {
+  Geometry shared(const std::string& key, Make make) {
     auto& slot = cache_[key];
-    if (!slot) slot.reset(make());
+    if (!slot.mesh) {
+      auto edges = std::make_shared<meshing::EdgeList>();
+      slot.mesh.reset(make(*edges));
+      slot.iso_edges = std::move(edges);
+    }
     return slot;
   }
 
-  // The mesh of a content other than curves and groups, shared where the
+  // The geometry of a content other than curves and groups, shared where the
   // same source was met before.
-  std::shared_ptr<const meshing::Polyhedron> mesh_of(const Content& content) {
+  Geometry geometry_of(const Content& content) {
     const std::string what = "the " + content_name(content);
+    auto mesh_only = [](std::shared_ptr<const meshing::Polyhedron> mesh) {
+      return Geometry{std::move(mesh), nullptr};
+    };
     return std::visit(
-        [&](const auto& c) -> std::shared_ptr<const meshing::Polyhedron> {
+        [&](const auto& c) -> Geometry {
           using T = std::decay_t<decltype(c)>;
           if constexpr (std::is_same_v<T, MeshData>) {
-            return c.mesh;
+            return mesh_only(c.mesh);
           } else if constexpr (std::is_same_v<T, MeshFile>) {
-            return shared("mesh " + c.path.string(), [&] {
+            return shared("mesh " + c.path.string(), [&](meshing::EdgeList&) {
               ++out_.meshes_read;
               return new meshing::Polyhedron(meshing::read_mesh(c.path));
             });
           } else if constexpr (std::is_same_v<T, Teapot>) {
-            return shared("teapot " + tessellation_key(c.tessellation), [&] {
-              meshing::TessellationReport report;
-              return new meshing::Polyhedron(
-                  meshing::tessellate(meshing::teapot(), c.tessellation, &report));
-            });
+            return shared("teapot " + tessellation_key(c.tessellation),
+                          [&](meshing::EdgeList& iso) {
+                            meshing::TessellationReport report;
+                            auto* mesh = new meshing::Polyhedron(
+                                meshing::tessellate(meshing::teapot(), c.tessellation, &report));
+                            iso = std::move(report.iso_edges);
+                            return mesh;
+                          });
           } else if constexpr (std::is_same_v<T, Surfaces>) {
             if (!c.file.empty())
               return shared(
-                  "surface " + c.file.string() + " " + tessellation_key(c.tessellation), [&] {
-                    return new meshing::Polyhedron(surface_file_mesh(c.file, c.tessellation));
+                  "surface " + c.file.string() + " " + tessellation_key(c.tessellation),
+                  [&](meshing::EdgeList& iso) {
+                    return new meshing::Polyhedron(surface_file_mesh(c.file, c.tessellation, &iso));
                   });
-            return built([&] { return tessellate_surfaces(c.surfaces, c.tessellation); });
+            auto iso = std::make_shared<meshing::EdgeList>();
+            auto mesh =
+                built([&] { return tessellate_surfaces(c.surfaces, c.tessellation, iso.get()); });
+            return Geometry{std::move(mesh), std::move(iso)};
           } else if constexpr (std::is_same_v<T, Terrain>) {
-            return built([&] { return fractals::terrain_mesh(c.options, what); });
+            return mesh_only(built([&] { return fractals::terrain_mesh(c.options, what); }));
           } else if constexpr (std::is_same_v<T, Heightfield>) {
-            return built([&] { return heightfield_file_mesh(c.path, c.placement); });
+            return mesh_only(built([&] { return heightfield_file_mesh(c.path, c.placement); }));
           } else if constexpr (std::is_same_v<T, Tree>) {
-            return built([&] { return fractals::budgeted_tree(c.options, what); });
+            return mesh_only(built([&] { return fractals::budgeted_tree(c.options, what); }));
           } else if constexpr (std::is_same_v<T, SierpinskiTetrahedron>) {
-            return built([&] { return fractals::budgeted_tetrahedron(c.depth, what); });
+            return mesh_only(built([&] { return fractals::budgeted_tetrahedron(c.depth, what); }));
           } else if constexpr (std::is_same_v<T, SierpinskiGasket>) {
-            return built([&] { return fractals::budgeted_gasket(c.depth, what); });
+            return mesh_only(built([&] { return fractals::budgeted_gasket(c.depth, what); }));
           } else if constexpr (std::is_same_v<T, Snowflake>) {
-            return built([&] { return fractals::budgeted_snowflake(c.depth, what); });
+            return mesh_only(built([&] { return fractals::budgeted_snowflake(c.depth, what); }));
           } else {
-            throw std::logic_error("mesh_of: curves, polylines and groups have no mesh");
+            throw std::logic_error("geometry_of: curves, polylines and groups have no mesh");
           }
         },
         content);
@@ -262,7 +286,7 @@ class Placer {
 
   std::string_view source_;
   PlacedScene& out_;
-  std::map<std::string, std::shared_ptr<const meshing::Polyhedron>> cache_;
+  std::map<std::string, Geometry> cache_;
   std::map<std::string, std::shared_ptr<const std::vector<Node>>> gltf_cache_;
 };
 
@@ -393,8 +417,11 @@ Composition compose(const PlacedScene& placed, const visibility::View* view) {
     }
     w.first_face = faces;
     if (o.mesh) {
+      const auto first = static_cast<int>(mesh ? mesh->n_vertices() : 0);
       if (mesh) append_moved(*mesh, o);
       faces += static_cast<std::uint32_t>(o.mesh->n_faces());
+      if (o.iso_edges)
+        for (const auto& [a, b] : *o.iso_edges) w.iso_edges.push_back({first + a, first + b});
     }
     w.end_face = faces;
     const auto index = static_cast<std::uint32_t>(world.objects.size());

@@ -28,7 +28,9 @@ struct PlacedObject {
   std::optional<visibility::ContourOptions> contours;
   glm::dmat4 to_world{1.0};
   std::shared_ptr<const meshing::Polyhedron> mesh;  // null for curves
-  std::vector<std::vector<glm::dvec3>> polylines;   // curves, in world coordinates
+  // Edges of `mesh` along iso-parameter lines, if any (surfaces, the teapot).
+  std::shared_ptr<const meshing::EdgeList> iso_edges;
+  std::vector<std::vector<glm::dvec3>> polylines;  // curves, in world coordinates
   std::vector<CurveEntry> curves;  // the curves behind `polylines`, resampled for a view
   core::Box3 box;                  // world coordinates
 };

@@ -22,11 +22,13 @@ Scene of_one(Content content) {
   return scene;
 }
 
-void set_tessellation(std::vector<Node>& nodes, const meshing::TessellationOptions& options) {
+// `change` applied to the tessellation options of every teapot and surface.
+template <class Change>
+void change_tessellation(std::vector<Node>& nodes, const Change& change) {
   for (Node& n : nodes) {
-    if (auto* t = std::get_if<Teapot>(&n.content)) t->tessellation = options;
-    if (auto* s = std::get_if<Surfaces>(&n.content)) s->tessellation = options;
-    if (auto* g = std::get_if<Group>(&n.content)) set_tessellation(g->children, options);
+    if (auto* t = std::get_if<Teapot>(&n.content)) change(t->tessellation);
+    if (auto* s = std::get_if<Surfaces>(&n.content)) change(s->tessellation);
+    if (auto* g = std::get_if<Group>(&n.content)) change_tessellation(g->children, change);
   }
 }
 
@@ -57,7 +59,19 @@ InputScene input_scene(const std::string& input) {
 }
 
 void set_tessellation(Scene& scene, const meshing::TessellationOptions& options) {
-  set_tessellation(scene.objects, options);
+  change_tessellation(scene.objects, [&](meshing::TessellationOptions& t) {
+    const int iso_u = t.iso_u, iso_v = t.iso_v;
+    t = options;
+    t.iso_u = iso_u;
+    t.iso_v = iso_v;
+  });
+}
+
+void set_iso_lines(Scene& scene, int iso_u, int iso_v) {
+  change_tessellation(scene.objects, [&](meshing::TessellationOptions& t) {
+    t.iso_u = iso_u;
+    t.iso_v = iso_v;
+  });
 }
 
 void set_contours(Scene& scene, const visibility::ContourOptions& options) {

@@ -23,8 +23,13 @@ struct InputScene {
 InputScene input_scene(const std::string& input);
 
 // Every teapot and surface object of the scene tessellated with `options`
-// (a command's --grid over the scene file's own).
+// (a command's --grid over the scene file's own), each keeping its own
+// iso-parameter lines.
 void set_tessellation(Scene& scene, const meshing::TessellationOptions& options);
+
+// Iso-parameter lines, iso_u x iso_v cells per patch, on every teapot and
+// surface object of the scene (a command's --iso over the scene file's own).
+void set_iso_lines(Scene& scene, int iso_u, int iso_v);
 
 // Contour lines with `options` on every object of the scene (a command's
 // --contours over the scene file's own).

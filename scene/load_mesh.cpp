@@ -17,8 +17,13 @@ namespace sightline::scene {
 
 namespace {
 
-// Appends the mesh of `b` to `a`, its vertices renumbered.
-void append(meshing::Polyhedron& a, const meshing::Polyhedron& b) {
+// Appends the mesh of `b` to `a`, its vertices renumbered, and b's edges
+// `b_edges` to `edges` (when given) with them.
+void append(meshing::Polyhedron& a, const meshing::Polyhedron& b, const meshing::EdgeList& b_edges,
+            meshing::EdgeList* edges) {
+  const int first = static_cast<int>(a.n_vertices());
+  if (edges)
+    for (const auto& [x, y] : b_edges) edges->push_back({first + x, first + y});
   std::vector<meshing::Polyhedron::VertexHandle> map;
   for (auto v : b.vertices()) {
     auto w = a.add_vertex(b.point(v));
@@ -45,11 +50,16 @@ meshing::Polyhedron load_mesh(const std::string& input, bool teapot,
 }
 
 meshing::Polyhedron surface_file_mesh(const std::filesystem::path& path,
-                                      const meshing::TessellationOptions& options) {
-  meshing::TessellationReport report;
-  if (core::lower_extension(path) == ".bpt")
-    return meshing::tessellate(meshing::read_bezier_patches(path), options, &report);
-  return tessellate_surfaces(read_surface_file(path), options);
+                                      const meshing::TessellationOptions& options,
+                                      meshing::EdgeList* iso_edges) {
+  if (core::lower_extension(path) == ".bpt") {
+    meshing::TessellationReport report;
+    meshing::Polyhedron mesh =
+        meshing::tessellate(meshing::read_bezier_patches(path), options, &report);
+    if (iso_edges) *iso_edges = std::move(report.iso_edges);
+    return mesh;
+  }
+  return tessellate_surfaces(read_surface_file(path), options, iso_edges);
 }
 
 meshing::Polyhedron heightfield_file_mesh(const std::filesystem::path& path,
@@ -65,8 +75,10 @@ meshing::Polyhedron heightfield_file_mesh(const std::filesystem::path& path,
 }
 
 meshing::Polyhedron tessellate_surfaces(const std::vector<AnySurface>& surfaces,
-                                        const meshing::TessellationOptions& options) {
+                                        const meshing::TessellationOptions& options,
+                                        meshing::EdgeList* iso_edges) {
   meshing::TessellationReport report;
+  if (iso_edges) iso_edges->clear();
   std::vector<curves::BezierPatch> patches;
   meshing::Polyhedron mesh;
   mesh.request_vertex_normals();
@@ -75,9 +87,11 @@ meshing::Polyhedron tessellate_surfaces(const std::vector<AnySurface>& surfaces,
     if (const auto* patch = std::get_if<curves::BezierPatch>(&s))
       patches.push_back(*patch);
     else
-      append(mesh, meshing::tessellate(std::get<curves::BSplineSurface>(s), options, &report));
+      append(mesh, meshing::tessellate(std::get<curves::BSplineSurface>(s), options, &report),
+             report.iso_edges, iso_edges);
   }
-  if (!patches.empty()) append(mesh, meshing::tessellate(patches, options, &report));
+  if (!patches.empty())
+    append(mesh, meshing::tessellate(patches, options, &report), report.iso_edges, iso_edges);
   mesh.update_face_normals();
   return mesh;
 }

@@ -132,6 +132,7 @@ struct DrawingOptions {
   std::optional<std::string> algorithm;  // "appel" or "roberts"
   std::optional<bool> all_edges;         // "edges": "all" or "feature"
   std::optional<double> crease;          // degrees
+  std::optional<bool> intersections;     // draw the lines where faces cross
   std::optional<bool> hidden_dashed;     // "hidden": "dashed" or "none"
   std::optional<double> halo;            // pixels
   std::optional<double> stroke;          // pixels, or millimetres on a page

@@ -255,9 +255,9 @@ Lights parse_lights(const json& v) {
 }
 
 DrawingOptions parse_drawing(const json& v) {
-  const Fields f(
-      v, "drawing",
-      {"algorithm", "edges", "crease", "hidden", "halo", "stroke", "min-length", "page", "margin"});
+  const Fields f(v, "drawing",
+                 {"algorithm", "edges", "crease", "hidden", "halo", "stroke", "min-length", "page",
+                  "margin", "intersections"});
   DrawingOptions d;
   if (f.has("algorithm")) {
     const std::string name = text(f["algorithm"], f.at("algorithm"));
@@ -270,6 +270,7 @@ DrawingOptions parse_drawing(const json& v) {
     d.algorithm = name;
   }
   if (f.has("edges")) d.all_edges = choice(f["edges"], f.at("edges"), {"feature", "all"}) == "all";
+  if (f.has("intersections")) d.intersections = boolean(f["intersections"], f.at("intersections"));
   if (f.has("crease"))
     d.crease = in_range(f["crease"], f.at("crease"), 0.0, 180.0, false,
                         "the crease angle must be between 0 and 180 degrees");
@@ -391,7 +392,7 @@ visibility::ContourOptions parse_contours(const json& v, const std::string& path
   return c;
 }
 
-// grid [u, v], or tol with an optional angle, into `options`.
+// grid [u, v], or tol with an optional angle, and iso [u, v], into `options`.
 void parse_tessellation(const Fields& f, meshing::TessellationOptions& options) {
   if (f.has("grid") && f.has("tol"))
     throw core::InputError(f.path() + ": give grid or tol, not both");
@@ -410,6 +411,14 @@ void parse_tessellation(const Fields& f, meshing::TessellationOptions& options) 
                              ": the chordal tolerance must be positive");
     options.tolerance = t;
   }
+  if (f.has("iso")) {
+    const json& g = list(f["iso"], f.at("iso"));
+    if (g.size() != 2)
+      throw core::InputError(f.at("iso") + ": expected [u, v] iso-parameter cells per patch, got " +
+                             std::to_string(g.size()) + " values");
+    options.iso_u = whole(g[0], indexed(f.at("iso"), 0), 1, meshing::kMaxIsoCells);
+    options.iso_v = whole(g[1], indexed(f.at("iso"), 1), 1, meshing::kMaxIsoCells);
+  }
   if (f.has("angle")) {
     if (!f.has("tol"))
       throw core::InputError(f.at("angle") + ": needs tol (adaptive tessellation)");
@@ -421,7 +430,7 @@ void parse_tessellation(const Fields& f, meshing::TessellationOptions& options) 
 Teapot parse_teapot(const json& v, const std::string& path) {
   Teapot t;
   if (v.is_boolean() && v.get<bool>()) return t;
-  parse_tessellation(Fields(v, path, {"grid", "tol", "angle"}), t.tessellation);
+  parse_tessellation(Fields(v, path, {"grid", "tol", "angle", "iso"}), t.tessellation);
   return t;
 }
 
@@ -443,7 +452,7 @@ Surfaces parse_surfaces(const json& v, const std::string& path, const std::files
   if (!v.is_object())
     throw core::InputError(path + " is " + kind_of(v) + "; expected a file name or an object");
   if (v.contains("file")) {
-    const Fields f(v, path, {"file", "grid", "tol", "angle"});
+    const Fields f(v, path, {"file", "grid", "tol", "angle", "iso"});
     read_file(f["file"], f.at("file"));
     parse_tessellation(f, s.tessellation);
     return s;
@@ -451,12 +460,12 @@ Surfaces parse_surfaces(const json& v, const std::string& path, const std::files
   // An inline surface (or {"surfaces": [...]}), with the tessellation keys beside it.
   json surface = v;
   json tessellation = json::object();
-  for (const char* key : {"grid", "tol", "angle"})
+  for (const char* key : {"grid", "tol", "angle", "iso"})
     if (surface.contains(key)) {
       tessellation[key] = surface[key];
       surface.erase(key);
     }
-  parse_tessellation(Fields(tessellation, path, {"grid", "tol", "angle"}), s.tessellation);
+  parse_tessellation(Fields(tessellation, path, {"grid", "tol", "angle", "iso"}), s.tessellation);
   s.surfaces = parse_surface_document(surface, std::string(source) + ": " + path);
   return s;
 }

@@ -11,6 +11,7 @@ add_library(sightline_visibility STATIC
   image_grid.cpp
   projected_scene.cpp
   intersecting_faces.cpp
+  intersection_lines.cpp
   line_drawing.cpp
   appel.cpp
   roberts.cpp

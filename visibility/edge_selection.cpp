@@ -154,6 +154,10 @@ std::string_view edge_kind_name(EdgeKind kind) {
       return "curve";
     case EdgeKind::contour:
       return "contour";
+    case EdgeKind::iso:
+      return "iso";
+    case EdgeKind::intersection:
+      return "intersection";
   }
   return "edge";
 }

@@ -16,16 +16,21 @@ namespace sightline::visibility {
 // projection has zero area).
 enum class Facing : std::uint8_t { front, back, edge_on };
 
-// Why an edge is drawn, in order of precedence (`curve`: a 3D curve or
-// polyline drawn through the scene, not a mesh edge).
+// Why a line is drawn. Mesh edges in order of precedence (an iso-parameter
+// line that is also a silhouette is drawn as a silhouette); then the lines
+// that are not edges: `curve` a 3D curve or polyline drawn through the
+// scene, `contour` a level set of height, `intersection` where two faces
+// cross.
 enum class EdgeKind : std::uint8_t {
   boundary,
   non_manifold,
   silhouette,
   crease,
+  iso,
   smooth,
   curve,
-  contour
+  contour,
+  intersection
 };
 
 // The name of the kind as used in SVG layers and summaries ("silhouette", ...).
@@ -39,6 +44,7 @@ glm::dvec3 face_normal(const meshing::Polyhedron& mesh, meshing::Polyhedron::Fac
 struct EdgeSelectionOptions {
   bool all_edges = false;      // every edge not between back faces, for wireframes
   double crease_angle = 30.0;  // degrees between the faces' normals
+  bool intersections = false;  // also the lines where faces cross (intersection_lines)
 };
 
 // A line to draw in world coordinates: a mesh edge chosen for drawing, or a

@@ -10,9 +10,10 @@ namespace sightline::visibility {
 
 namespace {
 
-constexpr EdgeKind kLayerOrder[] = {EdgeKind::silhouette,   EdgeKind::crease, EdgeKind::boundary,
-                                    EdgeKind::non_manifold, EdgeKind::smooth, EdgeKind::curve,
-                                    EdgeKind::contour};
+constexpr EdgeKind kLayerOrder[] = {
+    EdgeKind::silhouette,   EdgeKind::crease,  EdgeKind::boundary,
+    EdgeKind::non_manifold, EdgeKind::smooth,  EdgeKind::iso,
+    EdgeKind::curve,        EdgeKind::contour, EdgeKind::intersection};
 
 // The label as an XML id: letters, digits, '-' and '_' kept, the rest '_'.
 std::string layer_id(const std::string& label) {

@@ -14,6 +14,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <tuple>
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -78,12 +79,13 @@ bool apart_in_plane(const Triangle& a, const Triangle& b, int u, int v) {
   return test(a, b) || test(b, a);
 }
 
-}  // namespace
-
-std::vector<char> intersecting_faces(const meshing::Polyhedron& mesh) {
+// Steps 1-3: calls found(i, j) (from any thread) for each pair i < j of
+// faces that share a point and no vertex, unless wanted(i, j) says the pair
+// need not be decided.
+template <class Wanted, class Found>
+void for_each_crossing_pair(const meshing::Polyhedron& mesh, Wanted wanted, Found found) {
   const std::size_t n = mesh.n_faces();
-  std::vector<char> hit(n, 0);
-  if (n < 2) return hit;
+  if (n < 2) return;
   // 2. The plane of the two longest axes of the mesh's box.
   Box3 all;
   for (auto v : mesh.vertices()) all.add(meshing::to_glm(mesh.point(v)));
@@ -140,7 +142,6 @@ std::vector<char> intersecting_faces(const meshing::Polyhedron& mesh) {
       flat, static_cast<std::size_t>(std::clamp(plane_area / median, 1.0, 2.0 * double(n))));
   // 3. Candidates and exact decisions, in parallel over the faces; a pair is
   // visited from its smaller index.
-  core::BigVector<std::atomic<char>> found(n);
   tbb::enumerable_thread_specific<std::vector<std::uint32_t>> stamps(
       [n] { return std::vector<std::uint32_t>(n, std::uint32_t(-1)); });
   tbb::parallel_for(
@@ -157,9 +158,7 @@ std::vector<char> intersecting_faces(const meshing::Polyhedron& mesh) {
               near.push_back(j);
           });
           for (std::uint32_t j : near) {
-            if (found[i].load(std::memory_order_relaxed) &&
-                found[j].load(std::memory_order_relaxed))
-              continue;
+            if (!wanted(i, j)) continue;
             bool joined = false;
             for (std::uint32_t a = corner_start[i]; a < corner_start[i + 1] && !joined; ++a)
               for (std::uint32_t b = corner_start[j]; b < corner_start[j + 1]; ++b)
@@ -168,20 +167,54 @@ std::vector<char> intersecting_faces(const meshing::Polyhedron& mesh) {
                   break;
                 }
             if (joined) continue;
-            for (std::uint32_t a = first[i]; a < first[i + 1]; ++a)
-              for (std::uint32_t b = first[j]; b < first[j + 1]; ++b) {
-                const Triangle ta = triangle(pieces[a]), tb = triangle(pieces[b]);
-                if (apart_in_plane(ta, tb, u, v) || one_side(ta, tb) || one_side(tb, ta)) continue;
-                if (triangles_intersect(ta, tb)) {
-                  found[i].store(1, std::memory_order_relaxed);
-                  found[j].store(1, std::memory_order_relaxed);
+            auto meet = [&] {
+              for (std::uint32_t a = first[i]; a < first[i + 1]; ++a)
+                for (std::uint32_t b = first[j]; b < first[j + 1]; ++b) {
+                  const Triangle ta = triangle(pieces[a]), tb = triangle(pieces[b]);
+                  if (apart_in_plane(ta, tb, u, v) || one_side(ta, tb) || one_side(tb, ta))
+                    continue;
+                  if (triangles_intersect(ta, tb)) return true;
                 }
-              }
+              return false;
+            };
+            if (meet()) found(i, j);
           }
         }
       });
-  for (std::size_t i = 0; i < n; ++i) hit[i] = found[i].load();
-  return hit;
+}
+
+}  // namespace
+
+std::vector<FacePair> intersecting_face_pairs(const meshing::Polyhedron& mesh) {
+  tbb::enumerable_thread_specific<std::vector<FacePair>> found;
+  for_each_crossing_pair(
+      mesh, [](std::uint32_t, std::uint32_t) { return true; },
+      [&](std::uint32_t i, std::uint32_t j) {
+        found.local().push_back({i, j});
+      });
+  std::vector<FacePair> pairs;
+  for (const auto& local : found) pairs.insert(pairs.end(), local.begin(), local.end());
+  std::sort(pairs.begin(), pairs.end(), [](const FacePair& x, const FacePair& y) {
+    return std::tie(x.a, x.b) < std::tie(y.a, y.b);
+  });
+  return pairs;
+}
+
+std::vector<char> intersecting_faces(const meshing::Polyhedron& mesh) {
+  // A pair both of whose faces are known to touch something need not be decided.
+  core::BigVector<std::atomic<char>> hit(mesh.n_faces());
+  for_each_crossing_pair(
+      mesh,
+      [&](std::uint32_t i, std::uint32_t j) {
+        return !(hit[i].load(std::memory_order_relaxed) && hit[j].load(std::memory_order_relaxed));
+      },
+      [&](std::uint32_t i, std::uint32_t j) {
+        hit[i].store(1, std::memory_order_relaxed);
+        hit[j].store(1, std::memory_order_relaxed);
+      });
+  std::vector<char> out(mesh.n_faces());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = hit[i].load();
+  return out;
 }
 
 }  // namespace sightline::visibility

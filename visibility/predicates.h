@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include <glm/glm.hpp>
 
@@ -19,6 +20,18 @@ inline int orient2d(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& 
 // Whether two triangles in space share a point (exact: CGAL's do_intersect
 // with filtered predicates).
 bool triangles_intersect(const std::array<glm::dvec3, 3>& a, const std::array<glm::dvec3, 3>& b);
+
+// The segment along which two triangles in space cross: constructed exactly
+// (CGAL's exact kernel) and then rounded to doubles, so that the crossing of
+// one edge with one plane is the same point in every pair that meets it.
+// None when they do not meet, meet in a point, lie in one plane, or meet
+// along an edge of either whose bit is set in its mask (bit k: the edge from
+// corner k to corner k + 1), which touches the other triangle without
+// crossing it.
+std::optional<std::array<glm::dvec3, 2>> triangle_crossing(const std::array<glm::dvec3, 3>& a,
+                                                           unsigned a_edges,
+                                                           const std::array<glm::dvec3, 3>& b,
+                                                           unsigned b_edges);
 
 // The exact sign where the filter cannot decide (CGAL's filtered predicate).
 int orient2d_exact(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c);

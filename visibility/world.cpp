@@ -3,9 +3,52 @@
 #include <algorithm>
 
 #include "core/input_error.h"
+#include "visibility/intersection_lines.h"
 #include "visibility/line_drawing.h"
 
 namespace sightline::visibility {
+
+namespace {
+
+// The objects' iso-parameter edges that `lines` (the selected edges) does
+// not hold yet, as EdgeKind::iso on the faces either side.
+void append_iso_edges(const World& world, std::vector<WorldSegment>& lines) {
+  if (!world.mesh || std::all_of(world.objects.begin(), world.objects.end(),
+                                 [](const WorldObject& o) { return o.iso_edges.empty(); }))
+    return;
+  using Mesh = meshing::Polyhedron;
+  const Mesh& mesh = *world.mesh;
+  const auto vertices = static_cast<int>(mesh.n_vertices());
+  auto edge_between = [&](int a, int b) -> Mesh::HalfedgeHandle {
+    if (a < 0 || b < 0 || a >= vertices || b >= vertices) return Mesh::HalfedgeHandle();
+    return mesh.find_halfedge(Mesh::VertexHandle(a), Mesh::VertexHandle(b));
+  };
+  std::vector<char> drawn(mesh.n_edges(), 0);
+  for (const WorldSegment& s : lines) {
+    const auto h = edge_between(s.vertex_a, s.vertex_b);
+    if (h.is_valid()) drawn[mesh.edge_handle(h).idx()] = 1;
+  }
+  for (const WorldObject& o : world.objects)
+    for (const auto& [a, b] : o.iso_edges) {
+      const auto h = edge_between(a, b);
+      if (!h.is_valid() || drawn[mesh.edge_handle(h).idx()]) continue;
+      drawn[mesh.edge_handle(h).idx()] = 1;
+      const auto opposite = mesh.opposite_halfedge_handle(h);
+      WorldSegment s;
+      s.a = meshing::to_glm(mesh.point(Mesh::VertexHandle(a)));
+      s.b = meshing::to_glm(mesh.point(Mesh::VertexHandle(b)));
+      s.kind = EdgeKind::iso;
+      s.face0 = mesh.face_handle(h).idx();  // -1 on a boundary
+      s.face1 = mesh.face_handle(opposite).idx();
+      if (s.face0 < 0) std::swap(s.face0, s.face1);
+      s.vertex_a = a;
+      s.vertex_b = b;
+      s.layer = o.layer;
+      lines.push_back(s);
+    }
+}
+
+}  // namespace
 
 World borrow_world(const meshing::Polyhedron& mesh) {
   World world;
@@ -43,6 +86,7 @@ std::vector<WorldSegment> world_lines(const World& world, std::span<const Facing
       const int object = object_of_face(world, s.face0 >= 0 ? s.face0 : s.face1);
       s.layer = object >= 0 ? world.objects[object].layer : -1;
     }
+  append_iso_edges(world, lines);
   for (const WorldPolyline& p : world.polylines) {
     const std::size_t first = lines.size();
     append_polyline_segments(p.points, EdgeKind::curve, lines);
@@ -59,6 +103,13 @@ std::vector<WorldSegment> world_lines(const World& world, std::span<const Facing
     }
     for (WorldSegment& s : contours) s.layer = o.layer;
     lines.insert(lines.end(), contours.begin(), contours.end());
+  }
+  if (options.intersections && world.mesh) {
+    for (WorldSegment& s : intersection_lines(*world.mesh)) {
+      const int object = object_of_face(world, s.face0);
+      s.layer = object >= 0 ? world.objects[object].layer : -1;
+      lines.push_back(s);
+    }
   }
   return lines;
 }

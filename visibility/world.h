@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "meshing/polyhedron.h"
+#include "meshing/tessellate_surface.h"
 #include "visibility/contour_lines.h"
 #include "visibility/edge_selection.h"
 #include "visibility/shading.h"
@@ -23,6 +24,9 @@ struct WorldObject {
   int layer = -1;                          // index into World::layers; -1: layers by edge kind
   std::optional<Material> material;        // none: the shading options' material
   std::optional<ContourOptions> contours;  // contour lines of its faces, if any
+  // Its edges along iso-parameter lines (vertex indices of the world's mesh),
+  // drawn whichever way their faces turn.
+  meshing::EdgeList iso_edges;
   std::uint32_t first_face = 0;
   std::uint32_t end_face = 0;
 };
@@ -55,11 +59,14 @@ int object_of_face(const World& world, int face);
 // The objects' materials as ranges of faces, for shade().
 std::vector<MaterialRange> material_ranges(const World& world);
 
-// The lines of a hidden-line drawing of the world: the mesh edges that
-// select_edges chooses (each on its object's layer), the segments of the
-// polylines (EdgeKind::curve, on their object's layer), then the contour
-// lines of the objects that have them (EdgeKind::contour). Throws
-// core::InputError, naming the object, as contour_lines does.
+// The lines of a hidden-line drawing of the world, each on its object's
+// layer: the mesh edges that select_edges chooses, the objects' iso-parameter
+// edges that it did not choose (EdgeKind::iso), the segments of the
+// polylines (EdgeKind::curve), the contour lines of the objects that have
+// them (EdgeKind::contour), and with `options.intersections` the lines where
+// faces cross (EdgeKind::intersection, on the layer of the first face's
+// object). Throws core::InputError, naming the object, as contour_lines
+// does, and as intersection_lines does.
 std::vector<WorldSegment> world_lines(const World& world, std::span<const Facing> facing,
                                       const EdgeSelectionOptions& options = {});
 

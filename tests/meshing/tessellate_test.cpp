@@ -1,7 +1,11 @@
 #include "meshing/tessellate_surface.h"
 
+#include <random>
+#include <set>
+
 #include <gtest/gtest.h>
 
+#include "core/input_error.h"
 #include "curves/revolution.h"
 #include "meshing/mesh_stats.h"
 #include "meshing/plane_equation.h"
@@ -183,6 +187,121 @@ TEST(Tessellate, AdaptiveBSplineFacetsAreWithinTheToleranceAtCellCentres) {
   EXPECT_GT(mesh.n_faces(), 100u);
   EXPECT_TRUE(mesh_stats(mesh).manifold);
   EXPECT_EQ(mesh_stats(mesh).boundary_loops, 1);
+}
+
+}  // namespace
+}  // namespace sightline::meshing
+
+namespace sightline::meshing {
+namespace {
+
+// Every expected segment (ends evaluated on the surface) matches one iso
+// edge of the mesh within `tolerance`, and there are no others.
+void expect_iso_edges(const Polyhedron& mesh, const EdgeList& edges,
+                      const std::vector<std::pair<glm::dvec3, glm::dvec3>>& expected,
+                      double tolerance) {
+  ASSERT_EQ(edges.size(), expected.size());
+  std::vector<char> used(edges.size(), 0);
+  for (const auto& [p, q] : expected) {
+    bool found = false;
+    for (std::size_t k = 0; k < edges.size() && !found; ++k) {
+      const glm::dvec3 a = to_glm(mesh.point(Polyhedron::VertexHandle(edges[k][0])));
+      const glm::dvec3 b = to_glm(mesh.point(Polyhedron::VertexHandle(edges[k][1])));
+      const bool same = (glm::length(a - p) < tolerance && glm::length(b - q) < tolerance) ||
+                        (glm::length(a - q) < tolerance && glm::length(b - p) < tolerance);
+      if (same && !used[k]) used[k] = 1, found = true;
+    }
+    EXPECT_TRUE(found) << "no iso edge from " << p.x << "," << p.y << "," << p.z << " to " << q.x
+                       << "," << q.y << "," << q.z;
+  }
+  for (const auto& [a, b] : edges)
+    EXPECT_TRUE(
+        mesh.find_halfedge(Polyhedron::VertexHandle(a), Polyhedron::VertexHandle(b)).is_valid());
+}
+
+// Given a random bicubic patch tessellated on a 6 x 6 grid with 4 x 3
+// iso-parameter cells,
+// Then the grid becomes 8 x 6 (multiples of the iso cells), and the iso edges
+// are exactly the grid's pieces of u = 0, 1/4, ..., 1 and v = 0, 1/3, ..., 1:
+// 5 lines of 6 edges and 4 lines of 8, ends on the surface.
+TEST(Tessellate, IsoLinesAreTheGridEdgesAlongTheParameterLines) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> r(-0.3, 0.3);
+  std::vector<glm::dvec3> points;
+  for (int i = 0; i <= 3; ++i)
+    for (int j = 0; j <= 3; ++j) points.push_back({i + r(rng), j + r(rng), r(rng)});
+  const curves::BezierPatch patch(3, 3, points);
+  TessellationOptions options;
+  options.grid_u = options.grid_v = 6;
+  options.iso_u = 4;
+  options.iso_v = 3;
+  TessellationReport report;
+  const Polyhedron mesh = tessellate(std::span(&patch, 1), options, &report);
+  EXPECT_EQ(mesh.n_faces(), 48u);
+  std::vector<std::pair<glm::dvec3, glm::dvec3>> expected;
+  for (int i = 0; i <= 4; ++i)
+    for (int j = 0; j < 6; ++j)
+      expected.push_back(
+          {patch.evaluate(i / 4.0, j / 6.0), patch.evaluate(i / 4.0, (j + 1) / 6.0)});
+  for (int j = 0; j <= 3; ++j)
+    for (int i = 0; i < 8; ++i)
+      expected.push_back(
+          {patch.evaluate(i / 8.0, j / 3.0), patch.evaluate((i + 1) / 8.0, j / 3.0)});
+  expect_iso_edges(mesh, report.iso_edges, expected, 1e-12);
+}
+
+// Given an open cubic B-spline surface of 8 x 8 points (five knot spans each
+// way) on a 3 x 3 grid per span with 2 x 1 iso cells,
+// Then each u span gets 4 cells, and the iso lines are the knots and the
+// spans' midpoints along u (11 lines of 15 edges) and the knots along v
+// (6 lines of 20 edges).
+TEST(Tessellate, BSplineIsoLinesDivideEachKnotSpan) {
+  std::vector<glm::dvec3> points;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j) points.push_back({double(i), double(j), ((i * j) % 3) * 0.4});
+  const curves::BSplineSurface surface(curves::KnotVector::open(8, 4),
+                                       curves::KnotVector::open(8, 4), points);
+  TessellationOptions options;
+  options.grid_u = options.grid_v = 3;
+  options.iso_u = 2;
+  options.iso_v = 1;
+  TessellationReport report;
+  const Polyhedron mesh = tessellate(surface, options, &report);
+  ASSERT_EQ(report.grid_u.size(), 21u);
+  ASSERT_EQ(report.grid_v.size(), 16u);
+  std::vector<std::pair<glm::dvec3, glm::dvec3>> expected;
+  for (int i = 0; i <= 10; ++i)
+    for (int j = 0; j < 15; ++j)
+      expected.push_back(
+          {surface.evaluate(i / 2.0, j / 3.0), surface.evaluate(i / 2.0, (j + 1) / 3.0)});
+  for (int j = 0; j <= 5; ++j)
+    for (int i = 0; i < 20; ++i)
+      expected.push_back({surface.evaluate(i / 4.0, j), surface.evaluate((i + 1) / 4.0, j)});
+  expect_iso_edges(mesh, report.iso_edges, expected, 1e-12);
+}
+
+// The teapot tessellated adaptively with iso lines: every iso edge is an
+// edge of the mesh, each once, and every patch's cells are multiples of the
+// iso cells (so the lines of every patch are there: at least 3 x 2 of them
+// per patch, fewer only where a side collapses to a pole).
+TEST(Tessellate, AdaptiveTeapotIsoLinesAreMeshEdges) {
+  TessellationOptions options;
+  options.tolerance = 0.01;
+  options.iso_u = 3;
+  options.iso_v = 2;
+  TessellationReport report;
+  const Polyhedron mesh = tessellate(teapot(), options, &report);
+  std::set<int> edges;
+  for (const auto& [a, b] : report.iso_edges) {
+    const auto h = mesh.find_halfedge(Polyhedron::VertexHandle(a), Polyhedron::VertexHandle(b));
+    ASSERT_TRUE(h.is_valid());
+    EXPECT_TRUE(edges.insert(mesh.edge_handle(h).idx()).second);
+  }
+  EXPECT_GT(edges.size(), 32u * 5u * 4u);
+  EXPECT_LT(edges.size(), mesh.n_edges());
+  // Out of range.
+  options.iso_u = kMaxIsoCells + 1;
+  EXPECT_THROW(tessellate(teapot(), options), core::InputError);
 }
 
 }  // namespace
