@@ -17,6 +17,8 @@
 #include "visibility/appel.h"
 #include "visibility/contour_lines.h"
 #include "visibility/edge_selection.h"
+#include "visibility/intersection_lines.h"
+#include "visibility/world.h"
 #include "visibility/roberts.h"
 
 namespace sightline::visibility {
@@ -190,6 +192,67 @@ TEST(HiddenLines, ContourLinesAgreeWithTheSamplingReference) {
     EXPECT_EQ(a.disagreements, 0);
   }
   EXPECT_GT(samples, 3000);
+}
+
+// Iso-parameter lines are edges of the tessellation drawn whichever way
+// their faces turn: those on the back of the teapot are hidden by its front,
+// those on the inside of its lid's flange by the rim. Random eyes all round,
+// against the sampling reference.
+TEST(HiddenLines, IsoLinesAgreeWithTheSamplingReference) {
+  meshing::TessellationOptions t;
+  t.iso_u = t.iso_v = 4;
+  meshing::TessellationReport report;
+  const Polyhedron mesh = meshing::tessellate(meshing::teapot(), t, &report);
+  World world = borrow_world(mesh);
+  world.objects[0].iso_edges = report.iso_edges;
+  int samples = 0;
+  for (int seed = 1; seed <= 3; ++seed) {
+    SCOPED_TRACE(seed);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Camera c;
+    c.eye = 9.0 * glm::normalize(glm::dvec3(u(rng), u(rng), 0.2 + u(rng)));
+    c.target = {0, 0, 1.2};
+    c.fov = 40.0;
+    const View view = make_view(c);
+    const ProjectedScene scene = project_scene(mesh, view);
+    std::vector<WorldSegment> iso;
+    for (const WorldSegment& s : world_lines(world, scene.facing))
+      if (s.kind == EdgeKind::iso) iso.push_back(s);
+    ASSERT_GT(iso.size(), 500u);
+    const Agreement a = compare_segments_with_reference(mesh, view, scene, iso, 2);
+    samples += a.samples;
+    EXPECT_EQ(a.disagreements, 0);
+  }
+  EXPECT_GT(samples, 3000);
+}
+
+// Intersection lines lie on the two faces that cross there, which never hide
+// them; every other face does. Random boxes passing through each other and
+// two spheres, from random eyes, against the sampling reference.
+TEST(HiddenLines, IntersectionLinesAgreeWithTheSamplingReference) {
+  int samples = 0;
+  for (int seed = 1; seed <= 8; ++seed) {
+    SCOPED_TRACE(seed);
+    std::mt19937 rng(seed);
+    Polyhedron mesh = test::random_boxes(rng, 10);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Camera c;
+    c.eye = 7.0 * glm::normalize(glm::dvec3(u(rng), u(rng), u(rng)));
+    c.target = {0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng)};
+    c.fov = 50.0;
+    if (seed % 3 == 0) {
+      c.projection = Projection::orthographic;
+      c.ortho_height = 6.0;
+    }
+    const View view = make_view(c);
+    const ProjectedScene scene = project_scene(mesh, view);
+    const auto lines = intersection_lines(mesh);
+    const Agreement a = compare_segments_with_reference(mesh, view, scene, lines, 12);
+    samples += a.samples;
+    EXPECT_EQ(a.disagreements, 0);
+  }
+  EXPECT_GT(samples, 2000);
 }
 
 TEST(HiddenLines, AppelAgreesWithTheSamplingReferenceOnRandomBoxes) {
