@@ -435,6 +435,43 @@ TEST(Hlr, ContoursAreDrawnInTheirOwnLayerAndTheSceneFileAsksForThem) {
   ASSERT_EQ(r.status, 0) << r.err;
 }
 
+TEST(Hlr, IsoAndIntersectionLinesAreDrawnInTheirOwnLayers) {
+  const fs::path out = scratch() / "teapot_iso.svg";
+  auto r = run("hlr --teapot --iso 4x3 --intersections -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::string svg = slurp(out);
+  EXPECT_NE(svg.find("id=\"visible-iso\" inkscape:groupmode=\"layer\""), std::string::npos);
+  EXPECT_NE(svg.find("id=\"visible-intersection\" inkscape:groupmode=\"layer\""),
+            std::string::npos);
+  // Without them, neither layer.
+  r = run("hlr --teapot -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  svg = slurp(out);
+  EXPECT_EQ(svg.find("visible-iso"), std::string::npos);
+  EXPECT_EQ(svg.find("visible-intersection"), std::string::npos);
+  // The same from a scene file; --grid keeps the file's iso lines.
+  const auto scene = write("iso_scene.json", R"({"objects": [
+    {"name": "pot", "teapot": {"grid": [6, 6], "iso": [2, 2]}, "layer": "red"}],
+    "drawing": {"intersections": true}})");
+  r = run("hlr " + scene.string() + " --grid 5x5 -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  svg = slurp(out);
+  EXPECT_NE(svg.find("inkscape:label=\"red\""), std::string::npos);
+  const auto plain = write("plain_scene.json", R"({"objects": [
+    {"name": "pot", "teapot": {"grid": [6, 6]}, "layer": "red"}]})");
+  const fs::path plain_out = scratch() / "teapot_plain.svg";
+  r = run("hlr " + plain.string() + " --grid 5x5 -o " + plain_out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto strokes = [](const std::string& text) {
+    std::size_t n = 0;
+    for (std::size_t at = text.find("<polyline"); at != std::string::npos;
+         at = text.find("<polyline", at + 1))
+      ++n;
+    return n;
+  };
+  EXPECT_GT(strokes(svg), strokes(slurp(plain_out)) + 10);
+}
+
 TEST(Hlr, PageOutputIsInMillimetresAndCentred) {
   const fs::path out = scratch() / "teapot_a4.svg";
   const auto r = run("hlr --teapot --page a4 --margin 15 --stroke 0.3 -o " + out.string());

@@ -31,6 +31,8 @@ void keep_small(std::vector<scene::Node>& nodes) {
       t.grid_u = std::min(t.grid_u, 3);
       t.grid_v = std::min(t.grid_v, 3);
       t.tolerance = 0.0;
+      t.iso_u = std::min(t.iso_u, 3);
+      t.iso_v = std::min(t.iso_v, 3);
     };
     if (auto* t = std::get_if<scene::Teapot>(&n.content)) coarse(t->tessellation);
     if (auto* s = std::get_if<scene::Surfaces>(&n.content)) coarse(s->tessellation);

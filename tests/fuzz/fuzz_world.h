@@ -1,7 +1,8 @@
 #pragma once
 
 // What the scene fuzz targets do with a placed scene: compose it for a small
-// view framed on it (culling included) and draw it with hidden lines.
+// view framed on it (culling included) and draw it with hidden lines and
+// intersection lines.
 // Instancing may multiply small meshes into many faces, which the memory
 // budget allows; the fuzzers keep to small worlds to stay fast.
 
@@ -30,7 +31,9 @@ inline void draw_small_world(const scene::PlacedScene& placed) {
   for (auto& o : small.objects)
     if (o.contours && !(o.box.extent().z <= 1000.0 * o.contours->interval)) o.contours.reset();
   const scene::Composition composed = scene::compose(small, &view);
-  (void)visibility::draw_appel(composed.world, view);
+  visibility::HlrOptions options;
+  options.edges.intersections = true;
+  (void)visibility::draw_appel(composed.world, view, options);
 }
 
 }  // namespace sightline::fuzz
