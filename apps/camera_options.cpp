@@ -70,6 +70,9 @@ ViewedScene place_and_view(const scene::Scene& scene, const std::string& source,
   out.view =
       make_view(request, out.placed.box,
                 source.empty() || any_given(camera) ? "camera options" : source + ": camera");
+  // Tessellations to a tolerance in pixels, made again for the view that
+  // their uniform grid framed.
+  if (scene::needs_view(scene)) out.placed = scene::place(scene, source, &out.view);
   return out;
 }
 

@@ -43,6 +43,7 @@ struct HlrCommand {
   double margin = 10.0;
   double contours = 0.0;  // interval; 0: none (or the scene file's)
   std::string iso;        // UxV iso-parameter cells per patch; empty: the scene file's
+  double tol_px = 0.0;    // tessellation tolerance in pixels; 0: the scene file's
   bool intersections = false;
   CameraOptions camera;
   // The drawing options given on the command line (they override the scene file's).
@@ -102,6 +103,7 @@ void run(const HlrCommand& c) {
     throw core::InputError("give either INPUT or --teapot, not both");
   auto [scene, source] = scene::input_scene(c.input);
   if (!c.grid.empty()) scene::set_tessellation(scene, grid_options(c.grid));
+  if (c.tol_px > 0.0) scene::set_image_tolerance(scene, c.tol_px);
   if (c.contours > 0.0) scene::set_contours(scene, {c.contours, 0.0});
   if (!c.iso.empty()) {
     const auto [u, v] = parse_size(c.iso, "--iso", 1, meshing::kMaxIsoCells, "4x4");
@@ -207,6 +209,11 @@ void register_hlr(CLI::App& app) {
                   "Contour lines every H world units of height (z = 0, H, 2H, ...) on every "
                   "object, drawn in the layer visible-contour")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--tol-px", c->tol_px,
+                  "Tessellate the teapot and surfaces to a chordal tolerance of T pixels in the "
+                  "image, patch by patch by its distance from the eye, for silhouettes as smooth "
+                  "as the drawing can show (--grid then only frames the default view)")
+      ->check(CLI::Range(0.001, 100.0));
   cmd->add_option("--iso", c->iso,
                   "Iso-parameter lines of the teapot and surfaces: UxV cells per patch (per knot "
                   "span of a B-spline surface), on the tessellation's own grid lines, drawn in "

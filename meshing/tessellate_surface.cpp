@@ -228,6 +228,23 @@ Polyhedron welded(FaceSoup soup, const std::vector<std::array<int, 2>>& lines,
 
 }  // namespace
 
+double surface_tolerance(const ImageTolerance& image, std::span<const glm::dvec3> points) {
+  double pixel = image.pixel;
+  if (image.pixel_per_depth > 0.0) {
+    double depth = INFINITY;
+    for (const glm::dvec3& p : points)
+      depth = std::min(depth, glm::dot(glm::dvec3(image.to_world * glm::dvec4(p, 1.0)) - image.eye,
+                                       image.forward));
+    pixel = image.pixel_per_depth * std::max(depth, image.near);
+  }
+  // The largest stretch of the placement, bounded by the Frobenius norm of
+  // its linear part.
+  const glm::dmat3 linear(image.to_world);
+  double stretch = 0.0;
+  for (int c = 0; c < 3; ++c) stretch += glm::dot(linear[c], linear[c]);
+  return 0.5 * image.pixels * pixel / std::sqrt(std::max(stretch, 1e-300));
+}
+
 std::pair<int, int> cells_for_tolerance(const curves::BezierPatch& patch, double tolerance) {
   const int m = patch.degree_u(), n = patch.degree_v();
   double muu = 0.0, mvv = 0.0, muv = 0.0;
@@ -274,13 +291,20 @@ Polyhedron tessellate(std::span<const curves::BezierPatch> patches,
     };
   };
   // Step 1.
+  const bool adaptive = options.tolerance > 0.0 || options.image.pixels > 0.0;
   for (int p = 0; p < count; ++p) {
-    if (!(options.tolerance > 0.0)) {
+    if (!adaptive) {
       cells[2 * p] = multiple_of(std::clamp(options.grid_u, 1, kMaxCells), options.iso_u);
       cells[2 * p + 1] = multiple_of(std::clamp(options.grid_v, 1, kMaxCells), options.iso_v);
       continue;
     }
-    auto [nu, nv] = cells_for_tolerance(patches[p], options.tolerance);
+    const double tolerance = options.image.pixels > 0.0
+                                 ? surface_tolerance(options.image, patches[p].points())
+                                 : options.tolerance;
+    if (!(tolerance > 0.0) || !std::isfinite(tolerance))
+      throw core::InputError("patch " + std::to_string(p) + ": the chordal tolerance " +
+                             core::format_number(tolerance) + " is not positive and finite");
+    auto [nu, nv] = cells_for_tolerance(patches[p], tolerance);
     const auto eval = evaluator(patches[p]);
     // The normal turns about in proportion to the arc between samples, so a
     // measured angle a at n cells asks for about n a / max_angle cells.
@@ -296,7 +320,7 @@ Polyhedron tessellate(std::span<const curves::BezierPatch> patches,
     cells[2 * p + 1] = nv;
   }
   // Step 2: boundaries v = 0, v = n run along u; u = 0, u = m along v.
-  if (options.tolerance > 0.0) {
+  if (adaptive) {
     glm::dvec3 lo(INFINITY), hi(-INFINITY);
     for (const auto& patch : patches) {
       for (const auto& q : patch.points()) lo = glm::min(lo, q), hi = glm::max(hi, q);
@@ -343,6 +367,7 @@ Polyhedron tessellate(std::span<const curves::BezierPatch> patches,
   core::ProgressTask progress("tessellation", total);
   for (int p = 0; p < count; ++p) {
     const int cu = cells[2 * p], cv = cells[2 * p + 1];
+    r.cells.push_back({cu, cv});
     const Grid grid{uniform(0, 1, cu), uniform(0, 1, cv), iso_lines({cu}, options.iso_u),
                     iso_lines({cv}, options.iso_v)};
     emit(grid, evaluator(patches[p]), p, options.triangles, soup, lines, r.samples);
@@ -358,6 +383,11 @@ Polyhedron tessellate(const curves::BSplineSurface& surface, const TessellationO
   TessellationReport& r = report ? *report : local;
   r = {};
   check_iso(options);
+  const double tolerance =
+      options.image.pixels > 0.0 ? surface_tolerance(options.image, surface.points()) : tolerance;
+  if (options.image.pixels > 0.0 && !(tolerance > 0.0 && std::isfinite(tolerance)))
+    throw core::InputError("the chordal tolerance " + core::format_number(tolerance) +
+                           " is not positive and finite");
   const auto eval = [&surface](double u, double v, glm::dvec3& p, glm::dvec3& n) {
     const auto d = surface.derivatives(u, v);
     p = d.point;
@@ -390,7 +420,7 @@ Polyhedron tessellate(const curves::BSplineSurface& surface, const TessellationO
     }
     return t;
   };
-  if (options.tolerance > 0.0) {
+  if (tolerance > 0.0) {
     // Estimate each span column's and row's second differences from samples
     // (the span's polynomial is not at hand as a control net), then refine by
     // the normal angle. Columns (rows) of spans share their counts, so the
@@ -420,7 +450,7 @@ Polyhedron tessellate(const curves::BSplineSurface& surface, const TessellationO
         // Chord error of a cell of width H is about second * H^2 / 8; with a
         // margin of 2 for the sampled estimate.
         const double width = breaks[s + 1] - breaks[s];
-        const double cells = std::ceil(width * std::sqrt(2.0 * second / (8.0 * options.tolerance)));
+        const double cells = std::ceil(width * std::sqrt(2.0 * second / (8.0 * tolerance)));
         result[s] = static_cast<int>(std::clamp(cells, 1.0, static_cast<double>(kMaxCells)));
       }
       return result;
@@ -464,10 +494,11 @@ Polyhedron tessellate(const curves::BSplineSurface& surface, const TessellationO
             }
           }
           int wanted = counts[s];
-          if (error > options.tolerance) {
+          if (error > tolerance) {
             // Chord error falls with the square of the cell width.
-            wanted = std::max(wanted, static_cast<int>(std::ceil(
-                                          counts[s] * std::sqrt(error / options.tolerance) * 1.1)));
+            wanted = std::max(
+                wanted,
+                static_cast<int>(std::ceil(counts[s] * std::sqrt(error / tolerance) * 1.1)));
           }
           wanted = std::max(wanted, refine(counts[s], angle, options.max_angle));
           wanted = std::min(wanted, kMaxCells);

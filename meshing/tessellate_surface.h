@@ -11,6 +11,28 @@
 
 namespace sightline::meshing {
 
+// A chordal tolerance given in pixels of an image: converted for each patch
+// into the surface's units by the size of a pixel at the patch's nearest
+// depth (the nearest of its control points, whose hull holds the patch),
+// halved for the magnification off the view axis, and divided by the
+// placement's largest stretch. The view is given by plain numbers, so that
+// meshing needs no camera.
+struct ImageTolerance {
+  double pixels = 0.0;  // > 0: the tolerance, in pixels
+  glm::dvec3 eye{0.0};
+  glm::dvec3 forward{0.0, 0.0, -1.0};  // unit view direction
+  // A pixel's size at depth 1 (perspective: 2 tan(fov / 2) / height), or 0
+  // for an orthographic view, whose pixels are `pixel` wide at every depth.
+  double pixel_per_depth = 0.0;
+  double pixel = 0.0;
+  double near = 1e-6;        // depths are taken as at least this
+  glm::dmat4 to_world{1.0};  // the surface's placement in the view's world
+};
+
+// The tolerance in the surface's own units for points (in its own
+// coordinates) whose nearest one to the eye decides: see ImageTolerance.
+double surface_tolerance(const ImageTolerance& image, std::span<const glm::dvec3> points);
+
 // The most iso-parameter cells along u or v of one patch.
 constexpr int kMaxIsoCells = 256;
 
@@ -28,6 +50,9 @@ struct TessellationOptions {
   // measured at each cell's centre and edge midpoints is within it.
   double tolerance = 0.0;
   double max_angle = 15.0;
+  // Adaptive to a tolerance in the image when image.pixels > 0 (instead of
+  // `tolerance`), patch by patch (a B-spline surface by its nearest point).
+  ImageTolerance image;
   // Iso-parameter lines (0: none): each patch, or each knot span of a
   // B-spline surface, is divided into iso_u x iso_v parameter cells whose
   // borders are edges of the mesh (TessellationReport::iso_edges); the grid's
@@ -47,8 +72,9 @@ using EdgeList = std::vector<std::array<int, 2>>;
 // What tessellation did.
 struct TessellationReport {
   WeldReport weld;
-  int samples = 0;                     // surface evaluations
-  std::vector<double> grid_u, grid_v;  // a B-spline surface's grid lines
+  int samples = 0;                        // surface evaluations
+  std::vector<double> grid_u, grid_v;     // a B-spline surface's grid lines
+  std::vector<std::array<int, 2>> cells;  // per Bezier patch: its cells along u and v
   // With iso-parameter lines: the edges along them, as pairs of vertex
   // indices of the mesh, each edge once.
   EdgeList iso_edges;

@@ -57,40 +57,48 @@ std::vector<glm::dvec3> sample_curve(const CurveEntry& entry, double relative) {
   return out;
 }
 
+}  // namespace
+
+meshing::ImageTolerance image_tolerance(const visibility::View& view, double pixels) {
+  const visibility::Camera& camera = view.camera;
+  meshing::ImageTolerance image;
+  image.pixels = pixels;
+  image.eye = camera.eye;
+  image.forward = view.forward;
+  image.near = view.near;
+  if (camera.projection == visibility::Projection::orthographic)
+    image.pixel = camera.ortho_height / camera.height;
+  else
+    image.pixel_per_depth = 2.0 * std::tan(0.5 * glm::radians(camera.fov)) / camera.height;
+  return image;
+}
+
+namespace {
+
 // The curves of an object sampled within `pixels` of the view's image: the
-// tolerance in world units is a pixel's size at the nearest depth of the
-// object's box (halved, for the magnification off the view axis), in the
-// curve's own units divided by the transform's largest stretch (bounded by
-// the Frobenius norm of its linear part); never below 1e-6 of its extent.
+// tolerance of image_tolerance for each curve's control points (whose hull
+// holds it) in its own units, never finer than 1e-6 of their extent (a curve
+// passing by the eye would otherwise be cut into millions of pieces).
 std::vector<std::vector<glm::dvec3>> sample_for_view(const PlacedObject& o,
                                                      const visibility::View& view, double pixels) {
-  const visibility::Camera& camera = view.camera;
-  double pixel = 0.0;
-  if (camera.projection == visibility::Projection::orthographic) {
-    pixel = camera.ortho_height / camera.height;
-  } else {
-    double depth = INFINITY;
-    for (int k = 0; k < 8; ++k) {
-      const glm::dvec3 corner(k & 1 ? o.box.hi.x : o.box.lo.x, k & 2 ? o.box.hi.y : o.box.lo.y,
-                              k & 4 ? o.box.hi.z : o.box.lo.z);
-      depth = std::min(depth, glm::dot(corner - camera.eye, view.forward));
-    }
-    depth = std::max(depth, view.near);
-    pixel = 2.0 * depth * std::tan(0.5 * glm::radians(camera.fov)) / camera.height;
-  }
-  const glm::dmat3 linear(o.to_world);
-  double stretch = 0.0;
-  for (int c = 0; c < 3; ++c) stretch += glm::dot(linear[c], linear[c]);
-  // Not finer than 1e-6 of the object's extent: a curve passing by the eye
-  // would otherwise be cut into millions of pieces.
-  const double tolerance = std::max(0.5 * pixels * pixel, 1e-6 * glm::length(o.box.extent())) /
-                           std::sqrt(std::max(stretch, 1e-300));
+  meshing::ImageTolerance image = image_tolerance(view, pixels);
+  image.to_world = o.to_world;
   std::vector<std::vector<glm::dvec3>> lines;
   for (const CurveEntry& entry : o.curves) {
     auto& line = lines.emplace_back();
     std::visit(
         [&](const auto& curve) {
-          for (const auto& s : curves::sample_adaptive(curve, std::max(tolerance, 1e-12))) {
+          std::vector<glm::dvec3> points;
+          core::Box3 box;
+          for (const auto& p : curve.points()) {
+            glm::dvec3 q(0.0);
+            for (int k = 0; k < static_cast<int>(p.length()); ++k) q[k] = p[k];
+            points.push_back(q);
+            box.add(q);
+          }
+          const double tolerance = std::max(
+              {meshing::surface_tolerance(image, points), 1e-6 * glm::length(box.extent()), 1e-12});
+          for (const auto& s : curves::sample_adaptive(curve, tolerance)) {
             glm::dvec3 p(0.0);
             for (int k = 0; k < static_cast<int>(s.point.length()); ++k) p[k] = s.point[k];
             line.push_back(glm::dvec3(o.to_world * glm::dvec4(p, 1.0)));
@@ -101,8 +109,11 @@ std::vector<std::vector<glm::dvec3>> sample_for_view(const PlacedObject& o,
   return lines;
 }
 
-std::string tessellation_key(const meshing::TessellationOptions& t) {
-  return std::to_string(t.grid_u) + "x" + std::to_string(t.grid_v) + " tol " +
+// The key of a tessellation's cache: its options, and for one made for the
+// view, the node it was made for.
+std::string tessellation_key(const meshing::TessellationOptions& t, const std::string& path) {
+  return (t.image.pixels > 0.0 ? path + " for the view " : std::string()) +
+         std::to_string(t.grid_u) + "x" + std::to_string(t.grid_v) + " tol " +
          core::format_number(t.tolerance) + " angle " + core::format_number(t.max_angle) + " iso " +
          std::to_string(t.iso_u) + "x" + std::to_string(t.iso_v) +
          (t.triangles ? " triangles" : "");
@@ -132,7 +143,8 @@ core::Box3 world_box(const meshing::Polyhedron& mesh, const glm::dmat4& to_world
 // Step 1.
 class Placer {
  public:
-  Placer(std::string_view source, PlacedScene& out) : source_(source), out_(out) {}
+  Placer(std::string_view source, const visibility::View* view, PlacedScene& out)
+      : source_(source), view_(view), out_(out) {}
 
   PlacedNode place(const Node& node, const std::string& path, const glm::dmat4& parent,
                    const std::optional<visibility::Material>& material,
@@ -192,7 +204,7 @@ class Placer {
           }
         }
       } else {
-        Geometry geometry = geometry_of(node.content);
+        Geometry geometry = geometry_of(for_view(node.content, to_world), path);
         object.mesh = std::move(geometry.mesh);
         object.iso_edges = std::move(geometry.iso_edges);
         object.box = world_box(*object.mesh, to_world);
@@ -228,9 +240,28 @@ class Placer {
     return slot;
   }
 
+  // The content with a tolerance in pixels (TessellationOptions::image)
+  // converted for the view and the placement, or without one when there is
+  // no view (the uniform grid, for framing).
+  Content for_view(Content content, const glm::dmat4& to_world) const {
+    auto convert = [&](meshing::TessellationOptions& t) {
+      if (!(t.image.pixels > 0.0)) return;
+      if (!view_) {
+        t.image.pixels = 0.0;
+        return;
+      }
+      t.image = image_tolerance(*view_, t.image.pixels);
+      t.image.to_world = to_world;
+    };
+    if (auto* t = std::get_if<Teapot>(&content)) convert(t->tessellation);
+    if (auto* s = std::get_if<Surfaces>(&content)) convert(s->tessellation);
+    return content;
+  }
+
   // The geometry of a content other than curves and groups, shared where the
-  // same source was met before.
-  Geometry geometry_of(const Content& content) {
+  // same source was met before (tessellated for the view: by the node at
+  // `path` alone).
+  Geometry geometry_of(const Content& content, const std::string& path) {
     const std::string what = "the " + content_name(content);
     auto mesh_only = [](std::shared_ptr<const meshing::Polyhedron> mesh) {
       return Geometry{std::move(mesh), nullptr};
@@ -246,7 +277,7 @@ class Placer {
               return new meshing::Polyhedron(meshing::read_mesh(c.path));
             });
           } else if constexpr (std::is_same_v<T, Teapot>) {
-            return shared("teapot " + tessellation_key(c.tessellation),
+            return shared("teapot " + tessellation_key(c.tessellation, path),
                           [&](meshing::EdgeList& iso) {
                             meshing::TessellationReport report;
                             auto* mesh = new meshing::Polyhedron(
@@ -257,7 +288,7 @@ class Placer {
           } else if constexpr (std::is_same_v<T, Surfaces>) {
             if (!c.file.empty())
               return shared(
-                  "surface " + c.file.string() + " " + tessellation_key(c.tessellation),
+                  "surface " + c.file.string() + " " + tessellation_key(c.tessellation, path),
                   [&](meshing::EdgeList& iso) {
                     return new meshing::Polyhedron(surface_file_mesh(c.file, c.tessellation, &iso));
                   });
@@ -285,6 +316,7 @@ class Placer {
   }
 
   std::string_view source_;
+  const visibility::View* view_;
   PlacedScene& out_;
   std::map<std::string, Geometry> cache_;
   std::map<std::string, std::shared_ptr<const std::vector<Node>>> gltf_cache_;
@@ -358,15 +390,29 @@ std::string content_name(const Content& content) {
       content);
 }
 
-PlacedScene place(const Scene& scene, std::string_view source) {
+PlacedScene place(const Scene& scene, std::string_view source, const visibility::View* view) {
   PlacedScene out;
-  Placer placer(source, out);
+  Placer placer(source, view, out);
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     out.roots.push_back(placer.place(scene.objects[i], "objects[" + std::to_string(i) + "]",
                                      glm::dmat4(1.0), std::nullopt, std::nullopt, std::nullopt));
     out.box.add(out.roots.back().box);
   }
   return out;
+}
+
+bool needs_view(const Scene& scene) {
+  auto any = [](const std::vector<Node>& nodes, auto& self) -> bool {
+    for (const Node& n : nodes) {
+      if (const auto* t = std::get_if<Teapot>(&n.content); t && t->tessellation.image.pixels > 0)
+        return true;
+      if (const auto* s = std::get_if<Surfaces>(&n.content); s && s->tessellation.image.pixels > 0)
+        return true;
+      if (const auto* g = std::get_if<Group>(&n.content); g && self(g->children, self)) return true;
+    }
+    return false;
+  };
+  return any(scene.objects, any);
 }
 
 Composition compose(const PlacedScene& placed, const visibility::View* view) {

@@ -56,7 +56,19 @@ struct PlacedScene {
 // core::InputError located as "SOURCE: objects[1].group[0].mesh: ..." for
 // a file that cannot be read or a generator that is refused (with an empty
 // source, the error as the reader gave it: a scene of one input file).
-PlacedScene place(const Scene& scene, std::string_view source = "scene");
+// With a view, the teapot and surfaces that ask for a tolerance in pixels
+// (meshing::TessellationOptions::image) are tessellated for it, each node on
+// its own; without one they take their uniform grid (as for framing).
+PlacedScene place(const Scene& scene, std::string_view source = "scene",
+                  const visibility::View* view = nullptr);
+
+// Whether place() wants the view for some object of the scene (a
+// tessellation tolerance in pixels).
+bool needs_view(const Scene& scene);
+
+// A tolerance of `pixels` pixels in the view's image, for
+// meshing::TessellationOptions::image (its placement left to the caller).
+meshing::ImageTolerance image_tolerance(const visibility::View& view, double pixels);
 
 // The composed world and what composing left out.
 struct Composition {

@@ -67,6 +67,13 @@ void set_tessellation(Scene& scene, const meshing::TessellationOptions& options)
   });
 }
 
+void set_image_tolerance(Scene& scene, double pixels) {
+  change_tessellation(scene.objects, [&](meshing::TessellationOptions& t) {
+    t.tolerance = 0.0;
+    t.image.pixels = pixels;
+  });
+}
+
 void set_iso_lines(Scene& scene, int iso_u, int iso_v) {
   change_tessellation(scene.objects, [&](meshing::TessellationOptions& t) {
     t.iso_u = iso_u;

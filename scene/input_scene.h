@@ -31,6 +31,10 @@ void set_tessellation(Scene& scene, const meshing::TessellationOptions& options)
 // surface object of the scene (a command's --iso over the scene file's own).
 void set_iso_lines(Scene& scene, int iso_u, int iso_v);
 
+// Every teapot and surface object of the scene tessellated to a chordal
+// tolerance of `pixels` pixels in the view's image (a command's --tol-px).
+void set_image_tolerance(Scene& scene, double pixels);
+
 // Contour lines with `options` on every object of the scene (a command's
 // --contours over the scene file's own).
 void set_contours(Scene& scene, const visibility::ContourOptions& options);

@@ -392,10 +392,11 @@ visibility::ContourOptions parse_contours(const json& v, const std::string& path
   return c;
 }
 
-// grid [u, v], or tol with an optional angle, and iso [u, v], into `options`.
+// grid [u, v], tol or tol-px (with an optional angle), and iso [u, v], into
+// `options`.
 void parse_tessellation(const Fields& f, meshing::TessellationOptions& options) {
-  if (f.has("grid") && f.has("tol"))
-    throw core::InputError(f.path() + ": give grid or tol, not both");
+  if (int(f.has("grid")) + int(f.has("tol")) + int(f.has("tol-px")) > 1)
+    throw core::InputError(f.path() + ": give one of grid, tol and tol-px");
   if (f.has("grid")) {
     const json& g = list(f["grid"], f.at("grid"));
     if (g.size() != 2)
@@ -411,6 +412,9 @@ void parse_tessellation(const Fields& f, meshing::TessellationOptions& options) 
                              ": the chordal tolerance must be positive");
     options.tolerance = t;
   }
+  if (f.has("tol-px"))
+    options.image.pixels = in_range(f["tol-px"], f.at("tol-px"), 0.001, 100.0, false,
+                                    "the tolerance must be between 0.001 and 100 pixels");
   if (f.has("iso")) {
     const json& g = list(f["iso"], f.at("iso"));
     if (g.size() != 2)
@@ -420,8 +424,8 @@ void parse_tessellation(const Fields& f, meshing::TessellationOptions& options) 
     options.iso_v = whole(g[1], indexed(f.at("iso"), 1), 1, meshing::kMaxIsoCells);
   }
   if (f.has("angle")) {
-    if (!f.has("tol"))
-      throw core::InputError(f.at("angle") + ": needs tol (adaptive tessellation)");
+    if (!f.has("tol") && !f.has("tol-px"))
+      throw core::InputError(f.at("angle") + ": needs tol or tol-px (adaptive tessellation)");
     options.max_angle = in_range(f["angle"], f.at("angle"), 1.0, 90.0, false,
                                  "the angle must be between 1 and 90 degrees");
   }
@@ -430,7 +434,7 @@ void parse_tessellation(const Fields& f, meshing::TessellationOptions& options) 
 Teapot parse_teapot(const json& v, const std::string& path) {
   Teapot t;
   if (v.is_boolean() && v.get<bool>()) return t;
-  parse_tessellation(Fields(v, path, {"grid", "tol", "angle", "iso"}), t.tessellation);
+  parse_tessellation(Fields(v, path, {"grid", "tol", "tol-px", "angle", "iso"}), t.tessellation);
   return t;
 }
 
@@ -452,7 +456,7 @@ Surfaces parse_surfaces(const json& v, const std::string& path, const std::files
   if (!v.is_object())
     throw core::InputError(path + " is " + kind_of(v) + "; expected a file name or an object");
   if (v.contains("file")) {
-    const Fields f(v, path, {"file", "grid", "tol", "angle", "iso"});
+    const Fields f(v, path, {"file", "grid", "tol", "tol-px", "angle", "iso"});
     read_file(f["file"], f.at("file"));
     parse_tessellation(f, s.tessellation);
     return s;
@@ -460,12 +464,13 @@ Surfaces parse_surfaces(const json& v, const std::string& path, const std::files
   // An inline surface (or {"surfaces": [...]}), with the tessellation keys beside it.
   json surface = v;
   json tessellation = json::object();
-  for (const char* key : {"grid", "tol", "angle", "iso"})
+  for (const char* key : {"grid", "tol", "tol-px", "angle", "iso"})
     if (surface.contains(key)) {
       tessellation[key] = surface[key];
       surface.erase(key);
     }
-  parse_tessellation(Fields(tessellation, path, {"grid", "tol", "angle", "iso"}), s.tessellation);
+  parse_tessellation(Fields(tessellation, path, {"grid", "tol", "tol-px", "angle", "iso"}),
+                     s.tessellation);
   s.surfaces = parse_surface_document(surface, std::string(source) + ": " + path);
   return s;
 }

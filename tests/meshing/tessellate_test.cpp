@@ -4,6 +4,7 @@
 #include <set>
 
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "core/input_error.h"
 #include "curves/revolution.h"
@@ -302,6 +303,69 @@ TEST(Tessellate, AdaptiveTeapotIsoLinesAreMeshEdges) {
   // Out of range.
   options.iso_u = kMaxIsoCells + 1;
   EXPECT_THROW(tessellate(teapot(), options), core::InputError);
+}
+
+}  // namespace
+}  // namespace sightline::meshing
+
+namespace sightline::meshing {
+namespace {
+
+// Given a bicubic patch seen in perspective (a 60-degree view 800 pixels
+// high) at two distances, tessellated to 0.25 pixels in the image,
+// Then every facet's error, measured in the image at points the refinement
+// never sampled, is within 0.25 pixels, and the far patch gets fewer cells.
+TEST(Tessellate, ImageToleranceHoldsInPixelsAndCoarsensWithDistance) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> r(-0.4, 0.4);
+  std::vector<glm::dvec3> points;
+  for (int i = 0; i <= 3; ++i)
+    for (int j = 0; j <= 3; ++j) points.push_back({i - 1.5 + r(rng), j - 1.5 + r(rng), r(rng)});
+  const curves::BezierPatch patch(3, 3, points);
+  const double height = 800.0, fov = 60.0;
+  const glm::dvec3 eye(0, 0, 6), forward(0, 0, -1);
+  // The image of a point: pixels from the centre (x right, y up).
+  auto image = [&](const glm::dvec3& p) {
+    const double d = glm::dot(p - eye, forward);
+    const double focal = 0.5 * height / std::tan(0.5 * glm::radians(fov));
+    return glm::dvec2(p.x - eye.x, p.y - eye.y) * focal / d;
+  };
+  int near_cells = 0;
+  for (double shift : {0.0, -30.0}) {
+    SCOPED_TRACE(shift);
+    TessellationOptions options;
+    options.image.pixels = 0.25;
+    options.image.eye = eye;
+    options.image.forward = forward;
+    options.image.pixel_per_depth = 2.0 * std::tan(0.5 * glm::radians(fov)) / height;
+    options.image.to_world = glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0, shift));
+    TessellationReport report;
+    tessellate(std::span(&patch, 1), options, &report);
+    ASSERT_EQ(report.cells.size(), 1u);
+    const auto [nu, nv] = report.cells[0];
+    auto world = [&](double u, double v) {
+      return glm::dvec3(options.image.to_world * glm::dvec4(patch.evaluate(u, v), 1.0));
+    };
+    double worst = 0.0;
+    for (int i = 0; i < nu; ++i)
+      for (int j = 0; j < nv; ++j) {
+        const double u0 = double(i) / nu, u1 = double(i + 1) / nu;
+        const double v0 = double(j) / nv, v1 = double(j + 1) / nv;
+        for (double a : {0.3, 0.5, 0.7})
+          for (double b : {0.3, 0.5, 0.7}) {
+            const glm::dvec3 facet = (1 - a) * (1 - b) * world(u0, v0) +
+                                     a * (1 - b) * world(u1, v0) + a * b * world(u1, v1) +
+                                     (1 - a) * b * world(u0, v1);
+            const glm::dvec3 surface = world(u0 + a * (u1 - u0), v0 + b * (v1 - v0));
+            worst = std::max(worst, glm::length(image(surface) - image(facet)));
+          }
+      }
+    EXPECT_LE(worst, 0.25);
+    if (shift == 0.0)
+      near_cells = nu * nv;
+    else
+      EXPECT_LT(4 * nu * nv, near_cells);
+  }
 }
 
 }  // namespace

@@ -381,6 +381,31 @@ TEST(Compose, CurvesAreSampledWithinATenthOfAPixelOfTheImage) {
   EXPECT_GT(points[1], points[0]);
 }
 
+// Given two teapots asking for 0.5 pixels, one near the eye and one ten
+// times farther,
+// Then placing without a view takes the uniform grid (the same mesh for
+// both), and placing for the view tessellates each for its distance: the
+// near one finer.
+TEST(Compose, TessellationToAToleranceInPixelsFollowsTheDistanceFromTheEye) {
+  const Scene scene = parse(R"({"objects": [
+    {"teapot": {"tol-px": 0.5}},
+    {"teapot": {"tol-px": 0.5}, "transform": [{"translate": [0, 60, 0]}]}]})");
+  EXPECT_TRUE(needs_view(scene));
+  EXPECT_FALSE(needs_view(parse(R"({"objects": [{"teapot": {"tol": 0.01}}]})")));
+  const PlacedScene framing = place(scene);
+  EXPECT_EQ(framing.objects[0].mesh, framing.objects[1].mesh);
+  EXPECT_EQ(framing.objects[0].mesh->n_faces(), 32u * 64u);
+  visibility::Camera camera;
+  camera.eye = {0, -6, 2};
+  camera.target = {0, 0, 1};
+  camera.fov = 40.0;
+  const visibility::View view = visibility::make_view(camera);
+  const PlacedScene placed = place(scene, "test.json", &view);
+  const auto near = placed.objects[0].mesh->n_faces(), far = placed.objects[1].mesh->n_faces();
+  EXPECT_GT(near, 4 * far);
+  EXPECT_GT(far, 100u);
+}
+
 TEST(Compose, AMirroredBoxStaysOutwardAndClosed) {
   const Composition c = compose(place(parse(
       R"({"objects": [{"mesh": "box.off", "transform": [{"scale": [-1, 2, 1]}, {"rotate": [1, 1, 0, 37]}]}]})")));
