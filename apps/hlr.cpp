@@ -45,6 +45,7 @@ struct HlrCommand {
   std::string iso;        // UxV iso-parameter cells per patch; empty: the scene file's
   double tol_px = 0.0;    // tessellation tolerance in pixels; 0: the scene file's
   bool intersections = false;
+  bool hatch = false;
   CameraOptions camera;
   // The drawing options given on the command line (they override the scene file's).
   std::vector<CLI::Option*> given;
@@ -65,6 +66,7 @@ scene::DrawingOptions drawing_options(const HlrCommand& c, scene::DrawingOptions
     if (name == "--edges") d.all_edges = c.edges == "all";
     if (name == "--crease") d.crease = c.crease;
     if (name == "--intersections") d.intersections = c.intersections;
+    if (name == "--hatch" && c.hatch) d.hatch = visibility::HatchOptions{};
     if (name == "--hidden") d.hidden_dashed = c.hidden == "dashed";
     if (name == "--halo") d.halo = c.halo;
     if (name == "--stroke") d.stroke = c.stroke;
@@ -123,6 +125,11 @@ void run(const HlrCommand& c) {
   options.edges.crease_angle = drawing_given.crease.value_or(30.0);
   options.edges.intersections = drawing_given.intersections.value_or(false);
   options.keep_hidden = drawing_given.hidden_dashed.value_or(false);
+  if (drawing_given.hatch) {
+    options.hatch = *drawing_given.hatch;
+    options.hatch->shading.lights = scene.lights.lights;  // none: the default light
+    if (scene.lights.ambient) options.hatch->shading.ambient = *scene.lights.ambient;
+  }
   const visibility::LineDrawing drawing = algorithm->draw(composed.world, view, options);
   const auto drawn = clock::now();
   const auto report = visibility::write_line_drawing(drawing, c.output, output);
@@ -186,6 +193,12 @@ void register_hlr(CLI::App& app) {
   given.push_back(cmd->add_flag("--intersections", c->intersections,
                                 "Also draw the lines where faces cross (of one object or two), "
                                 "in the layer visible-intersection"));
+  given.push_back(cmd->add_flag(
+      "--hatch", c->hatch,
+      "Tone drawn with lines for pen plotters: the shaded tone (the scene's lights, or one from "
+      "over the left shoulder) hatched at 45 degrees below 0.7, crossed at -45 below 0.45 and "
+      "at 90 below 0.2, 4 pixels apart, in layers hatch-1, hatch-2, hatch-3 (a scene file's "
+      "drawing sets its own spacing, angles and levels)"));
   given.push_back(
       cmd->add_option("--hidden", c->hidden, "none, or dashed to draw hidden lines dashed")
           ->check(CLI::IsMember({"none", "dashed"}))

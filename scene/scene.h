@@ -25,6 +25,7 @@
 #include "scene/surface_file.h"
 #include "visibility/contour_lines.h"
 #include "visibility/framing.h"
+#include "visibility/hatching.h"
 #include "visibility/shading.h"
 
 namespace sightline::scene {
@@ -133,6 +134,7 @@ struct DrawingOptions {
   std::optional<bool> all_edges;         // "edges": "all" or "feature"
   std::optional<double> crease;          // degrees
   std::optional<bool> intersections;     // draw the lines where faces cross
+  std::optional<visibility::HatchOptions> hatch;  // tone drawn with lines (its lights: the scene's)
   std::optional<bool> hidden_dashed;     // "hidden": "dashed" or "none"
   std::optional<double> halo;            // pixels
   std::optional<double> stroke;          // pixels, or millimetres on a page

@@ -254,6 +254,33 @@ Lights parse_lights(const json& v) {
   return lights;
 }
 
+// {"spacing": px, "angles": [deg...], "levels": [tone...]} or true (the defaults).
+visibility::HatchOptions parse_hatch(const json& v, const std::string& path) {
+  visibility::HatchOptions h;
+  if (v.is_boolean() && v.get<bool>()) return h;
+  const Fields f(v, path, {"spacing", "angles", "levels"});
+  if (f.has("spacing"))
+    h.spacing = in_range(f["spacing"], f.at("spacing"), 0.1, 1000.0, false,
+                         "the spacing must be between 0.1 and 1000 pixels");
+  auto list_of = [&](std::string_view key, double lo, double hi, const std::string& rule) {
+    const json& values = list(f[key], f.at(key));
+    if (values.empty() || values.size() > 16)
+      throw core::InputError(f.at(key) + ": expected 1 to 16 values, got " +
+                             std::to_string(values.size()));
+    std::vector<double> out;
+    for (std::size_t i = 0; i < values.size(); ++i)
+      out.push_back(in_range(values[i], indexed(f.at(key), i), lo, hi, false, rule));
+    return out;
+  };
+  if (f.has("angles"))
+    h.angles = list_of("angles", -360.0, 360.0, "the angle must be within 360 degrees");
+  if (f.has("levels")) h.levels = list_of("levels", 0.0, 1e3, "the level must not be negative");
+  if (h.angles.size() != h.levels.size())
+    throw core::InputError(path + ": " + std::to_string(h.angles.size()) + " angles and " +
+                           std::to_string(h.levels.size()) + " levels; give one level per angle");
+  return h;
+}
+
 DrawingOptions parse_drawing(const json& v) {
   const Fields f(v, "drawing",
                  {"algorithm", "edges", "crease", "hidden", "halo", "stroke", "min-length", "page",
@@ -271,6 +298,7 @@ DrawingOptions parse_drawing(const json& v) {
   }
   if (f.has("edges")) d.all_edges = choice(f["edges"], f.at("edges"), {"feature", "all"}) == "all";
   if (f.has("intersections")) d.intersections = boolean(f["intersections"], f.at("intersections"));
+  if (f.has("hatch")) d.hatch = parse_hatch(f["hatch"], f.at("hatch"));
   if (f.has("crease"))
     d.crease = in_range(f["crease"], f.at("crease"), 0.0, 180.0, false,
                         "the crease angle must be between 0 and 180 degrees");

@@ -12,6 +12,7 @@ add_library(sightline_visibility STATIC
   projected_scene.cpp
   intersecting_faces.cpp
   intersection_lines.cpp
+  hatching.cpp
   line_drawing.cpp
   appel.cpp
   roberts.cpp

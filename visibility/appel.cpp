@@ -447,9 +447,11 @@ LineDrawing draw_appel(const ProjectedScene& scene, std::span<const WorldSegment
 
 LineDrawing draw_appel(const World& world, const View& view, const HlrOptions& options) {
   const ProjectedScene scene = project_scene(*world.mesh, view, options.scene);
-  const auto segments = world_lines(world, scene.facing, options.edges);
+  auto segments = world_lines(world, scene.facing, options.edges);
+  std::vector<std::string> layers = world.layers;
+  if (options.hatch) add_hatching(world, scene, *options.hatch, segments, layers);
   LineDrawing drawing = draw_appel(scene, segments, options.keep_hidden);
-  drawing.layers = world.layers;
+  drawing.layers = std::move(layers);
   return drawing;
 }
 

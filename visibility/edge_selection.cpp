@@ -158,6 +158,8 @@ std::string_view edge_kind_name(EdgeKind kind) {
       return "iso";
     case EdgeKind::intersection:
       return "intersection";
+    case EdgeKind::hatch:
+      return "hatch";
   }
   return "edge";
 }

@@ -20,7 +20,7 @@ enum class Facing : std::uint8_t { front, back, edge_on };
 // line that is also a silhouette is drawn as a silhouette); then the lines
 // that are not edges: `curve` a 3D curve or polyline drawn through the
 // scene, `contour` a level set of height, `intersection` where two faces
-// cross.
+// cross, `hatch` a stroke of tone.
 enum class EdgeKind : std::uint8_t {
   boundary,
   non_manifold,
@@ -30,7 +30,8 @@ enum class EdgeKind : std::uint8_t {
   smooth,
   curve,
   contour,
-  intersection
+  intersection,
+  hatch
 };
 
 // The name of the kind as used in SVG layers and summaries ("silhouette", ...).

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -8,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include "visibility/edge_selection.h"
+#include "visibility/hatching.h"
 #include "visibility/projected_scene.h"
 
 namespace sightline::visibility {
@@ -45,7 +47,8 @@ struct LineDrawing {
 struct HlrOptions {
   EdgeSelectionOptions edges;
   SceneOptions scene;
-  bool keep_hidden = false;  // also collect the hidden pieces
+  bool keep_hidden = false;           // also collect the hidden pieces
+  std::optional<HatchOptions> hatch;  // tone drawn with lines (hatching.h)
 };
 
 // One line to test: a segment in the perspective-normalized space of the view

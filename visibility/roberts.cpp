@@ -264,7 +264,13 @@ LineDrawing draw_roberts(const World& world, const View& view, const HlrOptions&
   const std::vector<ConvexSolid> solids = convex_solids(mesh, view);
   const auto facing = face_facing(mesh, view);
   // Phase 1: edge selection leaves out every edge whose faces all turn away.
-  const auto segments = world_lines(world, facing, options.edges);
+  auto segments = world_lines(world, facing, options.edges);
+  std::vector<std::string> layers = world.layers;
+  if (options.hatch) {
+    SceneOptions projection = options.scene;
+    projection.line_queries = false;
+    add_hatching(world, project_scene(mesh, view, projection), *options.hatch, segments, layers);
+  }
 
   std::vector<Box2> boxes;
   std::vector<std::uint32_t> unbounded;
@@ -305,7 +311,7 @@ LineDrawing draw_roberts(const World& world, const View& view, const HlrOptions&
           if (t < 1.0) runs.push_back({t, 1.0, false});
         });
   });
-  drawing.layers = world.layers;
+  drawing.layers = std::move(layers);
   return drawing;
 }
 

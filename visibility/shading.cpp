@@ -49,6 +49,24 @@ glm::dvec3 diffuse_light(const glm::dvec3& point, const glm::dvec3& normal,
   return sum;
 }
 
+glm::dvec3 shading_normal(const meshing::Polyhedron& mesh, meshing::Polyhedron::VertexHandle v) {
+  glm::dvec3 n =
+      mesh.has_vertex_normals() ? unit_or_zero(meshing::to_glm(mesh.normal(v))) : glm::dvec3(0.0);
+  if (n != glm::dvec3(0.0)) return n;
+  glm::dvec3 sum(0.0);
+  for (auto f : mesh.vf_range(v)) sum += face_normal(mesh, f);
+  return unit_or_zero(sum);
+}
+
+const Material& material_of_face(std::span<const MaterialRange> materials, int face,
+                                 const Material& fallback) {
+  const auto after =
+      std::upper_bound(materials.begin(), materials.end(), static_cast<std::uint32_t>(face),
+                       [](std::uint32_t f, const MaterialRange& r) { return f < r.first_face; });
+  if (after != materials.begin() && std::prev(after)->material) return *std::prev(after)->material;
+  return fallback;
+}
+
 glm::dvec3 illuminate(const glm::dvec3& point, const glm::dvec3& normal, const Material& material,
                       const ShadingOptions& options) {
   return options.ambient * material.k_a +
@@ -81,15 +99,9 @@ meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& sce
       }
   }
   // The material of each face seen.
-  std::vector<const Material*> face_material(faces.size(), &options.material);
-  if (!materials.empty())
-    for (std::size_t i = 0; i < faces.size(); ++i) {
-      const auto after = std::upper_bound(
-          materials.begin(), materials.end(), static_cast<std::uint32_t>(faces[i]),
-          [](std::uint32_t f, const MaterialRange& r) { return f < r.first_face; });
-      if (after != materials.begin() && std::prev(after)->material)
-        face_material[i] = &*std::prev(after)->material;
-    }
+  std::vector<const Material*> face_material(faces.size());
+  for (std::size_t i = 0; i < faces.size(); ++i)
+    face_material[i] = &material_of_face(materials, faces[i], options.material);
   auto seen_from_behind = [&](int f) {
     return options.two_sided && scene.facing[f] == Facing::back;
   };
@@ -106,15 +118,9 @@ meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& sce
   //    faces seen from the front and from behind (k_a and k_d are the face's,
   //    applied per pixel: a vertex belongs to the faces of one object).
   std::vector<glm::dvec3> vertex_front(vertices.size()), vertex_back(vertices.size());
-  const bool mesh_normals = mesh.has_vertex_normals();
   tbb::parallel_for(std::size_t{0}, vertices.size(), [&](std::size_t i) {
     const auto v = mesh.vertex_handle(vertices[i]);
-    glm::dvec3 n = mesh_normals ? unit_or_zero(meshing::to_glm(mesh.normal(v))) : glm::dvec3(0.0);
-    if (n == glm::dvec3(0.0)) {
-      glm::dvec3 sum(0.0);
-      for (auto f : mesh.vf_range(v)) sum += face_normal(mesh, f);
-      n = unit_or_zero(sum);
-    }
+    const glm::dvec3 n = shading_normal(mesh, v);
     const glm::dvec3 p = meshing::to_glm(mesh.point(v));
     vertex_front[i] = diffuse_light(p, n, options.lights);
     vertex_back[i] = diffuse_light(p, -n, options.lights);

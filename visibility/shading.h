@@ -67,6 +67,16 @@ struct ShadingOptions {
 glm::dvec3 diffuse_light(const glm::dvec3& point, const glm::dvec3& normal,
                          std::span<const Light> lights);
 
+// The unit normal shading uses at a vertex: the mesh's vertex normal where it
+// is set (surfaces, heightfields), else the area-weighted mean of the normals
+// of the faces around it (zero where there is none).
+glm::dvec3 shading_normal(const meshing::Polyhedron& mesh, meshing::Polyhedron::VertexHandle v);
+
+// The material of face `face` by the ranges (in increasing order of first
+// face), or `fallback` where no range gives one.
+const Material& material_of_face(std::span<const MaterialRange> materials, int face,
+                                 const Material& fallback);
+
 // The intensity of a surface point of `material` with unit normal `normal`
 // under the options' ambient light and lights.
 glm::dvec3 illuminate(const glm::dvec3& point, const glm::dvec3& normal, const Material& material,
