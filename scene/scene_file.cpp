@@ -284,7 +284,7 @@ visibility::HatchOptions parse_hatch(const json& v, const std::string& path) {
 DrawingOptions parse_drawing(const json& v) {
   const Fields f(v, "drawing",
                  {"algorithm", "edges", "crease", "hidden", "halo", "stroke", "min-length", "page",
-                  "margin", "intersections"});
+                  "margin", "intersections", "hatch"});
   DrawingOptions d;
   if (f.has("algorithm")) {
     const std::string name = text(f["algorithm"], f.at("algorithm"));

@@ -472,6 +472,24 @@ TEST(Hlr, IsoAndIntersectionLinesAreDrawnInTheirOwnLayers) {
   EXPECT_GT(strokes(svg), strokes(slurp(plain_out)) + 10);
 }
 
+TEST(Hlr, HatchFamiliesAreDrawnOnPensOfTheirOwn) {
+  const fs::path out = scratch() / "teapot_hatch.svg";
+  auto r = run("hlr --teapot --hatch -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::string svg = slurp(out);
+  for (const char* layer : {"hatch-1", "hatch-2", "hatch-3"})
+    EXPECT_NE(svg.find(std::string("inkscape:label=\"") + layer + "\""), std::string::npos)
+        << layer;
+  const auto scene = write("hatch_scene.json", R"({"objects": [{"teapot": {}}],
+    "lights": {"ambient": 0.1, "sun": [{"direction": [1, -1, 2]}]},
+    "drawing": {"hatch": {"spacing": 6, "angles": [30], "levels": [0.5]}}})");
+  r = run("hlr " + scene.string() + " -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  svg = slurp(out);
+  EXPECT_NE(svg.find("inkscape:label=\"hatch-1\""), std::string::npos);
+  EXPECT_EQ(svg.find("inkscape:label=\"hatch-2\""), std::string::npos);
+}
+
 TEST(Hlr, PageOutputIsInMillimetresAndCentred) {
   const fs::path out = scratch() / "teapot_a4.svg";
   const auto r = run("hlr --teapot --page a4 --margin 15 --stroke 0.3 -o " + out.string());

@@ -88,7 +88,6 @@ BENCHMARK(HlrMostlyOutsideTheView)
 
 }  // namespace
 
-
 // Smooth silhouettes: the teapot's feature lines (Appel, 800 x 600, the
 // default framing) from a tessellation to 0.1 pixels in the image
 // (hlr --tol-px 0.1, each patch by its distance from the eye) against a

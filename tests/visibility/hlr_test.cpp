@@ -17,9 +17,10 @@
 #include "visibility/appel.h"
 #include "visibility/contour_lines.h"
 #include "visibility/edge_selection.h"
+#include "visibility/hatching.h"
 #include "visibility/intersection_lines.h"
-#include "visibility/world.h"
 #include "visibility/roberts.h"
+#include "visibility/world.h"
 
 namespace sightline::visibility {
 namespace {
@@ -253,6 +254,34 @@ TEST(HiddenLines, IntersectionLinesAgreeWithTheSamplingReference) {
     EXPECT_EQ(a.disagreements, 0);
   }
   EXPECT_GT(samples, 2000);
+}
+
+// Hatch strokes lie on their faces: those on the teapot's lid are hidden
+// only by its rim and knob, those on its body by the spout and the handle,
+// those on its back by its front. Random eyes, against the sampling
+// reference.
+TEST(HiddenLines, HatchStrokesAgreeWithTheSamplingReference) {
+  const Polyhedron mesh = meshing::tessellate(meshing::teapot());
+  HatchOptions hatch;
+  hatch.spacing = 24.0;
+  int samples = 0;
+  for (int seed = 1; seed <= 2; ++seed) {
+    SCOPED_TRACE(seed);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Camera c;
+    c.eye = 9.0 * glm::normalize(glm::dvec3(u(rng), u(rng), 0.3 + std::abs(u(rng))));
+    c.target = {0, 0, 1.2};
+    c.fov = 40.0;
+    const View view = make_view(c);
+    const ProjectedScene scene = project_scene(mesh, view);
+    const auto strokes = hatch_lines(borrow_world(mesh), scene, hatch, 0);
+    ASSERT_GT(strokes.size(), 300u);
+    const Agreement a = compare_segments_with_reference(mesh, view, scene, strokes, 1);
+    samples += a.samples;
+    EXPECT_EQ(a.disagreements, 0);
+  }
+  EXPECT_GT(samples, 600);
 }
 
 TEST(HiddenLines, AppelAgreesWithTheSamplingReferenceOnRandomBoxes) {
