@@ -193,7 +193,8 @@ const Example kExamples[] = {
 
 // The hidden-line drawings, each made by `hlr` from its scene file: the
 // teapot's feature lines with the hidden ones dashed (Appel), its haloed
-// wireframe, the boxes by Roberts' algorithm, and the 2M-triangle terrain.
+// wireframe, its iso-parameter and intersection lines, its hatched tone, the
+// boxes by Roberts' algorithm, and contour lines of a terrain.
 void write_hidden_line_gallery(const std::filesystem::path& dir, GallerySection& section) {
   const struct {
     const char* scene;
@@ -209,6 +210,14 @@ void write_hidden_line_gallery(const std::filesystem::path& dir, GallerySection&
        "line crosses it."},
       {"boxes", "boxes_roberts", "Convex solids by Roberts' algorithm",
        "Three boxes on a floor: each edge tested against every solid, hidden parts dashed."},
+      {"teapot_iso", "teapot_iso_lines", "Iso-parameter lines and intersection lines",
+       "4 x 4 iso-parameter lines a patch on the tessellation's own grid (tessellated to 0.25 px "
+       "in the image), and the curves where the spout and handle pass into the body, from exact "
+       "triangle crossings; hidden parts dashed."},
+      {"teapot_hatched", "teapot_hatched", "Tone drawn with lines, for pen plotters",
+       "The Gouraud tone of a low sun, hatched at 50 degrees below 0.75, crossed at -40 below "
+       "0.5 and at 95 below 0.28: each triangle's region below a level cut exactly, strokes "
+       "chained across faces, one pen per family (hatch-1, hatch-2, hatch-3)."},
       {"terrain_contours", "terrain_contours", "Contour lines, hidden where ridges hide them",
        "fBm hills (257 x 257 samples) with a contour every 0.02 of height, computed on the "
        "faces and hidden by the terrain itself (Appel); silhouettes and borders."},

@@ -383,8 +383,9 @@ Polyhedron tessellate(const curves::BSplineSurface& surface, const TessellationO
   TessellationReport& r = report ? *report : local;
   r = {};
   check_iso(options);
-  const double tolerance =
-      options.image.pixels > 0.0 ? surface_tolerance(options.image, surface.points()) : tolerance;
+  const double tolerance = options.image.pixels > 0.0
+                               ? surface_tolerance(options.image, surface.points())
+                               : options.tolerance;
   if (options.image.pixels > 0.0 && !(tolerance > 0.0 && std::isfinite(tolerance)))
     throw core::InputError("the chordal tolerance " + core::format_number(tolerance) +
                            " is not positive and finite");

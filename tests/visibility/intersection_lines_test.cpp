@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cfenv>
 #include <cmath>
 #include <map>
 
@@ -170,6 +171,8 @@ TEST(IntersectionLines, TeapotSpoutAndHandleMeetTheBodyAlongCurvesThatCloseOrEnd
     options.grid_u = options.grid_v = grid;
     const Polyhedron mesh = meshing::tessellate(meshing::teapot(), options);
     const auto pieces = intersection_lines(mesh);
+    // The exact kernel leaves the rounding mode as it found it.
+    EXPECT_EQ(std::fegetround(), FE_TONEAREST);
     ASSERT_GT(pieces.size(), 20u);
     EXPECT_LE(expect_closed_curves(mesh, pieces), 4);
   }
