@@ -163,10 +163,10 @@ void register_hlr(CLI::App& app) {
       "a mesh file (.obj .off .ply .stl), a surface or curve file (.json), Bezier patches "
       "(.bpt), an elevation image or --teapot. Options given here override the scene file's.");
   cmd->add_option("INPUT", c->input, "Scene, mesh, surface, curve or Bezier patch file");
-  set_examples(cmd, {"sightline hlr --teapot --hidden dashed -o teapot.svg",
-                     "sightline hlr out/scenes/composed.json --page a4 -o scene.svg",
-                     "sightline hlr out/terrain.obj --contours 0.05 --edges feature -o map.svg",
-                     "sightline hlr --teapot --iso 4x4 --intersections -o iso.svg"});
+  set_examples(cmd,
+               {"sightline hlr --teapot --iso 4x4 --intersections --hidden dashed -o teapot.svg",
+                "sightline hlr out/scenes/composed.json --page a4 -o scene.svg",
+                "sightline hlr out/terrain.obj --contours 0.05 --edges feature -o map.svg"});
   cmd->add_option("-o,--output", c->output, "Output drawing: .svg or .png")->required();
   cmd->add_flag("--teapot", c->teapot, "Draw the built-in Utah teapot (the default)");
   cmd->add_option("--grid", c->grid,
