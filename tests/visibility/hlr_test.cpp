@@ -195,6 +195,18 @@ TEST(HiddenLines, ContourLinesAgreeWithTheSamplingReference) {
   EXPECT_GT(samples, 3000);
 }
 
+// A view of the teapot from a random direction (below it as well as above),
+// 9 units from its middle.
+View random_teapot_view(int seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Camera c;
+  c.eye = 9.0 * glm::normalize(glm::dvec3(u(rng), u(rng), 0.2 + u(rng)));
+  c.target = {0, 0, 1.2};
+  c.fov = 40.0;
+  return make_view(c);
+}
+
 // Iso-parameter lines are edges of the tessellation drawn whichever way
 // their faces turn: those on the back of the teapot are hidden by its front,
 // those on the inside of its lid's flange by the rim. Random eyes all round,
@@ -209,13 +221,7 @@ TEST(HiddenLines, IsoLinesAgreeWithTheSamplingReference) {
   int samples = 0;
   for (int seed = 1; seed <= 3; ++seed) {
     SCOPED_TRACE(seed);
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    Camera c;
-    c.eye = 9.0 * glm::normalize(glm::dvec3(u(rng), u(rng), 0.2 + u(rng)));
-    c.target = {0, 0, 1.2};
-    c.fov = 40.0;
-    const View view = make_view(c);
+    const View view = random_teapot_view(seed);
     const ProjectedScene scene = project_scene(mesh, view);
     std::vector<WorldSegment> iso;
     for (const WorldSegment& s : world_lines(world, scene.facing))
@@ -229,8 +235,8 @@ TEST(HiddenLines, IsoLinesAgreeWithTheSamplingReference) {
 }
 
 // Intersection lines lie on the two faces that cross there, which never hide
-// them; every other face does. Random boxes passing through each other and
-// two spheres, from random eyes, against the sampling reference.
+// them; every other face does. Random boxes passing through each other,
+// from random eyes, against the sampling reference.
 TEST(HiddenLines, IntersectionLinesAgreeWithTheSamplingReference) {
   int samples = 0;
   for (int seed = 1; seed <= 8; ++seed) {
@@ -267,13 +273,7 @@ TEST(HiddenLines, HatchStrokesAgreeWithTheSamplingReference) {
   int samples = 0;
   for (int seed = 1; seed <= 2; ++seed) {
     SCOPED_TRACE(seed);
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    Camera c;
-    c.eye = 9.0 * glm::normalize(glm::dvec3(u(rng), u(rng), 0.3 + std::abs(u(rng))));
-    c.target = {0, 0, 1.2};
-    c.fov = 40.0;
-    const View view = make_view(c);
+    const View view = random_teapot_view(seed);
     const ProjectedScene scene = project_scene(mesh, view);
     const auto strokes = hatch_lines(borrow_world(mesh), scene, hatch, 0);
     ASSERT_GT(strokes.size(), 300u);
