@@ -6,7 +6,11 @@
 set -eu
 cd "$(dirname "$0")/.."
 runs=${1:-3}
-command -v blender > /dev/null || sudo apt-get install -y -q blender > /dev/null
+if ! command -v blender > /dev/null; then
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q blender > /dev/null
+fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 sightline=build/release/apps/sightline
