@@ -35,6 +35,7 @@ add_executable(sightline
   hlr.cpp
   fractal.cpp
   render.cpp
+  hillshade.cpp
   camera_options.cpp
   option_values.cpp)
 target_include_directories(sightline PRIVATE ${PROJECT_SOURCE_DIR}

@@ -14,5 +14,6 @@ void register_tessellate(CLI::App& app);
 void register_hlr(CLI::App& app);
 void register_fractal(CLI::App& app);
 void register_render(CLI::App& app);
+void register_hillshade(CLI::App& app);
 
 }  // namespace sightline::apps

@@ -250,6 +250,13 @@ void write_fractal_gallery(const std::filesystem::path& dir, GallerySection& sec
         "the highest white); hillshade and render read it back as terrain.",
         "", ""},
        section);
+  make(dir, "hillshade terrain_heightfield.png --z-factor 100 --north top -o terrain_hillshade.png",
+       {"terrain_hillshade.png", "Its shaded relief",
+        "The heightfield as GIS tools shade it: Horn's slope and aspect under a sun in the "
+        "north-west, 45 degrees up, heights times 100 (pixel for pixel what gdaldem hillshade "
+        "-compute_edges gives, north up).",
+        "", ""},
+       section);
   make(dir, "hlr scenes/tree.json -o fractal_tree.svg",
        {"fractal_tree.svg", "A 3D fractal tree",
         "Tapered prisms, 3 branches per level, 6 levels, one polyhedron; feature lines.", "",

@@ -28,6 +28,7 @@ void register_program(CLI::App& app) {
   register_hlr(app);
   register_fractal(app);
   register_render(app);
+  register_hillshade(app);
   set_examples(&app, {"sightline demo", "sightline hlr --teapot -o teapot.svg",
                       "sightline render out/scenes/composed.json -o scene.png"});
 }

@@ -1,8 +1,8 @@
 #!/bin/sh
 # Installs every Debian 12 package sightline needs to build, test and run.
 # Idempotent: installs only what is missing. Run as root or through sudo.
-# With --tests, also the packages only the tests use (headless Chromium, which
-# loads the demo's gallery page).
+# With --tests, also the packages only the tests use as references (headless
+# Chromium, which loads the demo's gallery page; GDAL's gdaldem, for hillshade).
 # (libosmesa6-dev and libembree-dev are the peers of the hidden-surface
 # benchmarks, sightline_peers_bench; nothing else links them.)
 set -eu
@@ -18,7 +18,7 @@ packages="
   libosmesa6-dev libembree-dev
 "
 if [ "${1:-}" = "--tests" ]; then
-  packages="$packages chromium"
+  packages="$packages chromium gdal-bin"
 fi
 
 missing=""

@@ -60,6 +60,7 @@ sightline_test_suite(visibility
     visibility/contour_lines_test.cpp
     visibility/intersection_lines_test.cpp
     visibility/hatching_test.cpp
+    visibility/hillshade_test.cpp
     visibility/line_output_test.cpp
     visibility/hidden_surface_test.cpp
     visibility/shading_test.cpp

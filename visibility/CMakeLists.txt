@@ -18,6 +18,7 @@ add_library(sightline_visibility STATIC
   roberts.cpp
   chain_polylines.cpp
   haloed_lines.cpp
+  hillshade.cpp
   hidden_line_svg.cpp
   line_drawing_file.cpp
   shading.cpp

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -731,4 +732,66 @@ TEST(Demo, EveryPictureOnThePageDecodesInHeadlessChromium) {
                             "<!DOCTYPE html><html><body><img src=\"not_a_picture.png\">"
                             "<img src=\"bezier.svg\"></body></html>"),
             "images=2 broken=1 not_a_picture.png");
+}
+
+// GDAL's gdaldem is the reference for hillshading: the same float elevation
+// raster (no georeferencing: cells one unit apart) through both, with edges
+// computed, under four suns and exaggerations and a cell size, must agree
+// within one grey level at every pixel, borders and corners included; and
+// with north up, against the raster georeferenced north up.
+TEST(Hillshade, AgreesWithGdaldemWithinOneGreyLevel) {
+  ASSERT_EQ(std::system("command -v gdaldem >/dev/null"), 0)
+      << "GDAL's gdaldem is needed: scripts/setup.sh --tests installs it";
+  const fs::path dir = scratch() / "hillshade";
+  fs::create_directories(dir);
+  // Rough heights: a sum of waves and random bumps, 53 x 37 samples.
+  sightline::meshing::Raster heights(53, 37, 1);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> bump(-2.0, 2.0);
+  for (int y = 0; y < heights.height; ++y)
+    for (int x = 0; x < heights.width; ++x)
+      heights.at(x, y) =
+          float(20.0 * std::sin(0.21 * x) * std::cos(0.17 * y) + 0.3 * x + bump(rng));
+  const fs::path dem = dir / "dem.tif";
+  sightline::meshing::RasterWriteOptions floats;
+  floats.format = sightline::meshing::SampleFormat::float32;
+  sightline::meshing::write_raster(heights, dem, floats);
+  // The same raster georeferenced north up (rows running south), for --north top.
+  const fs::path north_up = dir / "dem_north_up.tif";
+  ASSERT_EQ(
+      std::system(("gdal_translate -q -a_ullr 0 37 53 0 " + dem.string() + " " + north_up.string())
+                      .c_str()),
+      0);
+  const struct {
+    std::string ours, gdal;
+    fs::path gdal_input;
+  } cases[] = {{"", "", dem},
+               {"--azimuth 100 --altitude 20 --z-factor 3", "-az 100 -alt 20 -z 3", dem},
+               {"--azimuth 0 --altitude 70 --z-factor 0.5", "-az 0 -alt 70 -z 0.5", dem},
+               {"--azimuth 225 --altitude 5", "-az 225 -alt 5", dem},
+               {"--cell-size 2.5", "-s 2.5", dem},
+               {"--north top --azimuth 300 --z-factor 2", "-az 300 -z 2", north_up}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.ours);
+    const fs::path ours = dir / "ours.tif", theirs = dir / "gdal.tif";
+    ASSERT_EQ(run("hillshade " + dem.string() + " " + c.ours + " -o " + ours.string()).status, 0);
+    ASSERT_EQ(std::system(("gdaldem hillshade -q -compute_edges " + c.gdal + " " +
+                           c.gdal_input.string() + " " + theirs.string())
+                              .c_str()),
+              0);
+    const auto a = sightline::meshing::read_raster(ours).raster;
+    const auto b = sightline::meshing::read_raster(theirs).raster;
+    ASSERT_EQ(a.width, b.width);
+    ASSERT_EQ(a.height, b.height);
+    int worst = 0, differing = 0;
+    for (int y = 0; y < a.height; ++y)
+      for (int x = 0; x < a.width; ++x) {
+        const int d =
+            std::abs(int(std::lround(255.0 * a.at(x, y))) - int(std::lround(255.0 * b.at(x, y))));
+        worst = std::max(worst, d);
+        differing += d > 0;
+      }
+    EXPECT_LE(worst, 1);
+    EXPECT_LT(differing, a.width * a.height / 100);
+  }
 }
