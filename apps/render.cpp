@@ -45,6 +45,7 @@ struct RenderCommand {
   std::string shading = "gouraud";
   std::string ids;
   int bits = 0;
+  int antialias = 1;
   bool stats = false;
   CameraOptions camera;
   CLI::Option* ambient_given = nullptr;
@@ -147,9 +148,11 @@ void run(const RenderCommand& c) {
                            std::to_string(view.camera.height) + ": " + fixed(pixels / 1e6) +
                            " megapixels; images are limited to " +
                            std::to_string(meshing::kMaxRasterPixels) + " pixels");
+  const int s = c.antialias;
   core::check_memory("render --size " + std::to_string(view.camera.width) + "x" +
-                         std::to_string(view.camera.height),
-                     visibility::rendering_bytes(view.camera.width, view.camera.height));
+                         std::to_string(view.camera.height) +
+                         (s > 1 ? " --antialias " + std::to_string(s) : std::string()),
+                     visibility::rendering_bytes(view.camera.width * s, view.camera.height * s));
   const scene::Composition composed = scene::compose(placed, &view);
   const meshing::Polyhedron& mesh = *composed.world.mesh;
   if (mesh.n_faces() >= (std::size_t{1} << 24) && !c.ids.empty())
@@ -157,7 +160,8 @@ void run(const RenderCommand& c) {
                            " faces; a float image holds face ids exactly only below 16777216");
   const auto loaded = clock::now();
 
-  const visibility::Rendering r = visibility::render(composed.world, view, *solver, shading);
+  const visibility::Rendering r =
+      visibility::render(composed.world, view, *solver, shading, c.antialias);
   const auto rendered = clock::now();
   if (!c.ids.empty()) {
     meshing::RasterWriteOptions raw;
@@ -186,7 +190,8 @@ void run(const RenderCommand& c) {
     line << "sightline render: solver=" << solver->name << " objects=" << composed.objects
          << " objects_culled=" << composed.objects_culled << " faces=" << mesh.n_faces()
          << " triangles=" << r.scene.triangles.size() << " culled=" << r.scene.culled_faces
-         << " size=" << view.camera.width << "x" << view.camera.height;
+         << " size=" << view.camera.width << "x" << view.camera.height
+         << " antialias=" << c.antialias;
     std::size_t covered = 0;
     for (auto k : r.buffer.triangle) covered += k >= 0;
     line << " covered_px=" << covered;
@@ -245,6 +250,12 @@ void register_render(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--shading", c->shading, "flat (per face) or gouraud (per vertex)")
       ->check(CLI::IsMember({"flat", "gouraud"}))
+      ->capture_default_str();
+  cmd->add_option("--antialias", c->antialias,
+                  "S x S subsamples a pixel (supersampling: the image rendered at S times its "
+                  "size and each pixel the mean of its subsamples in linear light); --ids then "
+                  "holds the subsamples")
+      ->check(CLI::Range(1, visibility::kMaxAntialias))
       ->capture_default_str();
   cmd->add_option("--bits", c->bits,
                   "Bits per sample: 8 or 16 (PNG, TIFF), 16 (half) or 32 (float; EXR, TIFF); "

@@ -2,6 +2,9 @@
 
 #include <chrono>
 #include <limits>
+#include <string>
+
+#include "core/input_error.h"
 
 namespace sightline::visibility {
 
@@ -46,12 +49,45 @@ meshing::Raster face_depth_image(const ProjectedScene& scene, const VisibilityBu
 }
 
 Rendering render(const meshing::Polyhedron& mesh, const View& view,
-                 const HiddenSurfaceSolver& solver, const ShadingOptions& shading) {
-  return render(borrow_world(mesh), view, solver, shading);
+                 const HiddenSurfaceSolver& solver, const ShadingOptions& shading, int antialias) {
+  return render(borrow_world(mesh), view, solver, shading, antialias);
 }
 
+namespace {
+
+// Each pixel the mean of its factor x factor block (linear light).
+meshing::Raster box_filter(const meshing::Raster& fine, int factor) {
+  meshing::Raster out(fine.width / factor, fine.height / factor, fine.channels);
+  const float weight = 1.0f / float(factor * factor);
+  for (int y = 0; y < out.height; ++y)
+    for (int x = 0; x < out.width; ++x)
+      for (int c = 0; c < fine.channels; ++c) {
+        double sum = 0.0;
+        for (int j = 0; j < factor; ++j)
+          for (int i = 0; i < factor; ++i) sum += fine.at(factor * x + i, factor * y + j, c);
+        out.at(x, y, c) = float(sum) * weight;
+      }
+  return out;
+}
+
+}  // namespace
+
 Rendering render(const World& world, const View& view, const HiddenSurfaceSolver& solver,
-                 const ShadingOptions& shading) {
+                 const ShadingOptions& shading, int antialias) {
+  if (antialias < 1 || antialias > kMaxAntialias)
+    throw core::InputError("antialias " + std::to_string(antialias) + ": expected 1 to " +
+                           std::to_string(kMaxAntialias) + " subsamples a side");
+  if (antialias > 1) {
+    Camera fine = view.camera;
+    fine.width *= antialias;
+    fine.height *= antialias;
+    Rendering r = render(world, make_view(fine), solver, shading, 1);
+    const auto start = std::chrono::steady_clock::now();
+    r.image = box_filter(r.image, antialias);
+    r.shade_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return r;
+  }
   const meshing::Polyhedron& mesh = *world.mesh;
   const std::vector<MaterialRange> materials = material_ranges(world);
   using clock = std::chrono::steady_clock;

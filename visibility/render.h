@@ -25,13 +25,21 @@ struct Rendering {
 // (back faces of closed parts culled, faces cut at the near plane), the
 // solver's visibility buffer, then the shading of every pixel, each face with
 // its object's material (the options' where it has none). Where the options
-// have no lights, default_lights(view) are used.
+// have no lights, default_lights(view) are used. With antialias S > 1
+// (supersampling, at most kMaxAntialias), the view is rendered at S times its
+// size, so that each pixel holds S x S subsamples centred at ((i + 0.5) / S,
+// (j + 0.5) / S) of it, and each pixel of the image is the mean of its
+// subsamples in linear light; the scene and buffer are the supersampled ones.
 Rendering render(const World& world, const View& view, const HiddenSurfaceSolver& solver,
-                 const ShadingOptions& shading = {});
+                 const ShadingOptions& shading = {}, int antialias = 1);
+
+// The most subsamples along each side of a pixel.
+constexpr int kMaxAntialias = 8;
 
 // The same for a world of one mesh.
 Rendering render(const meshing::Polyhedron& mesh, const View& view,
-                 const HiddenSurfaceSolver& solver, const ShadingOptions& shading = {});
+                 const HiddenSurfaceSolver& solver, const ShadingOptions& shading = {},
+                 int antialias = 1);
 
 // The visibility buffer as an image for people: each mesh face in a colour
 // of its own (a hash of its index), the background white.

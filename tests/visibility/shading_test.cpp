@@ -1,11 +1,14 @@
 // Shading against closed forms: a square lit at a known angle and distance.
+#include <array>
 #include <cmath>
 
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/input_error.h"
 #include "tests/support/scenes.h"
 #include "visibility/render.h"
+#include "visibility/solvers.h"
 #include "visibility/z_buffer.h"
 
 namespace sightline::visibility {
@@ -163,6 +166,59 @@ TEST(Shading, BackgroundWhereNothingIsSeen) {
   const Rendering r = render(mesh, make_view(looking_down()), hidden_surface_solvers()[0], s);
   ASSERT_LT(r.buffer.triangle[0], 0);
   EXPECT_NEAR(r.image.at(0, 0, 2), 0.3, 1e-7);
+}
+
+// Given a black triangle on a white background, seen orthographically 40 x 30
+// pixels, its corners at no subsample's centre,
+// When it is rendered with S x S subsamples by every solver,
+// Then each pixel is white less the share of its S^2 subsample centres
+// ((x + (i + 0.5) / S, y + (j + 0.5) / S)) that lie inside the triangle's
+// image, counted here with the triangle's projected corners.
+TEST(Render, AntialiasedPixelsAreTheShareOfTheirSubsamplesCovered) {
+  meshing::Polyhedron mesh;
+  test::add_polygon(mesh, {{-1.7, -1.1, 0.0}, {1.9, -0.4, 0.0}, {-0.3, 1.3, 0.0}});
+  Camera c;
+  c.eye = {0.0, 0.0, 5.0};
+  c.target = {0.0, 0.0, 0.0};
+  c.up = {0.0, 1.0, 0.0};
+  c.projection = Projection::orthographic;
+  c.ortho_height = 3.1;
+  c.width = 40;
+  c.height = 30;
+  const View view = make_view(c);
+  std::array<glm::dvec2, 3> p;
+  for (int k = 0; k < 3; ++k) {
+    const auto v = mesh.vertex_handle(k);
+    p[k] = glm::dvec2(view.to_image(view.to_view(meshing::to_glm(mesh.point(v)))));
+  }
+  auto inside = [&](const glm::dvec2& q) {
+    auto side = [&](const glm::dvec2& a, const glm::dvec2& b) {
+      return (b.x - a.x) * (q.y - a.y) - (b.y - a.y) * (q.x - a.x);
+    };
+    const double s0 = side(p[0], p[1]), s1 = side(p[1], p[2]), s2 = side(p[2], p[0]);
+    return (s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0);
+  };
+  ShadingOptions shading;
+  shading.material = {glm::dvec3(0.0), glm::dvec3(0.0)};
+  shading.background = glm::dvec3(1.0);
+  const int s = 3;
+  for (const auto& solver : hidden_surface_solvers()) {
+    SCOPED_TRACE(solver.name);
+    const Rendering r = render(mesh, view, solver, shading, s);
+    ASSERT_EQ(r.image.width, 40);
+    int partly = 0;
+    for (int y = 0; y < 30; ++y)
+      for (int x = 0; x < 40; ++x) {
+        int covered = 0;
+        for (int j = 0; j < s; ++j)
+          for (int i = 0; i < s; ++i) covered += inside({x + (i + 0.5) / s, y + (j + 0.5) / s});
+        partly += covered > 0 && covered < s * s;
+        EXPECT_NEAR(r.image.at(x, y, 0), 1.0 - double(covered) / (s * s), 1e-6) << x << "," << y;
+      }
+    EXPECT_GT(partly, 30);
+  }
+  EXPECT_THROW(render(mesh, view, hidden_surface_solvers()[0], shading, kMaxAntialias + 1),
+               core::InputError);
 }
 
 }  // namespace
