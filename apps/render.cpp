@@ -46,6 +46,8 @@ struct RenderCommand {
   std::string ids;
   int bits = 0;
   int antialias = 1;
+  bool sky = false;
+  double haze = 0.0;
   bool stats = false;
   CameraOptions camera;
   CLI::Option* ambient_given = nullptr;
@@ -110,6 +112,8 @@ visibility::ShadingOptions shading_options(const RenderCommand& c, const scene::
   }
   for (const auto& l : c.suns) s.lights.push_back(light_option(l, "--sun", LightKind::sun));
   if (s.lights.empty()) s.lights = file.lights;
+  if (c.sky) s.sky = visibility::Sky{};
+  s.haze = c.haze;
   return s;
 }
 
@@ -251,6 +255,13 @@ void register_render(CLI::App& app) {
   cmd->add_option("--shading", c->shading, "flat (per face) or gouraud (per vertex)")
       ->check(CLI::IsMember({"flat", "gouraud"}))
       ->capture_default_str();
+  cmd->add_flag("--sky", c->sky,
+                "A sky behind the scene instead of --background: graded from a pale horizon to "
+                "a blue zenith by the elevation of each pixel's ray");
+  cmd->add_option("--haze", c->haze,
+                  "Aerial perspective: colours blend toward the horizon (the sky's, or the "
+                  "background) by 1 - exp(-distance / D), D in world units")
+      ->check(CLI::Range(1e-9, 1e12));
   cmd->add_option("--antialias", c->antialias,
                   "S x S subsamples a pixel (supersampling: the image rendered at S times its "
                   "size and each pixel the mean of its subsamples in linear light); --ids then "

@@ -16,6 +16,7 @@
 #include <tbb/parallel_for.h>
 
 #include "visibility/edge_selection.h"
+#include "visibility/ray_casting.h"
 
 namespace sightline::visibility {
 
@@ -126,13 +127,18 @@ meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& sce
     vertex_back[i] = diffuse_light(p, -n, options.lights);
   });
 
-  // 3. Per pixel.
+  // 3. Per pixel; then the sky behind and the haze in front.
   meshing::Raster image(buffer.width, buffer.height, 3);
   const bool perspective = view.camera.projection == Projection::perspective;
+  const glm::dvec3 horizon = options.sky ? options.sky->horizon : options.background;
   tbb::parallel_for(0, buffer.height, [&](int y) {
     for (int x = 0; x < buffer.width; ++x) {
       const std::int32_t k = buffer.triangle[buffer.index(x, y)];
       glm::dvec3 colour = options.background;
+      if (k < 0 && options.sky) {
+        const glm::dvec3 d = glm::normalize(pixel_ray(view, x + 0.5, y + 0.5).direction);
+        colour = glm::mix(options.sky->horizon, options.sky->zenith, std::max(d.z, 0.0));
+      }
       if (k >= 0) {
         const ProjectedTriangle& t = scene.triangles[k];
         const std::int32_t slot = face_slot[t.face];
@@ -166,6 +172,13 @@ meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& sce
           }
           const Material& m = *face_material[slot];
           colour = options.ambient * m.k_a + m.k_d * light;
+        }
+        if (options.haze > 0.0) {
+          const glm::dvec3 seen =
+              view.to_world(view.from_image({x + 0.5, y + 0.5, buffer.depth[buffer.index(x, y)]}));
+          const double distance = perspective ? glm::length(seen - view.camera.eye)
+                                              : glm::dot(seen - view.camera.eye, view.forward);
+          colour = glm::mix(colour, horizon, 1.0 - std::exp(-distance / options.haze));
         }
       }
       for (int ch = 0; ch < 3; ++ch) image.at(x, y, ch) = static_cast<float>(colour[ch]);

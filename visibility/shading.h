@@ -48,6 +48,14 @@ enum class ShadingModel {
   gouraud,  // intensities at the vertices (vertex normals), interpolated across faces
 };
 
+// A sky behind the scene: the background of a pixel graded from `horizon` to
+// `zenith` by the sine of its viewing ray's elevation above the plane z = 0
+// (the horizon colour at and below the horizon). Linear light.
+struct Sky {
+  glm::dvec3 horizon{0.80, 0.86, 0.93};
+  glm::dvec3 zenith{0.30, 0.48, 0.78};
+};
+
 // The illumination model of Foley et al. 16.1, per RGB channel:
 //   I = I_a k_a + sum over lights of f_att I_p k_d max(0, N . L).
 // Colours are linear light in [0, 1].
@@ -57,6 +65,11 @@ struct ShadingOptions {
   std::vector<Light> lights;
   ShadingModel model = ShadingModel::gouraud;
   glm::dvec3 background{1.0};
+  std::optional<Sky> sky;  // instead of the flat background
+  // Aerial perspective (depth cueing) when > 0: a seen point's colour blends
+  // toward the horizon colour (the sky's, or the background) by
+  // 1 - exp(-distance / haze), distance from the eye in world units.
+  double haze = 0.0;
   // Light the side of a face that is seen (for open surfaces seen from
   // behind), rather than only the side its normal points to.
   bool two_sided = true;

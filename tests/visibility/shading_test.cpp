@@ -7,6 +7,7 @@
 
 #include "core/input_error.h"
 #include "tests/support/scenes.h"
+#include "visibility/ray_casting.h"
 #include "visibility/render.h"
 #include "visibility/solvers.h"
 #include "visibility/z_buffer.h"
@@ -219,6 +220,52 @@ TEST(Render, AntialiasedPixelsAreTheShareOfTheirSubsamplesCovered) {
   }
   EXPECT_THROW(render(mesh, view, hidden_surface_solvers()[0], shading, kMaxAntialias + 1),
                core::InputError);
+}
+
+// Given a square of ambient grey 0.5 facing the eye 6 units away (and a
+// small view upward past it), with a sky and haze D = 4,
+// Then a background pixel is the sky graded by the sine of its ray's
+// elevation, and a pixel of the square is its grey blended toward the
+// horizon by 1 - exp(-distance / D), the distance from the eye to the point
+// of the square on the pixel's ray.
+TEST(Render, TheSkyIsGradedByElevationAndHazeGrowsWithDistance) {
+  meshing::Polyhedron mesh;
+  test::add_polygon(mesh, {{-1, 6, -1}, {1, 6, -1}, {1, 6, 1}, {-1, 6, 1}});  // facing -y
+  Camera c;
+  c.eye = {0, 0, 0};
+  c.target = {0, 1, 0.3};
+  c.up = {0, 0, 1};
+  c.fov = 60;
+  c.width = 48;
+  c.height = 36;
+  const View view = make_view(c);
+  ShadingOptions shading;
+  shading.ambient = glm::dvec3(1.0);
+  shading.material = {glm::dvec3(0.5), glm::dvec3(0.0)};
+  Light none;
+  none.intensity = glm::dvec3(0.0);
+  shading.lights = {none};
+  shading.sky = Sky{};
+  shading.haze = 4.0;
+  const Rendering r = render(mesh, view, hidden_surface_solvers()[0], shading);
+  int sky = 0, hazy = 0;
+  for (int y = 0; y < 36; ++y)
+    for (int x = 0; x < 48; ++x) {
+      const glm::dvec3 d = glm::normalize(pixel_ray(view, x + 0.5, y + 0.5).direction);
+      const bool on_square = r.buffer.triangle[r.buffer.index(x, y)] >= 0;
+      glm::dvec3 expected;
+      if (!on_square) {
+        expected = glm::mix(shading.sky->horizon, shading.sky->zenith, std::max(d.z, 0.0));
+        ++sky;
+      } else {
+        const double distance = 6.0 / d.y;  // to the plane y = 6 along the ray
+        expected = glm::mix(glm::dvec3(0.5), shading.sky->horizon, 1.0 - std::exp(-distance / 4.0));
+        ++hazy;
+      }
+      for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(r.image.at(x, y, ch), expected[ch], 1e-5);
+    }
+  EXPECT_GT(sky, 100);
+  EXPECT_GT(hazy, 100);
 }
 
 }  // namespace
