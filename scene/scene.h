@@ -130,17 +130,17 @@ struct Lights {
 // The options of `hlr`, by their option names; unset ones take the
 // command's defaults.
 struct DrawingOptions {
-  std::optional<std::string> algorithm;  // "appel" or "roberts"
-  std::optional<bool> all_edges;         // "edges": "all" or "feature"
-  std::optional<double> crease;          // degrees
-  std::optional<bool> intersections;     // draw the lines where faces cross
+  std::optional<std::string> algorithm;           // "appel" or "roberts"
+  std::optional<bool> all_edges;                  // "edges": "all" or "feature"
+  std::optional<double> crease;                   // degrees
+  std::optional<bool> intersections;              // draw the lines where faces cross
   std::optional<visibility::HatchOptions> hatch;  // tone drawn with lines (its lights: the scene's)
-  std::optional<bool> hidden_dashed;     // "hidden": "dashed" or "none"
-  std::optional<double> halo;            // pixels
-  std::optional<double> stroke;          // pixels, or millimetres on a page
-  std::optional<double> min_length;      // pixels
-  std::optional<std::string> page;       // a4, a3, a5, letter, legal or WxH millimetres
-  std::optional<double> margin;          // millimetres
+  std::optional<bool> hidden_dashed;              // "hidden": "dashed" or "none"
+  std::optional<double> halo;                     // pixels
+  std::optional<double> stroke;                   // pixels, or millimetres on a page
+  std::optional<double> min_length;               // pixels
+  std::optional<std::string> page;                // a4, a3, a5, letter, legal or WxH millimetres
+  std::optional<double> margin;                   // millimetres
 };
 
 struct Scene {
