@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
 #include <tuple>
 
@@ -59,6 +60,105 @@ void check(const HatchOptions& o) {
     if (!std::isfinite(l)) throw core::InputError("hatch: the levels must be finite");
 }
 
+// Step 1: the tones at the corners of a triangle, and its corners in the world.
+struct CornerTones {
+  std::array<glm::dvec3, 3> world;
+  std::array<double, 3> tone;
+};
+
+CornerTones corner_tones(const meshing::Polyhedron& mesh, const ProjectedScene& scene,
+                         const ProjectedTriangle& t, const VertexLight& light,
+                         std::span<const Light> lights, const Material& m,
+                         const glm::dvec3& ambient) {
+  const View& view = scene.view;
+  const bool behind = scene.facing[t.face] == Facing::back;
+  CornerTones out;
+  glm::dvec3 face_n(0.0);
+  for (int i = 0; i < 3; ++i) {
+    out.world[i] = view.to_world(view.from_image(t.p[i]));
+    glm::dvec3 l;
+    if (t.vertex[i] >= 0) {
+      l = behind ? light.back[t.vertex[i]] : light.front[t.vertex[i]];
+    } else {  // a point made on the near plane: lit with the face's normal
+      if (face_n == glm::dvec3(0.0)) {
+        face_n = glm::normalize(face_normal(mesh, mesh.face_handle(t.face)));
+        if (behind) face_n = -face_n;
+      }
+      l = diffuse_light(out.world[i], face_n, lights);
+    }
+    out.tone[i] = luminance(ambient * m.k_a + m.k_d * l);
+  }
+  return out;
+}
+
+// Step 2: the triangle's image cut by `level` (Sutherland-Hodgman, one
+// plane): the convex region darker than it, into `region`. Each cut point is
+// interpolated in the world from its edge's canonical end (the smaller
+// vertex, or the smaller point), so both triangles of an edge cut it at one
+// point.
+void region_below(const View& view, const ProjectedTriangle& t, const CornerTones& c, double level,
+                  std::vector<glm::dvec2>& region) {
+  region.clear();
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3;
+    const bool in_i = c.tone[i] < level, in_j = c.tone[j] < level;
+    if (in_i) region.push_back(glm::dvec2(t.p[i]));
+    if (in_i == in_j) continue;
+    const glm::dvec3 &wi = c.world[i], &wj = c.world[j];
+    const bool from_i = t.vertex[i] >= 0 && t.vertex[j] >= 0
+                            ? t.vertex[i] < t.vertex[j]
+                            : std::tie(wi.x, wi.y, wi.z) < std::tie(wj.x, wj.y, wj.z);
+    const int a = from_i ? i : j, b = from_i ? j : i;
+    const double s = (level - c.tone[a]) / (c.tone[b] - c.tone[a]);
+    const glm::dvec3 cut = c.world[a] + s * (c.world[b] - c.world[a]);
+    region.push_back(glm::dvec2(view.to_image(view.to_view(cut))));
+  }
+}
+
+// A family of lattice lines: their direction and unit normal in the image.
+struct Family {
+  glm::dvec2 along, across;
+  double level;
+};
+
+// Step 3: the family's lattice lines across the convex region, each clipped
+// to it and its ends lifted onto the triangle's plane, appended to `out`.
+void lattice_strokes(const View& view, const ProjectedTriangle& t,
+                     std::span<const glm::dvec2> region, const Family& f, double spacing, int layer,
+                     std::vector<WorldSegment>& out) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const glm::dvec2& q : region) {
+    lo = std::min(lo, glm::dot(q, f.across));
+    hi = std::max(hi, glm::dot(q, f.across));
+  }
+  auto lifted = [&](const glm::dvec2& q) {
+    return view.to_world(view.from_image({q.x, q.y, t.depth_at(q)}));
+  };
+  const double first = std::ceil(lo / spacing), last = std::floor(hi / spacing);
+  for (double line = first; line <= last; ++line) {
+    const double c = line * spacing;
+    double start = INFINITY, end = -INFINITY;
+    glm::dvec2 qa(0.0), qb(0.0);
+    for (std::size_t e = 0; e < region.size(); ++e) {
+      const glm::dvec2 &p = region[e], &q = region[(e + 1) % region.size()];
+      const double cp = glm::dot(p, f.across) - c, cq = glm::dot(q, f.across) - c;
+      if ((cp > 0.0 && cq > 0.0) || (cp < 0.0 && cq < 0.0) || cp == cq) continue;
+      const glm::dvec2 x = p + (cp / (cp - cq)) * (q - p);
+      const double along = glm::dot(x, f.along);
+      if (along < start) start = along, qa = x;
+      if (along > end) end = along, qb = x;
+    }
+    if (!(end - start > 1e-9)) continue;
+    WorldSegment s;
+    s.a = lifted(qa);
+    s.b = lifted(qb);
+    s.kind = EdgeKind::hatch;
+    s.face0 = t.face;
+    s.layer = layer;
+    out.push_back(s);
+  }
+}
+
 }  // namespace
 
 std::vector<WorldSegment> hatch_lines(const World& world, const ProjectedScene& scene,
@@ -67,16 +167,11 @@ std::vector<WorldSegment> hatch_lines(const World& world, const ProjectedScene& 
   std::vector<WorldSegment> out;
   if (!world.mesh || options.levels.empty()) return out;
   const meshing::Polyhedron& mesh = *world.mesh;
-  const View& view = scene.view;
   const std::vector<Light> lights =
-      options.shading.lights.empty() ? default_lights(view) : options.shading.lights;
+      options.shading.lights.empty() ? default_lights(scene.view) : options.shading.lights;
   const std::vector<MaterialRange> materials = material_ranges(world);
   const VertexLight light = vertex_light(mesh, lights);
   const double highest = *std::max_element(options.levels.begin(), options.levels.end());
-  struct Family {
-    glm::dvec2 along, across;  // the lines' direction and their unit normal
-    double level;
-  };
   std::vector<Family> families;
   for (std::size_t k = 0; k < options.angles.size(); ++k) {
     const double a = glm::radians(options.angles[k]);
@@ -86,82 +181,17 @@ std::vector<WorldSegment> hatch_lines(const World& world, const ProjectedScene& 
   std::vector<glm::dvec2> region;
   for (const ProjectedTriangle& t : scene.triangles) {
     if (scene.facing[t.face] == Facing::edge_on) continue;
-    const bool behind = scene.facing[t.face] == Facing::back;
-    const Material& m = material_of_face(materials, t.face, options.shading.material);
-    // Step 1: the corners' tones.
-    std::array<glm::dvec3, 3> w;
-    std::array<double, 3> tone;
-    glm::dvec3 face_n(0.0);
-    for (int i = 0; i < 3; ++i) {
-      w[i] = view.to_world(view.from_image(t.p[i]));
-      glm::dvec3 l;
-      if (t.vertex[i] >= 0) {
-        l = behind ? light.back[t.vertex[i]] : light.front[t.vertex[i]];
-      } else {  // a point made on the near plane: lit with the face's normal
-        if (face_n == glm::dvec3(0.0)) {
-          face_n = glm::normalize(face_normal(mesh, mesh.face_handle(t.face)));
-          if (behind) face_n = -face_n;
-        }
-        l = diffuse_light(w[i], face_n, lights);
-      }
-      tone[i] = luminance(options.shading.ambient * m.k_a + m.k_d * l);
-    }
-    const double darkest = std::min({tone[0], tone[1], tone[2]});
+    const CornerTones c = corner_tones(
+        mesh, scene, t, light, lights,
+        material_of_face(materials, t.face, options.shading.material), options.shading.ambient);
+    const double darkest = std::min({c.tone[0], c.tone[1], c.tone[2]});
     if (!(darkest < highest)) continue;
     for (std::size_t k = 0; k < families.size(); ++k) {
-      const Family& f = families[k];
-      if (!(darkest < f.level)) continue;
-      // Step 2: the triangle cut by the level (Sutherland-Hodgman, one plane).
-      region.clear();
-      for (int i = 0; i < 3; ++i) {
-        const int j = (i + 1) % 3;
-        const bool in_i = tone[i] < f.level, in_j = tone[j] < f.level;
-        if (in_i) region.push_back(glm::dvec2(t.p[i]));
-        if (in_i == in_j) continue;
-        // From the edge's canonical end (its smaller vertex, or its smaller
-        // point), so that both triangles of the edge cut it at one point.
-        const bool from_i =
-            t.vertex[i] >= 0 && t.vertex[j] >= 0
-                ? t.vertex[i] < t.vertex[j]
-                : std::tie(w[i].x, w[i].y, w[i].z) < std::tie(w[j].x, w[j].y, w[j].z);
-        const int a = from_i ? i : j, b = from_i ? j : i;
-        const double s = (f.level - tone[a]) / (tone[b] - tone[a]);
-        const glm::dvec3 cut = w[a] + s * (w[b] - w[a]);
-        region.push_back(glm::dvec2(view.to_image(view.to_view(cut))));
-      }
+      if (!(darkest < families[k].level)) continue;
+      region_below(scene.view, t, c, families[k].level, region);
       if (region.size() < 3) continue;
-      // Step 3: the lattice lines across the region.
-      double lo = INFINITY, hi = -INFINITY;
-      for (const glm::dvec2& q : region) {
-        lo = std::min(lo, glm::dot(q, f.across));
-        hi = std::max(hi, glm::dot(q, f.across));
-      }
-      const double first = std::ceil(lo / options.spacing), last = std::floor(hi / options.spacing);
-      for (double line = first; line <= last; ++line) {
-        const double c = line * options.spacing;
-        double start = INFINITY, end = -INFINITY;
-        glm::dvec2 qa(0.0), qb(0.0);
-        for (std::size_t e = 0; e < region.size(); ++e) {
-          const glm::dvec2 &p = region[e], &q = region[(e + 1) % region.size()];
-          const double cp = glm::dot(p, f.across) - c, cq = glm::dot(q, f.across) - c;
-          if ((cp > 0.0 && cq > 0.0) || (cp < 0.0 && cq < 0.0) || cp == cq) continue;
-          const glm::dvec2 x = p + (cp / (cp - cq)) * (q - p);
-          const double along = glm::dot(x, f.along);
-          if (along < start) start = along, qa = x;
-          if (along > end) end = along, qb = x;
-        }
-        if (!(end - start > 1e-9)) continue;
-        auto lifted = [&](const glm::dvec2& q) {
-          return view.to_world(view.from_image({q.x, q.y, t.depth_at(q)}));
-        };
-        WorldSegment s;
-        s.a = lifted(qa);
-        s.b = lifted(qb);
-        s.kind = EdgeKind::hatch;
-        s.face0 = t.face;
-        s.layer = first_layer + static_cast<int>(k);
-        out.push_back(s);
-      }
+      lattice_strokes(scene.view, t, region, families[k], options.spacing,
+                      first_layer + static_cast<int>(k), out);
       if (static_cast<double>(out.size()) > kMaxHatchPieces)
         throw core::InputError("hatch: more than " + core::format_number(kMaxHatchPieces) +
                                " pieces; use a larger spacing");
