@@ -34,7 +34,6 @@ struct Grid {
 // lines that divide each span into `iso` parts (none when iso is 0).
 std::vector<char> iso_lines(const std::vector<int>& cells, int iso) {
   if (iso <= 0) return {};
-
   std::vector<char> is_iso{1};
   for (int c : cells)
     for (int i = 1; i <= c; ++i) is_iso.push_back(i % (c / iso) == 0);
@@ -50,9 +49,8 @@ int multiple_of(int cells, int iso) {
 // mesh, each once. A point's vertex is the weld's; where a vertex was split
 // (fans meeting at a point), the edge is looked for among the vertices at
 // the same place.
-std::vector<std::array<int, 2>> iso_edges(const Polyhedron& mesh,
-                                          const std::vector<std::array<int, 2>>& lines,
-                                          const std::vector<int>& vertex_of_point) {
+EdgeList iso_edges(const Polyhedron& mesh, const EdgeList& lines,
+                   const std::vector<int>& vertex_of_point) {
   std::map<std::array<double, 3>, std::vector<int>> at_place;  // built when first needed
   auto place = [&](int v) {
     const auto p = mesh.point(Polyhedron::VertexHandle(v));
@@ -71,7 +69,7 @@ std::vector<std::array<int, 2>> iso_edges(const Polyhedron& mesh,
     return h;
   };
   std::vector<char> taken(mesh.n_edges(), 0);
-  std::vector<std::array<int, 2>> out;
+  EdgeList out;
   for (const auto& [s, t] : lines) {
     const int a = vertex_of_point[s], b = vertex_of_point[t];
     if (a < 0 || b < 0 || a == b) continue;  // a collapsed cell side (a pole)
@@ -95,7 +93,7 @@ std::vector<double> uniform(double a, double b, int cells) {
 // `lines` gets the point pairs along the grid's iso-parameter lines.
 void emit(const Grid& grid,
           const std::function<void(double, double, glm::dvec3&, glm::dvec3&)>& eval, int group,
-          bool triangles, FaceSoup& soup, std::vector<std::array<int, 2>>& lines, int& samples) {
+          bool triangles, FaceSoup& soup, EdgeList& lines, int& samples) {
   const int nu = static_cast<int>(grid.us.size()), nv = static_cast<int>(grid.vs.size());
   const int base = static_cast<int>(soup.points.size());
   for (int i = 0; i < nu; ++i) {
@@ -216,14 +214,57 @@ std::vector<std::array<long long, 3>> boundary_key(std::vector<glm::dvec3> row, 
 }
 
 // Step 4: the soup welded, and its iso-parameter lines found in the mesh.
-Polyhedron welded(FaceSoup soup, const std::vector<std::array<int, 2>>& lines,
-                  TessellationReport& r) {
+Polyhedron welded(FaceSoup soup, const EdgeList& lines, TessellationReport& r) {
   WeldOptions options;
   options.map_points = !lines.empty();
   Polyhedron mesh = weld(std::move(soup), options, &r.weld);
   if (!lines.empty()) r.iso_edges = iso_edges(mesh, lines, r.weld.vertex_of_point);
   r.weld.vertex_of_point = {};
   return mesh;
+}
+
+// Step 2: patches that share a boundary get the same count along it, the
+// largest of them, rounded up to a multiple of every iso count along it.
+// Boundaries v = 0, v = n run along u; u = 0, u = m along v. `cells` holds
+// [2p] along u and [2p+1] along v.
+void share_boundary_counts(std::span<const curves::BezierPatch> patches,
+                           const TessellationOptions& options, std::vector<int>& cells) {
+  const int count = static_cast<int>(patches.size());
+  glm::dvec3 lo(INFINITY), hi(-INFINITY);
+  for (const auto& patch : patches) {
+    for (const auto& q : patch.points()) lo = glm::min(lo, q), hi = glm::max(hi, q);
+  }
+  const double scale = std::max(1e-9 * glm::length(hi - lo), 1e-300);
+  UnionFind classes(2 * count);
+  std::map<std::vector<std::array<long long, 3>>, int> seen;
+  for (int p = 0; p < count; ++p) {
+    const auto& patch = patches[p];
+    const int m = patch.degree_u(), n = patch.degree_v();
+    std::vector<glm::dvec3> rows[4];
+    for (int i = 0; i <= m; ++i)
+      rows[0].push_back(patch.point(i, 0)), rows[1].push_back(patch.point(i, n));
+    for (int j = 0; j <= n; ++j)
+      rows[2].push_back(patch.point(0, j)), rows[3].push_back(patch.point(m, j));
+    for (int side = 0; side < 4; ++side) {
+      const auto key = boundary_key(rows[side], scale);
+      if (std::all_of(key.begin(), key.end(), [&](const auto& k) { return k == key[0]; })) continue;
+      const int node = 2 * p + (side < 2 ? 0 : 1);
+      const auto [it, inserted] = seen.emplace(key, node);
+      if (!inserted) classes.join(node, it->second);
+    }
+  }
+  // The largest count of each class, a multiple of every iso count in it.
+  std::vector<int> largest(2 * count, 0), step(2 * count, 1);
+  for (int node = 0; node < 2 * count; ++node) {
+    const int root = classes.find(node);
+    largest[root] = std::max(largest[root], cells[node]);
+    const int iso = node % 2 == 0 ? options.iso_u : options.iso_v;
+    if (iso > 0) step[root] = std::lcm(step[root], iso);
+  }
+  for (int node = 0; node < 2 * count; ++node) {
+    const int root = classes.find(node);
+    cells[node] = multiple_of(largest[root], step[root]);
+  }
 }
 
 }  // namespace
@@ -319,51 +360,14 @@ Polyhedron tessellate(std::span<const curves::BezierPatch> patches,
     cells[2 * p] = nu;
     cells[2 * p + 1] = nv;
   }
-  // Step 2: boundaries v = 0, v = n run along u; u = 0, u = m along v.
-  if (adaptive) {
-    glm::dvec3 lo(INFINITY), hi(-INFINITY);
-    for (const auto& patch : patches) {
-      for (const auto& q : patch.points()) lo = glm::min(lo, q), hi = glm::max(hi, q);
-    }
-    const double scale = std::max(1e-9 * glm::length(hi - lo), 1e-300);
-    UnionFind classes(2 * count);
-    std::map<std::vector<std::array<long long, 3>>, int> seen;
-    for (int p = 0; p < count; ++p) {
-      const auto& patch = patches[p];
-      const int m = patch.degree_u(), n = patch.degree_v();
-      std::vector<glm::dvec3> rows[4];
-      for (int i = 0; i <= m; ++i)
-        rows[0].push_back(patch.point(i, 0)), rows[1].push_back(patch.point(i, n));
-      for (int j = 0; j <= n; ++j)
-        rows[2].push_back(patch.point(0, j)), rows[3].push_back(patch.point(m, j));
-      for (int side = 0; side < 4; ++side) {
-        const auto key = boundary_key(rows[side], scale);
-        if (std::all_of(key.begin(), key.end(), [&](const auto& k) { return k == key[0]; }))
-          continue;
-        const int node = 2 * p + (side < 2 ? 0 : 1);
-        const auto [it, inserted] = seen.emplace(key, node);
-        if (!inserted) classes.join(node, it->second);
-      }
-    }
-    // The largest count of each class, a multiple of every iso count in it.
-    std::vector<int> largest(2 * count, 0), step(2 * count, 1);
-    for (int node = 0; node < 2 * count; ++node) {
-      const int root = classes.find(node);
-      largest[root] = std::max(largest[root], cells[node]);
-      const int iso = node % 2 == 0 ? options.iso_u : options.iso_v;
-      if (iso > 0) step[root] = std::lcm(step[root], iso);
-    }
-    for (int node = 0; node < 2 * count; ++node) {
-      const int root = classes.find(node);
-      cells[node] = multiple_of(largest[root], step[root]);
-    }
-  }
+  // Step 2.
+  if (adaptive) share_boundary_counts(patches, options, cells);
   // Step 3.
   double total = 0.0;
   for (int p = 0; p < count; ++p) total += static_cast<double>(cells[2 * p]) * cells[2 * p + 1];
   check_size(total, options);
   FaceSoup soup;
-  std::vector<std::array<int, 2>> lines;
+  EdgeList lines;
   core::ProgressTask progress("tessellation", total);
   for (int p = 0; p < count; ++p) {
     const int cu = cells[2 * p], cv = cells[2 * p + 1];
@@ -519,7 +523,7 @@ Polyhedron tessellate(const curves::BSplineSurface& surface, const TessellationO
   r.grid_v = lines(bv, cv);
   check_size(static_cast<double>(r.grid_u.size() - 1) * (r.grid_v.size() - 1), options);
   FaceSoup soup;
-  std::vector<std::array<int, 2>> iso;
+  EdgeList iso;
   emit(Grid{r.grid_u, r.grid_v, iso_lines(cu, options.iso_u), iso_lines(cv, options.iso_v)}, eval,
        0, options.triangles, soup, iso, r.samples);
   return welded(std::move(soup), iso, r);
