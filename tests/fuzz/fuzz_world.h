@@ -1,8 +1,8 @@
 #pragma once
 
 // What the scene fuzz targets do with a placed scene: compose it for a small
-// view framed on it (culling included) and draw it with hidden lines and
-// intersection lines.
+// view framed on it (culling included) and draw it with hidden lines,
+// intersection lines and hatching.
 // Instancing may multiply small meshes into many faces, which the memory
 // budget allows; the fuzzers keep to small worlds to stay fast.
 
@@ -33,6 +33,8 @@ inline void draw_small_world(const scene::PlacedScene& placed) {
   const scene::Composition composed = scene::compose(small, &view);
   visibility::HlrOptions options;
   options.edges.intersections = true;
+  options.hatch = visibility::HatchOptions{};
+  options.hatch->spacing = 8.0;
   (void)visibility::draw_appel(composed.world, view, options);
 }
 
