@@ -45,12 +45,16 @@ struct RenderCommand {
   std::string shading = "gouraud";
   std::string ids;
   int bits = 0;
-  int antialias = 1;
+  int antialias = 0;  // the solver's default
   bool sky = false;
+  bool shadows = false;
+  std::string ramp;
   double haze = 0.0;
   bool stats = false;
   CameraOptions camera;
   CLI::Option* ambient_given = nullptr;
+  CLI::Option* colour_given = nullptr;
+  CLI::Option* solver_given = nullptr;
 };
 
 // Splits "a,b,c" into numbers: 1 or 3 (a grey or an RGB colour), 3 or 6 (a
@@ -93,12 +97,18 @@ visibility::Light light_option(const std::string& text, const std::string& optio
 
 // The shading of the scene file's lights, with the command line's over them:
 // --ambient replaces its ambient level, any --light or --sun its lights;
-// --color is the material of the objects that have none of their own.
-visibility::ShadingOptions shading_options(const RenderCommand& c, const scene::Lights& file) {
+// --color is the material of the objects that have none of their own (with
+// --ramp, the colour the ramp's is multiplied by: white unless given). The
+// scene's render options give the sky and haze that the command line does
+// not.
+visibility::ShadingOptions shading_options(const RenderCommand& c, const scene::Lights& file,
+                                           const scene::RenderOptions& render) {
   visibility::ShadingOptions s;
   s.ambient = c.ambient_given->count() > 0 || !file.ambient ? colour_option(c.ambient, "--ambient")
                                                             : *file.ambient;
-  s.material.k_a = s.material.k_d = colour_option(c.colour, "--color");
+  s.material.k_a = s.material.k_d =
+      c.colour_given->count() > 0 || c.ramp.empty() ? colour_option(c.colour, "--color")
+                                                    : glm::dvec3(1.0);
   s.background = colour_option(c.background, "--background");
   const auto a = parse_numbers(c.attenuation, "--attenuation", 3, "1,0.1,0.01");
   if (a[0] < 0.0 || a[1] < 0.0 || a[2] < 0.0 || a[0] + a[1] + a[2] <= 0.0)
@@ -113,7 +123,10 @@ visibility::ShadingOptions shading_options(const RenderCommand& c, const scene::
   for (const auto& l : c.suns) s.lights.push_back(light_option(l, "--sun", LightKind::sun));
   if (s.lights.empty()) s.lights = file.lights;
   if (c.sky) s.sky = visibility::Sky{};
-  s.haze = c.haze;
+  else s.sky = render.sky;
+  s.haze = c.haze > 0.0 ? c.haze : render.haze.value_or(0.0);
+  s.shadows = c.shadows || file.shadows;
+  if (c.ramp == "terrain") s.material.ramp = visibility::terrain_ramp();
   return s;
 }
 
@@ -140,11 +153,12 @@ void run(const RenderCommand& c) {
     throw core::InputError(
         "--bits " + std::to_string(c.bits) + ": " + extension +
         " files hold 8 or 16 bits (PNG) or 16 or 32 (EXR); TIFF holds all three");
-  const auto solver = visibility::find_solver(c.solver);
-  if (!solver) throw core::InputError("--solver " + c.solver + ": unknown solver");
   auto [scene, source] = scene::input_scene(c.input);
+  const auto solver = visibility::find_solver(
+      c.solver_given->count() > 0 ? c.solver : scene.render.solver.value_or(c.solver));
+  if (!solver) throw core::InputError("--solver " + c.solver + ": unknown solver");
   if (!c.grid.empty()) scene::set_tessellation(scene, grid_options(c.grid));
-  const visibility::ShadingOptions shading = shading_options(c, scene.lights);
+  const visibility::ShadingOptions shading = shading_options(c, scene.lights, scene.render);
   const auto [placed, view] = place_and_view(scene, source, c.camera);
   const double pixels = double(view.camera.width) * view.camera.height;
   if (pixels > double(meshing::kMaxRasterPixels))
@@ -152,7 +166,8 @@ void run(const RenderCommand& c) {
                            std::to_string(view.camera.height) + ": " + fixed(pixels / 1e6) +
                            " megapixels; images are limited to " +
                            std::to_string(meshing::kMaxRasterPixels) + " pixels");
-  const int s = c.antialias;
+  const int s = c.antialias > 0 ? c.antialias
+                                 : scene.render.antialias.value_or(solver->default_antialias);
   core::check_memory("render --size " + std::to_string(view.camera.width) + "x" +
                          std::to_string(view.camera.height) +
                          (s > 1 ? " --antialias " + std::to_string(s) : std::string()),
@@ -165,7 +180,11 @@ void run(const RenderCommand& c) {
   const auto loaded = clock::now();
 
   const visibility::Rendering r =
-      visibility::render(composed.world, view, *solver, shading, c.antialias);
+      visibility::render(composed.world, view, *solver, shading, s);
+  // The A-buffer keeps fragments; its subsamples are made only when asked for.
+  const visibility::VisibilityBuffer& buffer =
+      solver->fragments && s > 1 && !c.ids.empty() ? visibility::subsample_buffer(r.scene, r.fragments)
+                                                   : r.buffer;
   const auto rendered = clock::now();
   if (!c.ids.empty()) {
     meshing::RasterWriteOptions raw;
@@ -174,7 +193,7 @@ void run(const RenderCommand& c) {
     raw.description =
         "sightline visibility buffer: channel 0 face id (-1 none), channel 1 "
         "distance from the eye along the view axis";
-    meshing::write_raster(visibility::face_depth_image(r.scene, r.buffer), c.ids, raw);
+    meshing::write_raster(visibility::face_depth_image(r.scene, buffer), c.ids, raw);
   }
   meshing::RasterWriteOptions format;
   format.format = c.bits == 8    ? meshing::SampleFormat::uint8
@@ -195,14 +214,23 @@ void run(const RenderCommand& c) {
          << " objects_culled=" << composed.objects_culled << " faces=" << mesh.n_faces()
          << " triangles=" << r.scene.triangles.size() << " culled=" << r.scene.culled_faces
          << " size=" << view.camera.width << "x" << view.camera.height
-         << " antialias=" << c.antialias;
+         << " antialias=" << s;
     std::size_t covered = 0;
-    for (auto k : r.buffer.triangle) covered += k >= 0;
+    if (solver->fragments && s > 1) {
+      for (std::size_t p = 0; p + 1 < r.fragments.first.size(); ++p)
+        covered += r.fragments.first[p + 1] > r.fragments.first[p];
+    } else {
+      for (auto k : r.buffer.triangle) covered += k >= 0;
+    }
     line << " covered_px=" << covered;
     for (const auto& [key, value] : r.stats.work) line << " " << key << "=" << value;
     line << " load_ms=" << fixed(ms(start, loaded)) << " project_ms=" << fixed(r.project_ms)
          << " build_ms=" << fixed(r.stats.build_ms) << " solve_ms=" << fixed(r.solve_ms)
-         << " shade_ms=" << fixed(r.shade_ms) << " write_ms=" << fixed(ms(rendered, end))
+         << " shade_ms=" << fixed(r.shade_ms);
+    if (shading.shadows)
+      line << " shadow_rays=" << r.shading.shadow_rays
+           << " shadow_build_ms=" << fixed(r.shading.shadow_build_ms);
+    line << " write_ms=" << fixed(ms(rendered, end))
          << " total_ms=" << fixed(ms(start, end));
     std::cerr << line.str() << "\n";
   }
@@ -233,7 +261,7 @@ void register_render(CLI::App& app) {
     names.emplace_back(s.name);
     solver_help += "\n  " + std::string(s.name) + ": " + std::string(s.summary);
   }
-  cmd->add_option("--solver", c->solver, solver_help)
+  c->solver_given = cmd->add_option("--solver", c->solver, solver_help)
       ->check(CLI::IsMember(names))
       ->capture_default_str();
   cmd->add_option("--light", c->lights,
@@ -245,8 +273,9 @@ void register_render(CLI::App& app) {
   c->ambient_given =
       cmd->add_option("--ambient", c->ambient, "Ambient light I_a: a grey level or r,g,b")
           ->capture_default_str();
-  cmd->add_option("--color", c->colour, "Surface reflectance k_a = k_d: grey or r,g,b")
-      ->capture_default_str();
+  c->colour_given =
+      cmd->add_option("--color", c->colour, "Surface reflectance k_a = k_d: grey or r,g,b")
+          ->capture_default_str();
   cmd->add_option("--attenuation", c->attenuation,
                   "Attenuation c1,c2,c3 of the --light lights: f = min(1, 1/(c1 + c2 d + c3 d^2))")
       ->capture_default_str();
@@ -263,11 +292,18 @@ void register_render(CLI::App& app) {
                   "background) by 1 - exp(-distance / D), D in world units")
       ->check(CLI::Range(1e-9, 1e12));
   cmd->add_option("--antialias", c->antialias,
-                  "S x S subsamples a pixel (supersampling: the image rendered at S times its "
-                  "size and each pixel the mean of its subsamples in linear light); --ids then "
-                  "holds the subsamples")
-      ->check(CLI::Range(1, visibility::kMaxAntialias))
-      ->capture_default_str();
+                  "S x S subsamples a pixel, each pixel the mean of its subsamples in linear "
+                  "light: the A-buffer's coverage masks (default 4), supersampling for the "
+                  "other solvers (the image rendered at S times its size; default 1); --ids "
+                  "then holds the subsamples")
+      ->check(CLI::Range(1, visibility::kMaxAntialias));
+  cmd->add_flag("--shadows", c->shadows,
+                "Shadows: a point is lit by a light only if a shadow ray to it meets nothing "
+                "(a face turned away from a light is in its own shadow)");
+  cmd->add_option("--ramp", c->ramp,
+                  "Colour the surface by a ramp: terrain (water, sand, grass, rock, snow over "
+                  "the height range), times --color")
+      ->check(CLI::IsMember({"terrain"}));
   cmd->add_option("--bits", c->bits,
                   "Bits per sample: 8 or 16 (PNG, TIFF), 16 (half) or 32 (float; EXR, TIFF); "
                   "default 8 for PNG and TIFF, 16 for EXR")

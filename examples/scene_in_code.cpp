@@ -17,7 +17,7 @@ int main() {
   pot.name = "pot";
   pot.content = scene::Teapot{};
   pot.layer = "pen-1";
-  pot.material = visibility::Material{{0.75, 0.3, 0.15}, {0.75, 0.3, 0.15}};
+  pot.material = visibility::Material{{0.75, 0.3, 0.15}, {0.75, 0.3, 0.15}, std::nullopt};
   pot.transform = glm::translate(glm::dmat4(1.0), {0.0, 0.0, 1.633}) *
                   glm::scale(glm::dmat4(1.0), glm::dvec3(0.4));
   s.objects.push_back(pot);
@@ -31,7 +31,7 @@ int main() {
   scene::Node tree;
   tree.content = scene::Tree{};
   tree.layer = "pen-3";
-  tree.material = visibility::Material{{0.3, 0.5, 0.2}, {0.3, 0.5, 0.2}};
+  tree.material = visibility::Material{{0.3, 0.5, 0.2}, {0.3, 0.5, 0.2}, std::nullopt};
   tree.transform = glm::translate(glm::dmat4(1.0), {2.2, 1.0, 0.0}) *
                    glm::scale(glm::dmat4(1.0), glm::dvec3(1.5));
   s.objects.push_back(tree);

@@ -333,7 +333,7 @@ class MeshReader {
           !std::isfinite(colour.x + colour.y + colour.z))
         throw error(at("materials", p.material) +
                     ".pbrMetallicRoughness.baseColorFactor must be finite and not negative");
-      node.material = visibility::Material{colour, colour};
+      node.material = visibility::Material{colour, colour, std::nullopt};
     }
     return node;
   }

@@ -125,6 +125,16 @@ struct Node {
 struct Lights {
   std::optional<glm::dvec3> ambient;
   std::vector<visibility::Light> lights;
+  bool shadows = false;  // shadow rays from every seen point to every light
+};
+
+// The options of `render`, by their option names; unset ones take the
+// command's defaults.
+struct RenderOptions {
+  std::optional<std::string> solver;
+  std::optional<int> antialias;        // subsamples along a side of a pixel
+  std::optional<visibility::Sky> sky;  // "sky": true, or {"horizon": c, "zenith": c}
+  std::optional<double> haze;          // world units
 };
 
 // The options of `hlr`, by their option names; unset ones take the
@@ -148,6 +158,7 @@ struct Scene {
   visibility::CameraRequest camera;
   Lights lights;
   DrawingOptions drawing;
+  RenderOptions render;
 };
 
 // The name of a content kind as scene files spell it ("mesh", "teapot", ...).

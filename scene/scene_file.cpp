@@ -20,6 +20,8 @@
 #include "scene/json_fields.h"
 #include "visibility/camera.h"
 #include "visibility/hidden_line_svg.h"
+#include "visibility/render.h"
+#include "visibility/solvers.h"
 #include "visibility/visible_line_algorithms.h"
 
 namespace sightline::scene {
@@ -215,9 +217,10 @@ visibility::CameraRequest parse_camera(const json& v) {
 }
 
 Lights parse_lights(const json& v) {
-  const Fields f(v, "lights", {"ambient", "point", "sun"});
+  const Fields f(v, "lights", {"ambient", "point", "sun", "shadows"});
   Lights lights;
   if (f.has("ambient")) lights.ambient = colour(f["ambient"], f.at("ambient"));
+  if (f.has("shadows")) lights.shadows = boolean(f["shadows"], f.at("shadows"));
   if (f.has("point")) {
     const json& points = list(f["point"], f.at("point"));
     for (std::size_t i = 0; i < points.size(); ++i) {
@@ -279,6 +282,38 @@ visibility::HatchOptions parse_hatch(const json& v, const std::string& path) {
     throw core::InputError(path + ": " + std::to_string(h.angles.size()) + " angles and " +
                            std::to_string(h.levels.size()) + " levels; give one level per angle");
   return h;
+}
+
+RenderOptions parse_render(const json& v) {
+  const Fields f(v, "render", {"solver", "antialias", "sky", "haze"});
+  RenderOptions r;
+  if (f.has("solver")) {
+    const std::string name = text(f["solver"], f.at("solver"));
+    if (!visibility::find_solver(name)) {
+      std::vector<std::string_view> names;
+      for (const auto& s : visibility::hidden_surface_solvers()) names.push_back(s.name);
+      throw core::InputError(f.at("solver") + " = " + in_quotes(name) + ": expected " +
+                             join(names));
+    }
+    r.solver = name;
+  }
+  if (f.has("antialias"))
+    r.antialias = whole(f["antialias"], f.at("antialias"), 1, visibility::kMaxAntialias);
+  if (f.has("sky")) {
+    const json& sky = f["sky"];
+    if (sky.is_boolean()) {
+      if (sky.get<bool>()) r.sky = visibility::Sky{};
+    } else {
+      const Fields k(sky, f.at("sky"), {"horizon", "zenith"});
+      visibility::Sky colours;
+      if (k.has("horizon")) colours.horizon = colour(k["horizon"], k.at("horizon"));
+      if (k.has("zenith")) colours.zenith = colour(k["zenith"], k.at("zenith"));
+      r.sky = colours;
+    }
+  }
+  if (f.has("haze"))
+    r.haze = in_range(f["haze"], f.at("haze"), 0.0, 1e12, true, "must be positive (world units)");
+  return r;
 }
 
 DrawingOptions parse_drawing(const json& v) {
@@ -399,14 +434,67 @@ glm::dmat4 parse_transform(const json& v, const std::string& path) {
   return m;
 }
 
+// The most stops a colour ramp may have.
+constexpr std::size_t kMaxRampStops = 256;
+
+// "terrain", or [[value, colour], ...] at increasing values; by "ramp_of".
+visibility::ColourRamp parse_ramp(const json& v, const std::string& path,
+                                  visibility::RampOf of) {
+  if (v.is_string()) {
+    if (text(v, path) != "terrain")
+      throw core::InputError(path + " = \"" + v.get<std::string>() +
+                             "\": unknown ramp; expected \"terrain\" or [[value, colour], ...]");
+    if (of != visibility::RampOf::height)
+      throw core::InputError(path + ": the terrain ramp is by height; give \"ramp_of\": "
+                                    "\"height\" or stops of your own");
+    return visibility::terrain_ramp();
+  }
+  const json& stops = list(v, path);
+  if (stops.empty() || stops.size() > kMaxRampStops)
+    throw core::InputError(path + ": " + std::to_string(stops.size()) +
+                           " stops; expected 1 to " + std::to_string(kMaxRampStops) +
+                           " [value, colour] pairs or \"terrain\"");
+  visibility::ColourRamp ramp;
+  ramp.of = of;
+  for (std::size_t i = 0; i < stops.size(); ++i) {
+    const std::string at = indexed(path, i);
+    const json& stop = list(stops[i], at);
+    if (stop.size() != 2)
+      throw core::InputError(at + ": expected [value, colour], got " +
+                             std::to_string(stop.size()) + " elements");
+    const double value =
+        of == visibility::RampOf::slope
+            ? in_range(stop[0], indexed(at, 0), 0.0, 90.0, false,
+                       "a slope must lie in [0, 90] degrees")
+            : finite(stop[0], indexed(at, 0));
+    if (i > 0 && !(value > ramp.stops.back().first))
+      throw core::InputError(indexed(at, 0) + " = " + core::format_number(value) +
+                             ": stops must be at increasing values (the one before is " +
+                             core::format_number(ramp.stops.back().first) + ")");
+    ramp.stops.emplace_back(value, colour(stop[1], indexed(at, 1)));
+  }
+  return ramp;
+}
+
 visibility::Material parse_material(const json& v, const std::string& path) {
-  const Fields f(v, path, {"color", "ambient", "diffuse"});
-  const glm::dvec3 c = f.has("color") ? colour(f["color"], f.at("color")) : glm::dvec3(0.8);
+  const Fields f(v, path, {"color", "ambient", "diffuse", "ramp", "ramp_of"});
+  if (f.has("ramp_of") && !f.has("ramp"))
+    throw core::InputError(f.at("ramp_of") + ": given without a \"ramp\"");
+  const auto of = f.has("ramp_of") && choice(f["ramp_of"], f.at("ramp_of"),
+                                             {"height", "slope"}) == "slope"
+                      ? visibility::RampOf::slope
+                      : visibility::RampOf::height;
+  // With a ramp the colour multiplies the ramp's (white unless given).
+  const glm::dvec3 c = f.has("color")  ? colour(f["color"], f.at("color"))
+                       : f.has("ramp") ? glm::dvec3(1.0)
+                                       : glm::dvec3(0.8);
   auto factor = [&](std::string_view key) {
     if (!f.has(key)) return 1.0;
     return in_range(f[key], f.at(key), 0.0, 1e6, false, "must not be negative");
   };
-  return {factor("ambient") * c, factor("diffuse") * c};
+  visibility::Material m{factor("ambient") * c, factor("diffuse") * c, std::nullopt};
+  if (f.has("ramp")) m.ramp = parse_ramp(f["ramp"], f.at("ramp"), of);
+  return m;
 }
 
 visibility::ContourOptions parse_contours(const json& v, const std::string& path) {
@@ -749,13 +837,14 @@ Scene parse_scene_file(std::string_view text, std::string_view source,
                            " levels deep; a scene file may nest at most 512");
   const json document = parse_json(text, source);
   try {
-    const Fields f(document, "", {"camera", "lights", "drawing", "objects"});
+    const Fields f(document, "", {"camera", "lights", "drawing", "render", "objects"});
     if (!f.has("objects"))
       throw core::InputError("objects is missing; a scene file lists its objects");
     Scene scene;
     if (f.has("camera")) scene.camera = parse_camera(f["camera"]);
     if (f.has("lights")) scene.lights = parse_lights(f["lights"]);
     if (f.has("drawing")) scene.drawing = parse_drawing(f["drawing"]);
+    if (f.has("render")) scene.render = parse_render(f["render"]);
     Reader reader{source, folder};
     scene.objects = reader.nodes(f["objects"], "objects");
     return scene;

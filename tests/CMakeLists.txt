@@ -64,6 +64,7 @@ sightline_test_suite(visibility
     visibility/line_output_test.cpp
     visibility/hidden_surface_test.cpp
     visibility/shading_test.cpp
+    visibility/a_buffer_test.cpp
   LIBRARIES sightline::visibility)
 
 sightline_test_suite(scene

@@ -21,9 +21,11 @@ add_library(sightline_visibility STATIC
   hillshade.cpp
   hidden_line_svg.cpp
   line_drawing_file.cpp
+  colour_ramp.cpp
   shading.cpp
   solvers.cpp
   z_buffer.cpp
+  a_buffer.cpp
   bvh.cpp
   ray_casting.cpp
   warnock.cpp

@@ -388,6 +388,15 @@ using Float2 = float __attribute__((vector_size(8)));
 }  // namespace
 
 std::optional<RayHit> Bvh::intersect(const Ray& ray, RayStats& stats) const {
+  return traverse<false>(ray, stats);
+}
+
+bool Bvh::occluded(const Ray& ray, RayStats& stats) const {
+  return traverse<true>(ray, stats).has_value();
+}
+
+template <bool kAnyHit>
+std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
   if (triangles_.empty()) return std::nullopt;
   // The slab test: the reciprocal direction (a zero component as a tiny
   // one) and, per axis, which of a box's planes the ray meets first.
@@ -448,6 +457,7 @@ std::optional<RayHit> Bvh::intersect(const Ray& ray, RayStats& stats) const {
         best = {index, t};
         best_index = index;
         found = true;
+        if constexpr (kAnyHit) return best;
       }
     } else {
       // 5. The four children's boxes at once.

@@ -56,6 +56,10 @@ class Bvh {
   // index. Either side of a triangle counts.
   std::optional<RayHit> intersect(const Ray& ray, RayStats& stats) const;
 
+  // Whether the ray meets any triangle within [t_min, t_max] (the same test;
+  // the walk stops at the first hit): a shadow ray's question.
+  bool occluded(const Ray& ray, RayStats& stats) const;
+
   // The nodes of the tree, leaves not counted.
   std::size_t node_count() const { return node_count_; }
   std::size_t triangle_count() const { return triangles_.size(); }
@@ -86,6 +90,9 @@ class Bvh {
   };
   static_assert(sizeof(Node) == 128);
   struct Builder;
+  // The walk of intersect and occluded: the nearest hit, or any first one.
+  template <bool kAnyHit>
+  std::optional<RayHit> traverse(const Ray& ray, RayStats& stats) const;
   struct Free {
     void operator()(Node* p) const { std::free(p); }
   };

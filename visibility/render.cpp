@@ -77,7 +77,7 @@ Rendering render(const World& world, const View& view, const HiddenSurfaceSolver
   if (antialias < 1 || antialias > kMaxAntialias)
     throw core::InputError("antialias " + std::to_string(antialias) + ": expected 1 to " +
                            std::to_string(kMaxAntialias) + " subsamples a side");
-  if (antialias > 1) {
+  if (antialias > 1 && !solver.fragments) {
     Camera fine = view.camera;
     fine.width *= antialias;
     fine.height *= antialias;
@@ -90,6 +90,13 @@ Rendering render(const World& world, const View& view, const HiddenSurfaceSolver
   }
   const meshing::Polyhedron& mesh = *world.mesh;
   const std::vector<MaterialRange> materials = material_ranges(world);
+  const View fine = [&] {
+    if (antialias == 1) return view;
+    Camera c = view.camera;
+    c.width *= antialias;
+    c.height *= antialias;
+    return make_view(c);
+  }();
   using clock = std::chrono::steady_clock;
   auto ms = [](clock::time_point from, clock::time_point to) {
     return std::chrono::duration<double, std::milli>(to - from).count();
@@ -98,17 +105,20 @@ Rendering render(const World& world, const View& view, const HiddenSurfaceSolver
   const auto start = clock::now();
   SceneOptions options;
   options.line_queries = false;
-  r.scene = project_scene(mesh, view, options);
+  r.scene = project_scene(mesh, fine, options);
   const auto projected = clock::now();
-  r.buffer = solver.solve(r.scene, r.stats);
-  const auto solved = clock::now();
-  if (shading.lights.empty()) {
-    ShadingOptions lit = shading;
-    lit.lights = default_lights(view);
-    r.image = shade(mesh, r.scene, r.buffer, lit, materials);
+  if (solver.fragments) {
+    r.fragments = solver.fragments(r.scene, antialias, r.stats);
+    if (antialias == 1) r.buffer = subsample_buffer(r.scene, r.fragments);
   } else {
-    r.image = shade(mesh, r.scene, r.buffer, shading, materials);
+    r.buffer = solver.solve(r.scene, r.stats);
   }
+  const auto solved = clock::now();
+  ShadingOptions lit = shading;
+  if (lit.lights.empty()) lit.lights = default_lights(view);
+  r.image = solver.fragments
+                ? shade_fragments(mesh, r.scene, r.fragments, lit, materials, &r.shading)
+                : shade(mesh, r.scene, r.buffer, lit, materials, &r.shading);
   const auto shaded = clock::now();
   r.project_ms = ms(start, projected);
   r.solve_ms = ms(projected, solved) - r.stats.build_ms;

@@ -13,8 +13,10 @@ namespace sightline::visibility {
 // A shaded image and how it was made.
 struct Rendering {
   ProjectedScene scene;
-  VisibilityBuffer buffer;
+  VisibilityBuffer buffer;  // the A-buffer's only at S = 1 (else subsample_buffer(scene, fragments))
+  FragmentBuffer fragments;  // the A-buffer's resolved fragments (its solver only)
   SolverStats stats;
+  ShadeReport shading;
   meshing::Raster image;  // RGB, linear light
   double project_ms = 0.0;
   double solve_ms = 0.0;  // visibility alone: the solver's time less stats.build_ms
@@ -30,6 +32,9 @@ struct Rendering {
 // size, so that each pixel holds S x S subsamples centred at ((i + 0.5) / S,
 // (j + 0.5) / S) of it, and each pixel of the image is the mean of its
 // subsamples in linear light; the scene and buffer are the supersampled ones.
+// A solver with fragments (the A-buffer) takes the same subsamples itself:
+// its fragments from the scene projected at S times the size, shaded once
+// each (shade_fragments).
 Rendering render(const World& world, const View& view, const HiddenSurfaceSolver& solver,
                  const ShadingOptions& shading = {}, int antialias = 1);
 

@@ -1,20 +1,30 @@
 // Ambient and diffuse illumination (Lambert; Foley, van Dam, Feiner, Hughes,
 // "Computer Graphics", 16.1-16.2) with flat and Gouraud (1971) shading,
-// applied to a visibility buffer so that every solver is lit alike.
+// applied to a visibility buffer (or the A-buffer's fragments) so that every
+// solver is lit alike; shadows by shadow rays (Appel 1968; Whitted 1980)
+// through a bounding volume hierarchy over the mesh.
 //   1. The faces seen in the buffer: their unit normals, turned to the side
-//      the eye sees, and (flat) their intensities at their centroids.
-//   2. Gouraud: the intensities of the vertices seen, with the mesh's vertex
-//      normals or the faces' around them.
+//      the eye sees, their colours (a ramp's, at the centroid) and (flat)
+//      their light at their centroids.
+//   2. Gouraud: the light and colour of the vertices seen, with the mesh's
+//      vertex normals or the faces' around them.
 //   3. Per pixel, the intensity of its triangle: the face's, or the corners'
-//      interpolated with perspective-correct barycentric weights.
+//      interpolated with perspective-correct barycentric weights; with
+//      shadows, each light's share only where its shadow ray is free.
 #include "visibility/shading.h"
 
 #include <algorithm>
+#include <atomic>
+#include <bit>
+#include <chrono>
 #include <cmath>
 #include <iterator>
 
 #include <tbb/parallel_for.h>
 
+#include "core/progress.h"
+
+#include "visibility/bvh.h"
 #include "visibility/edge_selection.h"
 #include "visibility/ray_casting.h"
 
@@ -74,116 +84,387 @@ glm::dvec3 illuminate(const glm::dvec3& point, const glm::dvec3& normal, const M
          material.k_d * diffuse_light(point, normal, options.lights);
 }
 
+namespace {
+
+// Steps 1 and 2 for the triangles seen, and step 3 for any point of them.
+class Shader {
+ public:
+  Shader(const meshing::Polyhedron& mesh, const ProjectedScene& scene,
+         const ShadingOptions& options, std::span<const MaterialRange> materials,
+         std::span<const std::int32_t> seen, ShadeReport* report)
+      : mesh_(mesh),
+        scene_(scene),
+        view_(scene.view),
+        options_(options),
+        flat_(options.model == ShadingModel::flat),
+        perspective_(scene.view.camera.projection == Projection::perspective),
+        groups_(options.shadows ? static_cast<int>(options.lights.size()) : 1),
+        horizon_(options.sky ? options.sky->horizon : options.background) {
+    find_seen(materials, seen);
+    ramp_ranges(materials);
+    light_faces();
+    if (!flat_) light_vertices();
+    if (options.shadows && !options.lights.empty() && !faces_.empty()) build_shadow_rays(report);
+  }
+
+  // 3. The colour of triangle k at image point q, hazed; with shadows, each
+  //    light's share is the fraction of the image points `shadow_points` (q
+  //    itself when there are none) on the triangle from which it is seen, at
+  //    the centroid of those points (exact for light that is linear across
+  //    them).
+  glm::dvec3 surface(std::int32_t k, const glm::dvec2& q, std::span<const glm::dvec2> shadow_points,
+                     std::uint64_t& rays) const {
+    const ProjectedTriangle& t = scene_.triangles[k];
+    const std::int32_t slot = face_slot_[t.face];
+    const Material& m = *face_material_[slot];
+    std::array<glm::dvec3, kGroupsOnStack> stack_light;
+    std::vector<glm::dvec3> heap_light;
+    glm::dvec3* light = stack_light.data();
+    if (groups_ > kGroupsOnStack) {
+      heap_light.resize(std::size_t(groups_));
+      light = heap_light.data();
+    }
+    const glm::dvec3 colour = interpolate(t, slot, q, light);
+    glm::dvec3 sum(0.0);
+    if (!bvh_) {
+      for (int g = 0; g < groups_; ++g) sum += light[g];
+    } else {
+      const glm::dvec2 only[1] = {q};
+      const auto points = shadow_points.empty() ? std::span<const glm::dvec2>(only) : shadow_points;
+      std::array<glm::dvec3, kGroupsOnStack> stack_other;
+      std::vector<glm::dvec3> heap_other(groups_ > kGroupsOnStack ? std::size_t(groups_) : 0);
+      glm::dvec3* other = groups_ > kGroupsOnStack ? heap_other.data() : stack_other.data();
+      for (int g = 0; g < groups_; ++g) {
+        int lit = 0;
+        glm::dvec2 centroid(0.0);
+        for (const glm::dvec2& s : points)
+          if (sees_light(t, slot, s, options_.lights[g], rays)) {
+            ++lit;
+            centroid += s;
+          }
+        if (lit == 0) continue;
+        if (lit == int(points.size()) && points.size() == 1) {
+          sum += light[g];
+          continue;
+        }
+        interpolate(t, slot, centroid / double(lit), other);
+        sum += double(lit) / double(points.size()) * other[g];
+      }
+    }
+    glm::dvec3 result = options_.ambient * m.k_a * colour + m.k_d * colour * sum;
+    if (options_.haze > 0.0) {
+      const glm::dvec3 seen = world_point(t, q);
+      const double distance = perspective_ ? glm::length(seen - view_.camera.eye)
+                                           : glm::dot(seen - view_.camera.eye, view_.forward);
+      result = glm::mix(result, horizon_, 1.0 - std::exp(-distance / options_.haze));
+    }
+    return result;
+  }
+
+  // The background at image point q: the flat colour or the sky's.
+  glm::dvec3 background(const glm::dvec2& q) const {
+    if (!options_.sky) return options_.background;
+    const glm::dvec3 d = glm::normalize(pixel_ray(view_, q.x, q.y).direction);
+    return glm::mix(options_.sky->horizon, options_.sky->zenith, std::max(d.z, 0.0));
+  }
+
+ private:
+  static constexpr int kGroupsOnStack = 8;
+
+  bool seen_from_behind(int f) const {
+    return options_.two_sided && scene_.facing[f] == Facing::back;
+  }
+  // The lights of group g: each light its own group with shadows, else one
+  // group of all.
+  std::span<const Light> group_lights(int g) const {
+    return options_.shadows ? std::span<const Light>(options_.lights).subspan(std::size_t(g), 1)
+                            : std::span<const Light>(options_.lights);
+  }
+  // The ramp's colour (white without one) at a point of height z and unit
+  // normal n of a surface of material m.
+  glm::dvec3 ramp_colour(const Material& m, double z, const glm::dvec3& n) const {
+    if (!m.ramp) return glm::dvec3(1.0);
+    double value = ramp_value(m.ramp->of, z, n);
+    if (m.ramp->relative && m.ramp->of == RampOf::height) {
+      glm::dvec2 range(0.0, 1.0);
+      for (const auto& [material, r] : ranges_)
+        if (material == &m) range = r;
+      value = range.y > range.x ? (value - range.x) / (range.y - range.x) : 0.0;
+    }
+    return m.ramp->at(value);
+  }
+  // The light of each group at image point q of triangle t (face slot
+  // `slot`) into `light`; returns the ramp's colour there.
+  glm::dvec3 interpolate(const ProjectedTriangle& t, std::int32_t slot, const glm::dvec2& q,
+                         glm::dvec3* light) const {
+    if (flat_) {
+      for (int g = 0; g < groups_; ++g) light[g] = face_light_[std::size_t(slot) * groups_ + g];
+      return face_colour_[slot];
+    }
+    const Material& m = *face_material_[slot];
+    const glm::dvec3 w = barycentric(t, q);
+    const int side = seen_from_behind(t.face) ? 1 : 0;
+    for (int g = 0; g < groups_; ++g) light[g] = glm::dvec3(0.0);
+    glm::dvec3 colour(0.0);
+    for (int i = 0; i < 3; ++i) {
+      if (t.vertex[i] >= 0) {
+        const std::size_t v = std::size_t(vertex_slot_[t.vertex[i]]);
+        for (int g = 0; g < groups_; ++g)
+          light[g] += w[i] * vertex_light_[(v * 2 + side) * groups_ + g];
+        colour += w[i] * vertex_colour_[v];
+      } else {  // a point made on the near plane: lit with the face's normal
+        const glm::dvec3 p = view_.to_world(view_.from_image(t.p[i]));
+        for (int g = 0; g < groups_; ++g)
+          light[g] += w[i] * diffuse_light(p, face_normals_[slot], group_lights(g));
+        colour += w[i] * ramp_colour(m, p.z, face_normals_[slot]);
+      }
+    }
+    return colour;
+  }
+  // Barycentric weights of image point q in t, made perspective-correct: in
+  // perspective the depth -scale / w is proportional to 1 / w, the weight of a
+  // corner at distance w.
+  glm::dvec3 barycentric(const ProjectedTriangle& t, const glm::dvec2& q) const {
+    const glm::dvec2 a(t.p[0]), b(t.p[1]), c(t.p[2]);
+    const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    glm::dvec3 w((b.x - q.x) * (c.y - q.y) - (b.y - q.y) * (c.x - q.x),
+                 (c.x - q.x) * (a.y - q.y) - (c.y - q.y) * (a.x - q.x),
+                 (a.x - q.x) * (b.y - q.y) - (a.y - q.y) * (b.x - q.x));
+    w /= area;
+    if (perspective_) w *= glm::dvec3(t.p[0].z, t.p[1].z, t.p[2].z);
+    return w / (w.x + w.y + w.z);
+  }
+  glm::dvec3 world_point(const ProjectedTriangle& t, const glm::dvec2& q) const {
+    return view_.to_world(view_.from_image({q.x, q.y, t.depth_at(q)}));
+  }
+  // Whether the light reaches the point of t at image point q (the rule of
+  // ShadingOptions::shadows).
+  bool sees_light(const ProjectedTriangle& t, std::int32_t slot, const glm::dvec2& q,
+                  const Light& light, std::uint64_t& rays) const {
+    glm::dvec3 p = world_point(t, q);
+    glm::dvec3 n = face_normals_[slot];
+    if (!flat_) {
+      // Gouraud: the point raised onto the smooth surface the vertex normals
+      // describe (Hanika, "Hacking the shadow terminator", 2021): toward each
+      // corner's tangent plane where it lies below it, weighted as the
+      // corner. The side is the interpolated normal's.
+      const glm::dvec3 w = barycentric(t, q);
+      const double side = seen_from_behind(t.face) ? -1.0 : 1.0;
+      glm::dvec3 raise(0.0), smooth(0.0);
+      for (int i = 0; i < 3; ++i) {
+        if (t.vertex[i] < 0) {
+          smooth += w[i] * n;
+          continue;
+        }
+        const std::size_t v = std::size_t(vertex_slot_[t.vertex[i]]);
+        const glm::dvec3 ni = side * vertex_normal_[v];
+        raise += w[i] * std::max(0.0, glm::dot(vertex_point_[v] - p, ni)) * ni;
+        smooth += w[i] * ni;
+      }
+      p += raise;
+      n = smooth;
+    }
+    const glm::dvec3 toward = light.directional ? light.direction : light.position - p;
+    if (!(glm::dot(n, toward) > 0.0)) return false;  // turned away: in its own shadow
+    // Off the face's plane on the side of the light, so that the face never
+    // meets the ray.
+    const glm::dvec3& plane = face_normals_[slot];
+    const double away = glm::dot(plane, toward) > 0.0 ? 1.0 : -1.0;
+    Ray ray;
+    ray.origin = p + away * kShadowOffset * glm::length(p - view_.camera.eye) * plane;
+    ray.direction = light.directional ? light.direction : light.position - ray.origin;
+    ray.t_max = light.directional ? std::numeric_limits<double>::infinity() : 1.0;
+    ++rays;
+    RayStats work;
+    return !bvh_->occluded(ray, work);
+  }
+
+  // 1. The faces and (Gouraud) vertices of the triangles seen, numbered
+  //    densely: only these are lit, so the cost follows the image.
+  void find_seen(std::span<const MaterialRange> materials, std::span<const std::int32_t> seen) {
+    face_slot_.assign(mesh_.n_faces(), -1);
+    if (!flat_) vertex_slot_.assign(mesh_.n_vertices(), -1);
+    for (const std::int32_t k : seen) {
+      if (k < 0) continue;
+      const ProjectedTriangle& t = scene_.triangles[k];
+      if (face_slot_[t.face] < 0) {
+        face_slot_[t.face] = static_cast<std::int32_t>(faces_.size());
+        faces_.push_back(t.face);
+        face_material_.push_back(&material_of_face(materials, t.face, options_.material));
+      }
+      if (flat_) continue;
+      for (int v : t.vertex)
+        if (v >= 0 && vertex_slot_[v] < 0) {
+          vertex_slot_[v] = static_cast<std::int32_t>(vertices_.size());
+          vertices_.push_back(v);
+          // A vertex belongs to the faces of one object: its material.
+          vertex_material_.push_back(face_material_[face_slot_[t.face]]);
+        }
+    }
+  }
+  // The height range of the faces of each material with a relative ramp.
+  void ramp_ranges(std::span<const MaterialRange> materials) {
+    auto relative = [](const Material& m) { return m.ramp && m.ramp->relative; };
+    bool any = relative(options_.material);
+    for (const MaterialRange& r : materials) any = any || (r.material && relative(*r.material));
+    if (!any) return;
+    for (auto f : mesh_.faces()) {
+      const Material& m = material_of_face(materials, f.idx(), options_.material);
+      if (!relative(m)) continue;
+      auto at = std::find_if(ranges_.begin(), ranges_.end(),
+                             [&](const auto& r) { return r.first == &m; });
+      if (at == ranges_.end())
+        at = ranges_.insert(ranges_.end(), {&m, glm::dvec2(1e300, -1e300)});
+      for (auto v : f.vertices()) {
+        const double z = mesh_.point(v)[2];
+        at->second = {std::min(at->second.x, z), std::max(at->second.y, z)};
+      }
+    }
+  }
+  // Unit normals of the faces seen, turned to the side the eye sees; their
+  // colours and (flat) their light at the centroids.
+  void light_faces() {
+    face_normals_.resize(faces_.size());
+    face_colour_.resize(faces_.size());
+    if (flat_) face_light_.resize(faces_.size() * std::size_t(groups_));
+    tbb::parallel_for(std::size_t{0}, faces_.size(), [&](std::size_t i) {
+      glm::dvec3 centroid;
+      const glm::dvec3 n =
+          unit_or_zero(face_normal(mesh_, mesh_.face_handle(faces_[i]), &centroid));
+      face_normals_[i] = seen_from_behind(faces_[i]) ? -n : n;
+      face_colour_[i] = ramp_colour(*face_material_[i], centroid.z, n);
+      if (flat_)
+        for (int g = 0; g < groups_; ++g)
+          face_light_[i * groups_ + g] = diffuse_light(centroid, face_normals_[i], group_lights(g));
+    });
+  }
+  // 2. The diffuse light on both sides of each vertex seen (for the faces seen
+  //    from the front and from behind), and its colour; k_a and k_d are the
+  //    face's, applied per pixel.
+  void light_vertices() {
+    vertex_light_.resize(vertices_.size() * 2 * std::size_t(groups_));
+    vertex_colour_.resize(vertices_.size());
+    vertex_normal_.resize(vertices_.size());
+    vertex_point_.resize(vertices_.size());
+    tbb::parallel_for(std::size_t{0}, vertices_.size(), [&](std::size_t i) {
+      const auto v = mesh_.vertex_handle(vertices_[i]);
+      const glm::dvec3 n = shading_normal(mesh_, v);
+      const glm::dvec3 p = meshing::to_glm(mesh_.point(v));
+      for (int g = 0; g < groups_; ++g) {
+        vertex_light_[(i * 2) * groups_ + g] = diffuse_light(p, n, group_lights(g));
+        vertex_light_[(i * 2 + 1) * groups_ + g] = diffuse_light(p, -n, group_lights(g));
+      }
+      vertex_colour_[i] = ramp_colour(*vertex_material_[i], p.z, n);
+      vertex_normal_[i] = n;
+      vertex_point_[i] = p;
+    });
+  }
+  // The hierarchy of the shadow rays: every face of the mesh, fanned, built
+  // once (back faces and faces outside the view cast shadows too).
+  void build_shadow_rays(ShadeReport* report) {
+    const auto start = std::chrono::steady_clock::now();
+    core::BigBuffer<std::array<glm::dvec3, 3>> triangles;
+    triangles.reserve(mesh_.n_faces());
+    for (auto f : mesh_.faces()) {
+      auto h = f.halfedge();
+      const glm::dvec3 first = meshing::to_glm(mesh_.point(h.from()));
+      for (h = h.next(); h.to() != f.halfedge().from(); h = h.next())
+        triangles.push_back({first, meshing::to_glm(mesh_.point(h.from())),
+                             meshing::to_glm(mesh_.point(h.to()))});
+    }
+    bvh_.emplace(triangles);
+    if (report)
+      report->shadow_build_ms += std::chrono::duration<double, std::milli>(
+                                     std::chrono::steady_clock::now() - start)
+                                     .count();
+  }
+
+  const meshing::Polyhedron& mesh_;
+  const ProjectedScene& scene_;
+  const View& view_;
+  const ShadingOptions& options_;
+  bool flat_, perspective_;
+  int groups_;
+  glm::dvec3 horizon_;
+  std::vector<std::int32_t> face_slot_, vertex_slot_;
+  std::vector<int> faces_, vertices_;
+  std::vector<const Material*> face_material_, vertex_material_;
+  std::vector<std::pair<const Material*, glm::dvec2>> ranges_;
+  std::vector<glm::dvec3> face_normals_, face_colour_, face_light_, vertex_light_, vertex_colour_,
+      vertex_normal_, vertex_point_;
+  std::optional<Bvh> bvh_;
+};
+
+}  // namespace
+
 meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& scene,
                       const VisibilityBuffer& buffer, const ShadingOptions& options,
-                      std::span<const MaterialRange> materials) {
-  const View& view = scene.view;
-  const bool flat = options.model == ShadingModel::flat;
-  // 1. What is seen: the faces and (for Gouraud) the vertices of the
-  //    triangles in the buffer, numbered densely. Only these are lit, so the
-  //    cost follows the image, not the mesh.
-  std::vector<std::int32_t> face_slot(mesh.n_faces(), -1), vertex_slot;
-  std::vector<int> faces, vertices;
-  if (!flat) vertex_slot.assign(mesh.n_vertices(), -1);
-  for (const std::int32_t k : buffer.triangle) {
-    if (k < 0) continue;
-    const ProjectedTriangle& t = scene.triangles[k];
-    if (face_slot[t.face] < 0) {
-      face_slot[t.face] = static_cast<std::int32_t>(faces.size());
-      faces.push_back(t.face);
-    }
-    if (flat) continue;
-    for (int v : t.vertex)
-      if (v >= 0 && vertex_slot[v] < 0) {
-        vertex_slot[v] = static_cast<std::int32_t>(vertices.size());
-        vertices.push_back(v);
-      }
-  }
-  // The material of each face seen.
-  std::vector<const Material*> face_material(faces.size());
-  for (std::size_t i = 0; i < faces.size(); ++i)
-    face_material[i] = &material_of_face(materials, faces[i], options.material);
-  auto seen_from_behind = [&](int f) {
-    return options.two_sided && scene.facing[f] == Facing::back;
-  };
-  // Unit normals of the faces seen, turned to the side the eye sees; for flat
-  // shading their intensities at the centroids.
-  std::vector<glm::dvec3> face_normals(faces.size()), face_intensity(flat ? faces.size() : 0);
-  tbb::parallel_for(std::size_t{0}, faces.size(), [&](std::size_t i) {
-    glm::dvec3 centroid;
-    const glm::dvec3 n = unit_or_zero(face_normal(mesh, mesh.face_handle(faces[i]), &centroid));
-    face_normals[i] = seen_from_behind(faces[i]) ? -n : n;
-    if (flat) face_intensity[i] = illuminate(centroid, face_normals[i], *face_material[i], options);
-  });
-  // 2. Gouraud: the diffuse light on both sides of each vertex seen, for the
-  //    faces seen from the front and from behind (k_a and k_d are the face's,
-  //    applied per pixel: a vertex belongs to the faces of one object).
-  std::vector<glm::dvec3> vertex_front(vertices.size()), vertex_back(vertices.size());
-  tbb::parallel_for(std::size_t{0}, vertices.size(), [&](std::size_t i) {
-    const auto v = mesh.vertex_handle(vertices[i]);
-    const glm::dvec3 n = shading_normal(mesh, v);
-    const glm::dvec3 p = meshing::to_glm(mesh.point(v));
-    vertex_front[i] = diffuse_light(p, n, options.lights);
-    vertex_back[i] = diffuse_light(p, -n, options.lights);
-  });
-
-  // 3. Per pixel; then the sky behind and the haze in front.
+                      std::span<const MaterialRange> materials, ShadeReport* report) {
+  const Shader shader(mesh, scene, options, materials,
+                      std::span<const std::int32_t>(buffer.triangle.data(), buffer.triangle.size()),
+                      report);
   meshing::Raster image(buffer.width, buffer.height, 3);
-  const bool perspective = view.camera.projection == Projection::perspective;
-  const glm::dvec3 horizon = options.sky ? options.sky->horizon : options.background;
+  std::atomic<std::uint64_t> rays{0};
   tbb::parallel_for(0, buffer.height, [&](int y) {
+    std::uint64_t row_rays = 0;
     for (int x = 0; x < buffer.width; ++x) {
       const std::int32_t k = buffer.triangle[buffer.index(x, y)];
-      glm::dvec3 colour = options.background;
-      if (k < 0 && options.sky) {
-        const glm::dvec3 d = glm::normalize(pixel_ray(view, x + 0.5, y + 0.5).direction);
-        colour = glm::mix(options.sky->horizon, options.sky->zenith, std::max(d.z, 0.0));
-      }
-      if (k >= 0) {
-        const ProjectedTriangle& t = scene.triangles[k];
-        const std::int32_t slot = face_slot[t.face];
-        if (flat) {
-          colour = face_intensity[slot];
-        } else {
-          // Barycentric weights of the pixel centre in the image, made
-          // perspective-correct: in perspective the depth -scale / w is
-          // proportional to 1 / w, the weight of a corner at distance w.
-          const glm::dvec2 q(x + 0.5, y + 0.5);
-          const glm::dvec2 a(t.p[0]), b(t.p[1]), c(t.p[2]);
-          const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-          glm::dvec3 w((b.x - q.x) * (c.y - q.y) - (b.y - q.y) * (c.x - q.x),
-                       (c.x - q.x) * (a.y - q.y) - (c.y - q.y) * (a.x - q.x),
-                       (a.x - q.x) * (b.y - q.y) - (a.y - q.y) * (b.x - q.x));
-          w /= area;
-          if (perspective) w *= glm::dvec3(t.p[0].z, t.p[1].z, t.p[2].z);
-          w /= w.x + w.y + w.z;
-          const bool behind = seen_from_behind(t.face);
-          glm::dvec3 light(0.0);
-          for (int i = 0; i < 3; ++i) {
-            glm::dvec3 corner;
-            if (t.vertex[i] >= 0) {
-              const std::int32_t v = vertex_slot[t.vertex[i]];
-              corner = behind ? vertex_back[v] : vertex_front[v];
-            } else {  // a point made on the near plane: lit with the face's normal
-              const glm::dvec3 p = view.to_world(view.from_image(t.p[i]));
-              corner = diffuse_light(p, face_normals[slot], options.lights);
-            }
-            light += w[i] * corner;
-          }
-          const Material& m = *face_material[slot];
-          colour = options.ambient * m.k_a + m.k_d * light;
-        }
-        if (options.haze > 0.0) {
-          const glm::dvec3 seen =
-              view.to_world(view.from_image({x + 0.5, y + 0.5, buffer.depth[buffer.index(x, y)]}));
-          const double distance = perspective ? glm::length(seen - view.camera.eye)
-                                              : glm::dot(seen - view.camera.eye, view.forward);
-          colour = glm::mix(colour, horizon, 1.0 - std::exp(-distance / options.haze));
-        }
-      }
+      const glm::dvec2 q(x + 0.5, y + 0.5);
+      const glm::dvec3 colour = k < 0 ? shader.background(q) : shader.surface(k, q, {}, row_rays);
       for (int ch = 0; ch < 3; ++ch) image.at(x, y, ch) = static_cast<float>(colour[ch]);
     }
+    rays += row_rays;
   });
+  if (report) report->shadow_rays += rays;
+  return image;
+}
+
+meshing::Raster shade_fragments(const meshing::Polyhedron& mesh, const ProjectedScene& fine,
+                                const FragmentBuffer& fragments, const ShadingOptions& options,
+                                std::span<const MaterialRange> materials, ShadeReport* report) {
+  const Shader shader(
+      mesh, fine, options, materials,
+      std::span<const std::int32_t>(fragments.triangle.data(), fragments.triangle.size()), report);
+  const int s = fragments.samples;
+  const std::uint64_t all = s * s == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << (s * s)) - 1;
+  meshing::Raster image(fragments.width, fragments.height, 3);
+  std::atomic<std::uint64_t> rays{0};
+  tbb::parallel_for(0, fragments.height, [&](int y) {
+    std::uint64_t row_rays = 0;
+    std::vector<glm::dvec2> points;
+    // The subsample centres of a mask (fine image coordinates) and their
+    // centroid.
+    auto centres = [&](int x, std::uint64_t mask) {
+      points.clear();
+      glm::dvec2 sum(0.0);
+      for (std::uint64_t m = mask; m != 0; m &= m - 1) {
+        const int b = std::countr_zero(m);
+        points.emplace_back(s * double(x) + b % s + 0.5, s * double(y) + b / s + 0.5);
+        sum += points.back();
+      }
+      return sum / double(points.size());
+    };
+    for (int x = 0; x < fragments.width; ++x) {
+      const std::size_t p = fragments.index(x, y);
+      glm::dvec3 sum(0.0);
+      std::uint64_t covered = 0;
+      for (std::uint32_t f = fragments.first[p]; f < fragments.first[p + 1]; ++f) {
+        const std::uint64_t mask = fragments.mask[f];
+        covered |= mask;
+        const glm::dvec2 q = centres(x, mask);
+        sum += double(points.size()) *
+               shader.surface(fragments.triangle[f], q, points, row_rays);
+      }
+      if (covered != all) {
+        const glm::dvec2 q = centres(x, all & ~covered);
+        sum += double(points.size()) * shader.background(q);
+      }
+      const glm::dvec3 colour = sum / double(s * s);
+      for (int ch = 0; ch < 3; ++ch) image.at(x, y, ch) = static_cast<float>(colour[ch]);
+    }
+    rays += row_rays;
+  });
+  if (report) report->shadow_rays += rays;
   return image;
 }
 

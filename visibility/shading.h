@@ -9,6 +9,8 @@
 
 #include "meshing/polyhedron.h"
 #include "meshing/raster.h"
+#include "visibility/a_buffer.h"
+#include "visibility/colour_ramp.h"
 #include "visibility/projected_scene.h"
 #include "visibility/visibility_buffer.h"
 
@@ -29,10 +31,14 @@ struct Light {
 
 // How a surface reflects light: the ambient and diffuse reflection
 // coefficients k_a and k_d per RGB channel, each in [0, 1] for a physical
-// surface.
+// surface. With a ramp, both are multiplied at each vertex by the ramp's
+// colour there (by the vertex's height or slope), and these vertex colours
+// are interpolated across the faces as the Gouraud intensities are (flat
+// shading: the colour at the face's centroid, by its plane's slope).
 struct Material {
   glm::dvec3 k_a{0.8};
   glm::dvec3 k_d{0.8};
+  std::optional<ColourRamp> ramp;
 };
 
 // The material of the faces from `first_face` up to the next range's first
@@ -73,6 +79,25 @@ struct ShadingOptions {
   // Light the side of a face that is seen (for open surfaces seen from
   // behind), rather than only the side its normal points to.
   bool two_sided = true;
+  // Shadows: a seen point is lit by a light only when the side of its face
+  // that is lit faces the light (a face turned away lies in its own shadow)
+  // and a shadow ray from it to the light meets no face of the mesh. The ray
+  // starts off the face by kShadowOffset of the point's distance from the eye,
+  // along the face's normal on the side toward the light, so that a face
+  // never shadows itself, and a neighbour across a concave corner, which
+  // stands on that side, still does.
+  bool shadows = false;
+};
+
+// The offset of a shadow ray's origin from its face, relative to the
+// distance from the eye.
+constexpr double kShadowOffset = 1e-7;
+
+// What shading did beyond the pixels: its shadow rays and the time spent
+// building their hierarchy.
+struct ShadeReport {
+  std::uint64_t shadow_rays = 0;
+  double shadow_build_ms = 0.0;
 };
 
 // The light a surface point with unit normal `normal` (world coordinates)
@@ -104,6 +129,19 @@ glm::dvec3 illuminate(const glm::dvec3& point, const glm::dvec3& normal, const M
 // range holds them. Returns an RGB raster of the buffer's size.
 meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& scene,
                       const VisibilityBuffer& buffer, const ShadingOptions& options = {},
-                      std::span<const MaterialRange> materials = {});
+                      std::span<const MaterialRange> materials = {},
+                      ShadeReport* report = nullptr);
+
+// The same for resolved A-buffer fragments, `fine` the scene projected at S
+// times the image's size: each fragment lit once, at the centroid of the
+// subsamples it won (exact for what is linear across a pixel; a shadow is
+// tested at each of those subsamples), the background at the centroid of the
+// subsamples none covers, and each pixel the mean of its subsamples in linear
+// light. Returns an RGB raster of the fragments' size.
+meshing::Raster shade_fragments(const meshing::Polyhedron& mesh, const ProjectedScene& fine,
+                                const FragmentBuffer& fragments,
+                                const ShadingOptions& options = {},
+                                std::span<const MaterialRange> materials = {},
+                                ShadeReport* report = nullptr);
 
 }  // namespace sightline::visibility

@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "visibility/a_buffer.h"
 #include "visibility/bsp_tree.h"
 #include "visibility/depth_sort.h"
 #include "visibility/ray_casting.h"
@@ -13,8 +14,12 @@
 namespace sightline::visibility {
 
 std::span<const HiddenSurfaceSolver> hidden_surface_solvers() {
-  static constexpr std::array<HiddenSurfaceSolver, 7> solvers = {{
+  static constexpr std::array<HiddenSurfaceSolver, 8> solvers = {{
       {"zbuffer", "depth buffer (Catmull 1974)", solve_z_buffer, SolverSpace::image},
+      {"abuffer",
+       "Carpenter's A-buffer (1984): fragments with coverage masks of S x S subsamples, resolved "
+       "front to back (antialiased, 4 x 4 unless --antialias says)",
+       solve_a_buffer, SolverSpace::image, solve_a_buffer_fragments, 4},
       {"depth-sort", "Newell, Newell and Sancha: sorted by depth, tested, split, painted",
        solve_depth_sort, SolverSpace::both},
       {"bsp", "a binary space-partitioning tree, built once, drawn back to front (Fuchs 1980)",

@@ -4,6 +4,7 @@
 #include <span>
 #include <string_view>
 
+#include "visibility/a_buffer.h"
 #include "visibility/projected_scene.h"
 #include "visibility/visibility_buffer.h"
 
@@ -26,6 +27,11 @@ struct HiddenSurfaceSolver {
   std::string_view summary;  // one line for --help
   VisibilityBuffer (*solve)(const ProjectedScene&, SolverStats&);
   SolverSpace space;
+  // A solver that antialiases by itself (the A-buffer): its fragments with
+  // S x S subsamples a pixel from the scene projected at S times the size, and
+  // S when none is asked for. The others antialias by supersampling.
+  FragmentBuffer (*fragments)(const ProjectedScene& fine, int samples, SolverStats&) = nullptr;
+  int default_antialias = 1;
 };
 
 // Every solver, the z-buffer first (the reference of the tests).

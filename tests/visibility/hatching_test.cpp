@@ -49,7 +49,7 @@ Ramp ramp() {
   sun.direction = {0, 0, 1};
   r.hatch.shading.lights = {sun};
   r.hatch.shading.ambient = glm::dvec3(0.0);
-  r.hatch.shading.material = {glm::dvec3(1.0), glm::dvec3(1.0)};
+  r.hatch.shading.material = {glm::dvec3(1.0), glm::dvec3(1.0), std::nullopt};
   return r;
 }
 

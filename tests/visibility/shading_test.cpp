@@ -1,12 +1,15 @@
 // Shading against closed forms: a square lit at a known angle and distance.
 #include <array>
 #include <cmath>
+#include <set>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/input_error.h"
 #include "tests/support/scenes.h"
+#include "visibility/edge_selection.h"
 #include "visibility/ray_casting.h"
 #include "visibility/render.h"
 #include "visibility/solvers.h"
@@ -37,7 +40,7 @@ Camera looking_down() {
 
 // Where the ray through the centre of pixel (x, y) meets the plane z = 0,
 // from the camera's definition (DESIGN.md) rather than the library's matrices.
-glm::dvec3 ground_point(const Camera& c, int x, int y) {
+glm::dvec3 ground_point(const Camera& c, double x, double y) {
   const double ndc_x = 2.0 * (x + 0.5) / c.width - 1.0, ndc_y = 1.0 - 2.0 * (y + 0.5) / c.height;
   const double t = std::tan(glm::radians(c.fov) / 2.0);
   const glm::dvec3 forward = glm::normalize(c.target - c.eye);
@@ -200,7 +203,7 @@ TEST(Render, AntialiasedPixelsAreTheShareOfTheirSubsamplesCovered) {
     return (s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0);
   };
   ShadingOptions shading;
-  shading.material = {glm::dvec3(0.0), glm::dvec3(0.0)};
+  shading.material = {glm::dvec3(0.0), glm::dvec3(0.0), std::nullopt};
   shading.background = glm::dvec3(1.0);
   const int s = 3;
   for (const auto& solver : hidden_surface_solvers()) {
@@ -241,7 +244,7 @@ TEST(Render, TheSkyIsGradedByElevationAndHazeGrowsWithDistance) {
   const View view = make_view(c);
   ShadingOptions shading;
   shading.ambient = glm::dvec3(1.0);
-  shading.material = {glm::dvec3(0.5), glm::dvec3(0.0)};
+  shading.material = {glm::dvec3(0.5), glm::dvec3(0.0), std::nullopt};
   Light none;
   none.intensity = glm::dvec3(0.0);
   shading.lights = {none};
@@ -266,6 +269,113 @@ TEST(Render, TheSkyIsGradedByElevationAndHazeGrowsWithDistance) {
     }
   EXPECT_GT(sky, 100);
   EXPECT_GT(hazy, 100);
+}
+
+// Whether the ray p + t d, t > 0, meets the closed box [lo, hi] (slabs).
+bool ray_meets_box(const glm::dvec3& p, const glm::dvec3& d, const glm::dvec3& lo,
+                   const glm::dvec3& hi) {
+  double t0 = 0.0, t1 = 1e300;
+  for (int a = 0; a < 3; ++a) {
+    if (d[a] == 0.0) {
+      if (p[a] < lo[a] || p[a] > hi[a]) return false;
+      continue;
+    }
+    double ta = (lo[a] - p[a]) / d[a], tb = (hi[a] - p[a]) / d[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  return t0 <= t1;
+}
+
+// Given a unit box standing on a floor under a sun, seen from above in
+// perspective, with flat shading, ambient 0.2 and the sun's light 0.7,
+// Then every floor pixel is in shadow exactly when the ray from its floor
+// point toward the sun meets the box (the box's projection along the sun's
+// direction), up to the pixels that a shadow edge crosses (whose corners
+// disagree); the shadow reaches the foot of the box (no light leaks through
+// the concave corner where the box meets the floor); the faces turned to the
+// sun are lit wholly (none shadows itself) and those turned away are ambient.
+// For every solver with S = 1 and for the A-buffer at S = 4 (whose pixels then
+// take the lit share of their subsamples).
+TEST(Shadows, ABoxOnAPlaneCastsItsProjectionAlongTheSun) {
+  const glm::dvec3 lo(-0.5, -0.5, 0.0), hi(0.5, 0.5, 1.0);
+  meshing::Polyhedron mesh;
+  test::add_floor(mesh, 4.0);
+  test::add_box(mesh, lo, hi);
+  Camera c;
+  c.eye = {0.4, -3.5, 6.0};
+  c.target = {0.5, 0.6, 0.0};
+  c.up = {0, 0, 1};
+  c.fov = 50;
+  c.width = 200;
+  c.height = 150;
+  const View view = make_view(c);
+  ShadingOptions s;
+  s.model = ShadingModel::flat;
+  s.ambient = glm::dvec3(0.2);
+  s.material = {glm::dvec3(1.0), glm::dvec3(1.0), std::nullopt};
+  Light sun;
+  sun.directional = true;
+  sun.direction = {1.0, 0.7, 1.3};
+  sun.intensity = glm::dvec3(0.7);
+  s.lights = {sun};
+  s.shadows = true;
+  const glm::dvec3 l = glm::normalize(sun.direction);
+  const double floor_lit = 0.2 + 0.7 * l.z;
+  auto shadowed = [&](double px, double py) {
+    return ray_meets_box(ground_point(c, px, py), l, lo, hi);
+  };
+  // ground_point takes a pixel's centre; the pixel (x, y) spans the centres
+  // of (x - 1/2, y - 1/2) to (x + 1/2, y + 1/2). Crossed: on a 9 x 9 grid over
+  // it, not all the same.
+  auto crossed = [&](int x, int y) {
+    const bool centre = shadowed(x, y);
+    for (int j = 0; j <= 8; ++j)
+      for (int i = 0; i <= 8; ++i)
+        if (shadowed(x - 0.5 + i / 8.0, y - 0.5 + j / 8.0) != centre) return true;
+    return false;
+  };
+  for (const auto& solver : hidden_surface_solvers()) {
+    const int samples = solver.fragments ? 4 : 1;
+    SCOPED_TRACE(std::string(solver.name));
+    const Rendering r = render(mesh, view, solver, s, samples);
+    const VisibilityBuffer seen = solver.fragments ? subsample_buffer(r.scene, r.fragments) : r.buffer;
+    int in_shadow = 0, lit = 0, at_foot = 0, box_lit = 0, box_dark = 0;
+    for (int y = 0; y < c.height; ++y)
+      for (int x = 0; x < c.width; ++x) {
+        // The faces seen at the pixel's subsamples: all one face, or skip.
+        std::set<int> faces;
+        for (int j = 0; j < samples; ++j)
+          for (int i = 0; i < samples; ++i) {
+            const int k = seen.triangle[seen.index(samples * x + i, samples * y + j)];
+            faces.insert(k < 0 ? -1 : r.scene.triangles[k].face);
+          }
+        if (faces.size() != 1 || *faces.begin() < 0) continue;
+        const int face = *faces.begin();
+        const double got = r.image.at(x, y, 0);
+        if (face == 0) {
+          if (crossed(x, y)) continue;
+          const bool dark = shadowed(x, y);
+          EXPECT_NEAR(got, dark ? 0.2 : floor_lit, 1e-6) << x << "," << y;
+          (dark ? in_shadow : lit) += 1;
+          const glm::dvec3 g = ground_point(c, x, y);
+          at_foot += dark && std::max(std::abs(g.x), std::abs(g.y)) < 0.6;
+        } else {
+          glm::dvec3 centroid;
+          const glm::dvec3 n =
+              glm::normalize(face_normal(mesh, mesh.face_handle(face), &centroid));
+          const double cosine = glm::dot(n, l);
+          EXPECT_NEAR(got, 0.2 + 0.7 * std::max(cosine, 0.0), 1e-6) << x << "," << y;
+          (cosine > 0.0 ? box_lit : box_dark) += 1;
+        }
+      }
+    EXPECT_GT(in_shadow, 400);
+    EXPECT_GT(lit, 3000);
+    EXPECT_GT(at_foot, 5);
+    EXPECT_GT(box_lit, 400);
+    EXPECT_GT(box_dark, 100);
+  }
 }
 
 }  // namespace
