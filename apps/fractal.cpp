@@ -36,6 +36,7 @@
 #include "meshing/mesh_file.h"
 #include "meshing/mesh_stats.h"
 #include "meshing/raster.h"
+#include "visibility/hillshade.h"
 #include "visibility/figure_file.h"
 #include "visibility/plane_figure.h"
 
@@ -98,6 +99,8 @@ void register_terrain(CLI::App* fractal) {
     std::string method = "diamond-square", scale = "1,1,1", window = "-1,-1,1,1";
     int octaves = 0;
     bool quads = false;
+    bool hillshade = false;
+    visibility::HillshadeOptions relief;
   };
   auto o = std::make_shared<Options>();
   auto common = std::shared_ptr<Common>(o, &o->common);
@@ -123,6 +126,15 @@ void register_terrain(CLI::App* fractal) {
   cmd->add_option("--octaves", o->octaves, "noise: octaves (0: as many as the samples resolve)")
       ->capture_default_str();
   cmd->add_flag("--quads", o->quads, "One quad per cell instead of two triangles");
+  cmd->add_flag("--hillshade", o->hillshade,
+                "Write the terrain's shaded relief (as `sightline hillshade`, north up, cells "
+                "and heights in world units) to the image instead of its heights");
+  cmd->add_option("--azimuth", o->relief.azimuth,
+                  "--hillshade: the sun's azimuth, degrees clockwise from north")
+      ->capture_default_str();
+  cmd->add_option("--altitude", o->relief.altitude,
+                  "--hillshade: the sun's altitude above the horizon, degrees")
+      ->capture_default_str();
   auto* window =
       cmd->add_option("--window", o->window, "noise: x0,y0,x1,y1, the part of the plane sampled")
           ->capture_default_str();
@@ -146,6 +158,11 @@ void register_terrain(CLI::App* fractal) {
       t.window = fractals::Window{{w[0], w[1]}, {w[2], w[3]}};
     }
     const std::string what = "fractal terrain --size " + std::to_string(o->size);
+    if (o->hillshade && out == Output::mesh)
+      throw core::InputError("--hillshade writes an image; give -o relief.png (.tif, .exr)");
+    if (o->hillshade && t.scale.x != t.scale.y)
+      throw core::InputError("--hillshade --scale " + o->scale +
+                             ": the relief needs square cells; give Sx = Sy");
     if (out == Output::mesh) {
       write_mesh_reporting(fractals::terrain_mesh(t, what), o->common);
       return;
@@ -153,6 +170,17 @@ void register_terrain(CLI::App* fractal) {
     fractals::check_terrain(t, what, fractals::TerrainOutput::heightfield);
     fractals::TerrainHeights heights = fractals::terrain_heights(t);
     for (float& v : heights.heights.values) v = float(v * t.scale.z);
+    if (o->hillshade) {
+      visibility::HillshadeOptions relief = o->relief;
+      relief.north = visibility::North::top;
+      relief.cell_size = 2.0 * t.scale.x / (heights.heights.width - 1);
+      meshing::RasterWriteOptions write;
+      if (core::lower_extension(o->common.output) != ".exr")
+        write.format = meshing::SampleFormat::uint8;
+      meshing::write_raster(visibility::hillshade(heights.heights, relief), o->common.output,
+                            write);
+      return;
+    }
     meshing::write_heightfield(heights.heights, o->common.output);
   });
 }

@@ -795,3 +795,33 @@ TEST(Hillshade, AgreesWithGdaldemWithinOneGreyLevel) {
     EXPECT_LT(differing, a.width * a.height / 100);
   }
 }
+
+// Given a terrain over [-2, 2]^2 with heights times 0.6, written once as
+// float heights and once as its relief,
+// Then `fractal terrain --hillshade` is `hillshade` of those heights with
+// north up and cells 4 / (N - 1) apart, pixel for pixel; a mesh output or
+// cells that are not square are refused.
+TEST(Hillshade, OfAFractalTerrainIsTheReliefOfItsHeights) {
+  const fs::path dir = scratch() / "terrain_relief";
+  fs::create_directories(dir);
+  const std::string terrain = "fractal terrain --size 65 --seed 4 --scale 2,2,0.6 ";
+  ASSERT_EQ(run(terrain + "-o " + (dir / "heights.exr").string()).status, 0);
+  ASSERT_EQ(run(terrain + "--hillshade --azimuth 280 --altitude 30 -o " +
+                (dir / "direct.png").string())
+                .status,
+            0);
+  ASSERT_EQ(run("hillshade " + (dir / "heights.exr").string() +
+                " --north top --azimuth 280 --altitude 30 --cell-size 0.0625 -o " +
+                (dir / "relief.png").string())
+                .status,
+            0);
+  const auto a = sightline::meshing::read_raster(dir / "direct.png").raster;
+  const auto b = sightline::meshing::read_raster(dir / "relief.png").raster;
+  ASSERT_EQ(a.width, 65);
+  ASSERT_EQ(a.values, b.values);
+  EXPECT_EQ(run(terrain + "--hillshade -o " + (dir / "t.ply").string()).status, 2);
+  EXPECT_EQ(run("fractal terrain --size 65 --scale 2,1,1 --hillshade -o " +
+                (dir / "t.png").string())
+                .status,
+            2);
+}

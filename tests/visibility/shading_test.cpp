@@ -378,5 +378,78 @@ TEST(Shadows, ABoxOnAPlaneCastsItsProjectionAlongTheSun) {
   }
 }
 
+// Given a plane rising from z = 0 to z = 2 across x in [-1, 1] (a grid of
+// quads), seen from straight above, lit by ambient light alone,
+// Then with a ramp by height of two stops every pixel is the ramp's colour at
+// the height under its centre (vertex colours interpolated: exact where the
+// colour is linear); the relative terrain ramp gives its first stop at the
+// foot and its last at the top; a ramp by slope colours the plane by its
+// angle, 45 degrees.
+TEST(Shading, ARampColoursByHeightOrSlope) {
+  meshing::Polyhedron mesh;
+  test::add_floor_grid(mesh, 8);
+  for (auto v : mesh.vertices()) {
+    auto p = mesh.point(v);
+    p = {p[0] / 4.0, p[1] / 4.0, p[0] / 4.0 + 1.0};  // z = x + 1 over [-1, 1]^2
+    mesh.set_point(v, p);
+  }
+  Camera c;
+  c.eye = {0, 0, 10};
+  c.target = {0, 0, 0};
+  c.up = {0, 1, 0};
+  c.projection = Projection::orthographic;
+  c.ortho_height = 1.8;
+  c.width = 48;
+  c.height = 48;
+  const View view = make_view(c);
+  ShadingOptions s;
+  s.ambient = glm::dvec3(1.0);
+  s.material = {glm::dvec3(1.0), glm::dvec3(0.0), std::nullopt};
+  Light none;
+  none.intensity = glm::dvec3(0.0);
+  s.lights = {none};
+  // The world x under pixel column x (orthographic, 1.8 units over 48 px).
+  auto height = [&](int x) { return (x + 0.5) / 48.0 * 1.8 - 0.9 + 1.0; };
+  ColourRamp two;
+  two.stops = {{0.0, glm::dvec3(0.0)}, {2.0, glm::dvec3(1.0, 0.5, 0.25)}};
+  s.material.ramp = two;
+  for (const ShadingModel model : {ShadingModel::gouraud}) {
+    s.model = model;
+    const Rendering r = render(mesh, view, hidden_surface_solvers()[0], s);
+    for (int y = 0; y < 48; ++y)
+      for (int x = 0; x < 48; ++x) {
+        const glm::dvec3 want = two.at(height(x));
+        for (int ch = 0; ch < 3; ++ch)
+          EXPECT_NEAR(r.image.at(x, y, ch), want[ch], 1e-5) << x << "," << y;
+      }
+  }
+  // The relative terrain ramp: z spans [0, 2], so a vertex at world x takes
+  // the ramp at (x + 1) / 2, and a pixel the mix of the vertex columns (every
+  // 0.25) on either side of it.
+  s.material.ramp = terrain_ramp();
+  {
+    const Rendering r = render(mesh, view, hidden_surface_solvers()[0], s);
+    for (int x = 0; x < 48; ++x) {
+      const double wx = height(x) - 1.0;
+      const double x0 = std::floor(wx / 0.25) * 0.25, x1 = x0 + 0.25;
+      const glm::dvec3 want = glm::mix(terrain_ramp().at((x0 + 1.0) / 2.0),
+                                       terrain_ramp().at((x1 + 1.0) / 2.0), (wx - x0) / 0.25);
+      for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(r.image.at(x, 17, ch), want[ch], 1e-5) << x;
+    }
+  }
+  // By slope: every vertex normal is 45 degrees from z.
+  ColourRamp slope;
+  slope.of = RampOf::slope;
+  slope.stops = {{0.0, glm::dvec3(0.0)}, {90.0, glm::dvec3(1.0)}};
+  s.material.ramp = slope;
+  for (auto v : mesh.vertices()) mesh.set_normal(v, {-std::sqrt(0.5), 0.0, std::sqrt(0.5)});
+  for (const ShadingModel model : {ShadingModel::flat, ShadingModel::gouraud}) {
+    s.model = model;
+    const Rendering r = render(mesh, view, hidden_surface_solvers()[0], s);
+    EXPECT_NEAR(r.image.at(20, 20, 0), 0.5, 1e-9);
+    EXPECT_NEAR(r.image.at(40, 7, 1), 0.5, 1e-9);
+  }
+}
+
 }  // namespace
 }  // namespace sightline::visibility
