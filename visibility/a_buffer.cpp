@@ -2,24 +2,30 @@
 // method", SIGGRAPH 1984), with coverage masks of S x S subsamples placed on a
 // regular grid, so that its answer is checkable against the z-buffer at S
 // times the size.
-//   1. Scan-convert each triangle over the subsample grid with the shared
-//      fill rule, gathering the subsamples it covers in each pixel of a row of
-//      pixels into one mask.
-//   2. Insert each mask as a fragment into its pixel's list: unless it lies
-//      wholly behind a fragment that covers the whole pixel; a fragment that
-//      covers the whole pixel unlinks those wholly behind it.
-//   3. Resolve each pixel: at every subsample, the nearest fragment covering
-//      it; the pixel keeps one fragment per triangle seen, with the mask of the
-//      subsamples it won.
+//   1. Sort the triangles into square tiles of pixels by their image boxes,
+//      each tile's in increasing order; the tiles are then done in parallel.
+//   2. In a tile, scan-convert each triangle over the subsample grid with the
+//      shared fill rule, gathering the subsamples it covers in each pixel of a
+//      row of pixels into one mask, and insert each mask as a fragment into
+//      its pixel's list: unless it lies wholly behind a fragment that covers
+//      the whole pixel; a fragment that covers the whole pixel unlinks those
+//      wholly behind it.
+//   3. Resolve each pixel of the tile: at every subsample, the nearest
+//      fragment covering it; the pixel keeps one fragment per triangle seen,
+//      with the mask of the subsamples it won.
 #include "visibility/a_buffer.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include "core/input_error.h"
 #include "core/memory_budget.h"
@@ -56,21 +62,29 @@ std::pair<double, double> depth_range(const ProjectedTriangle& t, int x, int y, 
           std::max(ax0, ax1) + std::max(by0, by1) + t.plane.z + slack};
 }
 
-// The per-pixel lists of step 2.
+// The side of the square tiles of pixels that are resolved each on its own,
+// in parallel: a tile's lists stay in cache.
+constexpr int kTile = 32;
+
+// The per-pixel lists of step 2 over one tile, made again for each tile.
 class FragmentLists {
  public:
-  FragmentLists(const ProjectedScene& fine, int width, int height, int samples)
-      : fine_(fine),
-        width_(width),
-        samples_(samples),
-        full_(full_mask(samples)),
-        head_(std::size_t(width) * std::size_t(height), -1),
-        front_(std::size_t(width) * std::size_t(height), std::numeric_limits<double>::infinity()),
-        max_nodes_(core::memory_budget_bytes() / 2 / sizeof(ListNode)) {}
+  FragmentLists(const ProjectedScene& fine, int samples, std::size_t max_nodes)
+      : fine_(fine), samples_(samples), full_(full_mask(samples)), max_nodes_(max_nodes) {}
 
-  // 2. One fragment of triangle k in pixel (x, y).
+  void reset(const PixelRect& tile) {
+    tile_ = tile;
+    const std::size_t n = std::size_t(tile.x1 - tile.x0) * std::size_t(tile.y1 - tile.y0);
+    head_.assign(n, -1);
+    front_.assign(n, std::numeric_limits<double>::infinity());
+    nodes_.clear();
+    free_ = -1;
+    live_ = 0;
+  }
+
+  // 2. One fragment of triangle k in pixel (x, y) of the tile.
   void insert(int x, int y, std::int32_t k, std::uint64_t mask) {
-    const std::size_t p = std::size_t(y) * std::size_t(width_) + x;
+    const std::size_t p = slot(x, y);
     const ProjectedTriangle& t = fine_.triangles[k];
     const auto [near, far] = depth_range(t, x, y, samples_);
     if (near > front_[p]) {  // wholly behind a fragment covering the pixel
@@ -97,47 +111,71 @@ class FragmentLists {
     if (n >= 0) {
       free_ = nodes_[n].next;
     } else {
-      if (nodes_.size() >= max_nodes_ || nodes_.size() >= std::size_t(INT32_MAX))
+      if (nodes_.size() >= max_nodes_)
         throw core::InputError(
             "abuffer: more than " + std::to_string(nodes_.size()) + " fragments (" +
-            std::to_string(nodes_.size() * sizeof(ListNode)) + " bytes) for " +
+            std::to_string(nodes_.size() * sizeof(ListNode)) + " bytes) in one tile of " +
+            std::to_string(kTile) + " x " + std::to_string(kTile) + " pixels for " +
             std::to_string(fine_.triangles.size()) +
             " triangles: too many overlap in the same pixels for the memory budget; use zbuffer "
             "with --antialias, which takes the same subsamples in fixed memory");
       n = static_cast<std::int32_t>(nodes_.size());
       nodes_.push_back({});
+      largest_ = std::max(largest_, nodes_.size());
     }
     nodes_[n] = {k, head_[p], mask};
     head_[p] = n;
     ++live_;
   }
 
-  std::int32_t head(std::size_t p) const { return head_[p]; }
+  std::size_t slot(int x, int y) const {
+    return std::size_t(y - tile_.y0) * std::size_t(tile_.x1 - tile_.x0) + std::size_t(x - tile_.x0);
+  }
+  std::int32_t head(int x, int y) const { return head_[slot(x, y)]; }
   const ListNode& node(std::int32_t n) const { return nodes_[n]; }
   std::uint64_t live() const { return live_; }
+  // Since construction: fragments discarded, and the most list nodes a tile held.
   std::uint64_t discarded() const { return discarded_; }
-  std::uint64_t bytes() const {
-    return nodes_.size() * sizeof(ListNode) + head_.size() * (sizeof(std::int32_t) + sizeof(double));
-  }
+  std::size_t largest() const { return largest_; }
 
  private:
   const ProjectedScene& fine_;
-  int width_, samples_;
+  int samples_;
   std::uint64_t full_;
-  core::BigVector<std::int32_t> head_;
-  core::BigVector<double> front_;  // the far depth of the nearest fragment covering the pixel
-  core::BigBuffer<ListNode> nodes_;
-  std::int32_t free_ = -1;
   std::size_t max_nodes_;
+  PixelRect tile_;
+  std::vector<std::int32_t> head_;
+  std::vector<double> front_;  // the far depth of the nearest fragment covering the pixel
+  std::vector<ListNode> nodes_;
+  std::int32_t free_ = -1;
   std::uint64_t live_ = 0, discarded_ = 0;
+  std::size_t largest_ = 0;
 };
+
+// The pixels whose subsample centres the triangle's image box may hold,
+// clipped to the image; empty when it has no area or is not finite.
+PixelRect pixel_box(const ProjectedTriangle& t, int samples, int width, int height) {
+  const double x0 = std::min({t.p[0].x, t.p[1].x, t.p[2].x}),
+               x1 = std::max({t.p[0].x, t.p[1].x, t.p[2].x});
+  const double y0 = std::min({t.p[0].y, t.p[1].y, t.p[2].y}),
+               y1 = std::max({t.p[0].y, t.p[1].y, t.p[2].y});
+  if (!(x0 < x1) || !(y0 < y1)) return {};
+  auto first = [&](double v, int n) {
+    return int(std::clamp(std::floor((v - 0.5) / samples), 0.0, double(n)));
+  };
+  auto last = [&](double v, int n) {
+    return int(std::clamp(std::floor((v + 0.5) / samples) + 1.0, 0.0, double(n)));
+  };
+  return {first(x0, width), first(y0, height), last(x1, width), last(y1, height)};
+}
 
 }  // namespace
 
 FragmentBuffer solve_a_buffer_fragments(const ProjectedScene& fine, int samples,
                                         SolverStats& stats) {
   if (samples < 1 || samples > kMaxFragmentSamples)
-    throw core::InputError("abuffer: " + std::to_string(samples) + " subsamples a side; expected 1 to " +
+    throw core::InputError("abuffer: " + std::to_string(samples) +
+                           " subsamples a side; expected 1 to " +
                            std::to_string(kMaxFragmentSamples));
   const Camera& camera = fine.view.camera;
   FragmentBuffer out;
@@ -145,119 +183,163 @@ FragmentBuffer solve_a_buffer_fragments(const ProjectedScene& fine, int samples,
   out.height = camera.height / samples;
   out.samples = samples;
   const int s = samples;
-  FragmentLists lists(fine, out.width, out.height, s);
-  const PixelRect grid{0, 0, out.width * s, out.height * s};
+  const int tiles_x = (out.width + kTile - 1) / kTile, tiles_y = (out.height + kTile - 1) / kTile;
+  const std::size_t tiles = std::size_t(tiles_x) * std::size_t(tiles_y);
 
-  // 1-2. The masks of each triangle, a row of pixels at a time.
-  std::vector<std::uint64_t> row(std::size_t(out.width), 0);
-  constexpr std::size_t kReportEvery = 4096;  // triangles
-  core::ProgressTask progress("abuffer solver", static_cast<double>(fine.triangles.size()));
-  for (std::size_t k = 0; k < fine.triangles.size(); ++k) {
-    if (k % kReportEvery == kReportEvery - 1) progress.advance(kReportEvery);
-    const ProjectedTriangle& t = fine.triangles[k];
-    const auto id = static_cast<std::int32_t>(k);
-    int pixel_row = -1, lo = out.width, hi = -1;  // the touched pixels [lo, hi] of pixel_row
-    auto flush = [&] {
-      for (int x = lo; x <= hi; ++x)
-        if (row[x] != 0) {
-          lists.insert(x, pixel_row, id, row[x]);
-          row[x] = 0;
-        }
-      lo = out.width;
-      hi = -1;
-    };
-    scan_convert_triangle({t.p[0].x, t.p[0].y}, {t.p[1].x, t.p[1].y}, {t.p[2].x, t.p[2].y}, grid,
-                          [&](int r, int x0, int x1) {
-                            if (r / s != pixel_row) {
-                              flush();
-                              pixel_row = r / s;
-                            }
-                            const int j = r % s;
-                            const int first = x0 / s, last = (x1 - 1) / s;
-                            for (int x = first; x <= last; ++x) {
-                              const int i0 = std::max(x0, x * s) - x * s,
-                                        i1 = std::min(x1, x * s + s) - x * s;
-                              row[x] |= ((std::uint64_t{1} << (i1 - i0)) - 1) << (j * s + i0);
-                            }
-                            lo = std::min(lo, first);
-                            hi = std::max(hi, last);
-                          });
-    flush();
+  // 1. The triangles of each tile, in increasing order (counted, then laid
+  //    out), so that ties resolve as in the z-buffer.
+  std::vector<std::uint32_t> tile_start(tiles + 1, 0);
+  auto for_each_tile = [&](std::size_t k, auto&& f) {
+    const PixelRect box = pixel_box(fine.triangles[k], s, out.width, out.height);
+    if (box.empty()) return;
+    for (int ty = box.y0 / kTile; ty <= (box.y1 - 1) / kTile; ++ty)
+      for (int tx = box.x0 / kTile; tx <= (box.x1 - 1) / kTile; ++tx)
+        f(std::size_t(ty) * std::size_t(tiles_x) + std::size_t(tx));
+  };
+  for (std::size_t k = 0; k < fine.triangles.size(); ++k)
+    for_each_tile(k, [&](std::size_t tile) { ++tile_start[tile + 1]; });
+  for (std::size_t t = 0; t < tiles; ++t) tile_start[t + 1] += tile_start[t];
+  core::BigBuffer<std::uint32_t> tile_triangles(tile_start[tiles]);
+  {
+    std::vector<std::uint32_t> at(tile_start.begin(), tile_start.end() - 1);
+    for (std::size_t k = 0; k < fine.triangles.size(); ++k)
+      for_each_tile(k, [&](std::size_t tile) { tile_triangles[at[tile]++] = std::uint32_t(k); });
   }
 
-  // 3. Each pixel resolved at its subsamples, rows in parallel: the winners'
-  //    masks, then the rows' fragments laid end to end.
+  // 2-3. Each tile: its triangles' masks inserted, then its pixels resolved
+  //      at their subsamples into the tile's fragments, pixel by pixel.
   const std::size_t pixels = std::size_t(out.width) * std::size_t(out.height);
-  std::vector<std::vector<std::pair<std::int32_t, std::uint64_t>>> rows(std::size_t(out.height));
-  std::vector<std::uint32_t> row_largest(std::size_t(out.height), 0);
   out.first.assign(pixels + 1, 0);
-  tbb::parallel_for(0, out.height, [&](int y) {
+  std::vector<std::vector<std::pair<std::int32_t, std::uint64_t>>> resolved(tiles);
+  const std::size_t max_nodes =
+      core::memory_budget_bytes() / 2 / sizeof(ListNode) /
+      std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
+  std::atomic<std::uint64_t> kept{0}, discarded{0}, largest_pixel{0}, list_bytes{0};
+  core::ProgressTask progress("abuffer solver", double(tiles));
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles, 1), [&](const auto& range) {
+    FragmentLists lists(fine, s, max_nodes);
+    std::vector<std::uint64_t> row(kTile, 0);
     std::vector<ListNode> list;
     std::vector<std::int32_t> winner(std::size_t(s) * s);
-    auto& resolved = rows[y];
-    for (int x = 0; x < out.width; ++x) {
-      const std::size_t p = out.index(x, y);
-      list.clear();
-      for (std::int32_t n = lists.head(p); n >= 0; n = lists.node(n).next)
-        list.push_back(lists.node(n));
-      row_largest[y] = std::max(row_largest[y], static_cast<std::uint32_t>(list.size()));
-      const std::size_t before = resolved.size();
-      bool alone = list.size() == 1;
-      if (alone) {
-        const auto [near, far] = depth_range(fine.triangles[list[0].triangle], x, y, s);
-        alone = std::isfinite(near) && std::isfinite(far);
-      }
-      if (alone) {
-        resolved.emplace_back(list[0].triangle, list[0].mask);
-      } else if (!list.empty()) {
-        // The nearest fragment at each subsample; of equal depths the lower
-        // triangle index (the z-buffer's first). A depth that is not finite
-        // never wins, as it never passes the z-buffer's test.
-        for (int j = 0; j < s; ++j)
-          for (int i = 0; i < s; ++i) {
-            const glm::dvec2 q(s * double(x) + i + 0.5, s * double(y) + j + 0.5);
-            const std::uint64_t bit = std::uint64_t{1} << (j * s + i);
-            std::int32_t best = -1;
-            double nearest = std::numeric_limits<double>::infinity();
-            for (const ListNode& f : list) {
-              if (!(f.mask & bit)) continue;
-              const double z = fine.triangles[f.triangle].depth_at(q);
-              if (z < nearest || (z == nearest && best >= 0 && f.triangle < best)) {
-                nearest = z;
-                best = f.triangle;
-              }
+    std::uint64_t tile_kept = 0, tile_largest = 0, tile_bytes = 0;
+    for (std::size_t tile = range.begin(); tile < range.end(); ++tile) {
+      const int tx0 = int(tile % tiles_x) * kTile, ty0 = int(tile / tiles_x) * kTile;
+      const PixelRect rect{tx0, ty0, std::min(tx0 + kTile, out.width),
+                           std::min(ty0 + kTile, out.height)};
+      const PixelRect grid{rect.x0 * s, rect.y0 * s, rect.x1 * s, rect.y1 * s};
+      lists.reset(rect);
+      for (std::uint32_t i = tile_start[tile]; i < tile_start[tile + 1]; ++i) {
+        const auto id = static_cast<std::int32_t>(tile_triangles[i]);
+        const ProjectedTriangle& t = fine.triangles[id];
+        int pixel_row = -1, lo = rect.x1, hi = rect.x0 - 1;  // the touched pixels of pixel_row
+        auto flush = [&] {
+          for (int x = lo; x <= hi; ++x)
+            if (row[x - rect.x0] != 0) {
+              lists.insert(x, pixel_row, id, row[x - rect.x0]);
+              row[x - rect.x0] = 0;
             }
-            winner[std::size_t(j) * s + i] = best;
-          }
-        for (std::size_t b = 0; b < winner.size(); ++b) {
-          if (winner[b] < 0) continue;
-          auto seen = std::find_if(resolved.begin() + std::ptrdiff_t(before), resolved.end(),
-                                   [&](const auto& f) { return f.first == winner[b]; });
-          if (seen == resolved.end()) {
-            resolved.emplace_back(winner[b], 0);
-            seen = resolved.end() - 1;
-          }
-          seen->second |= std::uint64_t{1} << b;
-        }
+          lo = rect.x1;
+          hi = rect.x0 - 1;
+        };
+        scan_convert_triangle({t.p[0].x, t.p[0].y}, {t.p[1].x, t.p[1].y}, {t.p[2].x, t.p[2].y},
+                              grid, [&](int r, int x0, int x1) {
+                                if (r / s != pixel_row) {
+                                  flush();
+                                  pixel_row = r / s;
+                                }
+                                const int j = r % s;
+                                const int first = x0 / s, last = (x1 - 1) / s;
+                                for (int x = first; x <= last; ++x) {
+                                  const int i0 = std::max(x0, x * s) - x * s,
+                                            i1 = std::min(x1, x * s + s) - x * s;
+                                  row[x - rect.x0] |= ((std::uint64_t{1} << (i1 - i0)) - 1)
+                                                      << (j * s + i0);
+                                }
+                                lo = std::min(lo, first);
+                                hi = std::max(hi, last);
+                              });
+        flush();
       }
-      out.first[p + 1] = static_cast<std::uint32_t>(resolved.size() - before);
+      tile_kept += lists.live();
+      auto& fragments = resolved[tile];
+      for (int y = rect.y0; y < rect.y1; ++y)
+        for (int x = rect.x0; x < rect.x1; ++x) {
+          list.clear();
+          for (std::int32_t n = lists.head(x, y); n >= 0; n = lists.node(n).next)
+            list.push_back(lists.node(n));
+          tile_largest = std::max<std::uint64_t>(tile_largest, list.size());
+          const std::size_t before = fragments.size();
+          bool alone = list.size() == 1;
+          if (alone) {
+            const auto [near, far] = depth_range(fine.triangles[list[0].triangle], x, y, s);
+            alone = std::isfinite(near) && std::isfinite(far);
+          }
+          if (alone) {
+            fragments.emplace_back(list[0].triangle, list[0].mask);
+          } else if (!list.empty()) {
+            // The nearest fragment at each subsample; of equal depths the
+            // lower triangle index (the z-buffer's first). A depth that is
+            // not finite never wins, as it never passes the z-buffer's test.
+            for (int j = 0; j < s; ++j)
+              for (int i = 0; i < s; ++i) {
+                const glm::dvec2 q(s * double(x) + i + 0.5, s * double(y) + j + 0.5);
+                const std::uint64_t bit = std::uint64_t{1} << (j * s + i);
+                std::int32_t best = -1;
+                double nearest = std::numeric_limits<double>::infinity();
+                for (const ListNode& f : list) {
+                  if (!(f.mask & bit)) continue;
+                  const double z = fine.triangles[f.triangle].depth_at(q);
+                  if (z < nearest || (z == nearest && best >= 0 && f.triangle < best)) {
+                    nearest = z;
+                    best = f.triangle;
+                  }
+                }
+                winner[std::size_t(j) * s + i] = best;
+              }
+            for (std::size_t b = 0; b < winner.size(); ++b) {
+              if (winner[b] < 0) continue;
+              auto seen = std::find_if(fragments.begin() + std::ptrdiff_t(before), fragments.end(),
+                                       [&](const auto& f) { return f.first == winner[b]; });
+              if (seen == fragments.end()) {
+                fragments.emplace_back(winner[b], 0);
+                seen = fragments.end() - 1;
+              }
+              seen->second |= std::uint64_t{1} << b;
+            }
+          }
+          out.first[out.index(x, y) + 1] = static_cast<std::uint32_t>(fragments.size() - before);
+        }
     }
+    tile_bytes = lists.largest() * sizeof(ListNode);
+    kept += tile_kept;
+    discarded += lists.discarded();
+    list_bytes += tile_bytes;
+    std::uint64_t seen = largest_pixel.load();
+    while (tile_largest > seen && !largest_pixel.compare_exchange_weak(seen, tile_largest)) {
+    }
+    progress.advance(double(range.size()));
   });
+
+  // The tiles' fragments laid out pixel by pixel.
   for (std::size_t p = 0; p < pixels; ++p) out.first[p + 1] += out.first[p];
   out.triangle.resize(out.first[pixels]);
   out.mask.resize(out.first[pixels]);
-  tbb::parallel_for(0, out.height, [&](int y) {
-    std::size_t at = out.first[out.index(0, y)];
-    for (const auto& [k, m] : rows[y]) {
-      out.triangle[at] = k;
-      out.mask[at++] = m;
-    }
+  tbb::parallel_for(std::size_t{0}, tiles, [&](std::size_t tile) {
+    const int tx0 = int(tile % tiles_x) * kTile, ty0 = int(tile / tiles_x) * kTile;
+    std::size_t from = 0;
+    for (int y = ty0; y < std::min(ty0 + kTile, out.height); ++y)
+      for (int x = tx0; x < std::min(tx0 + kTile, out.width); ++x) {
+        const std::size_t p = out.index(x, y);
+        for (std::uint32_t f = out.first[p]; f < out.first[p + 1]; ++f, ++from) {
+          out.triangle[f] = resolved[tile][from].first;
+          out.mask[f] = resolved[tile][from].second;
+        }
+      }
   });
-  stats.add("fragments", lists.live());
-  stats.add("max_fragments_per_pixel",
-            row_largest.empty() ? 0 : *std::max_element(row_largest.begin(), row_largest.end()));
-  stats.add("fragment_bytes", lists.bytes());
-  stats.add("discarded", lists.discarded());
+  stats.add("fragments", kept);
+  stats.add("max_fragments_per_pixel", largest_pixel);
+  stats.add("fragment_bytes", list_bytes);
+  stats.add("discarded", discarded);
   stats.add("resolved_fragments", out.first[pixels]);
   return out;
 }

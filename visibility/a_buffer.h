@@ -38,9 +38,12 @@ constexpr int kMaxFragmentSamples = 8;
 // kept. Resolution takes at each subsample the nearest fragment that covers
 // it (of equal depths, the lower triangle index, as the z-buffer keeps the
 // first): the z-buffer's answer at every subsample, at a memory that follows
-// the fragments rather than the subsamples. Work: fragments (kept before
-// resolution), max_fragments_per_pixel, fragment_bytes (of the lists at their
-// largest), discarded, resolved_fragments.
+// the fragments rather than the subsamples. The image is done in square tiles
+// in parallel, each tile's triangles in increasing order. Work: fragments
+// (kept before resolution), max_fragments_per_pixel, fragment_bytes (the
+// lists of each thread's largest tile, summed: the most held at once),
+// discarded, resolved_fragments. Throws core::InputError when one tile's
+// lists would pass the memory budget.
 FragmentBuffer solve_a_buffer_fragments(const ProjectedScene& fine, int samples,
                                         SolverStats& stats);
 

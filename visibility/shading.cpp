@@ -22,6 +22,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "core/big_vector.h"
 #include "core/progress.h"
 
 #include "visibility/bvh.h"
@@ -386,12 +387,14 @@ class Shader {
   bool flat_, perspective_;
   int groups_;
   glm::dvec3 horizon_;
-  std::vector<std::int32_t> face_slot_, vertex_slot_;
-  std::vector<int> faces_, vertices_;
-  std::vector<const Material*> face_material_, vertex_material_;
+  // Per mesh face and vertex, and per face and vertex seen: large arrays,
+  // on huge pages.
+  core::BigVector<std::int32_t> face_slot_, vertex_slot_;
+  core::BigVector<int> faces_, vertices_;
+  core::BigVector<const Material*> face_material_, vertex_material_;
   std::vector<std::pair<const Material*, glm::dvec2>> ranges_;
-  std::vector<glm::dvec3> face_normals_, face_colour_, face_light_, vertex_light_, vertex_colour_,
-      vertex_normal_, vertex_point_;
+  core::BigBuffer<glm::dvec3> face_normals_, face_colour_, face_light_, vertex_light_,
+      vertex_colour_, vertex_normal_, vertex_point_;
   std::optional<Bvh> bvh_;
 };
 

@@ -82,7 +82,7 @@ void Solver10k(benchmark::State& state) {
   state.counters["triangles"] = static_cast<double>(p.scene.triangles.size());
   state.counters["build_ms"] = build / static_cast<double>(state.iterations());
 }
-BENCHMARK(Solver10k)->DenseRange(0, 6)->Unit(benchmark::kMillisecond);
+BENCHMARK(Solver10k)->DenseRange(0, 7)->Unit(benchmark::kMillisecond);
 
 // The z-buffer alone (the solve of `render --stats`).
 void ZBufferTerrain(benchmark::State& state) {
@@ -121,10 +121,70 @@ BENCHMARK(ImageSpaceTerrain)
 void ZBufferTerrainFrame(benchmark::State& state) {
   const Prepared& p = terrain_scene(static_cast<int>(state.range(0)));
   const auto zbuffer = visibility::hidden_surface_solvers()[0];
-  for (auto _ : state) benchmark::DoNotOptimize(visibility::render(p.mesh, p.view, zbuffer));
+  double project = 0, solve = 0, shade = 0;
+  for (auto _ : state) {
+    const visibility::Rendering r = visibility::render(p.mesh, p.view, zbuffer);
+    project += r.project_ms;
+    solve += r.solve_ms;
+    shade += r.shade_ms;
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["project_ms"] = project / n;
+  state.counters["solve_ms"] = solve / n;
+  state.counters["shade_ms"] = shade / n;
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(p.mesh.n_faces()));
 }
 BENCHMARK(ZBufferTerrainFrame)->Arg(10)->Arg(11)->ArgName("level")->Unit(benchmark::kMillisecond);
+
+// The same frame antialiased with 4 x 4 subsamples a pixel: the A-buffer
+// (fragments shaded once each) beside the z-buffer at 4 times the size
+// box-filtered (supersampling, the simplest correct alternative).
+void AntialiasedTerrainFrame(benchmark::State& state) {
+  const Prepared& p = terrain_scene(static_cast<int>(state.range(1)));
+  const auto solver = *visibility::find_solver(state.range(0) == 0 ? "abuffer" : "zbuffer");
+  double project = 0, solve = 0, shade = 0;
+  for (auto _ : state) {
+    const visibility::Rendering r = visibility::render(p.mesh, p.view, solver, {}, 4);
+    project += r.project_ms;
+    solve += r.solve_ms;
+    shade += r.shade_ms;
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.SetLabel(std::string(solver.name) + " S=4");
+  state.counters["project_ms"] = project / n;
+  state.counters["solve_ms"] = solve / n;
+  state.counters["shade_ms"] = shade / n;
+}
+BENCHMARK(AntialiasedTerrainFrame)
+    ->ArgsProduct({{0, 1}, {10}})
+    ->ArgNames({"abuffer0_supersample1", "level"})
+    ->Unit(benchmark::kMillisecond);
+
+// The z-buffer's frame with shadows from one sun: a shadow ray from every
+// pixel seen (the hierarchy's build counted apart), to compare with the ray
+// caster's primary rays (RaycastTerrain) on the same view.
+void ShadowedTerrainFrame(benchmark::State& state) {
+  const Prepared& p = terrain_scene(static_cast<int>(state.range(0)));
+  const auto zbuffer = visibility::hidden_surface_solvers()[0];
+  visibility::ShadingOptions shading;
+  shading.lights = visibility::default_lights(p.view);
+  shading.shadows = state.range(1) != 0;
+  double shade = 0, build = 0, rays = 0;
+  for (auto _ : state) {
+    const visibility::Rendering r = visibility::render(p.mesh, p.view, zbuffer, shading);
+    shade += r.shade_ms;
+    build += r.shading.shadow_build_ms;
+    rays += double(r.shading.shadow_rays);
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["shade_ms"] = shade / n;
+  state.counters["shadow_build_ms"] = build / n;
+  state.counters["shadow_rays"] = rays / n;
+}
+BENCHMARK(ShadowedTerrainFrame)
+    ->ArgsProduct({{10}, {0, 1}})
+    ->ArgNames({"level", "shadows"})
+    ->Unit(benchmark::kMillisecond);
 
 std::vector<std::array<glm::dvec3, 3>> mesh_triangles(const meshing::Polyhedron& mesh) {
   std::vector<std::array<glm::dvec3, 3>> out;
