@@ -16,6 +16,13 @@ namespace sightline::core {
 // with std::free. Returns nullptr when out of memory.
 void* huge_page_allocate(std::size_t bytes) noexcept;
 
+// Releases a block of `bytes` from huge_page_allocate. A large block may be
+// kept, up to a quarter of the memory budget in all, for the next request of
+// about its size (its pages then neither fault nor are cleared again);
+// anything else goes back to std::free. Blocks from huge_page_allocate may
+// also be released with std::free.
+void huge_page_free(void* data, std::size_t bytes) noexcept;
+
 // Marks the 2 MiB pages that lie inside [data, data + bytes) for transparent
 // huge pages: for a large array that another library allocated (OpenMesh's
 // std::vectors), before it is first written. Advice only; nothing happens to
@@ -36,7 +43,7 @@ struct HugePageAllocator {
     if (void* p = huge_page_allocate(n * sizeof(T))) return static_cast<T*>(p);
     throw std::bad_alloc();
   }
-  void deallocate(T* p, std::size_t) { std::free(p); }
+  void deallocate(T* p, std::size_t n) { huge_page_free(p, n * sizeof(T)); }
   template <class U>
   bool operator==(const HugePageAllocator<U>&) const {
     return true;

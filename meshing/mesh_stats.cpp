@@ -79,10 +79,14 @@ std::vector<int> face_components(const Polyhedron& mesh, int* count) {
     }
     return f;
   };
-  for (auto e : mesh.edges()) {
-    const auto h0 = mesh.halfedge_handle(e, 0), h1 = mesh.halfedge_handle(e, 1);
-    const int a = mesh.face_handle(h0).idx(), b = mesh.face_handle(h1).idx();
+  const int edges = static_cast<int>(mesh.n_edges());
+  for (int e = 0; e < edges; ++e) {
+    const auto eh = mesh.edge_handle(e);
+    const int a = mesh.face_handle(mesh.halfedge_handle(eh, 0)).idx(),
+              b = mesh.face_handle(mesh.halfedge_handle(eh, 1)).idx();
     if (a < 0 || b < 0) continue;
+    // Neighbouring faces are mostly joined already: test the cheap case first.
+    if (parent[a] == parent[b]) continue;
     const int ra = find(a), rb = find(b);
     if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);  // the root is the lowest face
   }

@@ -482,6 +482,7 @@ Composition compose(const PlacedScene& placed, const visibility::View* view) {
   } else {
     world.mesh = with_mesh[0]->mesh;
   }
+  if (world.mesh) visibility::find_components(world);
   return c;
 }
 

@@ -120,22 +120,29 @@ std::vector<WorldSegment> chain_edges(std::vector<WorldSegment> edges, std::size
 
 glm::dvec3 face_normal(const meshing::Polyhedron& mesh, meshing::Polyhedron::FaceHandle f,
                        glm::dvec3* centroid) {
-  std::array<glm::dvec3, 8> small;
-  std::vector<glm::dvec3> large;
-  int n = 0;
-  glm::dvec3 sum(0.0);
-  for (auto v : mesh.fv_range(f)) {
-    const glm::dvec3 p = meshing::to_glm(mesh.point(v));
+  // Newell's sums (meshing::newell_plane) over the face's corners in the
+  // order fv_range gives them (the target of the face's halfedge first),
+  // walked through the halfedges directly: the same sums, term for term.
+  auto newell = [](glm::dvec3& n, const glm::dvec3& p, const glm::dvec3& q) {
+    n.x += (p.y - q.y) * (p.z + q.z);
+    n.y += (p.z - q.z) * (p.x + q.x);
+    n.z += (p.x - q.x) * (p.y + q.y);
+  };
+  const auto start = mesh.halfedge_handle(f);
+  auto h = start;
+  const glm::dvec3 first = meshing::to_glm(mesh.point(mesh.to_vertex_handle(h)));
+  glm::dvec3 previous = first, sum = first, n(0.0);
+  int count = 1;
+  for (h = mesh.next_halfedge_handle(h); h != start; h = mesh.next_halfedge_handle(h)) {
+    const glm::dvec3 p = meshing::to_glm(mesh.point(mesh.to_vertex_handle(h)));
+    newell(n, previous, p);
     sum += p;
-    if (n < 8) small[n] = p;
-    if (n == 8) large.assign(small.begin(), small.end());
-    if (n >= 8) large.push_back(p);
-    ++n;
+    previous = p;
+    ++count;
   }
-  if (centroid) *centroid = sum / double(std::max(n, 1));
-  const auto plane =
-      n <= 8 ? meshing::newell_plane(std::span(small.data(), n)) : meshing::newell_plane(large);
-  return plane.normal();
+  newell(n, previous, first);
+  if (centroid) *centroid = sum / double(count);
+  return n;
 }
 
 std::string_view edge_kind_name(EdgeKind kind) {

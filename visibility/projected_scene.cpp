@@ -1,6 +1,7 @@
 #include "visibility/projected_scene.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -40,17 +41,43 @@ float nearest_float_below(double z) {
 }
 
 // Per face: whether its component is closed (no boundary edge) and lies
-// wholly beyond the near plane.
+// wholly beyond the near plane. The faces that spoil their component are found
+// in parallel; the components are made only when some face does and some do
+// not (a closed scene before the eye needs none, an open one none either when
+// every face spoils).
 std::vector<char> cullable_faces(const Polyhedron& mesh, std::span<const glm::dvec3> view_points,
-                                 double near) {
-  int count = 0;
-  const std::vector<int> component = meshing::face_components(mesh, &count);
+                                 double near, const SceneOptions& options) {
+  const std::size_t n = mesh.n_faces();
+  std::vector<char> spoils(n, 0);
+  std::atomic<std::size_t> spoiling{0};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& r) {
+    std::size_t found = 0;
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      const auto start = mesh.halfedge_handle(mesh.face_handle(int(i)));
+      auto h = start;
+      do {
+        if (mesh.is_boundary(mesh.opposite_halfedge_handle(h)) ||
+            -view_points[mesh.to_vertex_handle(h).idx()].z < near) {
+          spoils[i] = 1;
+          break;
+        }
+        h = mesh.next_halfedge_handle(h);
+      } while (h != start);
+      found += spoils[i];
+    }
+    spoiling += found;
+  });
+  if (spoiling == 0) return std::vector<char>(n, 1);
+  if (spoiling == n) return std::vector<char>(n, 0);
+  int count = options.component_count;
+  std::vector<int> made;
+  if (!options.face_components) made = meshing::face_components(mesh, &count);
+  const std::vector<int>& component = options.face_components ? *options.face_components : made;
   std::vector<char> ok(count, 1);
-  for (auto f : mesh.faces())
-    for (auto h : mesh.fh_range(f))
-      if (h.opp().is_boundary() || -view_points[h.to().idx()].z < near) ok[component[f.idx()]] = 0;
-  std::vector<char> out(mesh.n_faces());
-  for (std::size_t f = 0; f < out.size(); ++f) out[f] = ok[component[f]];
+  for (std::size_t f = 0; f < n; ++f)
+    if (spoils[f]) ok[component[f]] = 0;
+  std::vector<char> out(n);
+  for (std::size_t f = 0; f < n; ++f) out[f] = ok[component[f]];
   return out;
 }
 
@@ -101,7 +128,7 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     view_points[v] = view.to_view(meshing::to_glm(mesh.point(mesh.vertex_handle(int(v)))));
   });
   std::vector<char> cullable;
-  if (options.cull_back_faces) cullable = cullable_faces(mesh, view_points, view.near);
+  if (options.cull_back_faces) cullable = cullable_faces(mesh, view_points, view.near, options);
 
   const bool lean = !options.line_queries;
   // Pass 1: triangulate every face (ear clipping where it is concave), clip
@@ -110,25 +137,6 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   // triangle's third point).
   core::BigVector<int> side(lean ? 0 : mesh.n_halfedges(), 0);
   core::BigVector<std::array<int, 3>> tags;
-  std::size_t most_triangles = 0;  // a triangle cut by the near plane becomes at most two
-  most_triangles = tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, mesh.n_faces(), 4096), std::size_t{0},
-      [&](const tbb::blocked_range<std::size_t>& r, std::size_t sum) {
-        for (std::size_t i = r.begin(); i < r.end(); ++i) {
-          const auto f = mesh.face_handle(int(i));
-          bool near_cut = false;
-          std::size_t valence = 0;
-          for (auto w : mesh.fv_range(f)) {
-            near_cut = near_cut || -view_points[w.idx()].z < view.near;
-            ++valence;
-          }
-          sum += (near_cut ? 2 : 1) * (valence - 2);
-        }
-        return sum;
-      },
-      std::plus<>());
-  scene.triangles.reserve(most_triangles);
-  if (!lean) tags.reserve(most_triangles);
   std::vector<glm::dvec3> world, polygon, image;
   std::vector<int> loop;  // the halfedge of polygon edge k (vertex k to k + 1)
   std::vector<int> ids;   // the mesh vertex of polygon vertex k
@@ -160,8 +168,10 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   // nothing and makes no triangle).
   enum class Fast { no, edge_on, yes };
   auto fast_triangle = [&](Polyhedron::FaceHandle f, ProjectedTriangle& t) {
-    if (!lean || mesh.valence(f) != 3) return Fast::no;
+    if (!lean) return Fast::no;
     const auto first = mesh.next_halfedge_handle(mesh.halfedge_handle(f));
+    const auto third = mesh.next_halfedge_handle(mesh.next_halfedge_handle(first));
+    if (mesh.next_halfedge_handle(third) != first) return Fast::no;  // not a triangle
     const std::array<int, 3> c = {mesh.from_vertex_handle(first).idx(),
                                   mesh.from_vertex_handle(mesh.next_halfedge_handle(first)).idx(),
                                   mesh.to_vertex_handle(mesh.next_halfedge_handle(first)).idx()};
@@ -220,6 +230,25 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     });
     return scene;
   }
+  // A triangle cut by the near plane becomes at most two.
+  const std::size_t most_triangles = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, mesh.n_faces(), 4096), std::size_t{0},
+      [&](const tbb::blocked_range<std::size_t>& r, std::size_t sum) {
+        for (std::size_t i = r.begin(); i < r.end(); ++i) {
+          const auto f = mesh.face_handle(int(i));
+          bool near_cut = false;
+          std::size_t valence = 0;
+          for (auto w : mesh.fv_range(f)) {
+            near_cut = near_cut || -view_points[w.idx()].z < view.near;
+            ++valence;
+          }
+          sum += (near_cut ? 2 : 1) * (valence - 2);
+        }
+        return sum;
+      },
+      std::plus<>());
+  scene.triangles.reserve(most_triangles);
+  if (!lean) tags.reserve(most_triangles);
   std::fill(scene.face_triangles.begin(), scene.face_triangles.end(), 0);
   for (auto f : mesh.faces()) {
     if (culled(f)) {

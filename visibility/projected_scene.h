@@ -44,6 +44,11 @@ struct SceneOptions {
   // edges and around vertices). The hidden-surface solvers need only the
   // triangles, their planes and face_triangles.
   bool line_queries = true;
+  // The mesh's connected components (meshing::face_components: per face, and
+  // their number), when the caller knows them (they do not change with the
+  // view); made here when needed otherwise.
+  const std::vector<int>* face_components = nullptr;
+  int component_count = 0;
 };
 
 // An edge of a triangle that bounds the coverage (Appel's contour lines), as

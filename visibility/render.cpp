@@ -103,7 +103,7 @@ Rendering render(const World& world, const View& view, const HiddenSurfaceSolver
   };
   Rendering r;
   const auto start = clock::now();
-  SceneOptions options;
+  SceneOptions options = with_components(world, {});
   options.line_queries = false;
   r.scene = project_scene(mesh, fine, options);
   const auto projected = clock::now();

@@ -267,7 +267,7 @@ LineDrawing draw_roberts(const World& world, const View& view, const HlrOptions&
   auto segments = world_lines(world, facing, options.edges);
   std::vector<std::string> layers = world.layers;
   if (options.hatch) {
-    SceneOptions projection = options.scene;
+    SceneOptions projection = with_components(world, options.scene);
     projection.line_queries = false;
     add_hatching(world, project_scene(mesh, view, projection), *options.hatch, segments, layers);
   }

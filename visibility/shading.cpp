@@ -20,6 +20,7 @@
 #include <cmath>
 #include <iterator>
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include "core/big_vector.h"
@@ -281,27 +282,45 @@ class Shader {
   }
 
   // 1. The faces and (Gouraud) vertices of the triangles seen, numbered
-  //    densely: only these are lit, so the cost follows the image.
+  //    densely in mesh order: only these are lit, so the cost follows the
+  //    image. Marked in parallel (a vertex with the face that saw it: any
+  //    one, as a vertex belongs to the faces of one object), then numbered.
   void find_seen(std::span<const MaterialRange> materials, std::span<const std::int32_t> seen) {
     face_slot_.assign(mesh_.n_faces(), -1);
     if (!flat_) vertex_slot_.assign(mesh_.n_vertices(), -1);
-    for (const std::int32_t k : seen) {
-      if (k < 0) continue;
-      const ProjectedTriangle& t = scene_.triangles[k];
-      if (face_slot_[t.face] < 0) {
-        face_slot_[t.face] = static_cast<std::int32_t>(faces_.size());
-        faces_.push_back(t.face);
-        face_material_.push_back(&material_of_face(materials, t.face, options_.material));
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, seen.size(), 1 << 14), [&](const auto& r) {
+      for (std::size_t i = r.begin(); i < r.end(); ++i) {
+        const std::int32_t k = seen[i];
+        if (k < 0) continue;
+        const ProjectedTriangle& t = scene_.triangles[k];
+        std::atomic_ref<std::int32_t>(face_slot_[t.face]).store(0, std::memory_order_relaxed);
+        if (flat_) continue;
+        for (int v : t.vertex)
+          if (v >= 0)
+            std::atomic_ref<std::int32_t>(vertex_slot_[v]).store(t.face, std::memory_order_relaxed);
       }
-      if (flat_) continue;
-      for (int v : t.vertex)
-        if (v >= 0 && vertex_slot_[v] < 0) {
-          vertex_slot_[v] = static_cast<std::int32_t>(vertices_.size());
-          vertices_.push_back(v);
-          // A vertex belongs to the faces of one object: its material.
-          vertex_material_.push_back(face_material_[face_slot_[t.face]]);
-        }
-    }
+    });
+    for (std::size_t f = 0; f < face_slot_.size(); ++f)
+      if (face_slot_[f] >= 0) {
+        face_slot_[f] = static_cast<std::int32_t>(faces_.size());
+        faces_.push_back(static_cast<int>(f));
+      }
+    face_material_.resize(faces_.size());
+    tbb::parallel_for(std::size_t{0}, faces_.size(), [&](std::size_t i) {
+      face_material_[i] = &material_of_face(materials, faces_[i], options_.material);
+    });
+    if (flat_) return;
+    core::BigVector<int> vertex_face;
+    for (std::size_t v = 0; v < vertex_slot_.size(); ++v)
+      if (vertex_slot_[v] >= 0) {
+        vertex_face.push_back(vertex_slot_[v]);
+        vertex_slot_[v] = static_cast<std::int32_t>(vertices_.size());
+        vertices_.push_back(static_cast<int>(v));
+      }
+    vertex_material_.resize(vertices_.size());
+    tbb::parallel_for(std::size_t{0}, vertices_.size(), [&](std::size_t i) {
+      vertex_material_[i] = face_material_[face_slot_[vertex_face[i]]];
+    });
   }
   // The height range of the faces of each material with a relative ramp.
   void ramp_ranges(std::span<const MaterialRange> materials) {

@@ -1,5 +1,7 @@
 #include "visibility/world.h"
 
+#include "meshing/mesh_stats.h"
+
 #include <algorithm>
 
 #include "core/input_error.h"
@@ -58,6 +60,21 @@ World borrow_world(const meshing::Polyhedron& mesh) {
   object.end_face = static_cast<std::uint32_t>(mesh.n_faces());
   world.objects.push_back(object);
   return world;
+}
+
+void find_components(World& world) {
+  int count = 0;
+  world.face_components =
+      std::make_shared<const std::vector<int>>(meshing::face_components(*world.mesh, &count));
+  world.component_count = count;
+}
+
+SceneOptions with_components(const World& world, SceneOptions options) {
+  if (world.face_components && world.face_components->size() == world.mesh->n_faces()) {
+    options.face_components = world.face_components.get();
+    options.component_count = world.component_count;
+  }
+  return options;
 }
 
 int object_of_face(const World& world, int face) {

@@ -47,7 +47,18 @@ struct World {
   std::vector<WorldObject> objects;
   std::vector<WorldPolyline> polylines;
   std::vector<std::string> layers;
+  // The mesh's connected components (meshing::face_components) once found:
+  // the same from every eye, so that a world drawn or rendered again does
+  // not look for them again (find_components).
+  std::shared_ptr<const std::vector<int>> face_components;
+  int component_count = 0;
 };
+
+// Finds the world mesh's connected components, for every later view.
+void find_components(World& world);
+
+// The options with the world's components, when known.
+SceneOptions with_components(const World& world, SceneOptions options);
 
 // A world of one object, the given mesh, which it borrows: the mesh must
 // outlive the world and its copies.
