@@ -302,8 +302,9 @@ void write_fractal_gallery(const std::filesystem::path& dir, GallerySection& sec
 
 // Shaded images, each made by `render` from its scene file: the teapot
 // (Gouraud and flat, a warm point light and a cool fill), fBm terrain of 2M
-// triangles in a low sun (and as a hidden-line drawing), and the seven
-// hidden-surface solvers on one scene, each with the work it did.
+// triangles in a low sun with shadows, sky and haze (and as a hidden-line
+// drawing), and the eight hidden-surface solvers on one scene, each with the
+// work it did, and the A-buffer's edges beside the z-buffer's.
 void write_shaded_gallery(const std::filesystem::path& dir, GallerySection& shaded,
                           GallerySection& solvers) {
   const std::string teapot = "render scenes/teapot_lit.json --background 0.93,0.94,0.96";
@@ -318,11 +319,13 @@ void write_shaded_gallery(const std::filesystem::path& dir, GallerySection& shad
         "One intensity per face, lit at its centroid: the same lights.", "",
         "scenes/teapot_lit.json"},
        shaded);
-  make(dir, "render scenes/terrain.json --background 0.62,0.74,0.88 -o terrain_shaded.png",
+  make(dir, "render scenes/terrain_lit.json -o terrain_shaded.png",
        {"terrain_shaded.png", "Fractal terrain in a low sun",
-        "fBm gradient noise, H = 0.9, 1025 x 1025 samples (2,097,152 triangles), Gouraud, "
-        "z-buffer.",
-        "", "scenes/terrain.json"},
+        "fBm gradient noise, H = 0.9, 1025 x 1025 samples (2,097,152 triangles) and a lake: "
+        "the built-in terrain ramp by height, a low warm sun casting shadows (shadow rays "
+        "through a bounding volume hierarchy), a sky graded by elevation and haze; "
+        "the A-buffer, 4 x 4 subsamples a pixel.",
+        "", "scenes/terrain_lit.json"},
        shaded);
   make(dir, "hlr scenes/terrain.json -o terrain_feature_lines.png",
        {"terrain_feature_lines.png", "The same terrain as a hidden-line drawing",
@@ -330,7 +333,7 @@ void write_shaded_gallery(const std::filesystem::path& dir, GallerySection& shad
         "drawn as PNG (the SVG of so many lines is heavy for a browser).",
         "", "scenes/terrain.json"},
        shaded);
-  // The seven solvers on the teapot (its handle and spout pierce the body).
+  // The eight solvers on the teapot (its handle and spout pierce the body).
   std::string work;
   for (const auto& solver : visibility::hidden_surface_solvers()) {
     const std::string name(solver.name);
@@ -353,6 +356,20 @@ void write_shaded_gallery(const std::filesystem::path& dir, GallerySection& shad
          "scenes/teapot_lit.json", seconds});
   }
   core::atomic_write_text(dir / "hidden_surface_solvers.txt", work);
+  // The spout's edges, 5 times: one sample a pixel against the A-buffer's 16.
+  for (const char* name : {"zbuffer", "abuffer"}) {
+    const std::string file = std::string("hidden_surface_crop_") + name + ".png";
+    make(dir,
+         teapot + " --grid 8x8 --size 320x240 --solver " + name +
+             " --crop 196,112,64,48 --zoom 5 -o " + file,
+         {file, std::string(name) + ", the spout's edges enlarged 5 times",
+          std::string(name) == "zbuffer"
+              ? "One sample at each pixel centre: every edge a staircase."
+              : "Coverage masks of 4 x 4 subsamples, resolved front to back: each pixel the "
+                "mean of what its subsamples see.",
+          "", "scenes/teapot_lit.json"},
+         solvers);
+  }
 }
 
 // A composed scene (the README's example), drawn with hidden lines (each

@@ -3,6 +3,7 @@
 // hidden-surface solver, lit with ambient and diffuse light.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <limits>
@@ -21,6 +22,7 @@
 #include "core/input_file.h"
 #include "core/memory_budget.h"
 #include "meshing/raster.h"
+#include "meshing/raster_crop.h"
 #include "scene/compose.h"
 #include "scene/input_scene.h"
 #include "visibility/render.h"
@@ -49,6 +51,8 @@ struct RenderCommand {
   bool sky = false;
   bool shadows = false;
   std::string ramp;
+  std::string crop;
+  int zoom = 1;
   double haze = 0.0;
   bool stats = false;
   CameraOptions camera;
@@ -166,6 +170,21 @@ void run(const RenderCommand& c) {
                            std::to_string(view.camera.height) + ": " + fixed(pixels / 1e6) +
                            " megapixels; images are limited to " +
                            std::to_string(meshing::kMaxRasterPixels) + " pixels");
+  // The window of --crop, checked before any work.
+  meshing::RasterWindow window{0, 0, view.camera.width, view.camera.height};
+  if (!c.crop.empty()) {
+    const auto v = parse_numbers(c.crop, "--crop", 4, "100,80,64,48");
+    for (double x : v)
+      if (x != std::floor(x) || std::abs(x) > 1e9)
+        throw core::InputError("--crop " + c.crop + ": expected four whole numbers X,Y,W,H");
+    window = {int(v[0]), int(v[1]), int(v[2]), int(v[3])};
+    if (window.width < 1 || window.height < 1 || window.x < 0 || window.y < 0 ||
+        window.x > view.camera.width - window.width ||
+        window.y > view.camera.height - window.height)
+      throw core::InputError("--crop " + c.crop + ": the window must be non-empty and lie inside the " +
+                             std::to_string(view.camera.width) + "x" +
+                             std::to_string(view.camera.height) + " image");
+  }
   const int s = c.antialias > 0 ? c.antialias
                                  : scene.render.antialias.value_or(solver->default_antialias);
   core::check_memory("render --size " + std::to_string(view.camera.width) + "x" +
@@ -202,7 +221,11 @@ void run(const RenderCommand& c) {
                                  : meshing::SampleFormat::automatic;
   if (c.bits == 16 && core::lower_extension(c.output) == ".exr")
     format.format = meshing::SampleFormat::automatic;  // half
-  meshing::write_raster(r.image, c.output, format);
+  if (!c.crop.empty() || c.zoom > 1) {
+    meshing::write_raster(meshing::crop(r.image, window, c.zoom), c.output, format);
+  } else {
+    meshing::write_raster(r.image, c.output, format);
+  }
   const auto end = clock::now();
 
   if (c.stats) {
@@ -304,6 +327,11 @@ void register_render(CLI::App& app) {
                   "Colour the surface by a ramp: terrain (water, sand, grass, rock, snow over "
                   "the height range), times --color")
       ->check(CLI::IsMember({"terrain"}));
+  cmd->add_option("--crop", c->crop,
+                  "Write only the window X,Y,W,H of the image (pixels from the top left)");
+  cmd->add_option("--zoom", c->zoom,
+                  "Enlarge what is written N times by repeating each pixel, to see the pixels")
+      ->check(CLI::Range(1, meshing::kMaxZoom));
   cmd->add_option("--bits", c->bits,
                   "Bits per sample: 8 or 16 (PNG, TIFF), 16 (half) or 32 (float; EXR, TIFF); "
                   "default 8 for PNG and TIFF, 16 for EXR")

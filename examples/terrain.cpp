@@ -1,5 +1,6 @@
-// Fractal terrain (fBm by diamond-square, 513 x 513 samples) shaded in a low
-// sun with a cool fill light: terrain.png.
+// Fractal terrain (fBm by diamond-square, 513 x 513 samples) coloured by the
+// built-in terrain ramp, in a low sun that casts shadows, under a sky with
+// haze, antialiased by the A-buffer: terrain.png.
 #include <sightline/fractals/terrain.h>
 #include <sightline/meshing/raster.h>
 #include <sightline/visibility/render.h>
@@ -21,18 +22,20 @@ int main() {
   camera.height = 640;
 
   visibility::ShadingOptions shading;
-  shading.material.k_a = shading.material.k_d = {0.55, 0.5, 0.4};
+  shading.material.k_a = shading.material.k_d = glm::dvec3(1.0);
+  shading.material.ramp = visibility::terrain_ramp();
   visibility::Light sun;
   sun.directional = true;
   sun.direction = {-1.0, -0.4, 0.5};
-  sun.intensity = {1.0, 0.9, 0.75};
-  visibility::Light sky = sun;
-  sky.direction = {0.5, 1.0, 1.0};
-  sky.intensity = {0.15, 0.2, 0.3};
-  shading.lights = {sun, sky};
+  sun.intensity = {1.1, 1.0, 0.85};
+  shading.lights = {sun};
+  shading.ambient = {0.15, 0.18, 0.24};
+  shading.shadows = true;
+  shading.sky = visibility::Sky{};
+  shading.haze = 12.0;
 
-  const auto zbuffer = visibility::hidden_surface_solvers()[0];
+  const auto abuffer = *visibility::find_solver("abuffer");
   meshing::write_raster(
-      visibility::render(terrain, visibility::make_view(camera), zbuffer, shading).image,
+      visibility::render(terrain, visibility::make_view(camera), abuffer, shading, 4).image,
       "terrain.png");
 }

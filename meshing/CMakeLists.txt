@@ -16,6 +16,7 @@ add_library(sightline_meshing STATIC
   mesh_file.cpp
   image_container.cpp
   raster.cpp
+  raster_crop.cpp
   heightfield.cpp)
 add_library(sightline::meshing ALIAS sightline_meshing)
 sightline_public_library(sightline_meshing meshing)

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -188,12 +189,25 @@ FragmentBuffer solve_a_buffer_fragments(const ProjectedScene& fine, int samples,
 
   // 1. The triangles of each tile, in increasing order (counted, then laid
   //    out), so that ties resolve as in the z-buffer.
+  //    The tiles each triangle's box reaches, found in parallel.
+  struct TileBox {
+    std::uint16_t x0, y0, x1, y1;  // tiles [x0, x1] x [y0, y1]; x0 > x1 for none
+  };
+  core::BigBuffer<TileBox> reach(fine.triangles.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, reach.size(), 1 << 14), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k < r.end(); ++k) {
+      const PixelRect box = pixel_box(fine.triangles[k], s, out.width, out.height);
+      reach[k] = box.empty() ? TileBox{1, 0, 0, 0}
+                             : TileBox{std::uint16_t(box.x0 / kTile), std::uint16_t(box.y0 / kTile),
+                                       std::uint16_t((box.x1 - 1) / kTile),
+                                       std::uint16_t((box.y1 - 1) / kTile)};
+    }
+  });
   std::vector<std::uint32_t> tile_start(tiles + 1, 0);
   auto for_each_tile = [&](std::size_t k, auto&& f) {
-    const PixelRect box = pixel_box(fine.triangles[k], s, out.width, out.height);
-    if (box.empty()) return;
-    for (int ty = box.y0 / kTile; ty <= (box.y1 - 1) / kTile; ++ty)
-      for (int tx = box.x0 / kTile; tx <= (box.x1 - 1) / kTile; ++tx)
+    const TileBox b = reach[k];
+    for (int ty = b.y0; ty <= b.y1; ++ty)
+      for (int tx = b.x0; tx <= b.x1; ++tx)
         f(std::size_t(ty) * std::size_t(tiles_x) + std::size_t(tx));
   };
   for (std::size_t k = 0; k < fine.triangles.size(); ++k)
@@ -220,6 +234,12 @@ FragmentBuffer solve_a_buffer_fragments(const ProjectedScene& fine, int samples,
     FragmentLists lists(fine, s, max_nodes);
     std::vector<std::uint64_t> row(kTile, 0);
     std::vector<ListNode> list;
+    struct Candidate {
+      double near;  // the least depth over the pixel
+      std::int32_t triangle;
+      std::uint64_t mask;
+    };
+    std::vector<Candidate> candidates;
     std::vector<std::int32_t> winner(std::size_t(s) * s);
     std::uint64_t tile_kept = 0, tile_largest = 0, tile_bytes = 0;
     for (std::size_t tile = range.begin(); tile < range.end(); ++tile) {
@@ -277,25 +297,40 @@ FragmentBuffer solve_a_buffer_fragments(const ProjectedScene& fine, int samples,
           if (alone) {
             fragments.emplace_back(list[0].triangle, list[0].mask);
           } else if (!list.empty()) {
-            // The nearest fragment at each subsample; of equal depths the
-            // lower triangle index (the z-buffer's first). A depth that is
-            // not finite never wins, as it never passes the z-buffer's test.
-            for (int j = 0; j < s; ++j)
-              for (int i = 0; i < s; ++i) {
-                const glm::dvec2 q(s * double(x) + i + 0.5, s * double(y) + j + 0.5);
-                const std::uint64_t bit = std::uint64_t{1} << (j * s + i);
-                std::int32_t best = -1;
-                double nearest = std::numeric_limits<double>::infinity();
-                for (const ListNode& f : list) {
-                  if (!(f.mask & bit)) continue;
-                  const double z = fine.triangles[f.triangle].depth_at(q);
-                  if (z < nearest || (z == nearest && best >= 0 && f.triangle < best)) {
-                    nearest = z;
-                    best = f.triangle;
-                  }
+            // The nearest fragment at each subsample covered; of equal
+            // depths the lower triangle index (the z-buffer's first). A depth
+            // that is not finite never wins, as it never passes the
+            // z-buffer's test. The fragments in order of their least depth
+            // over the pixel: the search at a subsample stops at the first
+            // that cannot be nearer than the best found.
+            candidates.clear();
+            std::uint64_t covered = 0;
+            for (const ListNode& f : list) {
+              const double near = depth_range(fine.triangles[f.triangle], x, y, s).first;
+              candidates.push_back({std::isnan(near) ? std::numeric_limits<double>::infinity() : near,
+                                    f.triangle, f.mask});
+              covered |= f.mask;
+            }
+            std::sort(candidates.begin(), candidates.end(),
+                      [](const Candidate& a, const Candidate& b) { return a.near < b.near; });
+            std::fill(winner.begin(), winner.end(), -1);
+            for (std::uint64_t m = covered; m != 0; m &= m - 1) {
+              const int b = std::countr_zero(m);
+              const glm::dvec2 q(s * double(x) + b % s + 0.5, s * double(y) + b / s + 0.5);
+              const std::uint64_t bit = std::uint64_t{1} << b;
+              std::int32_t best = -1;
+              double nearest = std::numeric_limits<double>::infinity();
+              for (const Candidate& c : candidates) {
+                if (c.near > nearest) break;
+                if (!(c.mask & bit)) continue;
+                const double z = fine.triangles[c.triangle].depth_at(q);
+                if (z < nearest || (z == nearest && best >= 0 && c.triangle < best)) {
+                  nearest = z;
+                  best = c.triangle;
                 }
-                winner[std::size_t(j) * s + i] = best;
               }
+              winner[std::size_t(b)] = best;
+            }
             for (std::size_t b = 0; b < winner.size(); ++b) {
               if (winner[b] < 0) continue;
               auto seen = std::find_if(fragments.begin() + std::ptrdiff_t(before), fragments.end(),

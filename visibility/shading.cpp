@@ -449,22 +449,38 @@ meshing::Raster shade_fragments(const meshing::Polyhedron& mesh, const Projected
       std::span<const std::int32_t>(fragments.triangle.data(), fragments.triangle.size()), report);
   const int s = fragments.samples;
   const std::uint64_t all = s * s == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << (s * s)) - 1;
+  // The sum of the column offsets i of the bits set in a row of a mask.
+  std::array<double, 256> column_sum{};
+  for (unsigned row = 0; row < (1u << s); ++row)
+    for (int i = 0; i < s; ++i)
+      if (row & (1u << i)) column_sum[row] += i;
   meshing::Raster image(fragments.width, fragments.height, 3);
   std::atomic<std::uint64_t> rays{0};
   tbb::parallel_for(0, fragments.height, [&](int y) {
     std::uint64_t row_rays = 0;
     std::vector<glm::dvec2> points;
-    // The subsample centres of a mask (fine image coordinates) and their
-    // centroid.
+    // The centroid of a mask's subsample centres (fine image coordinates)
+    // and their count, row by row of the mask; with shadows also the
+    // centres themselves, where the shadows are tested.
+    int count = 0;
     auto centres = [&](int x, std::uint64_t mask) {
       points.clear();
       glm::dvec2 sum(0.0);
-      for (std::uint64_t m = mask; m != 0; m &= m - 1) {
-        const int b = std::countr_zero(m);
-        points.emplace_back(s * double(x) + b % s + 0.5, s * double(y) + b / s + 0.5);
-        sum += points.back();
+      count = 0;
+      for (int j = 0; j < s; ++j) {
+        const auto row = static_cast<unsigned>((mask >> (j * s)) & ((1u << s) - 1u));
+        if (row == 0) continue;
+        const int n = std::popcount(row);
+        sum += glm::dvec2(n * (s * double(x) + 0.5) + column_sum[row],
+                          n * (s * double(y) + j + 0.5));
+        count += n;
       }
-      return sum / double(points.size());
+      if (options.shadows)
+        for (std::uint64_t m = mask; m != 0; m &= m - 1) {
+          const int b = std::countr_zero(m);
+          points.emplace_back(s * double(x) + b % s + 0.5, s * double(y) + b / s + 0.5);
+        }
+      return sum / double(count);
     };
     for (int x = 0; x < fragments.width; ++x) {
       const std::size_t p = fragments.index(x, y);
@@ -474,12 +490,11 @@ meshing::Raster shade_fragments(const meshing::Polyhedron& mesh, const Projected
         const std::uint64_t mask = fragments.mask[f];
         covered |= mask;
         const glm::dvec2 q = centres(x, mask);
-        sum += double(points.size()) *
-               shader.surface(fragments.triangle[f], q, points, row_rays);
+        sum += double(count) * shader.surface(fragments.triangle[f], q, points, row_rays);
       }
       if (covered != all) {
         const glm::dvec2 q = centres(x, all & ~covered);
-        sum += double(points.size()) * shader.background(q);
+        sum += double(count) * shader.background(q);
       }
       const glm::dvec3 colour = sum / double(s * s);
       for (int ch = 0; ch < 3; ++ch) image.at(x, y, ch) = static_cast<float>(colour[ch]);

@@ -35,10 +35,11 @@ VisibilityBuffer solve_z_buffer(const ProjectedScene& scene, SolverStats& stats)
   const std::size_t width = static_cast<std::size_t>(camera.width);
   const double pixels = double(camera.width) * double(camera.height);
   // As many runs as threads (at most 4), while their buffers stay small and
-  // each run has triangles enough to pay for its buffer.
+  // each run has triangles enough to pay for clearing and merging a buffer
+  // (a triangle's setup costs about what two pixels' do).
   int runs = std::clamp(tbb::this_task_arena::max_concurrency(), 1, 4);
   while (runs > 1 && (double(runs - 1) * pixels * 12.0 > kMaxRunBytes ||
-                      double(scene.triangles.size()) < double(runs) * 4096.0))
+                      double(scene.triangles.size()) < double(runs) * std::max(65536.0, pixels / 2)))
     --runs;
   // 1. Cleared buffers.
   std::vector<VisibilityBuffer> buffers;

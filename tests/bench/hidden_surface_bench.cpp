@@ -137,7 +137,12 @@ void ZBufferTerrainFrame(benchmark::State& state) {
   state.counters["shade_ms"] = shade / n;
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(p.mesh.n_faces()));
 }
-BENCHMARK(ZBufferTerrainFrame)->Arg(10)->Arg(11)->ArgName("level")->Unit(benchmark::kMillisecond);
+BENCHMARK(ZBufferTerrainFrame)
+    ->Arg(10)
+    ->Arg(11)
+    ->ArgName("level")
+    ->MinTime(3.0)  // frames after the first reuse their memory, as llvmpipe does
+    ->Unit(benchmark::kMillisecond);
 
 // The same frame antialiased with 4 x 4 subsamples a pixel: the A-buffer
 // (fragments shaded once each) beside the z-buffer at 4 times the size
@@ -161,6 +166,7 @@ void AntialiasedTerrainFrame(benchmark::State& state) {
 BENCHMARK(AntialiasedTerrainFrame)
     ->ArgsProduct({{0, 1}, {10}})
     ->ArgNames({"abuffer0_supersample1", "level"})
+    ->MinTime(3.0)
     ->Unit(benchmark::kMillisecond);
 
 // The z-buffer's frame with shadows from one sun: a shadow ray from every
@@ -187,6 +193,7 @@ void ShadowedTerrainFrame(benchmark::State& state) {
 BENCHMARK(ShadowedTerrainFrame)
     ->ArgsProduct({{10}, {0, 1}})
     ->ArgNames({"level", "shadows"})
+    ->MinTime(3.0)
     ->Unit(benchmark::kMillisecond);
 
 std::vector<std::array<glm::dvec3, 3>> mesh_triangles(const meshing::Polyhedron& mesh) {

@@ -127,7 +127,12 @@ void LlvmpipeTerrain(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * std::int64_t(a.indices.size() / 3));
   state.counters["triangles"] = double(a.indices.size() / 3);
 }
-BENCHMARK(LlvmpipeTerrain)->Arg(10)->Arg(11)->ArgName("level")->Unit(benchmark::kMillisecond);
+BENCHMARK(LlvmpipeTerrain)
+    ->Arg(10)
+    ->Arg(11)
+    ->ArgName("level")
+    ->MinTime(3.0)  // as sightline's frames: the first pays for fresh memory
+    ->Unit(benchmark::kMillisecond);
 
 RTCScene embree_scene(RTCDevice device, const Arrays& a) {
   RTCScene scene = rtcNewScene(device);

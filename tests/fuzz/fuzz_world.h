@@ -1,8 +1,9 @@
 #pragma once
 
 // What the scene fuzz targets do with a placed scene: compose it for a small
-// view framed on it (culling included) and draw it with hidden lines,
-// intersection lines and hatching.
+// view framed on it (culling included), draw it with hidden lines,
+// intersection lines and hatching, and render it with the A-buffer, shadows,
+// a sky and haze (its materials' ramps included).
 // Instancing may multiply small meshes into many faces, which the memory
 // budget allows; the fuzzers keep to small worlds to stay fast.
 
@@ -10,6 +11,7 @@
 
 #include "scene/compose.h"
 #include "visibility/appel.h"
+#include "visibility/render.h"
 
 namespace sightline::fuzz {
 
@@ -36,6 +38,11 @@ inline void draw_small_world(const scene::PlacedScene& placed) {
   options.hatch = visibility::HatchOptions{};
   options.hatch->spacing = 8.0;
   (void)visibility::draw_appel(composed.world, view, options);
+  visibility::ShadingOptions shading;
+  shading.shadows = true;
+  shading.sky = visibility::Sky{};
+  shading.haze = reach;
+  (void)visibility::render(composed.world, view, *visibility::find_solver("abuffer"), shading, 2);
 }
 
 }  // namespace sightline::fuzz

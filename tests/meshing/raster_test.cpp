@@ -13,6 +13,7 @@
 #include "core/input_error.h"
 #include "meshing/heightfield.h"
 #include "meshing/raster.h"
+#include "meshing/raster_crop.h"
 
 namespace sightline::meshing {
 namespace {
@@ -321,6 +322,32 @@ TEST(HeightfieldFile, RefusesTooSmallAndNonFiniteHeights) {
   }
   EXPECT_THROW(write_heightfield(nan, temp("nan.png")), core::InputError);
   EXPECT_FALSE(std::filesystem::exists(temp("nan.png")));
+}
+
+// Given a 7 x 5 raster of two channels whose values name their pixel,
+// Then a crop holds exactly its window, each pixel repeated zoom x zoom
+// times, and windows outside the raster or zooms out of range are refused.
+TEST(RasterCrop, AWindowZoomedRepeatsEachPixel) {
+  Raster r(7, 5, 2);
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < 7; ++x) {
+      r.at(x, y, 0) = float(x);
+      r.at(x, y, 1) = float(y);
+    }
+  const Raster c = crop(r, {2, 1, 4, 3}, 3);
+  ASSERT_EQ(c.width, 12);
+  ASSERT_EQ(c.height, 9);
+  for (int y = 0; y < 9; ++y)
+    for (int x = 0; x < 12; ++x) {
+      EXPECT_EQ(c.at(x, y, 0), float(2 + x / 3));
+      EXPECT_EQ(c.at(x, y, 1), float(1 + y / 3));
+    }
+  EXPECT_EQ(crop(r, {0, 0, 7, 5}).values, r.values);
+  EXPECT_THROW(crop(r, {4, 0, 4, 1}), core::InputError);
+  EXPECT_THROW(crop(r, {-1, 0, 2, 2}), core::InputError);
+  EXPECT_THROW(crop(r, {0, 0, 0, 2}), core::InputError);
+  EXPECT_THROW(crop(r, {0, 0, 2, 2}, 0), core::InputError);
+  EXPECT_THROW(crop(r, {0, 0, 2, 2}, kMaxZoom + 1), core::InputError);
 }
 
 }  // namespace
