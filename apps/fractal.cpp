@@ -36,8 +36,8 @@
 #include "meshing/mesh_file.h"
 #include "meshing/mesh_stats.h"
 #include "meshing/raster.h"
-#include "visibility/hillshade.h"
 #include "visibility/figure_file.h"
+#include "visibility/hillshade.h"
 #include "visibility/plane_figure.h"
 
 namespace sightline::apps {

@@ -110,9 +110,9 @@ visibility::ShadingOptions shading_options(const RenderCommand& c, const scene::
   visibility::ShadingOptions s;
   s.ambient = c.ambient_given->count() > 0 || !file.ambient ? colour_option(c.ambient, "--ambient")
                                                             : *file.ambient;
-  s.material.k_a = s.material.k_d =
-      c.colour_given->count() > 0 || c.ramp.empty() ? colour_option(c.colour, "--color")
-                                                    : glm::dvec3(1.0);
+  s.material.k_a = s.material.k_d = c.colour_given->count() > 0 || c.ramp.empty()
+                                        ? colour_option(c.colour, "--color")
+                                        : glm::dvec3(1.0);
   s.background = colour_option(c.background, "--background");
   const auto a = parse_numbers(c.attenuation, "--attenuation", 3, "1,0.1,0.01");
   if (a[0] < 0.0 || a[1] < 0.0 || a[2] < 0.0 || a[0] + a[1] + a[2] <= 0.0)
@@ -126,8 +126,10 @@ visibility::ShadingOptions shading_options(const RenderCommand& c, const scene::
   }
   for (const auto& l : c.suns) s.lights.push_back(light_option(l, "--sun", LightKind::sun));
   if (s.lights.empty()) s.lights = file.lights;
-  if (c.sky) s.sky = visibility::Sky{};
-  else s.sky = render.sky;
+  if (c.sky)
+    s.sky = visibility::Sky{};
+  else
+    s.sky = render.sky;
   s.haze = c.haze > 0.0 ? c.haze : render.haze.value_or(0.0);
   s.shadows = c.shadows || file.shadows;
   if (c.ramp == "terrain") s.material.ramp = visibility::terrain_ramp();
@@ -181,12 +183,12 @@ void run(const RenderCommand& c) {
     if (window.width < 1 || window.height < 1 || window.x < 0 || window.y < 0 ||
         window.x > view.camera.width - window.width ||
         window.y > view.camera.height - window.height)
-      throw core::InputError("--crop " + c.crop + ": the window must be non-empty and lie inside the " +
-                             std::to_string(view.camera.width) + "x" +
-                             std::to_string(view.camera.height) + " image");
+      throw core::InputError(
+          "--crop " + c.crop + ": the window must be non-empty and lie inside the " +
+          std::to_string(view.camera.width) + "x" + std::to_string(view.camera.height) + " image");
   }
-  const int s = c.antialias > 0 ? c.antialias
-                                 : scene.render.antialias.value_or(solver->default_antialias);
+  const int s =
+      c.antialias > 0 ? c.antialias : scene.render.antialias.value_or(solver->default_antialias);
   core::check_memory("render --size " + std::to_string(view.camera.width) + "x" +
                          std::to_string(view.camera.height) +
                          (s > 1 ? " --antialias " + std::to_string(s) : std::string()),
@@ -198,12 +200,12 @@ void run(const RenderCommand& c) {
                            " faces; a float image holds face ids exactly only below 16777216");
   const auto loaded = clock::now();
 
-  const visibility::Rendering r =
-      visibility::render(composed.world, view, *solver, shading, s);
+  const visibility::Rendering r = visibility::render(composed.world, view, *solver, shading, s);
   // The A-buffer keeps fragments; its subsamples are made only when asked for.
   const visibility::VisibilityBuffer& buffer =
-      solver->fragments && s > 1 && !c.ids.empty() ? visibility::subsample_buffer(r.scene, r.fragments)
-                                                   : r.buffer;
+      solver->fragments && s > 1 && !c.ids.empty()
+          ? visibility::subsample_buffer(r.scene, r.fragments)
+          : r.buffer;
   const auto rendered = clock::now();
   if (!c.ids.empty()) {
     meshing::RasterWriteOptions raw;
@@ -236,8 +238,7 @@ void run(const RenderCommand& c) {
     line << "sightline render: solver=" << solver->name << " objects=" << composed.objects
          << " objects_culled=" << composed.objects_culled << " faces=" << mesh.n_faces()
          << " triangles=" << r.scene.triangles.size() << " culled=" << r.scene.culled_faces
-         << " size=" << view.camera.width << "x" << view.camera.height
-         << " antialias=" << s;
+         << " size=" << view.camera.width << "x" << view.camera.height << " antialias=" << s;
     std::size_t covered = 0;
     if (solver->fragments && s > 1) {
       for (std::size_t p = 0; p + 1 < r.fragments.first.size(); ++p)
@@ -253,8 +254,7 @@ void run(const RenderCommand& c) {
     if (shading.shadows)
       line << " shadow_rays=" << r.shading.shadow_rays
            << " shadow_build_ms=" << fixed(r.shading.shadow_build_ms);
-    line << " write_ms=" << fixed(ms(rendered, end))
-         << " total_ms=" << fixed(ms(start, end));
+    line << " write_ms=" << fixed(ms(rendered, end)) << " total_ms=" << fixed(ms(start, end));
     std::cerr << line.str() << "\n";
   }
 }
@@ -285,8 +285,8 @@ void register_render(CLI::App& app) {
     solver_help += "\n  " + std::string(s.name) + ": " + std::string(s.summary);
   }
   c->solver_given = cmd->add_option("--solver", c->solver, solver_help)
-      ->check(CLI::IsMember(names))
-      ->capture_default_str();
+                        ->check(CLI::IsMember(names))
+                        ->capture_default_str();
   cmd->add_option("--light", c->lights,
                   "Point light x,y,z (world), optionally with an RGB intensity: x,y,z,r,g,b "
                   "(repeatable)");

@@ -284,19 +284,24 @@ visibility::HatchOptions parse_hatch(const json& v, const std::string& path) {
   return h;
 }
 
+// The string at v, which must be the name of an entry of `table` (the
+// solvers, the visible-line algorithms).
+template <class Table>
+std::string name_in(const json& v, const std::string& path, const Table& table) {
+  const std::string name = text(v, path);
+  std::vector<std::string_view> names;
+  for (const auto& entry : table) {
+    if (entry.name == name) return name;
+    names.push_back(entry.name);
+  }
+  throw core::InputError(path + " = " + in_quotes(name) + ": expected " + join(names));
+}
+
 RenderOptions parse_render(const json& v) {
   const Fields f(v, "render", {"solver", "antialias", "sky", "haze"});
   RenderOptions r;
-  if (f.has("solver")) {
-    const std::string name = text(f["solver"], f.at("solver"));
-    if (!visibility::find_solver(name)) {
-      std::vector<std::string_view> names;
-      for (const auto& s : visibility::hidden_surface_solvers()) names.push_back(s.name);
-      throw core::InputError(f.at("solver") + " = " + in_quotes(name) + ": expected " +
-                             join(names));
-    }
-    r.solver = name;
-  }
+  if (f.has("solver"))
+    r.solver = name_in(f["solver"], f.at("solver"), visibility::hidden_surface_solvers());
   if (f.has("antialias"))
     r.antialias = whole(f["antialias"], f.at("antialias"), 1, visibility::kMaxAntialias);
   if (f.has("sky")) {
@@ -321,16 +326,9 @@ DrawingOptions parse_drawing(const json& v) {
                  {"algorithm", "edges", "crease", "hidden", "halo", "stroke", "min-length", "page",
                   "margin", "intersections", "hatch"});
   DrawingOptions d;
-  if (f.has("algorithm")) {
-    const std::string name = text(f["algorithm"], f.at("algorithm"));
-    if (!visibility::find_visible_line_algorithm(name)) {
-      std::vector<std::string_view> names;
-      for (const auto& a : visibility::visible_line_algorithms()) names.push_back(a.name);
-      throw core::InputError(f.at("algorithm") + " = " + in_quotes(name) + ": expected " +
-                             join(names));
-    }
-    d.algorithm = name;
-  }
+  if (f.has("algorithm"))
+    d.algorithm =
+        name_in(f["algorithm"], f.at("algorithm"), visibility::visible_line_algorithms());
   if (f.has("edges")) d.all_edges = choice(f["edges"], f.at("edges"), {"feature", "all"}) == "all";
   if (f.has("intersections")) d.intersections = boolean(f["intersections"], f.at("intersections"));
   if (f.has("hatch")) d.hatch = parse_hatch(f["hatch"], f.at("hatch"));
@@ -438,35 +436,33 @@ glm::dmat4 parse_transform(const json& v, const std::string& path) {
 constexpr std::size_t kMaxRampStops = 256;
 
 // "terrain", or [[value, colour], ...] at increasing values; by "ramp_of".
-visibility::ColourRamp parse_ramp(const json& v, const std::string& path,
-                                  visibility::RampOf of) {
+visibility::ColourRamp parse_ramp(const json& v, const std::string& path, visibility::RampOf of) {
   if (v.is_string()) {
     if (text(v, path) != "terrain")
       throw core::InputError(path + " = \"" + v.get<std::string>() +
                              "\": unknown ramp; expected \"terrain\" or [[value, colour], ...]");
     if (of != visibility::RampOf::height)
-      throw core::InputError(path + ": the terrain ramp is by height; give \"ramp_of\": "
-                                    "\"height\" or stops of your own");
+      throw core::InputError(path +
+                             ": the terrain ramp is by height; give \"ramp_of\": "
+                             "\"height\" or stops of your own");
     return visibility::terrain_ramp();
   }
   const json& stops = list(v, path);
   if (stops.empty() || stops.size() > kMaxRampStops)
-    throw core::InputError(path + ": " + std::to_string(stops.size()) +
-                           " stops; expected 1 to " + std::to_string(kMaxRampStops) +
-                           " [value, colour] pairs or \"terrain\"");
+    throw core::InputError(path + ": " + std::to_string(stops.size()) + " stops; expected 1 to " +
+                           std::to_string(kMaxRampStops) + " [value, colour] pairs or \"terrain\"");
   visibility::ColourRamp ramp;
   ramp.of = of;
   for (std::size_t i = 0; i < stops.size(); ++i) {
     const std::string at = indexed(path, i);
     const json& stop = list(stops[i], at);
     if (stop.size() != 2)
-      throw core::InputError(at + ": expected [value, colour], got " +
-                             std::to_string(stop.size()) + " elements");
-    const double value =
-        of == visibility::RampOf::slope
-            ? in_range(stop[0], indexed(at, 0), 0.0, 90.0, false,
-                       "a slope must lie in [0, 90] degrees")
-            : finite(stop[0], indexed(at, 0));
+      throw core::InputError(at + ": expected [value, colour], got " + std::to_string(stop.size()) +
+                             " elements");
+    const double value = of == visibility::RampOf::slope
+                             ? in_range(stop[0], indexed(at, 0), 0.0, 90.0, false,
+                                        "a slope must lie in [0, 90] degrees")
+                             : finite(stop[0], indexed(at, 0));
     if (i > 0 && !(value > ramp.stops.back().first))
       throw core::InputError(indexed(at, 0) + " = " + core::format_number(value) +
                              ": stops must be at increasing values (the one before is " +
@@ -480,10 +476,10 @@ visibility::Material parse_material(const json& v, const std::string& path) {
   const Fields f(v, path, {"color", "ambient", "diffuse", "ramp", "ramp_of"});
   if (f.has("ramp_of") && !f.has("ramp"))
     throw core::InputError(f.at("ramp_of") + ": given without a \"ramp\"");
-  const auto of = f.has("ramp_of") && choice(f["ramp_of"], f.at("ramp_of"),
-                                             {"height", "slope"}) == "slope"
-                      ? visibility::RampOf::slope
-                      : visibility::RampOf::height;
+  const auto of =
+      f.has("ramp_of") && choice(f["ramp_of"], f.at("ramp_of"), {"height", "slope"}) == "slope"
+          ? visibility::RampOf::slope
+          : visibility::RampOf::height;
   // With a ramp the colour multiplies the ramp's (white unless given).
   const glm::dvec3 c = f.has("color")  ? colour(f["color"], f.at("color"))
                        : f.has("ramp") ? glm::dvec3(1.0)

@@ -225,9 +225,8 @@ FragmentBuffer solve_a_buffer_fragments(const ProjectedScene& fine, int samples,
   const std::size_t pixels = std::size_t(out.width) * std::size_t(out.height);
   out.first.assign(pixels + 1, 0);
   std::vector<std::vector<std::pair<std::int32_t, std::uint64_t>>> resolved(tiles);
-  const std::size_t max_nodes =
-      core::memory_budget_bytes() / 2 / sizeof(ListNode) /
-      std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
+  const std::size_t max_nodes = core::memory_budget_bytes() / 2 / sizeof(ListNode) /
+                                std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
   std::atomic<std::uint64_t> kept{0}, discarded{0}, largest_pixel{0}, list_bytes{0};
   core::ProgressTask progress("abuffer solver", double(tiles));
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles, 1), [&](const auto& range) {
@@ -261,23 +260,22 @@ FragmentBuffer solve_a_buffer_fragments(const ProjectedScene& fine, int samples,
           lo = rect.x1;
           hi = rect.x0 - 1;
         };
-        scan_convert_triangle({t.p[0].x, t.p[0].y}, {t.p[1].x, t.p[1].y}, {t.p[2].x, t.p[2].y},
-                              grid, [&](int r, int x0, int x1) {
-                                if (r / s != pixel_row) {
-                                  flush();
-                                  pixel_row = r / s;
-                                }
-                                const int j = r % s;
-                                const int first = x0 / s, last = (x1 - 1) / s;
-                                for (int x = first; x <= last; ++x) {
-                                  const int i0 = std::max(x0, x * s) - x * s,
-                                            i1 = std::min(x1, x * s + s) - x * s;
-                                  row[x - rect.x0] |= ((std::uint64_t{1} << (i1 - i0)) - 1)
-                                                      << (j * s + i0);
-                                }
-                                lo = std::min(lo, first);
-                                hi = std::max(hi, last);
-                              });
+        scan_convert_triangle(
+            {t.p[0].x, t.p[0].y}, {t.p[1].x, t.p[1].y}, {t.p[2].x, t.p[2].y}, grid,
+            [&](int r, int x0, int x1) {
+              if (r / s != pixel_row) {
+                flush();
+                pixel_row = r / s;
+              }
+              const int j = r % s;
+              const int first = x0 / s, last = (x1 - 1) / s;
+              for (int x = first; x <= last; ++x) {
+                const int i0 = std::max(x0, x * s) - x * s, i1 = std::min(x1, x * s + s) - x * s;
+                row[x - rect.x0] |= ((std::uint64_t{1} << (i1 - i0)) - 1) << (j * s + i0);
+              }
+              lo = std::min(lo, first);
+              hi = std::max(hi, last);
+            });
         flush();
       }
       tile_kept += lists.live();
@@ -307,8 +305,9 @@ FragmentBuffer solve_a_buffer_fragments(const ProjectedScene& fine, int samples,
             std::uint64_t covered = 0;
             for (const ListNode& f : list) {
               const double near = depth_range(fine.triangles[f.triangle], x, y, s).first;
-              candidates.push_back({std::isnan(near) ? std::numeric_limits<double>::infinity() : near,
-                                    f.triangle, f.mask});
+              candidates.push_back(
+                  {std::isnan(near) ? std::numeric_limits<double>::infinity() : near, f.triangle,
+                   f.mask});
               covered |= f.mask;
             }
             std::sort(candidates.begin(), candidates.end(),

@@ -446,7 +446,8 @@ LineDrawing draw_appel(const ProjectedScene& scene, std::span<const WorldSegment
 }
 
 LineDrawing draw_appel(const World& world, const View& view, const HlrOptions& options) {
-  const ProjectedScene scene = project_scene(*world.mesh, view, with_components(world, options.scene));
+  const ProjectedScene scene =
+      project_scene(*world.mesh, view, with_components(world, options.scene));
   auto segments = world_lines(world, scene.facing, options.edges);
   std::vector<std::string> layers = world.layers;
   if (options.hatch) add_hatching(world, scene, *options.hatch, segments, layers);

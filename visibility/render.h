@@ -13,7 +13,8 @@ namespace sightline::visibility {
 // A shaded image and how it was made.
 struct Rendering {
   ProjectedScene scene;
-  VisibilityBuffer buffer;  // the A-buffer's only at S = 1 (else subsample_buffer(scene, fragments))
+  VisibilityBuffer
+      buffer;  // the A-buffer's only at S = 1 (else subsample_buffer(scene, fragments))
   FragmentBuffer fragments;  // the A-buffer's resolved fragments (its solver only)
   SolverStats stats;
   ShadeReport shading;

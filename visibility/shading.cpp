@@ -333,8 +333,7 @@ class Shader {
       if (!relative(m)) continue;
       auto at = std::find_if(ranges_.begin(), ranges_.end(),
                              [&](const auto& r) { return r.first == &m; });
-      if (at == ranges_.end())
-        at = ranges_.insert(ranges_.end(), {&m, glm::dvec2(1e300, -1e300)});
+      if (at == ranges_.end()) at = ranges_.insert(ranges_.end(), {&m, glm::dvec2(1e300, -1e300)});
       for (auto v : f.vertices()) {
         const double z = mesh_.point(v)[2];
         at->second = {std::min(at->second.x, z), std::max(at->second.y, z)};
@@ -389,14 +388,14 @@ class Shader {
       auto h = f.halfedge();
       const glm::dvec3 first = meshing::to_glm(mesh_.point(h.from()));
       for (h = h.next(); h.to() != f.halfedge().from(); h = h.next())
-        triangles.push_back({first, meshing::to_glm(mesh_.point(h.from())),
-                             meshing::to_glm(mesh_.point(h.to()))});
+        triangles.push_back(
+            {first, meshing::to_glm(mesh_.point(h.from())), meshing::to_glm(mesh_.point(h.to()))});
     }
     bvh_.emplace(triangles);
     if (report)
-      report->shadow_build_ms += std::chrono::duration<double, std::milli>(
-                                     std::chrono::steady_clock::now() - start)
-                                     .count();
+      report->shadow_build_ms +=
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
   }
 
   const meshing::Polyhedron& mesh_;
@@ -471,8 +470,8 @@ meshing::Raster shade_fragments(const meshing::Polyhedron& mesh, const Projected
         const auto row = static_cast<unsigned>((mask >> (j * s)) & ((1u << s) - 1u));
         if (row == 0) continue;
         const int n = std::popcount(row);
-        sum += glm::dvec2(n * (s * double(x) + 0.5) + column_sum[row],
-                          n * (s * double(y) + j + 0.5));
+        sum +=
+            glm::dvec2(n * (s * double(x) + 0.5) + column_sum[row], n * (s * double(y) + j + 0.5));
         count += n;
       }
       if (options.shadows)

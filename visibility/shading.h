@@ -129,8 +129,7 @@ glm::dvec3 illuminate(const glm::dvec3& point, const glm::dvec3& normal, const M
 // range holds them. Returns an RGB raster of the buffer's size.
 meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& scene,
                       const VisibilityBuffer& buffer, const ShadingOptions& options = {},
-                      std::span<const MaterialRange> materials = {},
-                      ShadeReport* report = nullptr);
+                      std::span<const MaterialRange> materials = {}, ShadeReport* report = nullptr);
 
 // The same for resolved A-buffer fragments, `fine` the scene projected at S
 // times the image's size: each fragment lit once, at the centroid of the
@@ -139,8 +138,7 @@ meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& sce
 // subsamples none covers, and each pixel the mean of its subsamples in linear
 // light. Returns an RGB raster of the fragments' size.
 meshing::Raster shade_fragments(const meshing::Polyhedron& mesh, const ProjectedScene& fine,
-                                const FragmentBuffer& fragments,
-                                const ShadingOptions& options = {},
+                                const FragmentBuffer& fragments, const ShadingOptions& options = {},
                                 std::span<const MaterialRange> materials = {},
                                 ShadeReport* report = nullptr);
 

@@ -38,8 +38,9 @@ VisibilityBuffer solve_z_buffer(const ProjectedScene& scene, SolverStats& stats)
   // each run has triangles enough to pay for clearing and merging a buffer
   // (a triangle's setup costs about what two pixels' do).
   int runs = std::clamp(tbb::this_task_arena::max_concurrency(), 1, 4);
-  while (runs > 1 && (double(runs - 1) * pixels * 12.0 > kMaxRunBytes ||
-                      double(scene.triangles.size()) < double(runs) * std::max(65536.0, pixels / 2)))
+  while (runs > 1 &&
+         (double(runs - 1) * pixels * 12.0 > kMaxRunBytes ||
+          double(scene.triangles.size()) < double(runs) * std::max(65536.0, pixels / 2)))
     --runs;
   // 1. Cleared buffers.
   std::vector<VisibilityBuffer> buffers;
@@ -60,8 +61,8 @@ VisibilityBuffer solve_z_buffer(const ProjectedScene& scene, SolverStats& stats)
       const ProjectedTriangle& t = scene.triangles[k];
       const auto id = static_cast<std::int32_t>(k);
       // 2. The covered runs of each row.
-      scan_convert_triangle({t.p[0].x, t.p[0].y}, {t.p[1].x, t.p[1].y}, {t.p[2].x, t.p[2].y},
-                            image, [&](int row, int x0, int x1) {
+      scan_convert_triangle({t.p[0].x, t.p[0].y}, {t.p[1].x, t.p[1].y}, {t.p[2].x, t.p[2].y}, image,
+                            [&](int row, int x0, int x1) {
                               // 3. The depth test at each centre.
                               const double yc = row + 0.5;
                               const std::size_t offset = row * width;

@@ -806,10 +806,10 @@ TEST(Hillshade, OfAFractalTerrainIsTheReliefOfItsHeights) {
   fs::create_directories(dir);
   const std::string terrain = "fractal terrain --size 65 --seed 4 --scale 2,2,0.6 ";
   ASSERT_EQ(run(terrain + "-o " + (dir / "heights.exr").string()).status, 0);
-  ASSERT_EQ(run(terrain + "--hillshade --azimuth 280 --altitude 30 -o " +
-                (dir / "direct.png").string())
-                .status,
-            0);
+  ASSERT_EQ(
+      run(terrain + "--hillshade --azimuth 280 --altitude 30 -o " + (dir / "direct.png").string())
+          .status,
+      0);
   ASSERT_EQ(run("hillshade " + (dir / "heights.exr").string() +
                 " --north top --azimuth 280 --altitude 30 --cell-size 0.0625 -o " +
                 (dir / "relief.png").string())
@@ -820,8 +820,8 @@ TEST(Hillshade, OfAFractalTerrainIsTheReliefOfItsHeights) {
   ASSERT_EQ(a.width, 65);
   ASSERT_EQ(a.values, b.values);
   EXPECT_EQ(run(terrain + "--hillshade -o " + (dir / "t.ply").string()).status, 2);
-  EXPECT_EQ(run("fractal terrain --size 65 --scale 2,1,1 --hillshade -o " +
-                (dir / "t.png").string())
-                .status,
-            2);
+  EXPECT_EQ(
+      run("fractal terrain --size 65 --scale 2,1,1 --hillshade -o " + (dir / "t.png").string())
+          .status,
+      2);
 }

@@ -36,7 +36,8 @@ TEST(ABuffer, EverySubsampleShowsTheZBuffersFaceAtSTimesTheSize) {
       SCOPED_TRACE(scene.name + " S=" + std::to_string(s));
       SceneOptions options;
       options.line_queries = false;
-      const ProjectedScene fine = project_scene(scene.mesh, make_view(scaled(scene.camera, s)), options);
+      const ProjectedScene fine =
+          project_scene(scene.mesh, make_view(scaled(scene.camera, s)), options);
       SolverStats zstats, astats;
       const VisibilityBuffer want = solve_z_buffer(fine, zstats);
       const FragmentBuffer fragments = solve_a_buffer_fragments(fine, s, astats);

@@ -50,6 +50,18 @@ glm::dvec3 ground_point(const Camera& c, double x, double y) {
   return c.eye - (c.eye.z / d.z) * d;
 }
 
+// Shading by a white ambient light alone (one dark light), so that each pixel
+// is the k_a of what it sees: `k_a` where no ramp colours it.
+ShadingOptions ambient_only(const glm::dvec3& k_a) {
+  ShadingOptions s;
+  s.ambient = glm::dvec3(1.0);
+  s.material = {k_a, glm::dvec3(0.0), std::nullopt};
+  Light none;
+  none.intensity = glm::dvec3(0.0);
+  s.lights = {none};
+  return s;
+}
+
 TEST(Shading, FlatIsTheClosedFormAtTheCentroid) {
   // Given a point light at a known position, with attenuation,
   const meshing::Polyhedron mesh = unit_square();
@@ -242,12 +254,7 @@ TEST(Render, TheSkyIsGradedByElevationAndHazeGrowsWithDistance) {
   c.width = 48;
   c.height = 36;
   const View view = make_view(c);
-  ShadingOptions shading;
-  shading.ambient = glm::dvec3(1.0);
-  shading.material = {glm::dvec3(0.5), glm::dvec3(0.0), std::nullopt};
-  Light none;
-  none.intensity = glm::dvec3(0.0);
-  shading.lights = {none};
+  ShadingOptions shading = ambient_only(glm::dvec3(0.5));
   shading.sky = Sky{};
   shading.haze = 4.0;
   const Rendering r = render(mesh, view, hidden_surface_solvers()[0], shading);
@@ -340,7 +347,8 @@ TEST(Shadows, ABoxOnAPlaneCastsItsProjectionAlongTheSun) {
     const int samples = solver.fragments ? 4 : 1;
     SCOPED_TRACE(std::string(solver.name));
     const Rendering r = render(mesh, view, solver, s, samples);
-    const VisibilityBuffer seen = solver.fragments ? subsample_buffer(r.scene, r.fragments) : r.buffer;
+    const VisibilityBuffer seen =
+        solver.fragments ? subsample_buffer(r.scene, r.fragments) : r.buffer;
     int in_shadow = 0, lit = 0, at_foot = 0, box_lit = 0, box_dark = 0;
     for (int y = 0; y < c.height; ++y)
       for (int x = 0; x < c.width; ++x) {
@@ -363,8 +371,7 @@ TEST(Shadows, ABoxOnAPlaneCastsItsProjectionAlongTheSun) {
           at_foot += dark && std::max(std::abs(g.x), std::abs(g.y)) < 0.6;
         } else {
           glm::dvec3 centroid;
-          const glm::dvec3 n =
-              glm::normalize(face_normal(mesh, mesh.face_handle(face), &centroid));
+          const glm::dvec3 n = glm::normalize(face_normal(mesh, mesh.face_handle(face), &centroid));
           const double cosine = glm::dot(n, l);
           EXPECT_NEAR(got, 0.2 + 0.7 * std::max(cosine, 0.0), 1e-6) << x << "," << y;
           (cosine > 0.0 ? box_lit : box_dark) += 1;
@@ -402,12 +409,7 @@ TEST(Shading, ARampColoursByHeightOrSlope) {
   c.width = 48;
   c.height = 48;
   const View view = make_view(c);
-  ShadingOptions s;
-  s.ambient = glm::dvec3(1.0);
-  s.material = {glm::dvec3(1.0), glm::dvec3(0.0), std::nullopt};
-  Light none;
-  none.intensity = glm::dvec3(0.0);
-  s.lights = {none};
+  ShadingOptions s = ambient_only(glm::dvec3(1.0));
   // The world x under pixel column x (orthographic, 1.8 units over 48 px).
   auto height = [&](int x) { return (x + 0.5) / 48.0 * 1.8 - 0.9 + 1.0; };
   ColourRamp two;
