@@ -1,12 +1,12 @@
 #include "core/big_vector.h"
 
 #include <sys/mman.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <mutex>
 #include <vector>
-
-#include "core/memory_budget.h"
 
 namespace sightline::core {
 
@@ -17,8 +17,10 @@ constexpr std::size_t kHuge = std::size_t{2} << 20;
 // Large blocks freed through huge_page_free, kept for the next request of
 // about their size: a program that renders frame after frame (or view after
 // view) then reuses its arrays' pages instead of faulting and clearing them
-// again, as a GPU driver keeps its buffers. At most kMaxBlocks blocks and a
-// quarter of the memory budget; none under AddressSanitizer, whose
+// again, as a GPU driver keeps its buffers. At most kMaxBlocks blocks and
+// the smaller of 2 GiB and an eighth of the machine's memory (this file is
+// also built into the image codec module, so it stands alone); none under
+// AddressSanitizer, whose
 // use-after-free reports need freed memory to stay freed.
 #if defined(__SANITIZE_ADDRESS__)
 constexpr bool kReuse = false;
@@ -43,6 +45,16 @@ struct BlockCache {
   std::vector<Block> blocks;  // oldest first
   std::size_t bytes = 0;
 };
+
+std::size_t cache_limit() {
+  static const std::size_t limit = [] {
+    const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+    const std::size_t physical =
+        pages > 0 && page > 0 ? std::size_t(pages) * std::size_t(page) : std::size_t{0};
+    return std::min(std::size_t{2} << 30, physical / 8);
+  }();
+  return limit;
+}
 
 BlockCache& cache() {
   static BlockCache* c = new BlockCache;  // never destroyed: frees may come during exit
@@ -79,7 +91,7 @@ void* huge_page_allocate(std::size_t bytes) noexcept {
 void huge_page_free(void* data, std::size_t bytes) noexcept {
   if (!data) return;
   const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
-  const std::size_t limit = kReuse && bytes >= 2 * kHuge ? memory_budget_bytes() / 4 : 0;
+  const std::size_t limit = kReuse && bytes >= 2 * kHuge ? cache_limit() : 0;
   if (rounded > limit) {
     std::free(data);
     return;

@@ -17,7 +17,7 @@ namespace sightline::core {
 void* huge_page_allocate(std::size_t bytes) noexcept;
 
 // Releases a block of `bytes` from huge_page_allocate. A large block may be
-// kept, up to a quarter of the memory budget in all, for the next request of
+// kept (at most 2 GiB or an eighth of the machine's memory in all) for the next request of
 // about its size (its pages then neither fault nor are cleared again);
 // anything else goes back to std::free. Blocks from huge_page_allocate may
 // also be released with std::free.
