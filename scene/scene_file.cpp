@@ -327,8 +327,7 @@ DrawingOptions parse_drawing(const json& v) {
                   "margin", "intersections", "hatch"});
   DrawingOptions d;
   if (f.has("algorithm"))
-    d.algorithm =
-        name_in(f["algorithm"], f.at("algorithm"), visibility::visible_line_algorithms());
+    d.algorithm = name_in(f["algorithm"], f.at("algorithm"), visibility::visible_line_algorithms());
   if (f.has("edges")) d.all_edges = choice(f["edges"], f.at("edges"), {"feature", "all"}) == "all";
   if (f.has("intersections")) d.intersections = boolean(f["intersections"], f.at("intersections"));
   if (f.has("hatch")) d.hatch = parse_hatch(f["hatch"], f.at("hatch"));
