@@ -44,11 +44,6 @@ struct ListNode {
   std::uint64_t mask;
 };
 
-std::uint64_t full_mask(int samples) {
-  const int bits = samples * samples;
-  return bits == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bits) - 1;
-}
-
 // The least and greatest depth of t's plane at the subsample centres of
 // pixel (x, y), widened by the rounding of depth_at, so that a fragment is
 // only ever discarded behind another where it is farther at every subsample.
@@ -71,7 +66,12 @@ constexpr int kTile = 32;
 class FragmentLists {
  public:
   FragmentLists(const ProjectedScene& fine, int samples, std::size_t max_nodes)
-      : fine_(fine), samples_(samples), full_(full_mask(samples)), max_nodes_(max_nodes) {}
+      : fine_(fine),
+        samples_(samples),
+        full_(subsample_mask(samples)),
+        max_nodes_(max_nodes),
+        row_(kTile, 0),
+        winner_(std::size_t(samples) * samples) {}
 
   void reset(const PixelRect& tile) {
     tile_ = tile;
@@ -83,7 +83,117 @@ class FragmentLists {
     live_ = 0;
   }
 
-  // 2. One fragment of triangle k in pixel (x, y) of the tile.
+  // 2. Triangle k over the tile's subsample grid: the subsamples it covers
+  //    in each pixel of a row of pixels gathered into one mask, each mask
+  //    inserted as a fragment.
+  void add_triangle(std::int32_t k) {
+    const ProjectedTriangle& t = fine_.triangles[k];
+    const int s = samples_;
+    const PixelRect grid{tile_.x0 * s, tile_.y0 * s, tile_.x1 * s, tile_.y1 * s};
+    int pixel_row = -1, lo = tile_.x1, hi = tile_.x0 - 1;  // the touched pixels of pixel_row
+    auto flush = [&] {
+      for (int x = lo; x <= hi; ++x)
+        if (row_[x - tile_.x0] != 0) {
+          insert(x, pixel_row, k, row_[x - tile_.x0]);
+          row_[x - tile_.x0] = 0;
+        }
+      lo = tile_.x1;
+      hi = tile_.x0 - 1;
+    };
+    scan_convert_triangle(
+        {t.p[0].x, t.p[0].y}, {t.p[1].x, t.p[1].y}, {t.p[2].x, t.p[2].y}, grid,
+        [&](int r, int x0, int x1) {
+          if (r / s != pixel_row) {
+            flush();
+            pixel_row = r / s;
+          }
+          const int j = r % s;
+          const int first = x0 / s, last = (x1 - 1) / s;
+          for (int x = first; x <= last; ++x) {
+            const int i0 = std::max(x0, x * s) - x * s, i1 = std::min(x1, x * s + s) - x * s;
+            row_[x - tile_.x0] |= ((std::uint64_t{1} << (i1 - i0)) - 1) << (j * s + i0);
+          }
+          lo = std::min(lo, first);
+          hi = std::max(hi, last);
+        });
+    flush();
+  }
+
+  // 3. Pixel (x, y) of the tile resolved: at every subsample covered, the
+  //    nearest fragment covering it; of equal depths the lower triangle index
+  //    (the z-buffer's first); a depth that is not finite never wins, as it
+  //    never passes the z-buffer's test. Appends to `out` one fragment per
+  //    triangle seen, with the mask of the subsamples it won, and returns how
+  //    many fragments the pixel held.
+  std::size_t resolve_pixel(int x, int y,
+                            std::vector<std::pair<std::int32_t, std::uint64_t>>& out) {
+    const int s = samples_;
+    candidates_.clear();
+    std::uint64_t covered = 0;
+    for (std::int32_t n = head_[slot(x, y)]; n >= 0; n = nodes_[n].next) {
+      const ListNode& f = nodes_[n];
+      const auto [near, far] = depth_range(fine_.triangles[f.triangle], x, y, s);
+      candidates_.push_back({std::isnan(near) ? std::numeric_limits<double>::infinity() : near,
+                             std::isfinite(near) && std::isfinite(far), f.triangle, f.mask});
+      covered |= f.mask;
+    }
+    if (candidates_.size() == 1 && candidates_[0].finite) {  // alone: it wins all it covers
+      out.emplace_back(candidates_[0].triangle, candidates_[0].mask);
+      return 1;
+    }
+    // The fragments in order of their least depth over the pixel: the search
+    // at a subsample stops at the first that cannot be nearer than the best.
+    std::sort(candidates_.begin(), candidates_.end(),
+              [](const Candidate& a, const Candidate& b) { return a.near < b.near; });
+    std::fill(winner_.begin(), winner_.end(), -1);
+    for (std::uint64_t m = covered; m != 0; m &= m - 1) {
+      const int b = std::countr_zero(m);
+      const glm::dvec2 q(s * double(x) + b % s + 0.5, s * double(y) + b / s + 0.5);
+      const std::uint64_t bit = std::uint64_t{1} << b;
+      std::int32_t best = -1;
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const Candidate& c : candidates_) {
+        if (c.near > nearest) break;
+        if (!(c.mask & bit)) continue;
+        const double z = fine_.triangles[c.triangle].depth_at(q);
+        if (z < nearest || (z == nearest && best >= 0 && c.triangle < best)) {
+          nearest = z;
+          best = c.triangle;
+        }
+      }
+      winner_[std::size_t(b)] = best;
+    }
+    const std::size_t before = out.size();
+    for (std::size_t b = 0; b < winner_.size(); ++b) {
+      if (winner_[b] < 0) continue;
+      auto seen = std::find_if(out.begin() + std::ptrdiff_t(before), out.end(),
+                               [&](const auto& f) { return f.first == winner_[b]; });
+      if (seen == out.end()) {
+        out.emplace_back(winner_[b], 0);
+        seen = out.end() - 1;
+      }
+      seen->second |= std::uint64_t{1} << b;
+    }
+    return candidates_.size();
+  }
+
+  std::uint64_t live() const { return live_; }
+  // Since construction: fragments discarded, and the most list nodes a tile held.
+  std::uint64_t discarded() const { return discarded_; }
+  std::size_t largest() const { return largest_; }
+
+ private:
+  // A fragment being resolved.
+  struct Candidate {
+    double near;  // the least depth over the pixel
+    bool finite;  // its depths over the pixel are finite
+    std::int32_t triangle;
+    std::uint64_t mask;
+  };
+
+  // One fragment of triangle k in pixel (x, y) of the tile, unless it lies
+  // wholly behind a fragment covering the pixel; one covering the pixel
+  // unlinks those wholly behind it.
   void insert(int x, int y, std::int32_t k, std::uint64_t mask) {
     const std::size_t p = slot(x, y);
     const ProjectedTriangle& t = fine_.triangles[k];
@@ -132,14 +242,7 @@ class FragmentLists {
   std::size_t slot(int x, int y) const {
     return std::size_t(y - tile_.y0) * std::size_t(tile_.x1 - tile_.x0) + std::size_t(x - tile_.x0);
   }
-  std::int32_t head(int x, int y) const { return head_[slot(x, y)]; }
-  const ListNode& node(std::int32_t n) const { return nodes_[n]; }
-  std::uint64_t live() const { return live_; }
-  // Since construction: fragments discarded, and the most list nodes a tile held.
-  std::uint64_t discarded() const { return discarded_; }
-  std::size_t largest() const { return largest_; }
 
- private:
   const ProjectedScene& fine_;
   int samples_;
   std::uint64_t full_;
@@ -151,6 +254,9 @@ class FragmentLists {
   std::int32_t free_ = -1;
   std::uint64_t live_ = 0, discarded_ = 0;
   std::size_t largest_ = 0;
+  std::vector<std::uint64_t> row_;  // the masks of a row of pixels, indexed from tile_.x0
+  std::vector<Candidate> candidates_;
+  std::vector<std::int32_t> winner_;  // per subsample
 };
 
 // The pixels whose subsample centres the triangle's image box may hold,
@@ -170,7 +276,56 @@ PixelRect pixel_box(const ProjectedTriangle& t, int samples, int width, int heig
   return {first(x0, width), first(y0, height), last(x1, width), last(y1, height)};
 }
 
+// The triangles of each tile of `tiles_x` x `tiles_y`: tile t's are
+// triangles[start[t] .. start[t + 1]), in increasing order, so that ties
+// resolve as in the z-buffer.
+struct TileLists {
+  std::vector<std::uint32_t> start;
+  core::BigBuffer<std::uint32_t> triangles;
+};
+
+// 1. The tiles each triangle's box reaches (found in parallel), then the
+//    triangles counted and laid out tile by tile.
+TileLists bin_triangles(const ProjectedScene& fine, int samples, int width, int height, int tiles_x,
+                        int tiles_y) {
+  struct TileBox {
+    std::uint16_t x0, y0, x1, y1;  // tiles [x0, x1] x [y0, y1]; x0 > x1 for none
+  };
+  core::BigBuffer<TileBox> reach(fine.triangles.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, reach.size(), 1 << 14), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k < r.end(); ++k) {
+      const PixelRect box = pixel_box(fine.triangles[k], samples, width, height);
+      reach[k] = box.empty() ? TileBox{1, 0, 0, 0}
+                             : TileBox{std::uint16_t(box.x0 / kTile), std::uint16_t(box.y0 / kTile),
+                                       std::uint16_t((box.x1 - 1) / kTile),
+                                       std::uint16_t((box.y1 - 1) / kTile)};
+    }
+  });
+  auto for_each_tile = [&](std::size_t k, auto&& f) {
+    const TileBox b = reach[k];
+    for (int ty = b.y0; ty <= b.y1; ++ty)
+      for (int tx = b.x0; tx <= b.x1; ++tx)
+        f(std::size_t(ty) * std::size_t(tiles_x) + std::size_t(tx));
+  };
+  const std::size_t tiles = std::size_t(tiles_x) * std::size_t(tiles_y);
+  TileLists lists;
+  lists.start.assign(tiles + 1, 0);
+  for (std::size_t k = 0; k < fine.triangles.size(); ++k)
+    for_each_tile(k, [&](std::size_t tile) { ++lists.start[tile + 1]; });
+  for (std::size_t t = 0; t < tiles; ++t) lists.start[t + 1] += lists.start[t];
+  lists.triangles.resize(lists.start[tiles]);
+  std::vector<std::uint32_t> at(lists.start.begin(), lists.start.end() - 1);
+  for (std::size_t k = 0; k < fine.triangles.size(); ++k)
+    for_each_tile(k, [&](std::size_t tile) { lists.triangles[at[tile]++] = std::uint32_t(k); });
+  return lists;
+}
+
 }  // namespace
+
+std::uint64_t subsample_mask(int samples) {
+  const int bits = samples * samples;
+  return bits == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bits) - 1;
+}
 
 FragmentBuffer solve_a_buffer_fragments(const ProjectedScene& fine, int samples,
                                         SolverStats& stats) {
@@ -187,41 +342,10 @@ FragmentBuffer solve_a_buffer_fragments(const ProjectedScene& fine, int samples,
   const int tiles_x = (out.width + kTile - 1) / kTile, tiles_y = (out.height + kTile - 1) / kTile;
   const std::size_t tiles = std::size_t(tiles_x) * std::size_t(tiles_y);
 
-  // 1. The triangles of each tile, in increasing order (counted, then laid
-  //    out), so that ties resolve as in the z-buffer.
-  //    The tiles each triangle's box reaches, found in parallel.
-  struct TileBox {
-    std::uint16_t x0, y0, x1, y1;  // tiles [x0, x1] x [y0, y1]; x0 > x1 for none
-  };
-  core::BigBuffer<TileBox> reach(fine.triangles.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, reach.size(), 1 << 14), [&](const auto& r) {
-    for (std::size_t k = r.begin(); k < r.end(); ++k) {
-      const PixelRect box = pixel_box(fine.triangles[k], s, out.width, out.height);
-      reach[k] = box.empty() ? TileBox{1, 0, 0, 0}
-                             : TileBox{std::uint16_t(box.x0 / kTile), std::uint16_t(box.y0 / kTile),
-                                       std::uint16_t((box.x1 - 1) / kTile),
-                                       std::uint16_t((box.y1 - 1) / kTile)};
-    }
-  });
-  std::vector<std::uint32_t> tile_start(tiles + 1, 0);
-  auto for_each_tile = [&](std::size_t k, auto&& f) {
-    const TileBox b = reach[k];
-    for (int ty = b.y0; ty <= b.y1; ++ty)
-      for (int tx = b.x0; tx <= b.x1; ++tx)
-        f(std::size_t(ty) * std::size_t(tiles_x) + std::size_t(tx));
-  };
-  for (std::size_t k = 0; k < fine.triangles.size(); ++k)
-    for_each_tile(k, [&](std::size_t tile) { ++tile_start[tile + 1]; });
-  for (std::size_t t = 0; t < tiles; ++t) tile_start[t + 1] += tile_start[t];
-  core::BigBuffer<std::uint32_t> tile_triangles(tile_start[tiles]);
-  {
-    std::vector<std::uint32_t> at(tile_start.begin(), tile_start.end() - 1);
-    for (std::size_t k = 0; k < fine.triangles.size(); ++k)
-      for_each_tile(k, [&](std::size_t tile) { tile_triangles[at[tile]++] = std::uint32_t(k); });
-  }
+  const TileLists binned = bin_triangles(fine, s, out.width, out.height, tiles_x, tiles_y);
 
-  // 2-3. Each tile: its triangles' masks inserted, then its pixels resolved
-  //      at their subsamples into the tile's fragments, pixel by pixel.
+  // 2-3. Each tile: its triangles inserted, then its pixels resolved into the
+  //      tile's fragments, pixel by pixel; the pixel counts into out.first.
   const std::size_t pixels = std::size_t(out.width) * std::size_t(out.height);
   out.first.assign(pixels + 1, 0);
   std::vector<std::vector<std::pair<std::int32_t, std::uint64_t>>> resolved(tiles);
@@ -231,125 +355,29 @@ FragmentBuffer solve_a_buffer_fragments(const ProjectedScene& fine, int samples,
   core::ProgressTask progress("abuffer solver", double(tiles));
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles, 1), [&](const auto& range) {
     FragmentLists lists(fine, s, max_nodes);
-    std::vector<std::uint64_t> row(kTile, 0);
-    std::vector<ListNode> list;
-    struct Candidate {
-      double near;  // the least depth over the pixel
-      std::int32_t triangle;
-      std::uint64_t mask;
-    };
-    std::vector<Candidate> candidates;
-    std::vector<std::int32_t> winner(std::size_t(s) * s);
-    std::uint64_t tile_kept = 0, tile_largest = 0, tile_bytes = 0;
+    std::uint64_t range_kept = 0, range_largest = 0;
     for (std::size_t tile = range.begin(); tile < range.end(); ++tile) {
       const int tx0 = int(tile % tiles_x) * kTile, ty0 = int(tile / tiles_x) * kTile;
       const PixelRect rect{tx0, ty0, std::min(tx0 + kTile, out.width),
                            std::min(ty0 + kTile, out.height)};
-      const PixelRect grid{rect.x0 * s, rect.y0 * s, rect.x1 * s, rect.y1 * s};
       lists.reset(rect);
-      for (std::uint32_t i = tile_start[tile]; i < tile_start[tile + 1]; ++i) {
-        const auto id = static_cast<std::int32_t>(tile_triangles[i]);
-        const ProjectedTriangle& t = fine.triangles[id];
-        int pixel_row = -1, lo = rect.x1, hi = rect.x0 - 1;  // the touched pixels of pixel_row
-        auto flush = [&] {
-          for (int x = lo; x <= hi; ++x)
-            if (row[x - rect.x0] != 0) {
-              lists.insert(x, pixel_row, id, row[x - rect.x0]);
-              row[x - rect.x0] = 0;
-            }
-          lo = rect.x1;
-          hi = rect.x0 - 1;
-        };
-        scan_convert_triangle(
-            {t.p[0].x, t.p[0].y}, {t.p[1].x, t.p[1].y}, {t.p[2].x, t.p[2].y}, grid,
-            [&](int r, int x0, int x1) {
-              if (r / s != pixel_row) {
-                flush();
-                pixel_row = r / s;
-              }
-              const int j = r % s;
-              const int first = x0 / s, last = (x1 - 1) / s;
-              for (int x = first; x <= last; ++x) {
-                const int i0 = std::max(x0, x * s) - x * s, i1 = std::min(x1, x * s + s) - x * s;
-                row[x - rect.x0] |= ((std::uint64_t{1} << (i1 - i0)) - 1) << (j * s + i0);
-              }
-              lo = std::min(lo, first);
-              hi = std::max(hi, last);
-            });
-        flush();
-      }
-      tile_kept += lists.live();
+      for (std::uint32_t i = binned.start[tile]; i < binned.start[tile + 1]; ++i)
+        lists.add_triangle(static_cast<std::int32_t>(binned.triangles[i]));
+      range_kept += lists.live();
       auto& fragments = resolved[tile];
       for (int y = rect.y0; y < rect.y1; ++y)
         for (int x = rect.x0; x < rect.x1; ++x) {
-          list.clear();
-          for (std::int32_t n = lists.head(x, y); n >= 0; n = lists.node(n).next)
-            list.push_back(lists.node(n));
-          tile_largest = std::max<std::uint64_t>(tile_largest, list.size());
           const std::size_t before = fragments.size();
-          bool alone = list.size() == 1;
-          if (alone) {
-            const auto [near, far] = depth_range(fine.triangles[list[0].triangle], x, y, s);
-            alone = std::isfinite(near) && std::isfinite(far);
-          }
-          if (alone) {
-            fragments.emplace_back(list[0].triangle, list[0].mask);
-          } else if (!list.empty()) {
-            // The nearest fragment at each subsample covered; of equal
-            // depths the lower triangle index (the z-buffer's first). A depth
-            // that is not finite never wins, as it never passes the
-            // z-buffer's test. The fragments in order of their least depth
-            // over the pixel: the search at a subsample stops at the first
-            // that cannot be nearer than the best found.
-            candidates.clear();
-            std::uint64_t covered = 0;
-            for (const ListNode& f : list) {
-              const double near = depth_range(fine.triangles[f.triangle], x, y, s).first;
-              candidates.push_back(
-                  {std::isnan(near) ? std::numeric_limits<double>::infinity() : near, f.triangle,
-                   f.mask});
-              covered |= f.mask;
-            }
-            std::sort(candidates.begin(), candidates.end(),
-                      [](const Candidate& a, const Candidate& b) { return a.near < b.near; });
-            std::fill(winner.begin(), winner.end(), -1);
-            for (std::uint64_t m = covered; m != 0; m &= m - 1) {
-              const int b = std::countr_zero(m);
-              const glm::dvec2 q(s * double(x) + b % s + 0.5, s * double(y) + b / s + 0.5);
-              const std::uint64_t bit = std::uint64_t{1} << b;
-              std::int32_t best = -1;
-              double nearest = std::numeric_limits<double>::infinity();
-              for (const Candidate& c : candidates) {
-                if (c.near > nearest) break;
-                if (!(c.mask & bit)) continue;
-                const double z = fine.triangles[c.triangle].depth_at(q);
-                if (z < nearest || (z == nearest && best >= 0 && c.triangle < best)) {
-                  nearest = z;
-                  best = c.triangle;
-                }
-              }
-              winner[std::size_t(b)] = best;
-            }
-            for (std::size_t b = 0; b < winner.size(); ++b) {
-              if (winner[b] < 0) continue;
-              auto seen = std::find_if(fragments.begin() + std::ptrdiff_t(before), fragments.end(),
-                                       [&](const auto& f) { return f.first == winner[b]; });
-              if (seen == fragments.end()) {
-                fragments.emplace_back(winner[b], 0);
-                seen = fragments.end() - 1;
-              }
-              seen->second |= std::uint64_t{1} << b;
-            }
-          }
+          range_largest =
+              std::max<std::uint64_t>(range_largest, lists.resolve_pixel(x, y, fragments));
           out.first[out.index(x, y) + 1] = static_cast<std::uint32_t>(fragments.size() - before);
         }
     }
-    tile_bytes = lists.largest() * sizeof(ListNode);
-    kept += tile_kept;
+    kept += range_kept;
     discarded += lists.discarded();
-    list_bytes += tile_bytes;
+    list_bytes += lists.largest() * sizeof(ListNode);
     std::uint64_t seen = largest_pixel.load();
-    while (tile_largest > seen && !largest_pixel.compare_exchange_weak(seen, tile_largest)) {
+    while (range_largest > seen && !largest_pixel.compare_exchange_weak(seen, range_largest)) {
     }
     progress.advance(double(range.size()));
   });

@@ -27,6 +27,9 @@ struct FragmentBuffer {
 // The most subsamples along a side of a pixel that a mask holds.
 constexpr int kMaxFragmentSamples = 8;
 
+// The mask of all S x S subsamples of a pixel (S = samples, 1 to 8).
+std::uint64_t subsample_mask(int samples);
+
 // Carpenter's A-buffer ("The A-buffer, an antialiased hidden surface method",
 // 1984), an image-space method. `fine` is the scene projected at S times the
 // image's size (S = `samples`, 1 to 8), so that subsample (i, j) of pixel

@@ -447,7 +447,7 @@ meshing::Raster shade_fragments(const meshing::Polyhedron& mesh, const Projected
       mesh, fine, options, materials,
       std::span<const std::int32_t>(fragments.triangle.data(), fragments.triangle.size()), report);
   const int s = fragments.samples;
-  const std::uint64_t all = s * s == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << (s * s)) - 1;
+  const std::uint64_t all = subsample_mask(s);
   // The sum of the column offsets i of the bits set in a row of a mask.
   std::array<double, 256> column_sum{};
   for (unsigned row = 0; row < (1u << s); ++row)
