@@ -180,12 +180,9 @@ void run(const RenderCommand& c) {
       if (x != std::floor(x) || std::abs(x) > 1e9)
         throw core::InputError("--crop " + c.crop + ": expected four whole numbers X,Y,W,H");
     window = {int(v[0]), int(v[1]), int(v[2]), int(v[3])};
-    if (window.width < 1 || window.height < 1 || window.x < 0 || window.y < 0 ||
-        window.x > view.camera.width - window.width ||
-        window.y > view.camera.height - window.height)
-      throw core::InputError(
-          "--crop " + c.crop + ": the window must be non-empty and lie inside the " +
-          std::to_string(view.camera.width) + "x" + std::to_string(view.camera.height) + " image");
+    const std::string problem =
+        meshing::window_problem(window, view.camera.width, view.camera.height);
+    if (!problem.empty()) throw core::InputError("--crop " + c.crop + ": " + problem);
   }
   const int s =
       c.antialias > 0 ? c.antialias : scene.render.antialias.value_or(solver->default_antialias);
@@ -239,14 +236,7 @@ void run(const RenderCommand& c) {
          << " objects_culled=" << composed.objects_culled << " faces=" << mesh.n_faces()
          << " triangles=" << r.scene.triangles.size() << " culled=" << r.scene.culled_faces
          << " size=" << view.camera.width << "x" << view.camera.height << " antialias=" << s;
-    std::size_t covered = 0;
-    if (solver->fragments && s > 1) {
-      for (std::size_t p = 0; p + 1 < r.fragments.first.size(); ++p)
-        covered += r.fragments.first[p + 1] > r.fragments.first[p];
-    } else {
-      for (auto k : r.buffer.triangle) covered += k >= 0;
-    }
-    line << " covered_px=" << covered;
+    line << " covered_px=" << visibility::covered_pixels(r);
     for (const auto& [key, value] : r.stats.work) line << " " << key << "=" << value;
     line << " load_ms=" << fixed(ms(start, loaded)) << " project_ms=" << fixed(r.project_ms)
          << " build_ms=" << fixed(r.stats.build_ms) << " solve_ms=" << fixed(r.solve_ms)

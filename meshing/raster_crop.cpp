@@ -6,14 +6,20 @@
 
 namespace sightline::meshing {
 
+std::string window_problem(const RasterWindow& window, int width, int height) {
+  if (window.width >= 1 && window.height >= 1 && window.x >= 0 && window.y >= 0 &&
+      window.x <= width - window.width && window.y <= height - window.height)
+    return {};
+  return "the window must be non-empty and lie inside the " + std::to_string(width) + "x" +
+         std::to_string(height) + " image";
+}
+
 Raster crop(const Raster& raster, const RasterWindow& window, int zoom) {
   const std::string name = std::to_string(window.x) + "," + std::to_string(window.y) + "," +
                            std::to_string(window.width) + "," + std::to_string(window.height);
-  if (window.width < 1 || window.height < 1 || window.x < 0 || window.y < 0 ||
-      window.x > raster.width - window.width || window.y > raster.height - window.height)
-    throw core::InputError("crop " + name + ": the window must be non-empty and lie inside the " +
-                           std::to_string(raster.width) + "x" + std::to_string(raster.height) +
-                           " image");
+  if (const std::string problem = window_problem(window, raster.width, raster.height);
+      !problem.empty())
+    throw core::InputError("crop " + name + ": " + problem);
   if (zoom < 1 || zoom > kMaxZoom)
     throw core::InputError("zoom " + std::to_string(zoom) + ": expected 1 to " +
                            std::to_string(kMaxZoom));

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <string>
+
 #include "meshing/raster.h"
 
 namespace sightline::meshing {
@@ -8,6 +10,10 @@ namespace sightline::meshing {
 struct RasterWindow {
   int x = 0, y = 0, width = 0, height = 0;
 };
+
+// Empty when the window is non-empty and lies inside a `width` x `height`
+// image, else what is wrong ("the window must be ...").
+std::string window_problem(const RasterWindow& window, int width, int height);
 
 // The window of `raster`, each of its pixels repeated `zoom` x `zoom` times
 // (pixel replication, so that the pixels themselves can be seen: a zoom of

@@ -18,6 +18,17 @@ std::vector<Light> default_lights(const View& view) {
   return {light};
 }
 
+std::size_t covered_pixels(const Rendering& rendering) {
+  std::size_t covered = 0;
+  if (rendering.buffer.width == 0) {
+    const auto& first = rendering.fragments.first;
+    for (std::size_t p = 0; p + 1 < first.size(); ++p) covered += first[p + 1] > first[p];
+  } else {
+    for (auto k : rendering.buffer.triangle) covered += k >= 0;
+  }
+  return covered;
+}
+
 meshing::Raster face_id_image(const ProjectedScene& scene, const VisibilityBuffer& buffer) {
   meshing::Raster image(buffer.width, buffer.height, 3, 1.0f);
   for (int y = 0; y < buffer.height; ++y)
@@ -70,6 +81,15 @@ meshing::Raster box_filter(const meshing::Raster& fine, int factor) {
   return out;
 }
 
+// The view at `samples` times the size: each pixel's subsamples its pixels.
+View subsample_view(const View& view, int samples) {
+  if (samples == 1) return view;
+  Camera c = view.camera;
+  c.width *= samples;
+  c.height *= samples;
+  return make_view(c);
+}
+
 }  // namespace
 
 Rendering render(const World& world, const View& view, const HiddenSurfaceSolver& solver,
@@ -77,11 +97,9 @@ Rendering render(const World& world, const View& view, const HiddenSurfaceSolver
   if (antialias < 1 || antialias > kMaxAntialias)
     throw core::InputError("antialias " + std::to_string(antialias) + ": expected 1 to " +
                            std::to_string(kMaxAntialias) + " subsamples a side");
+  const View fine = subsample_view(view, antialias);
   if (antialias > 1 && !solver.fragments) {
-    Camera fine = view.camera;
-    fine.width *= antialias;
-    fine.height *= antialias;
-    Rendering r = render(world, make_view(fine), solver, shading, 1);
+    Rendering r = render(world, fine, solver, shading, 1);
     const auto start = std::chrono::steady_clock::now();
     r.image = box_filter(r.image, antialias);
     r.shade_ms +=
@@ -90,13 +108,6 @@ Rendering render(const World& world, const View& view, const HiddenSurfaceSolver
   }
   const meshing::Polyhedron& mesh = *world.mesh;
   const std::vector<MaterialRange> materials = material_ranges(world);
-  const View fine = [&] {
-    if (antialias == 1) return view;
-    Camera c = view.camera;
-    c.width *= antialias;
-    c.height *= antialias;
-    return make_view(c);
-  }();
   using clock = std::chrono::steady_clock;
   auto ms = [](clock::time_point from, clock::time_point to) {
     return std::chrono::duration<double, std::milli>(to - from).count();

@@ -47,6 +47,10 @@ Rendering render(const meshing::Polyhedron& mesh, const View& view,
                  const HiddenSurfaceSolver& solver, const ShadingOptions& shading = {},
                  int antialias = 1);
 
+// The pixels where something is seen: of the buffer (the supersampled one's
+// subsamples), or of the A-buffer's pixels those with a fragment.
+std::size_t covered_pixels(const Rendering& rendering);
+
 // The visibility buffer as an image for people: each mesh face in a colour
 // of its own (a hash of its index), the background white.
 meshing::Raster face_id_image(const ProjectedScene& scene, const VisibilityBuffer& buffer);

@@ -24,7 +24,6 @@
 #include <tbb/parallel_for.h>
 
 #include "core/big_vector.h"
-#include "core/progress.h"
 
 #include "visibility/bvh.h"
 #include "visibility/edge_selection.h"
@@ -119,23 +118,15 @@ class Shader {
     const ProjectedTriangle& t = scene_.triangles[k];
     const std::int32_t slot = face_slot_[t.face];
     const Material& m = *face_material_[slot];
-    std::array<glm::dvec3, kGroupsOnStack> stack_light;
-    std::vector<glm::dvec3> heap_light;
-    glm::dvec3* light = stack_light.data();
-    if (groups_ > kGroupsOnStack) {
-      heap_light.resize(std::size_t(groups_));
-      light = heap_light.data();
-    }
-    const glm::dvec3 colour = interpolate(t, slot, q, light);
+    GroupLight light(groups_);
+    const glm::dvec3 colour = interpolate(t, slot, q, light.data());
     glm::dvec3 sum(0.0);
     if (!bvh_) {
       for (int g = 0; g < groups_; ++g) sum += light[g];
     } else {
       const glm::dvec2 only[1] = {q};
       const auto points = shadow_points.empty() ? std::span<const glm::dvec2>(only) : shadow_points;
-      std::array<glm::dvec3, kGroupsOnStack> stack_other;
-      std::vector<glm::dvec3> heap_other(groups_ > kGroupsOnStack ? std::size_t(groups_) : 0);
-      glm::dvec3* other = groups_ > kGroupsOnStack ? heap_other.data() : stack_other.data();
+      GroupLight other(groups_);
       for (int g = 0; g < groups_; ++g) {
         int lit = 0;
         glm::dvec2 centroid(0.0);
@@ -149,7 +140,7 @@ class Shader {
           sum += light[g];
           continue;
         }
-        interpolate(t, slot, centroid / double(lit), other);
+        interpolate(t, slot, centroid / double(lit), other.data());
         sum += double(lit) / double(points.size()) * other[g];
       }
     }
@@ -171,7 +162,19 @@ class Shader {
   }
 
  private:
-  static constexpr int kGroupsOnStack = 8;
+  // The light of each group at one point: on the stack for up to 8 groups.
+  class GroupLight {
+   public:
+    explicit GroupLight(int groups) {
+      if (groups > int(stack_.size())) heap_.resize(std::size_t(groups));
+    }
+    glm::dvec3* data() { return heap_.empty() ? stack_.data() : heap_.data(); }
+    glm::dvec3& operator[](int g) { return data()[g]; }
+
+   private:
+    std::array<glm::dvec3, 8> stack_;
+    std::vector<glm::dvec3> heap_;
+  };
 
   bool seen_from_behind(int f) const {
     return options_.two_sided && scene_.facing[f] == Facing::back;
