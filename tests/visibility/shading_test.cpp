@@ -50,6 +50,20 @@ glm::dvec3 ground_point(const Camera& c, double x, double y) {
   return c.eye - (c.eye.z / d.z) * d;
 }
 
+// An orthographic view straight down the z axis onto the origin, `height`
+// world units from the image's top to its bottom, +y up in the image.
+Camera straight_down(double height, int width, int pixels_high) {
+  Camera c;
+  c.eye = {0.0, 0.0, 10.0};
+  c.target = {0.0, 0.0, 0.0};
+  c.up = {0.0, 1.0, 0.0};
+  c.projection = Projection::orthographic;
+  c.ortho_height = height;
+  c.width = width;
+  c.height = pixels_high;
+  return c;
+}
+
 // Shading by a white ambient light alone (one dark light), so that each pixel
 // is the k_a of what it sees: `k_a` where no ramp colours it.
 ShadingOptions ambient_only(const glm::dvec3& k_a) {
@@ -193,15 +207,7 @@ TEST(Shading, BackgroundWhereNothingIsSeen) {
 TEST(Render, AntialiasedPixelsAreTheShareOfTheirSubsamplesCovered) {
   meshing::Polyhedron mesh;
   test::add_polygon(mesh, {{-1.7, -1.1, 0.0}, {1.9, -0.4, 0.0}, {-0.3, 1.3, 0.0}});
-  Camera c;
-  c.eye = {0.0, 0.0, 5.0};
-  c.target = {0.0, 0.0, 0.0};
-  c.up = {0.0, 1.0, 0.0};
-  c.projection = Projection::orthographic;
-  c.ortho_height = 3.1;
-  c.width = 40;
-  c.height = 30;
-  const View view = make_view(c);
+  const View view = make_view(straight_down(3.1, 40, 30));
   std::array<glm::dvec2, 3> p;
   for (int k = 0; k < 3; ++k) {
     const auto v = mesh.vertex_handle(k);
@@ -400,15 +406,7 @@ TEST(Shading, ARampColoursByHeightOrSlope) {
     p = {p[0] / 4.0, p[1] / 4.0, p[0] / 4.0 + 1.0};  // z = x + 1 over [-1, 1]^2
     mesh.set_point(v, p);
   }
-  Camera c;
-  c.eye = {0, 0, 10};
-  c.target = {0, 0, 0};
-  c.up = {0, 1, 0};
-  c.projection = Projection::orthographic;
-  c.ortho_height = 1.8;
-  c.width = 48;
-  c.height = 48;
-  const View view = make_view(c);
+  const View view = make_view(straight_down(1.8, 48, 48));
   ShadingOptions s = ambient_only(glm::dvec3(1.0));
   // The world x under pixel column x (orthographic, 1.8 units over 48 px).
   auto height = [&](int x) { return (x + 0.5) / 48.0 * 1.8 - 0.9 + 1.0; };
