@@ -399,14 +399,27 @@ template <bool kAnyHit>
 std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
   if (triangles_.empty()) return std::nullopt;
   // The slab test: the reciprocal direction (a zero component as a tiny
-  // one) and, per axis, which of a box's planes the ray meets first.
+  // one) and, per axis, which of a box's planes the ray meets first (from
+  // the direction's sign, so that the choice need not wait for the
+  // division).
   glm::dvec3 inverse;
   std::array<int, 3> near_plane, far_plane;
   for (int a = 0; a < 3; ++a) {
     const double d = ray.direction[a];
     inverse[a] = 1.0 / (d != 0.0 ? d : std::copysign(1e-300, d));
-    near_plane[a] = inverse[a] < 0.0 ? 3 + a : a;
-    far_plane[a] = inverse[a] < 0.0 ? a : 3 + a;
+    near_plane[a] = std::signbit(d) ? 3 + a : a;
+    far_plane[a] = std::signbit(d) ? a : 3 + a;
+  }
+  // The root's box, before anything else is made for the ray: many rays
+  // miss the whole scene.
+  ++stats.nodes;
+  {
+    double t0 = ray.t_min, t1 = ray.t_max;
+    for (int a = 0; a < 3; ++a) {
+      t0 = std::max(t0, (root_bounds_[near_plane[a]] - ray.origin[a]) * inverse[a]);
+      t1 = std::min(t1, (root_bounds_[far_plane[a]] - ray.origin[a]) * inverse[a]);
+    }
+    if (!(t0 <= t1)) return std::nullopt;
   }
   // The watertight test's shear: kz the dominant axis, kx and ky so that the
   // winding is kept.
@@ -416,21 +429,11 @@ std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
   if (ray.direction[kz] < 0.0) std::swap(kx, ky);
   const double sx = ray.direction[kx] / ray.direction[kz];
   const double sy = ray.direction[ky] / ray.direction[kz];
-  const double sz = 1.0 / ray.direction[kz];
+  const double sz = inverse[kz];  // 1 / direction[kz], which is not zero
 
   RayHit best{0, ray.t_max};
   bool found = false;
   std::uint32_t best_index = std::numeric_limits<std::uint32_t>::max();
-  // The root's box.
-  ++stats.nodes;
-  {
-    double t0 = ray.t_min, t1 = best.t;
-    for (int a = 0; a < 3; ++a) {
-      t0 = std::max(t0, (root_bounds_[near_plane[a]] - ray.origin[a]) * inverse[a]);
-      t1 = std::min(t1, (root_bounds_[far_plane[a]] - ray.origin[a]) * inverse[a]);
-    }
-    if (!(t0 <= t1)) return std::nullopt;
-  }
   // The pushed children and their entry distances (left uninitialized: a
   // ray that clears 4 KiB of stack pays for it on every pixel).
   Child stack_child[kStack];

@@ -151,7 +151,7 @@ RTCScene embree_scene(RTCDevice device, const Arrays& a) {
 // The two terrains, each run three times and reported by its median, for
 // the pairs of Embree and sightline measurements.
 void paired(benchmark::internal::Benchmark* b) {
-  b->Arg(10)->Arg(11)->ArgName("level")->Repetitions(3)->ReportAggregatesOnly(true);
+  b->Arg(7)->Arg(10)->Arg(11)->ArgName("level")->Repetitions(3)->ReportAggregatesOnly(true);
   b->Unit(benchmark::kMillisecond);
 }
 
@@ -209,12 +209,16 @@ BENCHMARK(EmbreeTraceTerrain)->Apply(paired);
 void SightlineTraceTerrain(benchmark::State& state) {
   const Arrays& a = terrain(static_cast<int>(state.range(0)));
   const visibility::Bvh bvh(a.triangles);
+  visibility::SolverStats stats;
   for (auto _ : state) {
-    visibility::SolverStats stats;
+    stats = {};
     benchmark::DoNotOptimize(visibility::cast_rays(bvh, a.view, stats));
   }
-  state.SetItemsProcessed(state.iterations() * std::int64_t(a.view.camera.width) *
-                          a.view.camera.height);
+  const double rays = double(a.view.camera.width) * a.view.camera.height;
+  state.SetItemsProcessed(state.iterations() * std::int64_t(rays));
+  state.counters["boxes_per_ray"] = double(stats.get("nodes")) / rays;
+  state.counters["triangles_per_ray"] = double(stats.get("triangle_tests")) / rays;
+  state.counters["hit_share"] = double(stats.get("hits")) / rays;
 }
 BENCHMARK(SightlineTraceTerrain)->Apply(paired);
 
