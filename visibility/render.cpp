@@ -127,6 +127,11 @@ Rendering render(const World& world, const View& view, const HiddenSurfaceSolver
   const auto solved = clock::now();
   ShadingOptions lit = shading;
   if (lit.lights.empty()) lit.lights = default_lights(view);
+  std::shared_ptr<const Bvh> shadow_rays;
+  if (lit.shadows && !lit.shadow_hierarchy) {
+    shadow_rays = shadow_hierarchy(world, &r.shading);
+    lit.shadow_hierarchy = shadow_rays.get();
+  }
   r.image = solver.fragments
                 ? shade_fragments(mesh, r.scene, r.fragments, lit, materials, &r.shading)
                 : shade(mesh, r.scene, r.buffer, lit, materials, &r.shading);

@@ -35,7 +35,8 @@ struct Rendering {
 // subsamples in linear light; the scene and buffer are the supersampled ones.
 // A solver with fragments (the A-buffer) takes the same subsamples itself:
 // its fragments from the scene projected at S times the size, shaded once
-// each (shade_fragments).
+// each (shade_fragments). With shadows, the world's shadow_hierarchy is
+// used (built by the first such image, kept for the next).
 Rendering render(const World& world, const View& view, const HiddenSurfaceSolver& solver,
                  const ShadingOptions& shading = {}, int antialias = 1);
 

@@ -105,7 +105,8 @@ class Shader {
     ramp_ranges(materials);
     light_faces();
     if (!flat_) light_vertices();
-    if (options.shadows && !options.lights.empty() && !faces_.empty()) build_shadow_rays(report);
+    if (options.shadows && !options.lights.empty() && !faces_.empty())
+      find_shadow_hierarchy(report);
   }
 
   // 3. The colour of triangle k at image point q, hazed; with shadows, each
@@ -381,20 +382,16 @@ class Shader {
       vertex_point_[i] = p;
     });
   }
-  // The hierarchy of the shadow rays: every face of the mesh, fanned, built
-  // once (back faces and faces outside the view cast shadows too).
-  void build_shadow_rays(ShadeReport* report) {
-    const auto start = std::chrono::steady_clock::now();
-    core::BigBuffer<std::array<glm::dvec3, 3>> triangles;
-    triangles.reserve(mesh_.n_faces());
-    for (auto f : mesh_.faces()) {
-      auto h = f.halfedge();
-      const glm::dvec3 first = meshing::to_glm(mesh_.point(h.from()));
-      for (h = h.next(); h.to() != f.halfedge().from(); h = h.next())
-        triangles.push_back(
-            {first, meshing::to_glm(mesh_.point(h.from())), meshing::to_glm(mesh_.point(h.to()))});
+  // The hierarchy of the shadow rays: the options' when given, else built
+  // once for the image.
+  void find_shadow_hierarchy(ShadeReport* report) {
+    if (options_.shadow_hierarchy) {
+      bvh_ = options_.shadow_hierarchy;
+      return;
     }
-    bvh_.emplace(triangles);
+    const auto start = std::chrono::steady_clock::now();
+    own_bvh_.emplace(face_hierarchy(mesh_));
+    bvh_ = &*own_bvh_;
     if (report)
       report->shadow_build_ms +=
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
@@ -416,10 +413,24 @@ class Shader {
   std::vector<std::pair<const Material*, glm::dvec2>> ranges_;
   core::BigBuffer<glm::dvec3> face_normals_, face_colour_, face_light_, vertex_light_,
       vertex_colour_, vertex_normal_, vertex_point_;
-  std::optional<Bvh> bvh_;
+  const Bvh* bvh_ = nullptr;
+  std::optional<Bvh> own_bvh_;
 };
 
 }  // namespace
+
+Bvh face_hierarchy(const meshing::Polyhedron& mesh) {
+  core::BigBuffer<std::array<glm::dvec3, 3>> triangles;
+  triangles.reserve(mesh.n_faces());
+  for (auto f : mesh.faces()) {
+    auto h = f.halfedge();
+    const glm::dvec3 first = meshing::to_glm(mesh.point(h.from()));
+    for (h = h.next(); h.to() != f.halfedge().from(); h = h.next())
+      triangles.push_back(
+          {first, meshing::to_glm(mesh.point(h.from())), meshing::to_glm(mesh.point(h.to()))});
+  }
+  return Bvh(triangles);
+}
 
 meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& scene,
                       const VisibilityBuffer& buffer, const ShadingOptions& options,

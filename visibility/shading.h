@@ -10,6 +10,7 @@
 #include "meshing/polyhedron.h"
 #include "meshing/raster.h"
 #include "visibility/a_buffer.h"
+#include "visibility/bvh.h"
 #include "visibility/colour_ramp.h"
 #include "visibility/projected_scene.h"
 #include "visibility/visibility_buffer.h"
@@ -87,6 +88,10 @@ struct ShadingOptions {
   // never shadows itself, and a neighbour across a concave corner, which
   // stands on that side, still does.
   bool shadows = false;
+  // The hierarchy of the shadow rays, face_hierarchy(mesh), when it is built
+  // already (a World keeps one: shadow_hierarchy); it must outlive the
+  // shading. When null, shading builds one for the image.
+  const Bvh* shadow_hierarchy = nullptr;
 };
 
 // The offset of a shadow ray's origin from its face, relative to the
@@ -99,6 +104,11 @@ struct ShadeReport {
   std::uint64_t shadow_rays = 0;
   double shadow_build_ms = 0.0;
 };
+
+// A hierarchy over every face of the mesh, fanned into triangles in face
+// order: what shadow rays are cast through (back faces and faces outside the
+// view cast shadows too).
+Bvh face_hierarchy(const meshing::Polyhedron& mesh);
 
 // The light a surface point with unit normal `normal` (world coordinates)
 // receives from the lights, before k_d: sum of f_att I_p max(0, N . L).

@@ -3,6 +3,7 @@
 #include "meshing/mesh_stats.h"
 
 #include <algorithm>
+#include <chrono>
 
 #include "core/input_error.h"
 #include "visibility/intersection_lines.h"
@@ -67,6 +68,21 @@ void find_components(World& world) {
   world.face_components =
       std::make_shared<const std::vector<int>>(meshing::face_components(*world.mesh, &count));
   world.component_count = count;
+}
+
+std::shared_ptr<const Bvh> shadow_hierarchy(const World& world, ShadeReport* report) {
+  ShadowHierarchyCache& cache = *world.shadow_cache;
+  const std::lock_guard<std::mutex> lock(cache.mutex);
+  if (!cache.bvh || cache.mesh != world.mesh) {
+    const auto start = std::chrono::steady_clock::now();
+    cache.bvh = std::make_shared<const Bvh>(face_hierarchy(*world.mesh));
+    cache.mesh = world.mesh;
+    if (report)
+      report->shadow_build_ms +=
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
+  }
+  return cache.bvh;
 }
 
 SceneOptions with_components(const World& world, SceneOptions options) {

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <span>
 #include <string>
@@ -38,6 +39,14 @@ struct WorldPolyline {
   std::uint32_t object = 0;
 };
 
+// What a world keeps of a hierarchy of its mesh's faces once built
+// (shadow_hierarchy), shared by its copies.
+struct ShadowHierarchyCache {
+  std::mutex mutex;
+  std::shared_ptr<const meshing::Polyhedron> mesh;  // the mesh it was built over
+  std::shared_ptr<const Bvh> bvh;
+};
+
 // World-space geometry, what the visible-line algorithms and hidden-surface
 // solvers draw: the faces of every object in one polyhedron, object after
 // object (each face knows its object by its range), the polylines, and the
@@ -52,10 +61,19 @@ struct World {
   // not look for them again (find_components).
   std::shared_ptr<const std::vector<int>> face_components;
   int component_count = 0;
+  // The hierarchy of the shadow rays, built by the first image with shadows
+  // and kept for the next ones (shadow_hierarchy).
+  std::shared_ptr<ShadowHierarchyCache> shadow_cache = std::make_shared<ShadowHierarchyCache>();
 };
 
 // Finds the world mesh's connected components, for every later view.
 void find_components(World& world);
+
+// The hierarchy of the world mesh's faces (face_hierarchy) that shadow rays
+// are cast through: built on the first call (its time added to
+// report->shadow_build_ms) and kept, for the world and its copies, while
+// their mesh stays the same. Thread-safe.
+std::shared_ptr<const Bvh> shadow_hierarchy(const World& world, ShadeReport* report = nullptr);
 
 // The options with the world's components, when known.
 SceneOptions with_components(const World& world, SceneOptions options);

@@ -170,24 +170,31 @@ BENCHMARK(AntialiasedTerrainFrame)
     ->Unit(benchmark::kMillisecond);
 
 // The z-buffer's frame with shadows from one sun: a shadow ray from every
-// pixel seen (the hierarchy's build counted apart), to compare with the ray
-// caster's primary rays (RaycastTerrain) on the same view.
+// pixel seen, to compare with the ray caster's primary rays (RaycastTerrain)
+// on the same view. The world's shadow hierarchy is built once, before the
+// frames (as for every image of a world after its first), and its build
+// reported apart.
 void ShadowedTerrainFrame(benchmark::State& state) {
   const Prepared& p = terrain_scene(static_cast<int>(state.range(0)));
   const auto zbuffer = visibility::hidden_surface_solvers()[0];
   visibility::ShadingOptions shading;
   shading.lights = visibility::default_lights(p.view);
   shading.shadows = state.range(1) != 0;
-  double shade = 0, build = 0, rays = 0;
+  visibility::ShadeReport built;
+  if (shading.shadows) {
+    const visibility::World fresh = visibility::borrow_world(*p.world.mesh);
+    visibility::shadow_hierarchy(fresh, &built);  // the first image's build, timed
+    visibility::shadow_hierarchy(p.world);        // kept by the world for the frames
+  }
+  double shade = 0, rays = 0;
   for (auto _ : state) {
     const visibility::Rendering r = visibility::render(p.world, p.view, zbuffer, shading);
     shade += r.shade_ms;
-    build += r.shading.shadow_build_ms;
     rays += double(r.shading.shadow_rays);
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["shade_ms"] = shade / n;
-  state.counters["shadow_build_ms"] = build / n;
+  state.counters["shadow_build_ms"] = built.shadow_build_ms;
   state.counters["shadow_rays"] = rays / n;
 }
 BENCHMARK(ShadowedTerrainFrame)

@@ -13,6 +13,7 @@
 #include "visibility/ray_casting.h"
 #include "visibility/render.h"
 #include "visibility/solvers.h"
+#include "visibility/world.h"
 #include "visibility/z_buffer.h"
 
 namespace sightline::visibility {
@@ -389,6 +390,50 @@ TEST(Shadows, ABoxOnAPlaneCastsItsProjectionAlongTheSun) {
     EXPECT_GT(box_lit, 400);
     EXPECT_GT(box_dark, 100);
   }
+}
+
+// Given a box on a floor under a sun, as a world rendered with shadows
+// Then the world's shadow hierarchy is built by the first image alone (the
+// next reports no build), a copy of the world shares it, a world of another
+// mesh gets its own, and every image equals the one a mesh's render (which
+// builds a hierarchy for itself) gives.
+TEST(Shadows, AWorldBuildsItsShadowHierarchyOnce) {
+  meshing::Polyhedron mesh, other;
+  test::add_floor(mesh, 4.0);
+  test::add_box(mesh, {-0.5, -0.5, 0.0}, {0.5, 0.5, 1.0});
+  test::add_box(other, {-0.5, -0.5, 0.0}, {0.5, 0.5, 1.0});
+  Camera c;
+  c.eye = {0.4, -3.5, 6.0};
+  c.target = {0.5, 0.6, 0.0};
+  c.up = {0, 0, 1};
+  c.width = 64;
+  c.height = 48;
+  const View view = make_view(c);
+  ShadingOptions s;
+  Light sun;
+  sun.directional = true;
+  sun.direction = {1.0, 0.7, 1.3};
+  s.lights = {sun};
+  s.shadows = true;
+  const auto& zbuffer = hidden_surface_solvers()[0];
+  const Rendering alone = render(mesh, view, zbuffer, s);
+  EXPECT_GT(alone.shading.shadow_build_ms, 0.0);
+  World world = borrow_world(mesh);
+  const Rendering first = render(world, view, zbuffer, s);
+  const Rendering second = render(world, view, zbuffer, s);
+  EXPECT_GT(first.shading.shadow_build_ms, 0.0);
+  EXPECT_EQ(second.shading.shadow_build_ms, 0.0);
+  EXPECT_GT(second.shading.shadow_rays, 1000u);
+  for (const Rendering* r : {&first, &second})
+    for (std::size_t i = 0; i < alone.image.values.size(); ++i)
+      ASSERT_EQ(r->image.values[i], alone.image.values[i]) << i;
+  const World copy = world;
+  EXPECT_EQ(shadow_hierarchy(copy).get(), shadow_hierarchy(world).get());
+  World moved = world;
+  moved.mesh = borrow_world(other).mesh;
+  const auto own = shadow_hierarchy(moved);
+  EXPECT_EQ(own->triangle_count(), 12u);
+  EXPECT_EQ(shadow_hierarchy(moved).get(), own.get());
 }
 
 // Given a plane rising from z = 0 to z = 2 across x in [-1, 1] (a grid of
