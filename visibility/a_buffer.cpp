@@ -42,6 +42,7 @@ struct ListNode {
   std::int32_t triangle;
   std::int32_t next;  // -1 ends the list
   std::uint64_t mask;
+  double near, far;  // depth_range of the triangle over the pixel
 };
 
 // The least and greatest depth of t's plane at the subsample centres of
@@ -70,8 +71,7 @@ class FragmentLists {
         samples_(samples),
         full_(subsample_mask(samples)),
         max_nodes_(max_nodes),
-        row_(kTile, 0),
-        winner_(std::size_t(samples) * samples) {}
+        row_(kTile, 0) {}
 
   void reset(const PixelRect& tile) {
     tile_ = tile;
@@ -129,51 +129,54 @@ class FragmentLists {
                             std::vector<std::pair<std::int32_t, std::uint64_t>>& out) {
     const int s = samples_;
     candidates_.clear();
-    std::uint64_t covered = 0;
+    // The subsamples covered, and those covered more than once: only these
+    // are decided by depth.
+    std::uint64_t covered = 0, contested = 0;
+    bool all_finite = true;
     for (std::int32_t n = head_[slot(x, y)]; n >= 0; n = nodes_[n].next) {
       const ListNode& f = nodes_[n];
-      const auto [near, far] = depth_range(fine_.triangles[f.triangle], x, y, s);
-      candidates_.push_back({std::isnan(near) ? std::numeric_limits<double>::infinity() : near,
-                             std::isfinite(near) && std::isfinite(far), f.triangle, f.mask});
+      const bool finite = std::isfinite(f.near) && std::isfinite(f.far);
+      candidates_.push_back({std::isnan(f.near) ? std::numeric_limits<double>::infinity() : f.near,
+                             finite, f.triangle, f.mask, 0});
+      all_finite = all_finite && finite;
+      contested |= covered & f.mask;
       covered |= f.mask;
     }
-    if (candidates_.size() == 1 && candidates_[0].finite) {  // alone: it wins all it covers
-      out.emplace_back(candidates_[0].triangle, candidates_[0].mask);
-      return 1;
-    }
-    // The fragments in order of their least depth over the pixel: the search
-    // at a subsample stops at the first that cannot be nearer than the best.
-    std::sort(candidates_.begin(), candidates_.end(),
-              [](const Candidate& a, const Candidate& b) { return a.near < b.near; });
-    std::fill(winner_.begin(), winner_.end(), -1);
-    for (std::uint64_t m = covered; m != 0; m &= m - 1) {
-      const int b = std::countr_zero(m);
-      const glm::dvec2 q(s * double(x) + b % s + 0.5, s * double(y) + b / s + 0.5);
-      const std::uint64_t bit = std::uint64_t{1} << b;
-      std::int32_t best = -1;
-      double nearest = std::numeric_limits<double>::infinity();
-      for (const Candidate& c : candidates_) {
-        if (c.near > nearest) break;
-        if (!(c.mask & bit)) continue;
-        const double z = fine_.triangles[c.triangle].depth_at(q);
-        if (z < nearest || (z == nearest && best >= 0 && c.triangle < best)) {
-          nearest = z;
-          best = c.triangle;
+    if (!all_finite) contested = covered;  // (not finite: decided by depth_at, never winning)
+    // A subsample that one fragment alone covers is that fragment's.
+    for (Candidate& c : candidates_) c.won = c.mask & ~contested;
+    if (contested != 0) {
+      // The fragments in order of their least depth over the pixel: the
+      // search at a subsample stops at the first that cannot be nearer than
+      // the best.
+      std::sort(candidates_.begin(), candidates_.end(),
+                [](const Candidate& a, const Candidate& b) { return a.near < b.near; });
+      for (std::uint64_t m = contested; m != 0; m &= m - 1) {
+        const int b = std::countr_zero(m);
+        const glm::dvec2 q(s * double(x) + b % s + 0.5, s * double(y) + b / s + 0.5);
+        const std::uint64_t bit = std::uint64_t{1} << b;
+        Candidate* best = nullptr;
+        double nearest = std::numeric_limits<double>::infinity();
+        for (Candidate& c : candidates_) {
+          if (c.near > nearest) break;
+          if (!(c.mask & bit)) continue;
+          const double z = fine_.triangles[c.triangle].depth_at(q);
+          if (z < nearest || (z == nearest && best && c.triangle < best->triangle)) {
+            nearest = z;
+            best = &c;
+          }
         }
+        if (best) best->won |= bit;
       }
-      winner_[std::size_t(b)] = best;
     }
+    // One fragment per triangle seen, in the order of the first subsample
+    // each won.
     const std::size_t before = out.size();
-    for (std::size_t b = 0; b < winner_.size(); ++b) {
-      if (winner_[b] < 0) continue;
-      auto seen = std::find_if(out.begin() + std::ptrdiff_t(before), out.end(),
-                               [&](const auto& f) { return f.first == winner_[b]; });
-      if (seen == out.end()) {
-        out.emplace_back(winner_[b], 0);
-        seen = out.end() - 1;
-      }
-      seen->second |= std::uint64_t{1} << b;
-    }
+    for (const Candidate& c : candidates_)
+      if (c.won != 0) out.emplace_back(c.triangle, c.won);
+    std::sort(out.begin() + std::ptrdiff_t(before), out.end(), [](const auto& a, const auto& b) {
+      return std::countr_zero(a.second) < std::countr_zero(b.second);
+    });
     return candidates_.size();
   }
 
@@ -189,6 +192,7 @@ class FragmentLists {
     bool finite;  // its depths over the pixel are finite
     std::int32_t triangle;
     std::uint64_t mask;
+    std::uint64_t won;  // the subsamples where it is nearest
   };
 
   // One fragment of triangle k in pixel (x, y) of the tile, unless it lies
@@ -206,8 +210,7 @@ class FragmentLists {
       front_[p] = far;
       for (std::int32_t* link = &head_[p]; *link >= 0;) {
         const std::int32_t n = *link;
-        const ProjectedTriangle& behind = fine_.triangles[nodes_[n].triangle];
-        if (depth_range(behind, x, y, samples_).first > far) {
+        if (nodes_[n].near > far) {
           *link = nodes_[n].next;
           nodes_[n].next = free_;
           free_ = n;
@@ -234,7 +237,7 @@ class FragmentLists {
       nodes_.push_back({});
       largest_ = std::max(largest_, nodes_.size());
     }
-    nodes_[n] = {k, head_[p], mask};
+    nodes_[n] = {k, head_[p], mask, near, far};
     head_[p] = n;
     ++live_;
   }
@@ -256,7 +259,6 @@ class FragmentLists {
   std::size_t largest_ = 0;
   std::vector<std::uint64_t> row_;  // the masks of a row of pixels, indexed from tile_.x0
   std::vector<Candidate> candidates_;
-  std::vector<std::int32_t> winner_;  // per subsample
 };
 
 // The pixels whose subsample centres the triangle's image box may hold,

@@ -25,10 +25,16 @@ struct PixelRect {
   bool empty() const { return x0 >= x1 || y0 >= y1; }
 };
 
-// The first index i in [lo, hi] whose centre i + 1/2 is at or after v.
+// The first index i in [lo, hi] whose centre i + 1/2 is at or after v:
+// ceil(v - 1/2) clamped (for integers, ceil(u) > lo iff u > lo, and
+// ceil(u) >= hi iff u > hi - 1), the ceiling then taken in int range by
+// truncation (toward zero: the ceiling already for u < 0) and a step up.
 inline int first_center_at_or_after(double v, int lo, int hi) {
-  const double c = std::ceil(v - 0.5);
-  return !(c > lo) ? lo : c >= hi ? hi : static_cast<int>(c);
+  const double u = v - 0.5;
+  if (!(u > lo)) return lo;  // (also NaN)
+  if (u > hi - 1.0) return hi;
+  const int t = static_cast<int>(u);
+  return t + (t < u ? 1 : 0);
 }
 
 // A polygon edge that is not horizontal, from its lower end (y0) to its upper
