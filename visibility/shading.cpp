@@ -462,11 +462,16 @@ meshing::Raster shade_fragments(const meshing::Polyhedron& mesh, const Projected
       std::span<const std::int32_t>(fragments.triangle.data(), fragments.triangle.size()), report);
   const int s = fragments.samples;
   const std::uint64_t all = subsample_mask(s);
-  // The sum of the column offsets i of the bits set in a row of a mask.
+  // The count and the sum of the column offsets i of the bits set in a row
+  // of a mask.
+  std::array<int, 256> column_count{};
   std::array<double, 256> column_sum{};
   for (unsigned row = 0; row < (1u << s); ++row)
     for (int i = 0; i < s; ++i)
-      if (row & (1u << i)) column_sum[row] += i;
+      if (row & (1u << i)) {
+        ++column_count[row];
+        column_sum[row] += i;
+      }
   meshing::Raster image(fragments.width, fragments.height, 3);
   std::atomic<std::uint64_t> rays{0};
   tbb::parallel_for(0, fragments.height, [&](int y) {
@@ -483,7 +488,7 @@ meshing::Raster shade_fragments(const meshing::Polyhedron& mesh, const Projected
       for (int j = 0; j < s; ++j) {
         const auto row = static_cast<unsigned>((mask >> (j * s)) & ((1u << s) - 1u));
         if (row == 0) continue;
-        const int n = std::popcount(row);
+        const int n = column_count[row];
         sum +=
             glm::dvec2(n * (s * double(x) + 0.5) + column_sum[row], n * (s * double(y) + j + 0.5));
         count += n;
