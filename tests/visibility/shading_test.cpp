@@ -302,6 +302,28 @@ bool ray_meets_box(const glm::dvec3& p, const glm::dvec3& d, const glm::dvec3& l
   return t0 <= t1;
 }
 
+// The view of the shadow tests: a unit box on a floor, seen from above and
+// in front, in perspective.
+Camera over_the_box(int width, int height) {
+  Camera c;
+  c.eye = {0.4, -3.5, 6.0};
+  c.target = {0.5, 0.6, 0.0};
+  c.up = {0, 0, 1};
+  c.fov = 50;
+  c.width = width;
+  c.height = height;
+  return c;
+}
+
+// Their sun: low, from the front right, of intensity 0.7.
+Light box_sun() {
+  Light sun;
+  sun.directional = true;
+  sun.direction = {1.0, 0.7, 1.3};
+  sun.intensity = glm::dvec3(0.7);
+  return sun;
+}
+
 // Given a unit box standing on a floor under a sun, seen from above in
 // perspective, with flat shading, ambient 0.2 and the sun's light 0.7,
 // Then every floor pixel is in shadow exactly when the ray from its floor
@@ -317,22 +339,13 @@ TEST(Shadows, ABoxOnAPlaneCastsItsProjectionAlongTheSun) {
   meshing::Polyhedron mesh;
   test::add_floor(mesh, 4.0);
   test::add_box(mesh, lo, hi);
-  Camera c;
-  c.eye = {0.4, -3.5, 6.0};
-  c.target = {0.5, 0.6, 0.0};
-  c.up = {0, 0, 1};
-  c.fov = 50;
-  c.width = 200;
-  c.height = 150;
+  const Camera c = over_the_box(200, 150);
   const View view = make_view(c);
   ShadingOptions s;
   s.model = ShadingModel::flat;
   s.ambient = glm::dvec3(0.2);
   s.material = {glm::dvec3(1.0), glm::dvec3(1.0), std::nullopt};
-  Light sun;
-  sun.directional = true;
-  sun.direction = {1.0, 0.7, 1.3};
-  sun.intensity = glm::dvec3(0.7);
+  const Light sun = box_sun();
   s.lights = {sun};
   s.shadows = true;
   const glm::dvec3 l = glm::normalize(sun.direction);
@@ -402,18 +415,9 @@ TEST(Shadows, AWorldBuildsItsShadowHierarchyOnce) {
   test::add_floor(mesh, 4.0);
   test::add_box(mesh, {-0.5, -0.5, 0.0}, {0.5, 0.5, 1.0});
   test::add_box(other, {-0.5, -0.5, 0.0}, {0.5, 0.5, 1.0});
-  Camera c;
-  c.eye = {0.4, -3.5, 6.0};
-  c.target = {0.5, 0.6, 0.0};
-  c.up = {0, 0, 1};
-  c.width = 64;
-  c.height = 48;
-  const View view = make_view(c);
+  const View view = make_view(over_the_box(64, 48));
   ShadingOptions s;
-  Light sun;
-  sun.directional = true;
-  sun.direction = {1.0, 0.7, 1.3};
-  s.lights = {sun};
+  s.lights = {box_sun()};
   s.shadows = true;
   const auto& zbuffer = hidden_surface_solvers()[0];
   const Rendering alone = render(mesh, view, zbuffer, s);
