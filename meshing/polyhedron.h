@@ -20,6 +20,12 @@ struct PolyhedronTraits : public OpenMesh::DefaultTraits {
 using Polyhedron = OpenMesh::PolyMesh_ArrayKernelT<PolyhedronTraits>;
 using TriPolyhedron = OpenMesh::TriMesh_ArrayKernelT<PolyhedronTraits>;
 
+// A vertex normal that is not set: zero (shading then takes the faces'
+// normals around the vertex). OpenMesh leaves the normal of a new vertex
+// uninitialized, so whoever adds vertices sets their normals, to this where
+// there is none.
+inline const OpenMesh::Vec3d kNoNormal(0.0, 0.0, 0.0);
+
 // The only conversions between GLM and OpenMesh vectors.
 inline OpenMesh::Vec3d to_openmesh(const glm::dvec3& v) {
   return {v.x, v.y, v.z};

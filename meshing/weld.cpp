@@ -244,7 +244,7 @@ void add_faces(Polyhedron& mesh, const FaceList& faces, const core::BigVector<in
     for (std::size_t i = 0; i < face.size(); ++i) {
       fh[i] = mesh.add_vertex(to_openmesh(points[face[i]]));
       const double length = normals.empty() ? 0.0 : glm::length(normals[face[i]]);
-      if (length > 0.0) mesh.set_normal(fh[i], to_openmesh(normals[face[i]] / length));
+      mesh.set_normal(fh[i], length > 0.0 ? to_openmesh(normals[face[i]] / length) : kNoNormal);
     }
     mesh.add_face(fh);
   }
@@ -419,7 +419,7 @@ Polyhedron build_polyhedron(const FaceList& faces, std::optional<EdgeUses>& uses
     const Polyhedron::VertexHandle vh(handle[v]);
     mesh.set_point(vh, to_openmesh(points[v]));
     const double length = normals.empty() ? 0.0 : glm::length(normals[v]);
-    if (length > 0.0) mesh.set_normal(vh, to_openmesh(normals[v] / length));
+    mesh.set_normal(vh, length > 0.0 ? to_openmesh(normals[v] / length) : kNoNormal);
   }
   if (manifold)
     build_halfedges(mesh, faces, link, edges, handle);

@@ -121,6 +121,35 @@ TEST(Weld, TwoFansMeetingAtAVertexBecomeTwoVertices) {
   for (auto v : mesh.vertices()) EXPECT_TRUE(mesh.is_boundary(v));
 }
 
+// Given a flat bowtie (two triangles meeting at a point, which becomes two
+// vertices) as a soup without normals, and with a normal at some points and a
+// zero one at the others,
+// Then without normals every vertex takes the faces' (0, 0, 1); with them,
+// the vertices whose point has none have the zero normal exactly (unset:
+// shading takes the faces' around them), never what OpenMesh left in the
+// memory, and the others their unit normal.
+TEST(Weld, VerticesWithoutANormalHaveTheZeroNormal) {
+  FaceSoup soup;
+  soup.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {-1, 0, 0}, {-1, -1, 0}};
+  soup.faces.add({0, 1, 2});
+  soup.faces.add({0, 3, 4});
+  const Polyhedron bare = weld(soup, as_a_file());
+  for (auto v : bare.vertices()) EXPECT_EQ(bare.normal(v), OpenMesh::Vec3d(0, 0, 1));
+  soup.normals = {{0, 0, 2}, {0, 0, 0}, {0, 0, 1}, {0, 0, 0}, {0, 0, 3}};
+  for (const bool file : {true, false}) {
+    const Polyhedron mesh = weld(soup, file ? as_a_file() : WeldOptions{});
+    int unset = 0;
+    for (auto v : mesh.vertices()) {
+      const OpenMesh::Vec3d n = mesh.normal(v);
+      if (n == kNoNormal)
+        ++unset;
+      else
+        EXPECT_EQ(n, OpenMesh::Vec3d(0, 0, 1));
+    }
+    EXPECT_EQ(unset, 2);
+  }
+}
+
 TEST(Weld, ClosedAndTessellatedMeshesAgreeWithAddFace) {
   // The tessellated teapot (merged, oriented, its handle split off the body)
   // and a closed cube of quads.

@@ -180,7 +180,8 @@ void append_by_hand(meshing::Polyhedron& mesh, const meshing::Polyhedron& box,
                     glm::dvec3 (*move)(const glm::dvec3&), bool mirrors) {
   const int first = static_cast<int>(mesh.n_vertices());
   for (auto v : box.vertices())
-    mesh.add_vertex(meshing::to_openmesh(move(meshing::to_glm(box.point(v)))));
+    mesh.set_normal(mesh.add_vertex(meshing::to_openmesh(move(meshing::to_glm(box.point(v))))),
+                    meshing::kNoNormal);
   for (auto f : box.faces()) {
     std::vector<meshing::Polyhedron::VertexHandle> face;
     for (auto v : f.vertices()) face.push_back(mesh.vertex_handle(first + v.idx()));
@@ -578,7 +579,10 @@ void add_cube(meshing::Polyhedron& mesh, glm::dvec3 (*move)(const glm::dvec3&)) 
   const int quads[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
                            {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
   std::vector<meshing::Polyhedron::VertexHandle> v;
-  for (const auto& q : p) v.push_back(mesh.add_vertex(meshing::to_openmesh(move(q))));
+  for (const auto& q : p) {
+    v.push_back(mesh.add_vertex(meshing::to_openmesh(move(q))));
+    mesh.set_normal(v.back(), meshing::kNoNormal);
+  }
   for (const auto& q : quads) {
     mesh.add_face({v[q[0]], v[q[1]], v[q[2]]});
     mesh.add_face({v[q[0]], v[q[2]], v[q[3]]});

@@ -15,10 +15,17 @@ namespace sightline::test {
 
 using meshing::Polyhedron;
 
+// A new vertex at p, its normal not set (meshing::kNoNormal).
+inline Polyhedron::VertexHandle add_point(Polyhedron& mesh, const glm::dvec3& p) {
+  const auto v = mesh.add_vertex(meshing::to_openmesh(p));
+  mesh.set_normal(v, meshing::kNoNormal);
+  return v;
+}
+
 // Adds a polygon over the given points (new vertices), counter-clockwise.
 inline void add_polygon(Polyhedron& mesh, const std::vector<glm::dvec3>& points) {
   std::vector<Polyhedron::VertexHandle> vs;
-  for (const auto& p : points) vs.push_back(mesh.add_vertex(meshing::to_openmesh(p)));
+  for (const auto& p : points) vs.push_back(add_point(mesh, p));
   mesh.add_face(vs);
 }
 
@@ -28,7 +35,7 @@ inline void add_box(Polyhedron& mesh, const glm::dvec3& lo, const glm::dvec3& hi
   std::array<Polyhedron::VertexHandle, 8> v;
   for (int i = 0; i < 8; ++i) {
     const glm::dvec3 p(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z);
-    v[i] = mesh.add_vertex(meshing::to_openmesh(glm::dvec3(m * glm::dvec4(p, 1.0))));
+    v[i] = add_point(mesh, glm::dvec3(m * glm::dvec4(p, 1.0)));
   }
   const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
                            {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
@@ -47,7 +54,7 @@ inline void add_floor_grid(Polyhedron& mesh, int cells, double z = 0.0) {
   const double half = 0.5 * cells;
   for (int j = 0; j <= cells; ++j)
     for (int i = 0; i <= cells; ++i)
-      v.push_back(mesh.add_vertex(meshing::to_openmesh(glm::dvec3(i - half, j - half, z))));
+      v.push_back(add_point(mesh, glm::dvec3(i - half, j - half, z)));
   const auto at = [&](int i, int j) { return v[std::size_t(j) * (cells + 1) + i]; };
   for (int j = 0; j < cells; ++j)
     for (int i = 0; i < cells; ++i)
@@ -58,7 +65,7 @@ inline void add_floor_grid(Polyhedron& mesh, int cells, double z = 0.0) {
 inline void add_tetrahedron(Polyhedron& mesh, std::array<glm::dvec3, 4> p) {
   if (glm::dot(glm::cross(p[1] - p[0], p[2] - p[0]), p[3] - p[0]) > 0.0) std::swap(p[1], p[2]);
   std::array<Polyhedron::VertexHandle, 4> v;
-  for (int i = 0; i < 4; ++i) v[i] = mesh.add_vertex(meshing::to_openmesh(p[i]));
+  for (int i = 0; i < 4; ++i) v[i] = add_point(mesh, p[i]);
   mesh.add_face({v[0], v[1], v[2]});
   mesh.add_face({v[0], v[3], v[1]});
   mesh.add_face({v[1], v[3], v[2]});
