@@ -265,7 +265,7 @@ struct Bvh::Builder {
         return x.centre2()[a] < y.centre2()[a];
       });
       left = {begin, begin, {}, {}, level + 1};
-      right = left;
+      right = {begin, end, {}, {}, level + 1};
       for (std::uint32_t i = begin; i < middle; ++i) add(r[i], left);
       for (std::uint32_t i = middle; i < end; ++i) add(r[i], right);
     }
@@ -344,6 +344,13 @@ Bvh::Bvh(std::span<const std::array<glm::dvec3, 3>> triangles) {
             b.add(glm::vec3(round_down(p.x), round_down(p.y), round_down(p.z)));
             b.add(glm::vec3(round_up(p.x), round_up(p.y), round_up(p.z)));
           }
+          // A corner that is not finite: no ray meets the triangle, which may
+          // then lie anywhere; at the origin its box orders like the others
+          // (a NaN centre would break the median's ordering).
+          bool finite = true;
+          for (int a = 0; a < 3; ++a)
+            finite = finite && std::isfinite(b.lo[a]) && std::isfinite(b.hi[a]);
+          if (!finite) b.lo = b.hi = glm::vec3(0.0f);
           builder.refs[i] = {b.lo, static_cast<std::uint32_t>(i), b.hi, 0.0f};
           local.box.add(b);
           local.centres.add(b.lo + b.hi);

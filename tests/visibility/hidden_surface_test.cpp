@@ -300,6 +300,39 @@ TEST(Bvh, FindsTheNearestTriangleAsBruteForceDoes) {
   EXPECT_LT(stats.triangles, 2000u * triangles.size() / 20);
 }
 
+// Given 300 copies of one triangle (whose centres no bin can split, so the
+// ranges split at the median), beside 20 triangles whose corners are not
+// finite,
+// Then it builds over all of them, a ray through the copies meets the copy
+// of lowest index, and no ray meets a triangle that is not finite.
+TEST(Bvh, CoincidentAndNonFiniteTrianglesBuildAndAreMetAsTheyShouldBe) {
+  std::vector<std::array<glm::dvec3, 3>> triangles(
+      300, {glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0)});
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 20; ++k)
+    triangles.push_back(
+        {glm::dvec3(k % 2 ? nan : inf, 0, 0.5), glm::dvec3(1, 0, 0.5), glm::dvec3(0, 1, 0.5)});
+  triangles.insert(triangles.begin() + 7, triangles.back());  // one among the copies too
+  const Bvh bvh(triangles);
+  EXPECT_EQ(bvh.triangle_count(), triangles.size());
+  RayStats stats;
+  for (const glm::dvec3 at : {glm::dvec3(0.25, 0.25, 0), glm::dvec3(0.1, 0.7, 0)}) {
+    Ray ray;
+    ray.origin = at + glm::dvec3(0, 0, 2);
+    ray.direction = {0, 0, -1};
+    const auto hit = bvh.intersect(ray, stats);
+    ASSERT_TRUE(hit.has_value());
+    EXPECT_EQ(hit->triangle, 0u);
+    EXPECT_DOUBLE_EQ(hit->t, 2.0);
+    EXPECT_TRUE(bvh.occluded(ray, stats));
+  }
+  Ray beside;
+  beside.origin = {0.9, 0.9, 2};
+  beside.direction = {0, 0, -1};
+  EXPECT_FALSE(bvh.intersect(beside, stats).has_value());
+}
+
 TEST(EverySolver, GivesIdenticalPixelsWhereEdgesPassThroughPixelCentres) {
   // Given a fan of triangles, laid out directly in image coordinates, whose
   // shared edges run through rows, columns and diagonals of pixel centres,
