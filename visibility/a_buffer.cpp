@@ -135,10 +135,9 @@ class FragmentLists {
     bool all_finite = true;
     for (std::int32_t n = head_[slot(x, y)]; n >= 0; n = nodes_[n].next) {
       const ListNode& f = nodes_[n];
-      const bool finite = std::isfinite(f.near) && std::isfinite(f.far);
       candidates_.push_back({std::isnan(f.near) ? std::numeric_limits<double>::infinity() : f.near,
-                             finite, f.triangle, f.mask, 0});
-      all_finite = all_finite && finite;
+                             f.triangle, f.mask, 0});
+      all_finite = all_finite && std::isfinite(f.near) && std::isfinite(f.far);
       contested |= covered & f.mask;
       covered |= f.mask;
     }
@@ -189,7 +188,6 @@ class FragmentLists {
   // A fragment being resolved.
   struct Candidate {
     double near;  // the least depth over the pixel
-    bool finite;  // its depths over the pixel are finite
     std::int32_t triangle;
     std::uint64_t mask;
     std::uint64_t won;  // the subsamples where it is nearest

@@ -389,13 +389,8 @@ class Shader {
       bvh_ = options_.shadow_hierarchy;
       return;
     }
-    const auto start = std::chrono::steady_clock::now();
-    own_bvh_.emplace(face_hierarchy(mesh_));
+    own_bvh_.emplace(face_hierarchy(mesh_, report));
     bvh_ = &*own_bvh_;
-    if (report)
-      report->shadow_build_ms +=
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-              .count();
   }
 
   const meshing::Polyhedron& mesh_;
@@ -419,7 +414,8 @@ class Shader {
 
 }  // namespace
 
-Bvh face_hierarchy(const meshing::Polyhedron& mesh) {
+Bvh face_hierarchy(const meshing::Polyhedron& mesh, ShadeReport* report) {
+  const auto start = std::chrono::steady_clock::now();
   core::BigBuffer<std::array<glm::dvec3, 3>> triangles;
   triangles.reserve(mesh.n_faces());
   for (auto f : mesh.faces()) {
@@ -429,7 +425,11 @@ Bvh face_hierarchy(const meshing::Polyhedron& mesh) {
       triangles.push_back(
           {first, meshing::to_glm(mesh.point(h.from())), meshing::to_glm(mesh.point(h.to()))});
   }
-  return Bvh(triangles);
+  Bvh bvh(triangles);
+  if (report)
+    report->shadow_build_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return bvh;
 }
 
 meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& scene,

@@ -107,8 +107,8 @@ struct ShadeReport {
 
 // A hierarchy over every face of the mesh, fanned into triangles in face
 // order: what shadow rays are cast through (back faces and faces outside the
-// view cast shadows too).
-Bvh face_hierarchy(const meshing::Polyhedron& mesh);
+// view cast shadows too). Its build time is added to report->shadow_build_ms.
+Bvh face_hierarchy(const meshing::Polyhedron& mesh, ShadeReport* report = nullptr);
 
 // The light a surface point with unit normal `normal` (world coordinates)
 // receives from the lights, before k_d: sum of f_att I_p max(0, N . L).

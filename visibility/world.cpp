@@ -3,7 +3,6 @@
 #include "meshing/mesh_stats.h"
 
 #include <algorithm>
-#include <chrono>
 
 #include "core/input_error.h"
 #include "visibility/intersection_lines.h"
@@ -74,13 +73,8 @@ std::shared_ptr<const Bvh> shadow_hierarchy(const World& world, ShadeReport* rep
   ShadowHierarchyCache& cache = *world.shadow_cache;
   const std::lock_guard<std::mutex> lock(cache.mutex);
   if (!cache.bvh || cache.mesh != world.mesh) {
-    const auto start = std::chrono::steady_clock::now();
-    cache.bvh = std::make_shared<const Bvh>(face_hierarchy(*world.mesh));
+    cache.bvh = std::make_shared<const Bvh>(face_hierarchy(*world.mesh, report));
     cache.mesh = world.mesh;
-    if (report)
-      report->shadow_build_ms +=
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-              .count();
   }
   return cache.bvh;
 }

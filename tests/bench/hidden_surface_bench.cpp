@@ -182,9 +182,8 @@ void ShadowedTerrainFrame(benchmark::State& state) {
   shading.shadows = state.range(1) != 0;
   visibility::ShadeReport built;
   if (shading.shadows) {
-    const visibility::World fresh = visibility::borrow_world(*p.world.mesh);
-    visibility::shadow_hierarchy(fresh, &built);  // the first image's build, timed
-    visibility::shadow_hierarchy(p.world);        // kept by the world for the frames
+    visibility::face_hierarchy(*p.world.mesh, &built);  // the first image's build, timed
+    visibility::shadow_hierarchy(p.world);              // kept by the world for the frames
   }
   double shade = 0, rays = 0;
   for (auto _ : state) {
