@@ -7,6 +7,7 @@ add_library(sightline_visibility STATIC
   camera.cpp
   clip.cpp
   edge_selection.cpp
+  face_table.cpp
   contour_lines.cpp
   image_grid.cpp
   projected_scene.cpp

@@ -171,23 +171,26 @@ std::string_view edge_kind_name(EdgeKind kind) {
   return "edge";
 }
 
+Facing facing_of(const glm::dvec3& normal, const glm::dvec3& centroid, const View& view) {
+  const double length = glm::length(normal);
+  if (!(length > 0.0)) return Facing::edge_on;
+  double cosine = view.facing(centroid, normal) / length;
+  if (view.camera.projection == Projection::perspective) {
+    const double d = glm::length(view.camera.eye - centroid);
+    cosine = d > 0.0 ? cosine / d : 0.0;
+  }
+  if (cosine > 1e-12) return Facing::front;
+  if (cosine < -1e-12) return Facing::back;
+  return Facing::edge_on;
+}
+
 std::vector<Facing> face_facing(const Polyhedron& mesh, const View& view) {
   std::vector<Facing> facing(mesh.n_faces(), Facing::edge_on);
   tbb::parallel_for(std::size_t{0}, mesh.n_faces(), [&](std::size_t i) {
     const auto f = mesh.face_handle(int(i));
     glm::dvec3 c;
     const glm::dvec3 n = face_normal(mesh, f, &c);
-    const double length = glm::length(n);
-    if (!(length > 0.0)) return;
-    double cosine = view.facing(c, n) / length;
-    if (view.camera.projection == Projection::perspective) {
-      const double d = glm::length(view.camera.eye - c);
-      cosine = d > 0.0 ? cosine / d : 0.0;
-    }
-    if (cosine > 1e-12)
-      facing[f.idx()] = Facing::front;
-    else if (cosine < -1e-12)
-      facing[f.idx()] = Facing::back;
+    facing[i] = facing_of(n, c, view);
   });
   return facing;
 }

@@ -66,6 +66,10 @@ struct WorldSegment {
 // edge-on when the cosine to the eye is below 1e-12).
 std::vector<Facing> face_facing(const meshing::Polyhedron& mesh, const View& view);
 
+// The facing of a face of Newell normal `normal` (face_normal's, not unit)
+// and centroid `centroid` as seen from the view: face_facing's rule.
+Facing facing_of(const glm::dvec3& normal, const glm::dvec3& centroid, const View& view);
+
 // The edges of a hidden-line drawing: boundary edges (one face) whichever way
 // the face turns; non-manifold edges (three or more faces meeting, which a
 // welded mesh keeps as coincident edges) once; silhouette edges between faces

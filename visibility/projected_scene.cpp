@@ -45,25 +45,26 @@ float nearest_float_below(double z) {
 // in parallel; the components are made only when some face does and some do
 // not (a closed scene before the eye needs none, an open one none either when
 // every face spoils).
-std::vector<char> cullable_faces(const Polyhedron& mesh, std::span<const glm::dvec3> view_points,
-                                 double near, const SceneOptions& options) {
+std::vector<char> cullable_faces(const Polyhedron& mesh, const FaceTable& faces,
+                                 std::span<const glm::dvec3> view_points, double near,
+                                 const SceneOptions& options) {
   const std::size_t n = mesh.n_faces();
   std::vector<char> spoils(n, 0);
   std::atomic<std::size_t> spoiling{0};
+  auto before_near = [&](int v) { return -view_points[v].z < near; };
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& r) {
     std::size_t found = 0;
     for (std::size_t i = r.begin(); i < r.end(); ++i) {
-      const auto start = mesh.halfedge_handle(mesh.face_handle(int(i)));
-      auto h = start;
-      do {
-        if (mesh.is_boundary(mesh.opposite_halfedge_handle(h)) ||
-            -view_points[mesh.to_vertex_handle(h).idx()].z < near) {
-          spoils[i] = 1;
-          break;
-        }
-        h = mesh.next_halfedge_handle(h);
-      } while (h != start);
-      found += spoils[i];
+      const std::array<int, 3>& c = faces.triangle[i];
+      bool spoiled = faces.on_boundary[i] != 0;
+      if (!spoiled && c[0] >= 0) {
+        spoiled = before_near(c[0]) || before_near(c[1]) || before_near(c[2]);
+      } else if (!spoiled) {
+        for (auto v : mesh.fv_range(mesh.face_handle(int(i))))
+          spoiled = spoiled || before_near(v.idx());
+      }
+      spoils[i] = spoiled;
+      found += spoiled;
     }
     spoiling += found;
   });
@@ -122,13 +123,15 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   // First, while nothing else is held: the faces that interpenetrate.
   if (options.line_queries) scene.touching = intersecting_faces(mesh);
   const std::vector<char>& pierceable = scene.touching;
-  scene.facing = face_facing(mesh, view);
+  scene.faces = options.faces ? options.faces : std::make_shared<const FaceTable>(face_table(mesh));
+  const FaceTable& faces = *scene.faces;
+  scene.facing = face_facing(faces, view);
   core::BigBuffer<glm::dvec3> view_points(mesh.n_vertices());  // filled below
   tbb::parallel_for(std::size_t{0}, mesh.n_vertices(), [&](std::size_t v) {
     view_points[v] = view.to_view(meshing::to_glm(mesh.point(mesh.vertex_handle(int(v)))));
   });
   std::vector<char> cullable;
-  if (options.cull_back_faces) cullable = cullable_faces(mesh, view_points, view.near, options);
+  if (options.cull_back_faces) cullable = cullable_faces(mesh, faces, view_points, view.near, options);
 
   const bool lean = !options.line_queries;
   // Pass 1: triangulate every face (ear clipping where it is concave), clip
@@ -169,12 +172,8 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   enum class Fast { no, edge_on, yes };
   auto fast_triangle = [&](Polyhedron::FaceHandle f, ProjectedTriangle& t) {
     if (!lean) return Fast::no;
-    const auto first = mesh.next_halfedge_handle(mesh.halfedge_handle(f));
-    const auto third = mesh.next_halfedge_handle(mesh.next_halfedge_handle(first));
-    if (mesh.next_halfedge_handle(third) != first) return Fast::no;  // not a triangle
-    const std::array<int, 3> c = {mesh.from_vertex_handle(first).idx(),
-                                  mesh.from_vertex_handle(mesh.next_halfedge_handle(first)).idx(),
-                                  mesh.to_vertex_handle(mesh.next_halfedge_handle(first)).idx()};
+    const std::array<int, 3>& c = faces.triangle[f.idx()];
+    if (c[0] < 0) return Fast::no;  // not a triangle
     if (-view_points[c[0]].z < view.near || -view_points[c[1]].z < view.near ||
         -view_points[c[2]].z < view.near)
       return Fast::no;

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "meshing/polyhedron.h"
 #include "visibility/camera.h"
 #include "visibility/edge_selection.h"
+#include "visibility/face_table.h"
 #include "visibility/image_grid.h"
 #include "visibility/visibility_buffer.h"
 
@@ -49,6 +51,9 @@ struct SceneOptions {
   // view); made here when needed otherwise.
   const std::vector<int>* face_components = nullptr;
   int component_count = 0;
+  // The mesh's face table (face_table), when the caller keeps one (it does
+  // not change with the view either); made here otherwise.
+  std::shared_ptr<const FaceTable> faces;
 };
 
 // An edge of a triangle that bounds the coverage (Appel's contour lines), as
@@ -63,6 +68,7 @@ struct CoverageEdge {
 // The faces that can hide lines, ready for visibility queries.
 struct ProjectedScene {
   View view;
+  std::shared_ptr<const FaceTable> faces;        // the mesh's, as the projection read it
   std::vector<Facing> facing;                    // per mesh face
   core::BigBuffer<ProjectedTriangle> triangles;  // faces clipped at the near plane, fanned
   ImageGrid grid;  // over the triangles' image boxes, by nearest depth

@@ -116,6 +116,7 @@ Rendering render(const World& world, const View& view, const HiddenSurfaceSolver
   const auto start = clock::now();
   SceneOptions options = with_components(world, {});
   options.line_queries = false;
+  options.faces = face_table(world);
   r.scene = project_scene(mesh, fine, options);
   const auto projected = clock::now();
   if (solver.fragments) {

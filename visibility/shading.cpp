@@ -27,6 +27,7 @@
 
 #include "visibility/bvh.h"
 #include "visibility/edge_selection.h"
+#include "visibility/face_table.h"
 #include "visibility/ray_casting.h"
 
 namespace sightline::visibility {
@@ -100,7 +101,9 @@ class Shader {
         flat_(options.model == ShadingModel::flat),
         perspective_(scene.view.camera.projection == Projection::perspective),
         groups_(options.shadows ? static_cast<int>(options.lights.size()) : 1),
-        horizon_(options.sky ? options.sky->horizon : options.background) {
+        horizon_(options.sky ? options.sky->horizon : options.background),
+        faces_table_(scene.faces ? scene.faces
+                                 : std::make_shared<const FaceTable>(face_table(mesh))) {
     find_seen(materials, seen);
     ramp_ranges(materials);
     light_faces();
@@ -350,10 +353,10 @@ class Shader {
     face_normals_.resize(faces_.size());
     face_colour_.resize(faces_.size());
     if (flat_) face_light_.resize(faces_.size() * std::size_t(groups_));
+    const FaceTable& table = *faces_table_;
     tbb::parallel_for(std::size_t{0}, faces_.size(), [&](std::size_t i) {
-      glm::dvec3 centroid;
-      const glm::dvec3 n =
-          unit_or_zero(face_normal(mesh_, mesh_.face_handle(faces_[i]), &centroid));
+      const glm::dvec3& centroid = table.centroid[faces_[i]];
+      const glm::dvec3 n = unit_or_zero(table.normal[faces_[i]]);
       face_normals_[i] = seen_from_behind(faces_[i]) ? -n : n;
       face_colour_[i] = ramp_colour(*face_material_[i], centroid.z, n);
       if (flat_)
@@ -400,6 +403,7 @@ class Shader {
   bool flat_, perspective_;
   int groups_;
   glm::dvec3 horizon_;
+  std::shared_ptr<const FaceTable> faces_table_;  // the scene's, or one made for a scene without
   // Per mesh face and vertex, and per face and vertex seen: large arrays,
   // on huge pages.
   core::BigVector<std::int32_t> face_slot_, vertex_slot_;

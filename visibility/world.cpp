@@ -69,14 +69,32 @@ void find_components(World& world) {
   world.component_count = count;
 }
 
-std::shared_ptr<const Bvh> shadow_hierarchy(const World& world, ShadeReport* report) {
-  ShadowHierarchyCache& cache = *world.shadow_cache;
-  const std::lock_guard<std::mutex> lock(cache.mutex);
-  if (!cache.bvh || cache.mesh != world.mesh) {
-    cache.bvh = std::make_shared<const Bvh>(face_hierarchy(*world.mesh, report));
+namespace {
+
+// The world's cache, locked, emptied first if it was made of another mesh.
+std::pair<MeshCache&, std::unique_lock<std::mutex>> cache_of(const World& world) {
+  MeshCache& cache = *world.cache;
+  std::unique_lock<std::mutex> lock(cache.mutex);
+  if (cache.mesh != world.mesh) {
+    cache.faces.reset();
+    cache.bvh.reset();
     cache.mesh = world.mesh;
   }
+  return {cache, std::move(lock)};
+}
+
+}  // namespace
+
+std::shared_ptr<const Bvh> shadow_hierarchy(const World& world, ShadeReport* report) {
+  auto [cache, lock] = cache_of(world);
+  if (!cache.bvh) cache.bvh = std::make_shared<const Bvh>(face_hierarchy(*world.mesh, report));
   return cache.bvh;
+}
+
+std::shared_ptr<const FaceTable> face_table(const World& world) {
+  auto [cache, lock] = cache_of(world);
+  if (!cache.faces) cache.faces = std::make_shared<const FaceTable>(face_table(*world.mesh));
+  return cache.faces;
 }
 
 SceneOptions with_components(const World& world, SceneOptions options) {

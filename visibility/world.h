@@ -14,6 +14,7 @@
 #include "meshing/tessellate_surface.h"
 #include "visibility/contour_lines.h"
 #include "visibility/edge_selection.h"
+#include "visibility/face_table.h"
 #include "visibility/shading.h"
 
 namespace sightline::visibility {
@@ -39,11 +40,13 @@ struct WorldPolyline {
   std::uint32_t object = 0;
 };
 
-// What a world keeps of a hierarchy of its mesh's faces once built
-// (shadow_hierarchy), shared by its copies.
-struct ShadowHierarchyCache {
+// What a world keeps of its mesh once made, for every later view, shared by
+// its copies: the face table (face_table) and the hierarchy of its faces
+// (shadow_hierarchy).
+struct MeshCache {
   std::mutex mutex;
-  std::shared_ptr<const meshing::Polyhedron> mesh;  // the mesh it was built over
+  std::shared_ptr<const meshing::Polyhedron> mesh;  // the mesh they were made of
+  std::shared_ptr<const FaceTable> faces;
   std::shared_ptr<const Bvh> bvh;
 };
 
@@ -61,9 +64,10 @@ struct World {
   // not look for them again (find_components).
   std::shared_ptr<const std::vector<int>> face_components;
   int component_count = 0;
-  // The hierarchy of the shadow rays, built by the first image with shadows
-  // and kept for the next ones (shadow_hierarchy).
-  std::shared_ptr<ShadowHierarchyCache> shadow_cache = std::make_shared<ShadowHierarchyCache>();
+  // The face table, made by the first image, and the hierarchy of the shadow
+  // rays, built by the first image with shadows, kept for the next ones
+  // (face_table, shadow_hierarchy).
+  std::shared_ptr<MeshCache> cache = std::make_shared<MeshCache>();
 };
 
 // Finds the world mesh's connected components, for every later view.
@@ -74,6 +78,10 @@ void find_components(World& world);
 // report->shadow_build_ms) and kept, for the world and its copies, while
 // their mesh stays the same. Thread-safe.
 std::shared_ptr<const Bvh> shadow_hierarchy(const World& world, ShadeReport* report = nullptr);
+
+// The world mesh's face table, made on the first call and kept as the
+// hierarchy above is. Thread-safe.
+std::shared_ptr<const FaceTable> face_table(const World& world);
 
 // The options with the world's components, when known.
 SceneOptions with_components(const World& world, SceneOptions options);
