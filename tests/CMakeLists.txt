@@ -65,6 +65,7 @@ sightline_test_suite(visibility
     visibility/hidden_surface_test.cpp
     visibility/shading_test.cpp
     visibility/a_buffer_test.cpp
+    visibility/face_table_test.cpp
   LIBRARIES sightline::visibility)
 
 sightline_test_suite(scene

@@ -131,7 +131,8 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     view_points[v] = view.to_view(meshing::to_glm(mesh.point(mesh.vertex_handle(int(v)))));
   });
   std::vector<char> cullable;
-  if (options.cull_back_faces) cullable = cullable_faces(mesh, faces, view_points, view.near, options);
+  if (options.cull_back_faces)
+    cullable = cullable_faces(mesh, faces, view_points, view.near, options);
 
   const bool lean = !options.line_queries;
   // Pass 1: triangulate every face (ear clipping where it is concave), clip
