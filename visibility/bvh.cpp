@@ -19,7 +19,9 @@
 //   5. Front to back: the four boxes of a node are tested at once; the
 //      nearest child entered is visited first, the others are pushed with
 //      their entry distances, nearest on top, and skipped when a hit nearer
-//      than that has been found.
+//      than that has been found. A query for any hit (occluded) takes the
+//      children in their order: most shadow rays meet nothing and so walk
+//      every box they enter whatever the order.
 #include "visibility/bvh.h"
 
 #include <algorithm>
@@ -506,7 +508,7 @@ std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
           for (std::size_t line = 0; line < sizeof(Node); line += 64) __builtin_prefetch(p + line);
         }
         int k = entered++;
-        for (; k > 0 && t[k - 1] > t0[c]; --k) {
+        for (; !kAnyHit && k > 0 && t[k - 1] > t0[c]; --k) {
           t[k] = t[k - 1];
           order[k] = order[k - 1];
         }
@@ -524,7 +526,7 @@ std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
       }
     }
     // The next pushed child that may still hold a nearer hit.
-    while (top > 0 && stack_t[top - 1] > best.t) --top;
+    while (!kAnyHit && top > 0 && stack_t[top - 1] > best.t) --top;
     if (top == 0) break;
     current = stack_child[--top];
   }

@@ -219,6 +219,8 @@ void SightlineTraceTerrain(benchmark::State& state) {
   state.counters["boxes_per_ray"] = double(stats.get("nodes")) / rays;
   state.counters["triangles_per_ray"] = double(stats.get("triangle_tests")) / rays;
   state.counters["hit_share"] = double(stats.get("hits")) / rays;
+  state.counters["bytes_per_triangle"] = double(bvh.memory_bytes()) / double(bvh.triangle_count());
+  state.counters["nodes_per_triangle"] = double(bvh.node_count()) / double(bvh.triangle_count());
 }
 BENCHMARK(SightlineTraceTerrain)->Apply(paired);
 

@@ -262,7 +262,8 @@ TEST(Bvh, FindsTheNearestTriangleAsBruteForceDoes) {
   const Bvh bvh(triangles);
   EXPECT_LE(bvh.depth(), 40);
   // Then each ray's hit is the nearest of a Moller-Trumbore test of every
-  // triangle (the same t to rounding, the same triangle but for near ties).
+  // triangle (the same t to rounding, the same triangle but for near ties),
+  // and a ray is occluded exactly when it has a hit.
   RayStats stats;
   int hits = 0;
   for (int trial = 0; trial < 2000; ++trial) {
@@ -288,6 +289,8 @@ TEST(Bvh, FindsTheNearestTriangleAsBruteForceDoes) {
     }
     const auto hit = bvh.intersect(ray, stats);
     ASSERT_EQ(hit.has_value(), best_k >= 0);
+    RayStats any;
+    EXPECT_EQ(bvh.occluded(ray, any), hit.has_value());  // the walk that stops at a first hit
     if (!hit) continue;
     ++hits;
     EXPECT_NEAR(hit->t, best, 1e-9 * (1.0 + best));
