@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <cstring>
@@ -47,15 +48,33 @@ constexpr std::uint32_t kParallel = 4096;     // subtrees at least this large bu
 constexpr int kStack = 256;                   // 3 pushes per level of a tree at most 80 deep
 constexpr std::uint32_t kAllAxes = 1u << 12;  // nodes this large are binned along all three axes
 
+// The float after f (f not NaN, not +infinity), by its bits: inline, where
+// std::nextafter is a call (and a ray rounds several numbers).
+float float_up(float f) {
+  if (f == 0.0f) return std::numeric_limits<float>::denorm_min();
+  const auto u = std::bit_cast<std::uint32_t>(f);
+  return std::bit_cast<float>(f > 0.0f ? u + 1 : u - 1);
+}
 float round_down(double x) {
   const float f = static_cast<float>(x);
-  return static_cast<double>(f) <= x ? f
-                                     : std::nextafter(f, -std::numeric_limits<float>::infinity());
+  return static_cast<double>(f) <= x ? f : -float_up(-f);
 }
 float round_up(double x) {
   const float f = static_cast<float>(x);
-  return static_cast<double>(f) >= x ? f
-                                     : std::nextafter(f, std::numeric_limits<float>::infinity());
+  return static_cast<double>(f) >= x ? f : float_up(f);
+}
+// A float at least x and one at most x, within two units in the last place,
+// without a branch (a ray makes several, and which way x rounds is a coin
+// toss): x rounded, moved by at least one unit (2^-23 of its magnitude and
+// twice the smallest float). NaN for an x beyond the floats' range, which
+// the slab tests pass over.
+float above(double x) {
+  const float f = static_cast<float>(x);
+  return f + (std::abs(f) * 0x1p-23f + 2.0f * std::numeric_limits<float>::denorm_min());
+}
+float below(double x) {
+  const float f = static_cast<float>(x);
+  return f - (std::abs(f) * 0x1p-23f + 2.0f * std::numeric_limits<float>::denorm_min());
 }
 
 struct Box {
@@ -388,11 +407,10 @@ Bvh::Bvh(std::span<const std::array<glm::dvec3, 3>> triangles) {
 
 namespace {
 
-// Two doubles: the lanes of the slab tests of two children of a node at once
-// (GCC and Clang vector extensions: SSE2 on x86-64, NEON on ARM, scalar code
-// elsewhere; four lanes without AVX are spilled through the stack).
-using Double2 = double __attribute__((vector_size(16)));
-using Float2 = float __attribute__((vector_size(8)));
+// Four floats: the lanes of the slab tests of a node's four children at
+// once (GCC and Clang vector extensions: SSE on x86-64, NEON on ARM, scalar
+// code elsewhere).
+using Float4 = float __attribute__((vector_size(16)));
 
 }  // namespace
 
@@ -440,13 +458,37 @@ std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
   const double sy = ray.direction[ky] / ray.direction[kz];
   const double sz = inverse[kz];  // 1 / direction[kz], which is not zero
 
+  // The nodes' slab tests in single precision, made conservative (after Ize,
+  // "Robust BVH Ray Traversal", JCGT 2013): the origin rounded toward the
+  // side that makes each entry distance no later and each exit no earlier
+  // than exact arithmetic would, and the exits (and the nearest hit's
+  // distance they are held to) grown by more than the relative error of the
+  // subtraction, the reciprocal's rounding and the product (3 roundings:
+  // 4 gamma_3 < 16 FLT_EPSILON). A ray that meets a box therefore never
+  // misses it; a box it misses by less than that is entered, and only costs.
+  constexpr float kGrow = 1.0f + 16.0f * std::numeric_limits<float>::epsilon();
+  std::array<float, 3> inverse_f, origin_near, origin_far;
+  for (int a = 0; a < 3; ++a) {
+    inverse_f[a] = static_cast<float>(inverse[a]);  // may be infinite: see below
+    const bool negative = std::signbit(ray.direction[a]);
+    const float up = above(ray.origin[a]), down = below(ray.origin[a]);
+    origin_near[a] = negative ? down : up;
+    origin_far[a] = negative ? up : down;
+  }
+  // (A ray parallel to a slab has an infinite reciprocal: its distances are
+  // infinities of the right signs, or NaN where the origin lies on a plane,
+  // which the comparisons below pass over as a slab without bounds.)
+  const float t_min_f = below(ray.t_min);
+  auto grown = [&](double t) { return above(t) * kGrow; };
+
   RayHit best{0, ray.t_max};
+  float best_f = grown(ray.t_max);
   bool found = false;
   std::uint32_t best_index = std::numeric_limits<std::uint32_t>::max();
   // The pushed children and their entry distances (left uninitialized: a
   // ray that clears 4 KiB of stack pays for it on every pixel).
   Child stack_child[kStack];
-  double stack_t[kStack];
+  float stack_t[kStack];
   int top = 0;
   Child current = root_;
   while (true) {
@@ -467,6 +509,7 @@ std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
         const std::uint32_t index = index_[i];
         if (t == best.t && found && index >= best_index) continue;
         best = {index, t};
+        best_f = grown(t);
         best_index = index;
         found = true;
         if constexpr (kAnyHit) return best;
@@ -475,26 +518,24 @@ std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
       // 5. The four children's boxes at once.
       const Node& node = nodes_[current.first];
       stats.nodes += kWidth;
-      alignas(16) std::array<double, kWidth> t0, t1;
-      for (int h = 0; h < kWidth; h += 2) {
-        Double2 n0 = {ray.t_min, ray.t_min}, n1 = {best.t, best.t};
-        for (int a = 0; a < 3; ++a) {
-          Float2 lo, hi;
-          std::memcpy(&lo, &node.bounds[near_plane[a]][h], sizeof lo);
-          std::memcpy(&hi, &node.bounds[far_plane[a]][h], sizeof hi);
-          const Double2 ta = (__builtin_convertvector(lo, Double2) - ray.origin[a]) * inverse[a];
-          const Double2 tb = (__builtin_convertvector(hi, Double2) - ray.origin[a]) * inverse[a];
-          n0 = ta > n0 ? ta : n0;
-          n1 = tb < n1 ? tb : n1;
-        }
-        std::memcpy(&t0[h], &n0, sizeof n0);
-        std::memcpy(&t1[h], &n1, sizeof n1);
+      Float4 n0 = {t_min_f, t_min_f, t_min_f, t_min_f}, n1 = {best_f, best_f, best_f, best_f};
+      for (int a = 0; a < 3; ++a) {
+        Float4 lo, hi;
+        std::memcpy(&lo, node.bounds[near_plane[a]], sizeof lo);
+        std::memcpy(&hi, node.bounds[far_plane[a]], sizeof hi);
+        const Float4 ta = (lo - origin_near[a]) * inverse_f[a];
+        const Float4 tb = (hi - origin_far[a]) * inverse_f[a] * kGrow;
+        n0 = ta > n0 ? ta : n0;
+        n1 = tb < n1 ? tb : n1;
       }
+      alignas(16) std::array<float, kWidth> t0, t1;
+      std::memcpy(t0.data(), &n0, sizeof n0);
+      std::memcpy(t1.data(), &n1, sizeof n1);
       // The children entered, nearest first; what they lead to is asked for
       // at once, since the walk down is a chain of cache misses.
       int entered = 0;
       std::array<int, kWidth> order;
-      std::array<double, kWidth> t;
+      std::array<float, kWidth> t;
       for (int c = 0; c < kWidth; ++c) {
         if (!(t0[c] <= t1[c])) continue;
         const Child& child = node.child[c];
@@ -526,7 +567,7 @@ std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
       }
     }
     // The next pushed child that may still hold a nearer hit.
-    while (!kAnyHit && top > 0 && stack_t[top - 1] > best.t) --top;
+    while (!kAnyHit && top > 0 && stack_t[top - 1] > best_f) --top;
     if (top == 0) break;
     current = stack_child[--top];
   }
