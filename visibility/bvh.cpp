@@ -425,10 +425,10 @@ bool Bvh::occluded(const Ray& ray, RayStats& stats) const {
 template <bool kAnyHit>
 std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
   if (triangles_.empty()) return std::nullopt;
-  // The slab test: the reciprocal direction (a zero component as a tiny
-  // one) and, per axis, which of a box's planes the ray meets first (from
-  // the direction's sign, so that the choice need not wait for the
-  // division).
+  // The slab tests: the reciprocal direction (a zero component taken as a
+  // tiny one, whose reciprocal is infinite in single precision) and, per
+  // axis, which of a box's planes the ray meets first (from the direction's
+  // sign, so that the choice need not wait for the division).
   glm::dvec3 inverse;
   std::array<int, 3> near_plane, far_plane;
   for (int a = 0; a < 3; ++a) {
@@ -437,36 +437,17 @@ std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
     near_plane[a] = std::signbit(d) ? 3 + a : a;
     far_plane[a] = std::signbit(d) ? a : 3 + a;
   }
-  // The root's box, before anything else is made for the ray: many rays
-  // miss the whole scene.
-  ++stats.nodes;
-  {
-    double t0 = ray.t_min, t1 = ray.t_max;
-    for (int a = 0; a < 3; ++a) {
-      t0 = std::max(t0, (root_bounds_[near_plane[a]] - ray.origin[a]) * inverse[a]);
-      t1 = std::min(t1, (root_bounds_[far_plane[a]] - ray.origin[a]) * inverse[a]);
-    }
-    if (!(t0 <= t1)) return std::nullopt;
-  }
-  // The watertight test's shear: kz the dominant axis, kx and ky so that the
-  // winding is kept.
-  const glm::dvec3 ad = glm::abs(ray.direction);
-  const int kz = ad.x >= ad.y && ad.x >= ad.z ? 0 : ad.y >= ad.z ? 1 : 2;
-  int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
-  if (ray.direction[kz] < 0.0) std::swap(kx, ky);
-  const double sx = ray.direction[kx] / ray.direction[kz];
-  const double sy = ray.direction[ky] / ray.direction[kz];
-  const double sz = inverse[kz];  // 1 / direction[kz], which is not zero
-
-  // The nodes' slab tests in single precision, made conservative (after Ize,
+  // The slab tests in single precision, made conservative (after Ize,
   // "Robust BVH Ray Traversal", JCGT 2013): the origin rounded toward the
   // side that makes each entry distance no later and each exit no earlier
   // than exact arithmetic would, and the exits (and the nearest hit's
   // distance they are held to) grown by more than the relative error of the
   // subtraction, the reciprocal's rounding and the product (3 roundings:
-  // 4 gamma_3 < 16 FLT_EPSILON). A ray that meets a box therefore never
-  // misses it; a box it misses by less than that is entered, and only costs.
+  // 4 gamma_3 < 16 FLT_EPSILON), and by the smallest floats against a
+  // product that underflows. A ray that meets a box therefore never misses
+  // it; a box it misses by less than that is entered, and only costs.
   constexpr float kGrow = 1.0f + 16.0f * std::numeric_limits<float>::epsilon();
+  constexpr float kTiny = 4.0f * std::numeric_limits<float>::denorm_min();
   std::array<float, 3> inverse_f, origin_near, origin_far;
   for (int a = 0; a < 3; ++a) {
     inverse_f[a] = static_cast<float>(inverse[a]);  // may be infinite: see below
@@ -479,7 +460,28 @@ std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
   // infinities of the right signs, or NaN where the origin lies on a plane,
   // which the comparisons below pass over as a slab without bounds.)
   const float t_min_f = below(ray.t_min);
-  auto grown = [&](double t) { return above(t) * kGrow; };
+  auto grown = [&](double t) { return above(t) * kGrow + kTiny; };
+
+  // The root's box, before anything else is made for the ray: many rays
+  // miss the whole scene.
+  ++stats.nodes;
+  {
+    float t0 = t_min_f, t1 = grown(ray.t_max);
+    for (int a = 0; a < 3; ++a) {
+      t0 = std::max(t0, (root_bounds_[near_plane[a]] - origin_near[a]) * inverse_f[a]);
+      t1 = std::min(t1, (root_bounds_[far_plane[a]] - origin_far[a]) * inverse_f[a] * kGrow);
+    }
+    if (!(t0 <= t1 + kTiny)) return std::nullopt;
+  }
+  // The watertight test's shear: kz the dominant axis, kx and ky so that the
+  // winding is kept.
+  const glm::dvec3 ad = glm::abs(ray.direction);
+  const int kz = ad.x >= ad.y && ad.x >= ad.z ? 0 : ad.y >= ad.z ? 1 : 2;
+  int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
+  if (ray.direction[kz] < 0.0) std::swap(kx, ky);
+  const double sx = ray.direction[kx] / ray.direction[kz];
+  const double sy = ray.direction[ky] / ray.direction[kz];
+  const double sz = inverse[kz];  // 1 / direction[kz], which is not zero
 
   RayHit best{0, ray.t_max};
   float best_f = grown(ray.t_max);
@@ -528,6 +530,7 @@ std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
         n0 = ta > n0 ? ta : n0;
         n1 = tb < n1 ? tb : n1;
       }
+      n1 += kTiny;
       alignas(16) std::array<float, kWidth> t0, t1;
       std::memcpy(t0.data(), &n0, sizeof n0);
       std::memcpy(t1.data(), &n1, sizeof n1);

@@ -303,6 +303,49 @@ TEST(Bvh, FindsTheNearestTriangleAsBruteForceDoes) {
   EXPECT_LT(stats.triangles, 2000u * triangles.size() / 20);
 }
 
+// Given a grid of 8 x 8 unit squares, two triangles each, in the plane
+// z = 0 (every box flat along z, and boxes meeting along the grid lines),
+// Then every ray aimed at an inner grid point, edge midpoint or cell centre
+// hits the plane there, whatever its direction (straight down, with two
+// direction components zero, or slanted) and however far its origin (1 or
+// 10^4 away, beside coordinates of 10^3): the single-precision slab tests
+// never lose a box that a ray meets on its boundary, and the triangles
+// around a point (the watertight test) leave no gap there. (On the grid's
+// outer edge a ray through a corner may pass beside it.)
+TEST(Bvh, RaysThroughBoxBoundariesAlwaysHit) {
+  for (const double offset : {0.0, 1000.0}) {
+    std::vector<std::array<glm::dvec3, 3>> triangles;
+    for (int j = 0; j < 8; ++j)
+      for (int i = 0; i < 8; ++i) {
+        const glm::dvec3 a(offset + i, j, 0), b(offset + i + 1, j, 0), c(offset + i + 1, j + 1, 0),
+            d(offset + i, j + 1, 0);
+        triangles.push_back({a, b, c});
+        triangles.push_back({a, c, d});
+      }
+    const Bvh bvh(triangles);
+    RayStats stats;
+    int rays = 0;
+    for (int j = 1; j < 16; ++j)
+      for (int i = 1; i < 16; ++i) {
+        const glm::dvec3 target(offset + 0.5 * i, 0.5 * j, 0.0);
+        for (const glm::dvec3 direction :
+             {glm::dvec3(0, 0, -1), glm::dvec3(0.3, -0.2, -1), glm::dvec3(-1, 0, -0.01)})
+          for (const double distance : {1.0, 1e4}) {
+            Ray ray;
+            ray.origin = target - distance * direction;
+            ray.direction = direction;
+            const auto hit = bvh.intersect(ray, stats);
+            ++rays;
+            ASSERT_TRUE(hit.has_value()) << "offset " << offset << " at " << target.x << ", "
+                                         << target.y << " from " << distance;
+            EXPECT_NEAR(hit->t, distance, 1e-6 * distance);
+            EXPECT_TRUE(bvh.occluded(ray, stats));
+          }
+      }
+    EXPECT_EQ(rays, 15 * 15 * 6);
+  }
+}
+
 // Given 300 copies of one triangle (whose centres no bin can split, so the
 // ranges split at the median), beside 20 triangles whose corners are not
 // finite,
