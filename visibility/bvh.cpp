@@ -425,19 +425,44 @@ bool Bvh::occluded(const Ray& ray, RayStats& stats) const {
 template <bool kAnyHit>
 std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
   if (triangles_.empty()) return std::nullopt;
-  // The slab tests: the reciprocal direction (a zero component taken as a
-  // tiny one, whose reciprocal is infinite in single precision) and, per
-  // axis, which of a box's planes the ray meets first (from the direction's
-  // sign, so that the choice need not wait for the division).
+  // The slab tests: the reciprocal direction (infinite for a zero
+  // component) and, per axis, which of a box's planes the ray meets first
+  // (from the direction's sign, so that the choice need not wait for the
+  // division). A ray parallel to a slab gets distances that are infinities
+  // of the right signs, or NaN where its origin lies on a plane, which the
+  // comparisons pass over as a slab without bounds.
   glm::dvec3 inverse;
   std::array<int, 3> near_plane, far_plane;
   for (int a = 0; a < 3; ++a) {
     const double d = ray.direction[a];
-    inverse[a] = 1.0 / (d != 0.0 ? d : std::copysign(1e-300, d));
+    inverse[a] = 1.0 / d;
     near_plane[a] = std::signbit(d) ? 3 + a : a;
     far_plane[a] = std::signbit(d) ? a : 3 + a;
   }
-  // The slab tests in single precision, made conservative (after Ize,
+  // The root's box, before anything else is made for the ray (many rays
+  // miss the whole scene), in double: the exit grown by more than three
+  // roundings' relative error, as below.
+  ++stats.nodes;
+  {
+    constexpr double kGrowRoot = 1.0 + 16.0 * std::numeric_limits<double>::epsilon();
+    double t0 = ray.t_min, t1 = ray.t_max;
+    for (int a = 0; a < 3; ++a) {
+      t0 = std::max(t0, (root_bounds_[near_plane[a]] - ray.origin[a]) * inverse[a]);
+      t1 = std::min(t1, (root_bounds_[far_plane[a]] - ray.origin[a]) * inverse[a]);
+    }
+    if (!(t0 <= t1 * kGrowRoot + std::numeric_limits<double>::denorm_min())) return std::nullopt;
+  }
+  // The watertight test's shear: kz the dominant axis, kx and ky so that the
+  // winding is kept.
+  const glm::dvec3 ad = glm::abs(ray.direction);
+  const int kz = ad.x >= ad.y && ad.x >= ad.z ? 0 : ad.y >= ad.z ? 1 : 2;
+  int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
+  if (ray.direction[kz] < 0.0) std::swap(kx, ky);
+  const double sx = ray.direction[kx] / ray.direction[kz];
+  const double sy = ray.direction[ky] / ray.direction[kz];
+  const double sz = inverse[kz];  // 1 / direction[kz], which is not zero
+
+  // The nodes' slab tests in single precision, made conservative (after Ize,
   // "Robust BVH Ray Traversal", JCGT 2013): the origin rounded toward the
   // side that makes each entry distance no later and each exit no earlier
   // than exact arithmetic would, and the exits (and the nearest hit's
@@ -450,38 +475,14 @@ std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
   constexpr float kTiny = 4.0f * std::numeric_limits<float>::denorm_min();
   std::array<float, 3> inverse_f, origin_near, origin_far;
   for (int a = 0; a < 3; ++a) {
-    inverse_f[a] = static_cast<float>(inverse[a]);  // may be infinite: see below
+    inverse_f[a] = static_cast<float>(inverse[a]);
     const bool negative = std::signbit(ray.direction[a]);
     const float up = above(ray.origin[a]), down = below(ray.origin[a]);
     origin_near[a] = negative ? down : up;
     origin_far[a] = negative ? up : down;
   }
-  // (A ray parallel to a slab has an infinite reciprocal: its distances are
-  // infinities of the right signs, or NaN where the origin lies on a plane,
-  // which the comparisons below pass over as a slab without bounds.)
   const float t_min_f = below(ray.t_min);
   auto grown = [&](double t) { return above(t) * kGrow + kTiny; };
-
-  // The root's box, before anything else is made for the ray: many rays
-  // miss the whole scene.
-  ++stats.nodes;
-  {
-    float t0 = t_min_f, t1 = grown(ray.t_max);
-    for (int a = 0; a < 3; ++a) {
-      t0 = std::max(t0, (root_bounds_[near_plane[a]] - origin_near[a]) * inverse_f[a]);
-      t1 = std::min(t1, (root_bounds_[far_plane[a]] - origin_far[a]) * inverse_f[a] * kGrow);
-    }
-    if (!(t0 <= t1 + kTiny)) return std::nullopt;
-  }
-  // The watertight test's shear: kz the dominant axis, kx and ky so that the
-  // winding is kept.
-  const glm::dvec3 ad = glm::abs(ray.direction);
-  const int kz = ad.x >= ad.y && ad.x >= ad.z ? 0 : ad.y >= ad.z ? 1 : 2;
-  int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
-  if (ray.direction[kz] < 0.0) std::swap(kx, ky);
-  const double sx = ray.direction[kx] / ray.direction[kz];
-  const double sy = ray.direction[ky] / ray.direction[kz];
-  const double sz = inverse[kz];  // 1 / direction[kz], which is not zero
 
   RayHit best{0, ray.t_max};
   float best_f = grown(ray.t_max);
