@@ -308,10 +308,11 @@ TEST(Bvh, FindsTheNearestTriangleAsBruteForceDoes) {
 // Then every ray aimed at an inner grid point, edge midpoint or cell centre
 // hits the plane there, whatever its direction (straight down, with two
 // direction components zero, or slanted) and however far its origin (1 or
-// 10^4 away, beside coordinates of 10^3): the single-precision slab tests
-// never lose a box that a ray meets on its boundary, and the triangles
-// around a point (the watertight test) leave no gap there. (On the grid's
-// outer edge a ray through a corner may pass beside it.)
+// 10^4 away, beside coordinates of 10^3): the slab tests never lose a box
+// that a ray meets on its boundary, and the triangles around a point (the
+// watertight test) leave no gap there. Straight down, the points of the
+// grid's outer edge are hit too (a slanted ray through an outer corner may
+// pass beside it).
 TEST(Bvh, RaysThroughBoxBoundariesAlwaysHit) {
   for (const double offset : {0.0, 1000.0}) {
     std::vector<std::array<glm::dvec3, 3>> triangles;
@@ -343,6 +344,18 @@ TEST(Bvh, RaysThroughBoxBoundariesAlwaysHit) {
           }
       }
     EXPECT_EQ(rays, 15 * 15 * 6);
+    // Straight down (the slab tests' zero components), the outer edge too:
+    // such a ray lies in the planes of the boxes it runs along, the root's
+    // among them.
+    for (int j = 0; j <= 16; ++j)
+      for (int i = 0; i <= 16; ++i) {
+        Ray ray;
+        ray.origin = {offset + 0.5 * i, 0.5 * j, 1.0};
+        ray.direction = {0, 0, -1};
+        const auto hit = bvh.intersect(ray, stats);
+        ASSERT_TRUE(hit.has_value()) << "offset " << offset << " at " << i << ", " << j;
+        EXPECT_EQ(hit->t, 1.0);
+      }
   }
 }
 
