@@ -13,6 +13,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/progress.h"
+#include "visibility/pixel_tiles.h"
 
 namespace sightline::visibility {
 
@@ -27,19 +28,15 @@ Ray pixel_ray(const View& view, double px, double py) {
 VisibilityBuffer cast_rays(const Bvh& bvh, const View& view, SolverStats& stats) {
   VisibilityBuffer buffer(view.camera.width, view.camera.height);
   std::atomic<std::uint64_t> hits{0}, nodes{0}, tests{0};
-  // Rays in 16 x 16 tiles: neighbouring rays visit the same nodes, which
-  // stay in cache.
-  constexpr int kTile = 16;
-  const int tiles_x = (buffer.width + kTile - 1) / kTile,
-            tiles_y = (buffer.height + kTile - 1) / kTile;
-  core::ProgressTask progress("ray casting", tiles_x * tiles_y);
-  tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 8), [&](const auto& tiles) {
+  const PixelTiles tiles(buffer.width, buffer.height);
+  core::ProgressTask progress("ray casting", tiles.count());
+  tbb::parallel_for(tbb::blocked_range<int>(0, tiles.count(), 8), [&](const auto& range) {
     RayStats work;
     std::uint64_t found = 0;
-    for (int tile = tiles.begin(); tile < tiles.end(); ++tile) {
-      const int x0 = (tile % tiles_x) * kTile, y0 = (tile / tiles_x) * kTile;
-      for (int y = y0; y < std::min(y0 + kTile, buffer.height); ++y)
-        for (int x = x0; x < std::min(x0 + kTile, buffer.width); ++x) {
+    for (int t = range.begin(); t < range.end(); ++t) {
+      const PixelTiles::Tile tile = tiles[t];
+      for (int y = tile.y0; y < tile.y1; ++y)
+        for (int x = tile.x0; x < tile.x1; ++x) {
           // 2. The pixel's ray; 3. its nearest hit.
           const Ray ray = pixel_ray(view, x + 0.5, y + 0.5);
           const auto hit = bvh.intersect(ray, work);
@@ -50,7 +47,7 @@ VisibilityBuffer cast_rays(const Bvh& bvh, const View& view, SolverStats& stats)
           buffer.depth[i] = view.to_image(view.to_view(ray.origin + hit->t * ray.direction)).z;
         }
     }
-    progress.advance(tiles.size());
+    progress.advance(range.size());
     hits += found;
     nodes += work.nodes;
     tests += work.triangles;

@@ -28,6 +28,7 @@
 #include "visibility/bvh.h"
 #include "visibility/edge_selection.h"
 #include "visibility/face_table.h"
+#include "visibility/pixel_tiles.h"
 #include "visibility/ray_casting.h"
 
 namespace sightline::visibility {
@@ -444,15 +445,19 @@ meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& sce
                       report);
   meshing::Raster image(buffer.width, buffer.height, 3);
   std::atomic<std::uint64_t> rays{0};
-  tbb::parallel_for(0, buffer.height, [&](int y) {
-    std::uint64_t row_rays = 0;
-    for (int x = 0; x < buffer.width; ++x) {
-      const std::int32_t k = buffer.triangle[buffer.index(x, y)];
-      const glm::dvec2 q(x + 0.5, y + 0.5);
-      const glm::dvec3 colour = k < 0 ? shader.background(q) : shader.surface(k, q, {}, row_rays);
-      for (int ch = 0; ch < 3; ++ch) image.at(x, y, ch) = static_cast<float>(colour[ch]);
-    }
-    rays += row_rays;
+  const PixelTiles tiles(buffer.width, buffer.height);  // for the shadow rays
+  tbb::parallel_for(0, tiles.count(), [&](int i) {
+    std::uint64_t tile_rays = 0;
+    const PixelTiles::Tile tile = tiles[i];
+    for (int y = tile.y0; y < tile.y1; ++y)
+      for (int x = tile.x0; x < tile.x1; ++x) {
+        const std::int32_t k = buffer.triangle[buffer.index(x, y)];
+        const glm::dvec2 q(x + 0.5, y + 0.5);
+        const glm::dvec3 colour =
+            k < 0 ? shader.background(q) : shader.surface(k, q, {}, tile_rays);
+        for (int ch = 0; ch < 3; ++ch) image.at(x, y, ch) = static_cast<float>(colour[ch]);
+      }
+    rays += tile_rays;
   });
   if (report) report->shadow_rays += rays;
   return image;
@@ -478,14 +483,15 @@ meshing::Raster shade_fragments(const meshing::Polyhedron& mesh, const Projected
       }
   meshing::Raster image(fragments.width, fragments.height, 3);
   std::atomic<std::uint64_t> rays{0};
-  tbb::parallel_for(0, fragments.height, [&](int y) {
-    std::uint64_t row_rays = 0;
+  const PixelTiles tiles(fragments.width, fragments.height);  // for the shadow rays
+  tbb::parallel_for(0, tiles.count(), [&](int i) {
+    std::uint64_t tile_rays = 0;
     std::vector<glm::dvec2> points;
     // The centroid of a mask's subsample centres (fine image coordinates)
     // and their count, row by row of the mask; with shadows also the
     // centres themselves, where the shadows are tested.
     int count = 0;
-    auto centres = [&](int x, std::uint64_t mask) {
+    auto centres = [&](int x, int y, std::uint64_t mask) {
       points.clear();
       glm::dvec2 sum(0.0);
       count = 0;
@@ -504,24 +510,26 @@ meshing::Raster shade_fragments(const meshing::Polyhedron& mesh, const Projected
         }
       return sum / double(count);
     };
-    for (int x = 0; x < fragments.width; ++x) {
-      const std::size_t p = fragments.index(x, y);
-      glm::dvec3 sum(0.0);
-      std::uint64_t covered = 0;
-      for (std::uint32_t f = fragments.first[p]; f < fragments.first[p + 1]; ++f) {
-        const std::uint64_t mask = fragments.mask[f];
-        covered |= mask;
-        const glm::dvec2 q = centres(x, mask);
-        sum += double(count) * shader.surface(fragments.triangle[f], q, points, row_rays);
+    const PixelTiles::Tile tile = tiles[i];
+    for (int y = tile.y0; y < tile.y1; ++y)
+      for (int x = tile.x0; x < tile.x1; ++x) {
+        const std::size_t p = fragments.index(x, y);
+        glm::dvec3 sum(0.0);
+        std::uint64_t covered = 0;
+        for (std::uint32_t f = fragments.first[p]; f < fragments.first[p + 1]; ++f) {
+          const std::uint64_t mask = fragments.mask[f];
+          covered |= mask;
+          const glm::dvec2 q = centres(x, y, mask);
+          sum += double(count) * shader.surface(fragments.triangle[f], q, points, tile_rays);
+        }
+        if (covered != all) {
+          const glm::dvec2 q = centres(x, y, all & ~covered);
+          sum += double(count) * shader.background(q);
+        }
+        const glm::dvec3 colour = sum / double(s * s);
+        for (int ch = 0; ch < 3; ++ch) image.at(x, y, ch) = static_cast<float>(colour[ch]);
       }
-      if (covered != all) {
-        const glm::dvec2 q = centres(x, all & ~covered);
-        sum += double(count) * shader.background(q);
-      }
-      const glm::dvec3 colour = sum / double(s * s);
-      for (int ch = 0; ch < 3; ++ch) image.at(x, y, ch) = static_cast<float>(colour[ch]);
-    }
-    rays += row_rays;
+    rays += tile_rays;
   });
   if (report) report->shadow_rays += rays;
   return image;
