@@ -66,8 +66,8 @@ float round_up(double x) {
 // A float at least x and one at most x, within two units in the last place,
 // without a branch (a ray makes several, and which way x rounds is a coin
 // toss): x rounded, moved by at least one unit (2^-23 of its magnitude and
-// twice the smallest float). NaN for an x beyond the floats' range, which
-// the slab tests pass over.
+// twice the smallest float). For an x beyond the floats' range: an infinity
+// or NaN, which the slab tests take as no bound.
 float above(double x) {
   const float f = static_cast<float>(x);
   return f + (std::abs(f) * 0x1p-23f + 2.0f * std::numeric_limits<float>::denorm_min());

@@ -27,9 +27,6 @@ struct FaceTable {
   core::BigBuffer<std::uint8_t> on_boundary;
 
   std::size_t size() const { return normal.size(); }
-  std::size_t memory_bytes() const {
-    return size() * (2 * sizeof(glm::dvec3) + sizeof(triangle[0]) + sizeof(on_boundary[0]));
-  }
 };
 
 // The table of the mesh's faces (in parallel).
