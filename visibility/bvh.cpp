@@ -405,6 +405,39 @@ Bvh::Bvh(std::span<const std::array<glm::dvec3, 3>> triangles) {
   });
 }
 
+Bvh::SahCost Bvh::sah_cost() const {
+  SahCost cost;
+  if (triangles_.empty()) return cost;
+  auto area = [](const std::array<float, 6>& b) {
+    const double ex = double(b[3]) - b[0], ey = double(b[4]) - b[1], ez = double(b[5]) - b[2];
+    return ex * ey + ey * ez + ez * ex;
+  };
+  const double root = area(root_bounds_);
+  // (A flat or point-like scene: every box that rays meet counts 1.)
+  auto weight = [&](const std::array<float, 6>& b) { return root > 0.0 ? area(b) / root : 1.0; };
+  struct Item {
+    Child child;
+    double weight;
+  };
+  std::vector<Item> todo{{root_, 1.0}};
+  while (!todo.empty()) {
+    const Item item = todo.back();
+    todo.pop_back();
+    if (item.child.count > 0) {
+      cost.triangles += item.weight * item.child.count;
+      continue;
+    }
+    cost.nodes += item.weight;
+    const Node& node = nodes_[item.child.first];
+    for (int c = 0; c < kWidth; ++c) {
+      const std::array<float, 6> b{node.bounds[0][c], node.bounds[1][c], node.bounds[2][c],
+                                   node.bounds[3][c], node.bounds[4][c], node.bounds[5][c]};
+      if (b[0] <= b[3]) todo.push_back({node.child[c], weight(b)});  // not a missing child
+    }
+  }
+  return cost;
+}
+
 namespace {
 
 // Four floats: the lanes of the slab tests of a node's four children at

@@ -72,6 +72,17 @@ class Bvh {
   // The levels of the tree, leaves counted (1 for a tree that is one leaf).
   int depth() const { return depth_; }
 
+  // The tree's cost by the surface area heuristic (MacDonald and Booth,
+  // 1990): the nodes a ray through the root's box is expected to test (each
+  // node weighted by the ratio of its box's area to the root's, the root
+  // counting 1) and the triangles (each leaf's weighted so). Zero for an
+  // empty tree. A measure of a tree's quality, to compare builds by.
+  struct SahCost {
+    double nodes = 0.0;
+    double triangles = 0.0;
+  };
+  SahCost sah_cost() const;
+
  private:
   static constexpr int kWidth = 4;
   // What a child slot refers to: a leaf's triangles [first, first + count),

@@ -3,10 +3,12 @@
 // sightline_hidden_surface_bench: Mesa's llvmpipe through OSMesa (2
 // threads, vertex buffer objects, fixed-function diffuse lighting, depth
 // test; a frame ends with glFinish) and Embree 3 (SAH build with 2 threads,
-// rtcIntersect1 per pixel over 2 TBB threads). sightline's own hierarchy is
-// built and traced beside Embree's in this run (Sightline*), on the same
-// triangles and rays, so that the two can be compared pair by pair; each is
-// repeated three times and reported by its median.
+// rtcIntersect1 per pixel over 2 TBB threads, the pixels taken in the same
+// 16 x 16 tiles and order as sightline's ray caster takes them).
+// sightline's own hierarchy is built and traced beside Embree's in this run
+// (Sightline*), on the same triangles and rays, so that the two can be
+// compared pair by pair; each is repeated three times and reported by its
+// median.
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -28,6 +30,7 @@
 #include "meshing/polyhedron.h"
 #include "tests/support/terrain.h"
 #include "visibility/bvh.h"
+#include "visibility/pixel_tiles.h"
 #include "visibility/ray_casting.h"
 
 namespace {
@@ -178,26 +181,30 @@ void EmbreeTraceTerrain(benchmark::State& state) {
   const int w = a.view.camera.width, h = a.view.camera.height;
   std::vector<unsigned> hit(std::size_t(w) * h);
   for (auto _ : state) {
-    tbb::parallel_for(tbb::blocked_range<int>(0, h, 4), [&](const auto& rows) {
+    const visibility::PixelTiles tiles(w, h);
+    tbb::parallel_for(tbb::blocked_range<int>(0, tiles.count(), 8), [&](const auto& range) {
       RTCIntersectContext context;
       rtcInitIntersectContext(&context);
-      for (int y = rows.begin(); y < rows.end(); ++y)
-        for (int x = 0; x < w; ++x) {
-          const visibility::Ray ray = visibility::pixel_ray(a.view, x + 0.5, y + 0.5);
-          RTCRayHit rh{};
-          rh.ray.org_x = float(ray.origin.x);
-          rh.ray.org_y = float(ray.origin.y);
-          rh.ray.org_z = float(ray.origin.z);
-          rh.ray.dir_x = float(ray.direction.x);
-          rh.ray.dir_y = float(ray.direction.y);
-          rh.ray.dir_z = float(ray.direction.z);
-          rh.ray.tnear = 0.0f;
-          rh.ray.tfar = 1e30f;
-          rh.ray.mask = 0xffffffffu;
-          rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-          rtcIntersect1(scene, &context, &rh);
-          hit[std::size_t(y) * w + x] = rh.hit.primID;
-        }
+      for (int i = range.begin(); i < range.end(); ++i) {
+        const visibility::PixelTiles::Tile tile = tiles[i];
+        for (int y = tile.y0; y < tile.y1; ++y)
+          for (int x = tile.x0; x < tile.x1; ++x) {
+            const visibility::Ray ray = visibility::pixel_ray(a.view, x + 0.5, y + 0.5);
+            RTCRayHit rh{};
+            rh.ray.org_x = float(ray.origin.x);
+            rh.ray.org_y = float(ray.origin.y);
+            rh.ray.org_z = float(ray.origin.z);
+            rh.ray.dir_x = float(ray.direction.x);
+            rh.ray.dir_y = float(ray.direction.y);
+            rh.ray.dir_z = float(ray.direction.z);
+            rh.ray.tnear = 0.0f;
+            rh.ray.tfar = 1e30f;
+            rh.ray.mask = 0xffffffffu;
+            rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+            rtcIntersect1(scene, &context, &rh);
+            hit[std::size_t(y) * w + x] = rh.hit.primID;
+          }
+      }
     });
   }
   rtcReleaseScene(scene);
@@ -221,6 +228,11 @@ void SightlineTraceTerrain(benchmark::State& state) {
   state.counters["hit_share"] = double(stats.get("hits")) / rays;
   state.counters["bytes_per_triangle"] = double(bvh.memory_bytes()) / double(bvh.triangle_count());
   state.counters["nodes_per_triangle"] = double(bvh.node_count()) / double(bvh.triangle_count());
+  // The tree's quality, to set beside Embree's own figures (its device's
+  // "verbose=2" prints them: there a leaf costs its blocks of 4 triangles).
+  const visibility::Bvh::SahCost sah = bvh.sah_cost();
+  state.counters["sah_nodes"] = sah.nodes;
+  state.counters["sah_triangles"] = sah.triangles;
 }
 BENCHMARK(SightlineTraceTerrain)->Apply(paired);
 
