@@ -137,6 +137,15 @@ BENCHMARK(LlvmpipeTerrain)
     ->MinTime(3.0)  // as sightline's frames: the first pays for fresh memory
     ->Unit(benchmark::kMillisecond);
 
+// Embree's device: 2 threads, or the configuration in the environment's
+// SIGHTLINE_EMBREE_CONFIG (for example "threads=2,verbose=2" for the
+// statistics of its trees, "threads=2,tri_accel=bvh4.triangle4" for four
+// children to a node).
+RTCDevice embree_device() {
+  const char* config = std::getenv("SIGHTLINE_EMBREE_CONFIG");
+  return rtcNewDevice(config ? config : "threads=2");
+}
+
 RTCScene embree_scene(RTCDevice device, const Arrays& a) {
   RTCScene scene = rtcNewScene(device);
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -160,7 +169,7 @@ void paired(benchmark::internal::Benchmark* b) {
 
 void EmbreeBuildTerrain(benchmark::State& state) {
   const Arrays& a = terrain(static_cast<int>(state.range(0)));
-  RTCDevice device = rtcNewDevice("threads=2");
+  RTCDevice device = embree_device();
   for (auto _ : state) rtcReleaseScene(embree_scene(device, a));
   rtcReleaseDevice(device);
   state.SetItemsProcessed(state.iterations() * std::int64_t(a.indices.size() / 3));
@@ -176,7 +185,7 @@ BENCHMARK(SightlineBuildTerrain)->Apply(paired);
 
 void EmbreeTraceTerrain(benchmark::State& state) {
   const Arrays& a = terrain(static_cast<int>(state.range(0)));
-  RTCDevice device = rtcNewDevice("threads=2");
+  RTCDevice device = embree_device();
   RTCScene scene = embree_scene(device, a);
   const int w = a.view.camera.width, h = a.view.camera.height;
   std::vector<unsigned> hit(std::size_t(w) * h);
