@@ -4,7 +4,8 @@
 // threads, vertex buffer objects, fixed-function diffuse lighting, depth
 // test; a frame ends with glFinish) and Embree 3 (SAH build with 2 threads,
 // rtcIntersect1 per pixel over 2 TBB threads, the pixels taken in the same
-// 16 x 16 tiles and order as sightline's ray caster takes them).
+// 16 x 16 tiles and order as sightline's ray caster takes them, into the
+// same visibility buffer of triangles and depths).
 // sightline's own hierarchy is built and traced beside Embree's in this run
 // (Sightline*), on the same triangles and rays, so that the two can be
 // compared pair by pair; each is repeated three times and reported by its
@@ -32,6 +33,7 @@
 #include "visibility/bvh.h"
 #include "visibility/pixel_tiles.h"
 #include "visibility/ray_casting.h"
+#include "visibility/visibility_buffer.h"
 
 namespace {
 
@@ -188,8 +190,10 @@ void EmbreeTraceTerrain(benchmark::State& state) {
   RTCDevice device = embree_device();
   RTCScene scene = embree_scene(device, a);
   const int w = a.view.camera.width, h = a.view.camera.height;
-  std::vector<unsigned> hit(std::size_t(w) * h);
   for (auto _ : state) {
+    // The same output as cast_rays: a visibility buffer of triangle indices
+    // and the hit points' depths.
+    visibility::VisibilityBuffer buffer(w, h);
     const visibility::PixelTiles tiles(w, h);
     tbb::parallel_for(tbb::blocked_range<int>(0, tiles.count(), 8), [&](const auto& range) {
       RTCIntersectContext context;
@@ -211,10 +215,15 @@ void EmbreeTraceTerrain(benchmark::State& state) {
             rh.ray.mask = 0xffffffffu;
             rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
             rtcIntersect1(scene, &context, &rh);
-            hit[std::size_t(y) * w + x] = rh.hit.primID;
+            if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+            const std::size_t k = buffer.index(x, y);
+            buffer.triangle[k] = static_cast<std::int32_t>(rh.hit.primID);
+            buffer.depth[k] =
+                a.view.to_image(a.view.to_view(ray.origin + double(rh.ray.tfar) * ray.direction)).z;
           }
       }
     });
+    benchmark::DoNotOptimize(buffer.triangle.data());
   }
   rtcReleaseScene(scene);
   rtcReleaseDevice(device);
