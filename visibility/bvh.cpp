@@ -409,8 +409,7 @@ Bvh::SahCost Bvh::sah_cost() const {
   SahCost cost;
   if (triangles_.empty()) return cost;
   auto area = [](const std::array<float, 6>& b) {
-    const double ex = double(b[3]) - b[0], ey = double(b[4]) - b[1], ez = double(b[5]) - b[2];
-    return ex * ey + ey * ez + ez * ex;
+    return double(Box{{b[0], b[1], b[2]}, {b[3], b[4], b[5]}}.half_area());
   };
   const double root = area(root_bounds_);
   // (A flat or point-like scene: every box that rays meet counts 1.)
