@@ -42,12 +42,15 @@ struct Box3 {
   }
 };
 
-// Whether every vertex of b lies strictly on one side of a's plane.
+// Whether every vertex of b lies strictly on one side of a's plane. False
+// when the products overflow (coordinates near the largest double): the
+// screens reject only what they can compute.
 bool one_side(const Triangle& a, const Triangle& b) {
   const glm::dvec3 n = glm::cross(a[1] - a[0], a[2] - a[0]);
   double lo = 1e300, hi = -1e300, scale = 0.0;
   for (const auto& q : b) {
     const double d = glm::dot(n, q - a[0]);
+    if (!std::isfinite(d)) return false;
     lo = std::min(lo, d);
     hi = std::max(hi, d);
     scale = std::max(scale, std::abs(d));
@@ -58,7 +61,8 @@ bool one_side(const Triangle& a, const Triangle& b) {
 
 // Whether the shadows of the two triangles on the plane of axes u, v are
 // clearly apart (a separating line along one of their edges, with a margin
-// against rounding): then the triangles cannot meet in space.
+// against rounding): then the triangles cannot meet in space. Edges whose
+// products overflow separate nothing.
 bool apart_in_plane(const Triangle& a, const Triangle& b, int u, int v) {
   auto test = [&](const Triangle& s, const Triangle& t) {
     for (int e = 0; e < 3; ++e) {
@@ -67,12 +71,14 @@ bool apart_in_plane(const Triangle& a, const Triangle& b, int u, int v) {
       const glm::dvec2 n(p.y - q.y, q.x - p.x);
       const double side = glm::dot(n, r - p);
       double lo = 1e300, scale = std::abs(side);
+      bool finite = std::isfinite(side);
       for (const auto& w : t) {
         const double d = glm::dot(n, glm::dvec2(w[u], w[v]) - p) * (side < 0 ? -1.0 : 1.0);
+        finite = finite && std::isfinite(d);
         lo = std::min(lo, -d);
         scale = std::max(scale, std::abs(d));
       }
-      if (lo > 1e-9 * scale) return true;  // every vertex of t beyond the edge
+      if (finite && lo > 1e-9 * scale) return true;  // every vertex of t beyond the edge
     }
     return false;
   };
@@ -133,13 +139,17 @@ void for_each_crossing_pair(const meshing::Polyhedron& mesh, Wanted wanted, Foun
   // Cells about the size of a median face, so that a face meets a few cells
   // and a cell a few faces, whatever the faces' sizes.
   std::vector<double> areas(n);
-  for (std::size_t i = 0; i < n; ++i)
-    areas[i] = std::max((flat[i].hi.x - flat[i].lo.x) * (flat[i].hi.y - flat[i].lo.y), 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = (flat[i].hi.x - flat[i].lo.x) * (flat[i].hi.y - flat[i].lo.y);
+    areas[i] = a > 0.0 ? a : 0.0;  // NaN (an overflowing width times 0): 0
+  }
   std::nth_element(areas.begin(), areas.begin() + n / 2, areas.end());
   const double plane_area = std::max(extent[u], 1e-300) * std::max(extent[v], 1e-300);
   const double median = std::max(areas[n / 2], plane_area / (4.0 * double(n)));
-  const ImageGrid grid(
-      flat, static_cast<std::size_t>(std::clamp(plane_area / median, 1.0, 2.0 * double(n))));
+  const double cells = plane_area / median;  // NaN when both overflow: one cell
+  const ImageGrid grid(flat, cells >= 1.0
+                                 ? static_cast<std::size_t>(std::min(cells, 2.0 * double(n)))
+                                 : std::size_t(1));
   // 3. Candidates and exact decisions, in parallel over the faces; a pair is
   // visited from its smaller index.
   tbb::enumerable_thread_specific<std::vector<std::uint32_t>> stamps(

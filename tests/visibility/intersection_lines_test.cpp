@@ -128,6 +128,27 @@ TEST(IntersectionLines, FacesThatOnlyTouchGiveNone) {
   EXPECT_TRUE(intersection_lines(one).empty());
 }
 
+// Given two triangles crossing along y = 0 whose box is wider than the
+// largest double (from -1e308 to 1e308 on x and y: the extent, the cell
+// count and the plane-side products overflow),
+// Then the pair is still found: the screens reject nothing they cannot
+// compute, and the exact test decides.
+TEST(IntersectionLines, FacesWiderThanTheLargestDoubleAreStillDecidedExactly) {
+  Polyhedron mesh;
+  auto add = [&](const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+    const std::vector<Polyhedron::VertexHandle> v{mesh.add_vertex(meshing::to_openmesh(a)),
+                                                  mesh.add_vertex(meshing::to_openmesh(b)),
+                                                  mesh.add_vertex(meshing::to_openmesh(c))};
+    mesh.add_face(v);
+  };
+  add({-1e308, -1e308, 0}, {1e308, -1e308, 0}, {0, 1e308, 0});
+  add({-0.5e308, 0, -1e308}, {0.5e308, 0, -1e308}, {0, 0, 1e308});
+  const auto pairs = intersecting_face_pairs(mesh);
+  ASSERT_EQ(pairs.size(), 1u);
+  EXPECT_EQ(pairs[0].a, 0u);
+  EXPECT_EQ(pairs[0].b, 1u);
+}
+
 // Given two polyhedral spheres of radius 1 (every vertex on the sphere)
 // about (0, 0, 0) and (1.2, 0, 0),
 // Then the lines lie on both polyhedra: each point between the smallest
