@@ -14,14 +14,18 @@
 //   3. Per node: split its range, then the child with the largest box, until
 //      it has four children (or none is larger than a leaf); the children
 //      that are not leaves become nodes in turn, in parallel when large.
-//   4. Triangles copied in leaf order.
+//   4. Per leaf, a record of its triangles in the order of the references:
+//      their input indices, and their corners as numbers into the leaf's
+//      distinct corners, which follow (equal bit for bit being one).
 // Query:
 //   5. Front to back: the four boxes of a node are tested at once; the
 //      nearest child entered is visited first, the others are pushed with
 //      their entry distances, nearest on top, and skipped when a hit nearer
 //      than that has been found. A query for any hit (occluded) takes the
 //      children in their order: most shadow rays meet nothing and so walk
-//      every box they enter whatever the order.
+//      every box they enter whatever the order. In a leaf, each distinct
+//      corner is taken into the ray's frame once, and each triangle's test
+//      reads its three from there.
 #include "visibility/bvh.h"
 
 #include <algorithm>
@@ -167,6 +171,8 @@ bool sweep(const AxisBins& bins, std::uint32_t count, float& best, int& best_bin
 
 struct Bvh::Builder {
   core::BigBuffer<PrimRef> refs;
+  core::BigVector<std::uint8_t>
+      leaf_size;  // per reference: the triangles of the leaf it starts, or 0
   Node* nodes;
   // Nodes in the order they are made: depth first, so that a node's first
   // child that is a node follows it.
@@ -301,6 +307,7 @@ struct Bvh::Builder {
   void build(Child& slot, const Range& range, int level) {
     if (range.count() <= kLeafSize) {
       slot = {range.begin, range.count()};
+      leaf_size[range.begin] = static_cast<std::uint8_t>(range.count());
       int d = depth.load();
       while (level > d && !depth.compare_exchange_weak(d, level)) {
       }
@@ -350,6 +357,7 @@ Bvh::Bvh(std::span<const std::array<glm::dvec3, 3>> triangles) {
                                       : std::aligned_alloc(64, bytes)));
   if (!nodes_) throw std::bad_alloc();
   Builder builder(nodes_.get());
+  builder.leaf_size.resize(n);
   // 1. Boxes, rounded outward to float, and the bounds of all of them and of
   // their centres.
   builder.refs.resize(n);
@@ -390,24 +398,86 @@ Bvh::Bvh(std::span<const std::array<glm::dvec3, 3>> triangles) {
   builder.build(root_, {0, static_cast<std::uint32_t>(n), all.box, all.centres, 0}, 1);
   node_count_ = builder.next.load();
   depth_ = builder.depth.load();
-  // 4. Triangles in leaf order.
-  index_.resize(n);
-  triangles_.resize(n);
-  // (A gather from all over the input: the reads are prefetched a few
-  // triangles ahead.)
+  // 4. The leaves' records, in the order of the references.
+  triangle_count_ = n;
+  write_leaves(builder, triangles);
+}
+
+void Bvh::write_leaves(Builder& builder, std::span<const std::array<glm::dvec3, 3>> triangles) {
+  const std::size_t n = triangles.size();
+  const auto& refs = builder.refs;
+  const auto& leaf_size = builder.leaf_size;
+  // a. Each leaf's record, at a slot as large as any record of as many
+  // triangles can be: its triangles gathered from all over the input (the
+  // reads prefetched a few triangles ahead), its corners numbered in the
+  // order met, equal bit for bit being one.
+  constexpr std::size_t kSlot = 11;  // words per triangle: record_words(k, 3 k) <= 11 k
+  static_assert(record_words(1, 3) <= kSlot && record_words(2, 6) <= 2 * kSlot &&
+                record_words(kLeafSize, 3 * kLeafSize) <= kSlot * kLeafSize);
+  core::BigBuffer<double> staged(n * kSlot);
+  core::BigBuffer<std::uint32_t> words(n);    // per first reference of a leaf: its record's words
+  core::BigBuffer<std::uint8_t> distinct(n);  // ... and its distinct corners
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& r) {
     constexpr std::size_t kAhead = 8;
-    for (std::size_t i = r.begin(); i < r.end(); ++i) {
-      if (i + kAhead < r.end()) __builtin_prefetch(&triangles[builder.refs[i + kAhead].id]);
-      index_[i] = builder.refs[i].id;
-      triangles_[i] = triangles[index_[i]];
+    for (std::size_t begin = r.begin(); begin < r.end(); ++begin) {
+      const std::uint32_t count = leaf_size[begin];
+      if (count == 0) continue;
+      for (std::size_t i = begin; i < begin + count; ++i)
+        if (i + kAhead < n) __builtin_prefetch(&triangles[refs[i + kAhead].id]);
+      double* record = staged.data() + begin * kSlot;
+      unsigned char corner[3 * kLeafSize];
+      double* corners = record + index_words(count) + corner_words(count);
+      std::uint32_t m = 0;  // distinct corners so far
+      for (std::uint32_t k = 0; k < count; ++k) {
+        const std::uint32_t id = refs[begin + k].id;
+        std::memcpy(reinterpret_cast<char*>(record) + 4 * k, &id, 4);
+        for (int j = 0; j < 3; ++j) {
+          const double p[3] = {triangles[id][j].x, triangles[id][j].y, triangles[id][j].z};
+          std::uint32_t q = 0;
+          while (q < m && std::memcmp(corners + 3 * q, p, sizeof p) != 0) ++q;
+          if (q == m) std::memcpy(corners + 3 * m++, p, sizeof p);
+          corner[3 * k + j] = static_cast<unsigned char>(q);
+        }
+      }
+      std::memcpy(record + index_words(count), corner, 3 * count);
+      words[begin] = static_cast<std::uint32_t>(record_words(count, m));
+      distinct[begin] = static_cast<std::uint8_t>(m);
     }
+  });
+  // b. The records' places: a prefix sum of their sizes, in 8-byte words
+  // addressed by 32 bits.
+  std::size_t total = 0;
+  for (std::size_t begin = 0; begin < n; ++begin) {
+    if (leaf_size[begin] == 0) continue;
+    const std::size_t size = words[begin];
+    words[begin] = static_cast<std::uint32_t>(total);
+    total += size;
+  }
+  if (total > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("Bvh: too many triangles");
+  // c. The records moved together, and the leaves pointed at them.
+  leaves_.resize(total);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& r) {
+    for (std::size_t begin = r.begin(); begin < r.end(); ++begin)
+      if (const std::uint32_t count = leaf_size[begin])
+        std::memcpy(leaves_.data() + words[begin], staged.data() + begin * kSlot,
+                    record_words(count, distinct[begin]) * sizeof(double));
+  });
+  auto point = [&](Child& leaf) {
+    const std::uint32_t begin = leaf.first;
+    leaf = {words[begin], leaf.count | std::uint32_t(distinct[begin]) << 8};
+  };
+  if (root_.count > 0) point(root_);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, node_count_, 1024), [&](const auto& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i)
+      for (Child& c : nodes_[i].child)
+        if (c.count > 0) point(c);
   });
 }
 
 Bvh::SahCost Bvh::sah_cost() const {
   SahCost cost;
-  if (triangles_.empty()) return cost;
+  if (triangle_count_ == 0) return cost;
   auto area = [](const std::array<float, 6>& b) {
     return double(Box{{b[0], b[1], b[2]}, {b[3], b[4], b[5]}}.half_area());
   };
@@ -423,7 +493,7 @@ Bvh::SahCost Bvh::sah_cost() const {
     const Item item = todo.back();
     todo.pop_back();
     if (item.child.count > 0) {
-      cost.triangles += item.weight * item.child.count;
+      cost.triangles += item.weight * (item.child.count & 0xff);
       continue;
     }
     cost.nodes += item.weight;
@@ -456,7 +526,7 @@ bool Bvh::occluded(const Ray& ray, RayStats& stats) const {
 
 template <bool kAnyHit>
 std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
-  if (triangles_.empty()) return std::nullopt;
+  if (triangle_count_ == 0) return std::nullopt;
   // The slab tests: the reciprocal direction (infinite for a zero
   // component) and, per axis, which of a box's planes the ray meets first
   // (from the direction's sign, so that the choice need not wait for the
@@ -520,6 +590,42 @@ std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
   float best_f = grown(ray.t_max);
   bool found = false;
   std::uint32_t best_index = std::numeric_limits<std::uint32_t>::max();
+  // A leaf's triangles: its distinct corners relative to the origin and
+  // sheared, then its triangles from them. True when an any-hit query is
+  // answered.
+  auto test_leaf = [&](const Child& leaf) {
+    const std::uint32_t count = leaf.count & 0xff, corners = leaf.count >> 8;
+    const double* record = leaves_.data() + leaf.first;
+    const auto* corner = reinterpret_cast<const unsigned char*>(record + index_words(count));
+    const double* p = record + index_words(count) + corner_words(count);
+    double qx[3 * kLeafSize], qy[3 * kLeafSize], qz[3 * kLeafSize];
+    for (std::uint32_t j = 0; j < corners; ++j, p += 3) {
+      const double a[3] = {p[0] - ray.origin.x, p[1] - ray.origin.y, p[2] - ray.origin.z};
+      qx[j] = a[kx] - sx * a[kz];
+      qy[j] = a[ky] - sy * a[kz];
+      qz[j] = a[kz];
+    }
+    stats.triangles += count;
+    for (std::uint32_t k = 0; k < count; ++k, corner += 3) {
+      const unsigned ia = corner[0], ib = corner[1], ic = corner[2];
+      const double ax = qx[ia], ay = qy[ia], bx = qx[ib], by = qy[ib], cx = qx[ic], cy = qy[ic];
+      const double u = cx * by - cy * bx, v = ax * cy - ay * cx, w = bx * ay - by * ax;
+      if ((u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0)) continue;
+      const double det = u + v + w;
+      if (det == 0.0) continue;
+      const double t = (u * sz * qz[ia] + v * sz * qz[ib] + w * sz * qz[ic]) / det;
+      if (!(t >= ray.t_min && t <= best.t)) continue;
+      std::uint32_t index;
+      std::memcpy(&index, reinterpret_cast<const char*>(record) + 4 * k, 4);
+      if (t == best.t && found && index >= best_index) continue;
+      best = {index, t};
+      best_f = grown(t);
+      best_index = index;
+      found = true;
+      if constexpr (kAnyHit) return true;
+    }
+    return false;
+  };
   // The pushed children and their entry distances (left uninitialized: a
   // ray that clears 4 KiB of stack pays for it on every pixel).
   Child stack_child[kStack];
@@ -528,27 +634,7 @@ std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
   Child current = root_;
   while (true) {
     if (current.count > 0) {
-      for (std::uint32_t i = current.first; i < current.first + current.count; ++i) {
-        ++stats.triangles;
-        const auto& tri = triangles_[i];
-        const glm::dvec3 a = tri[0] - ray.origin, b = tri[1] - ray.origin, c = tri[2] - ray.origin;
-        const double ax = a[kx] - sx * a[kz], ay = a[ky] - sy * a[kz];
-        const double bx = b[kx] - sx * b[kz], by = b[ky] - sy * b[kz];
-        const double cx = c[kx] - sx * c[kz], cy = c[ky] - sy * c[kz];
-        const double u = cx * by - cy * bx, v = ax * cy - ay * cx, w = bx * ay - by * ax;
-        if ((u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0)) continue;
-        const double det = u + v + w;
-        if (det == 0.0) continue;
-        const double t = (u * sz * a[kz] + v * sz * b[kz] + w * sz * c[kz]) / det;
-        if (!(t >= ray.t_min && t <= best.t)) continue;
-        const std::uint32_t index = index_[i];
-        if (t == best.t && found && index >= best_index) continue;
-        best = {index, t};
-        best_f = grown(t);
-        best_index = index;
-        found = true;
-        if constexpr (kAnyHit) return best;
-      }
+      if (test_leaf(current)) return best;
     } else {
       // 5. The four children's boxes at once.
       const Node& node = nodes_[current.first];
@@ -576,10 +662,10 @@ std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
         if (!(t0[c] <= t1[c])) continue;
         const Child& child = node.child[c];
         if (child.count > 0) {
-          const char* p = reinterpret_cast<const char*>(&triangles_[child.first]);
-          __builtin_prefetch(p);
-          __builtin_prefetch(p + 64);
-          __builtin_prefetch(p + 128);
+          const char* p = reinterpret_cast<const char*>(leaves_.data() + child.first);
+          const std::size_t bytes = 8 * record_words(child.count & 0xff, child.count >> 8);
+          for (std::size_t line = 0; line < bytes; line += 64) __builtin_prefetch(p + line);
+          __builtin_prefetch(p + bytes - 1);
         } else {
           const char* p = reinterpret_cast<const char*>(&nodes_[child.first]);
           for (std::size_t line = 0; line < sizeof(Node); line += 64) __builtin_prefetch(p + line);

@@ -62,12 +62,10 @@ class Bvh {
 
   // The nodes of the tree, leaves not counted.
   std::size_t node_count() const { return node_count_; }
-  std::size_t triangle_count() const { return triangles_.size(); }
-  // The bytes the tree holds: its nodes, and the triangles in leaf order with
-  // their input indices.
+  std::size_t triangle_count() const { return triangle_count_; }
+  // The bytes the tree holds: its nodes and its leaves' records.
   std::size_t memory_bytes() const {
-    return node_count_ * sizeof(Node) +
-           triangles_.size() * (sizeof(triangles_[0]) + sizeof(index_[0]));
+    return node_count_ * sizeof(Node) + leaves_.size() * sizeof(leaves_[0]);
   }
   // The levels of the tree, leaves counted (1 for a tree that is one leaf).
   int depth() const { return depth_; }
@@ -85,12 +83,25 @@ class Bvh {
 
  private:
   static constexpr int kWidth = 4;
-  // What a child slot refers to: a leaf's triangles [first, first + count),
-  // or, when count is 0, the node nodes_[first].
+  // What a child slot refers to: the node nodes_[first] when count is 0;
+  // else a leaf, whose record starts at leaves_[first], of `count & 0xff`
+  // triangles with `count >> 8` distinct corners.
   struct Child {  // no initializers: the traversal stack is left uninitialized
     std::uint32_t first;
     std::uint32_t count;
   };
+  // A leaf's record, in 8-byte words: the input indices of its triangles
+  // (uint32 each), then their corners (three bytes each, numbering the
+  // leaf's distinct corners), then those corners (three doubles each). The
+  // triangles of a mesh share corners, so that a leaf of four holds about
+  // six, and a ray transforms each once.
+  static constexpr std::size_t index_words(std::uint32_t triangles) { return (triangles + 1) / 2; }
+  static constexpr std::size_t corner_words(std::uint32_t triangles) {
+    return (3 * triangles + 7) / 8;
+  }
+  static constexpr std::size_t record_words(std::uint32_t triangles, std::uint32_t corners) {
+    return index_words(triangles) + corner_words(triangles) + 3 * corners;
+  }
   // A node holds the boxes of its four children (two 64-byte cache lines per
   // step down, tested at once): bounds[a][c] and bounds[3 + a][c] are the
   // low and high planes along axis a of child c, rounded outward; a missing
@@ -101,6 +112,8 @@ class Bvh {
   };
   static_assert(sizeof(Node) == 128);
   struct Builder;
+  // Step 4 of the build: the leaves' records, and the leaves pointed at them.
+  void write_leaves(Builder& builder, std::span<const std::array<glm::dvec3, 3>> triangles);
   // The walk of intersect and occluded: the nearest hit, or any first one.
   template <bool kAnyHit>
   std::optional<RayHit> traverse(const Ray& ray, RayStats& stats) const;
@@ -115,8 +128,8 @@ class Bvh {
   std::size_t node_count_ = 0;
   std::array<float, 6> root_bounds_{};  // low x, y, z, then high x, y, z
   Child root_{0, 0};
-  core::BigBuffer<std::array<glm::dvec3, 3>> triangles_;  // in leaf order
-  core::BigBuffer<std::uint32_t> index_;                  // leaf order -> input index
+  core::BigBuffer<double> leaves_;  // the leaves' records, in the order of the build's references
+  std::size_t triangle_count_ = 0;
   int depth_ = 0;
 };
 

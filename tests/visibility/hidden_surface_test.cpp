@@ -359,6 +359,41 @@ TEST(Bvh, RaysThroughBoxBoundariesAlwaysHit) {
   }
 }
 
+// Given a grid of 64 x 64 unit squares, two triangles each, as a mesh gives
+// them (each corner shared by up to six triangles, bit for bit),
+// Then the tree holds fewer bytes than the triangles' corners alone would
+// take (72 bytes a triangle): its leaves keep each shared corner once. And
+// a ray down through each cell's centre meets one of the cell's triangles.
+TEST(Bvh, LeavesKeepEachSharedCornerOnce) {
+  constexpr int n = 64;
+  std::vector<std::array<glm::dvec3, 3>> triangles;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      auto at = [](int x, int y) {  // a surface, not a plane
+        return glm::dvec3(x, y, 0.25 * std::sin(0.3 * x) * std::cos(0.2 * y));
+      };
+      const glm::dvec3 a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+      triangles.push_back({a, b, c});
+      triangles.push_back({a, c, d});
+    }
+  const Bvh bvh(triangles);
+  EXPECT_EQ(bvh.triangle_count(), triangles.size());
+  EXPECT_LT(bvh.memory_bytes(), triangles.size() * sizeof(triangles[0]));
+  RayStats stats;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      Ray ray;
+      ray.origin = {i + 0.3, j + 0.6, 5.0};
+      ray.direction = {0, 0, -1};
+      const auto hit = bvh.intersect(ray, stats);
+      ASSERT_TRUE(hit.has_value()) << i << ", " << j;
+      EXPECT_EQ(hit->triangle, std::uint32_t(2 * (j * n + i) + 1));  // above the diagonal
+      const auto& t = triangles[hit->triangle];
+      EXPECT_GE(5.0 - hit->t, std::min({t[0].z, t[1].z, t[2].z}) - 1e-12);
+      EXPECT_LE(5.0 - hit->t, std::max({t[0].z, t[1].z, t[2].z}) + 1e-12);
+    }
+}
+
 // Given 300 copies of one triangle (whose centres no bin can split, so the
 // ranges split at the median), beside 20 triangles whose corners are not
 // finite,
