@@ -513,6 +513,7 @@ namespace {
 // once (GCC and Clang vector extensions: SSE on x86-64, NEON on ARM, scalar
 // code elsewhere).
 using Float4 = float __attribute__((vector_size(16)));
+using Int4 = std::int32_t __attribute__((vector_size(16)));
 
 }  // namespace
 
@@ -524,46 +525,9 @@ bool Bvh::occluded(const Ray& ray, RayStats& stats) const {
   return traverse<true>(ray, stats).has_value();
 }
 
-template <bool kAnyHit>
-std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
-  if (triangle_count_ == 0) return std::nullopt;
-  // The slab tests: the reciprocal direction (infinite for a zero
-  // component) and, per axis, which of a box's planes the ray meets first
-  // (from the direction's sign, so that the choice need not wait for the
-  // division). A ray parallel to a slab gets distances that are infinities
-  // of the right signs, or NaN where its origin lies on a plane, which the
-  // comparisons pass over as a slab without bounds.
-  glm::dvec3 inverse;
-  std::array<int, 3> near_plane, far_plane;
-  for (int a = 0; a < 3; ++a) {
-    const double d = ray.direction[a];
-    inverse[a] = 1.0 / d;
-    near_plane[a] = std::signbit(d) ? 3 + a : a;
-    far_plane[a] = std::signbit(d) ? a : 3 + a;
-  }
-  // The root's box, before anything else is made for the ray (many rays
-  // miss the whole scene), in double: the exit grown by more than three
-  // roundings' relative error, as below.
-  ++stats.nodes;
-  {
-    constexpr double kGrowRoot = 1.0 + 16.0 * std::numeric_limits<double>::epsilon();
-    double t0 = ray.t_min, t1 = ray.t_max;
-    for (int a = 0; a < 3; ++a) {
-      t0 = std::max(t0, (root_bounds_[near_plane[a]] - ray.origin[a]) * inverse[a]);
-      t1 = std::min(t1, (root_bounds_[far_plane[a]] - ray.origin[a]) * inverse[a]);
-    }
-    if (!(t0 <= t1 * kGrowRoot + std::numeric_limits<double>::denorm_min())) return std::nullopt;
-  }
-  // The watertight test's shear: kz the dominant axis, kx and ky so that the
-  // winding is kept.
-  const glm::dvec3 ad = glm::abs(ray.direction);
-  const int kz = ad.x >= ad.y && ad.x >= ad.z ? 0 : ad.y >= ad.z ? 1 : 2;
-  int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
-  if (ray.direction[kz] < 0.0) std::swap(kx, ky);
-  const double sx = ray.direction[kx] / ray.direction[kz];
-  const double sy = ray.direction[ky] / ray.direction[kz];
-  const double sz = inverse[kz];  // 1 / direction[kz], which is not zero
-
+// One ray's walk: what is made for the ray before the walk, its slab tests
+// and triangle tests, and its nearest hit so far.
+struct Bvh::Walk {
   // The nodes' slab tests in single precision, made conservative (after Ize,
   // "Robust BVH Ray Traversal", JCGT 2013): the origin rounded toward the
   // side that makes each entry distance no later and each exit no earlier
@@ -573,39 +537,124 @@ std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
   // 4 gamma_3 < 16 FLT_EPSILON), and by the smallest floats against a
   // product that underflows. A ray that meets a box therefore never misses
   // it; a box it misses by less than that is entered, and only costs.
-  constexpr float kGrow = 1.0f + 16.0f * std::numeric_limits<float>::epsilon();
-  constexpr float kTiny = 4.0f * std::numeric_limits<float>::denorm_min();
-  std::array<float, 3> inverse_f, origin_near, origin_far;
-  for (int a = 0; a < 3; ++a) {
-    inverse_f[a] = static_cast<float>(inverse[a]);
-    const bool negative = std::signbit(ray.direction[a]);
-    const float up = above(ray.origin[a]), down = below(ray.origin[a]);
-    origin_near[a] = negative ? down : up;
-    origin_far[a] = negative ? up : down;
-  }
-  const float t_min_f = below(ray.t_min);
-  auto grown = [&](double t) { return above(t) * kGrow + kTiny; };
+  static constexpr float kGrow = 1.0f + 16.0f * std::numeric_limits<float>::epsilon();
+  static constexpr float kTiny = 4.0f * std::numeric_limits<float>::denorm_min();
 
-  RayHit best{0, ray.t_max};
-  float best_f = grown(ray.t_max);
+  const Bvh& bvh;
+  glm::dvec3 origin;
+  double t_min;
+  std::array<int, 3> near_plane, far_plane;
+  int kx, ky, kz;
+  double sx, sy, sz;
+  std::array<float, 3> inverse_f, origin_near, origin_far;
+  float t_min_f;
+  RayHit best;
+  float best_f;
   bool found = false;
   std::uint32_t best_index = std::numeric_limits<std::uint32_t>::max();
+  std::uint64_t node_tests = 1, triangle_tests = 0;  // the root's box counted
+
+  static float grown(double t) { return above(t) * kGrow + kTiny; }
+
+  explicit Walk(const Bvh& tree) : bvh(tree) {}
+
+  // Makes what the walk needs for the ray; false when it misses the root's
+  // box (or the tree is empty).
+  bool start(const Ray& ray) {
+    if (bvh.triangle_count_ == 0) {
+      node_tests = 0;
+      return false;
+    }
+    // The slab tests: the reciprocal direction (infinite for a zero
+    // component) and, per axis, which of a box's planes the ray meets first
+    // (from the direction's sign, so that the choice need not wait for the
+    // division). A ray parallel to a slab gets distances that are infinities
+    // of the right signs, or NaN where its origin lies on a plane, which the
+    // comparisons pass over as a slab without bounds.
+    glm::dvec3 inverse;
+    for (int a = 0; a < 3; ++a) {
+      const double d = ray.direction[a];
+      inverse[a] = 1.0 / d;
+      near_plane[a] = std::signbit(d) ? 3 + a : a;
+      far_plane[a] = std::signbit(d) ? a : 3 + a;
+    }
+    // The root's box, before anything else is made for the ray (many rays
+    // miss the whole scene), in double: the exit grown by more than three
+    // roundings' relative error, as below.
+    {
+      constexpr double kGrowRoot = 1.0 + 16.0 * std::numeric_limits<double>::epsilon();
+      double t0 = ray.t_min, t1 = ray.t_max;
+      for (int a = 0; a < 3; ++a) {
+        t0 = std::max(t0, (bvh.root_bounds_[near_plane[a]] - ray.origin[a]) * inverse[a]);
+        t1 = std::min(t1, (bvh.root_bounds_[far_plane[a]] - ray.origin[a]) * inverse[a]);
+      }
+      if (!(t0 <= t1 * kGrowRoot + std::numeric_limits<double>::denorm_min())) return false;
+    }
+    origin = ray.origin;
+    t_min = ray.t_min;
+    // The watertight test's shear: kz the dominant axis, kx and ky so that
+    // the winding is kept.
+    const glm::dvec3 ad = glm::abs(ray.direction);
+    kz = ad.x >= ad.y && ad.x >= ad.z ? 0 : ad.y >= ad.z ? 1 : 2;
+    kx = (kz + 1) % 3;
+    ky = (kx + 1) % 3;
+    if (ray.direction[kz] < 0.0) std::swap(kx, ky);
+    sx = ray.direction[kx] / ray.direction[kz];
+    sy = ray.direction[ky] / ray.direction[kz];
+    sz = inverse[kz];  // 1 / direction[kz], which is not zero
+    for (int a = 0; a < 3; ++a) {
+      inverse_f[a] = static_cast<float>(inverse[a]);
+      const bool negative = std::signbit(ray.direction[a]);
+      const float up = above(ray.origin[a]), down = below(ray.origin[a]);
+      origin_near[a] = negative ? down : up;
+      origin_far[a] = negative ? up : down;
+    }
+    t_min_f = below(ray.t_min);
+    best = {0, ray.t_max};
+    best_f = grown(ray.t_max);
+    return true;
+  }
+
+  // 5. The entry and exit distances of a node's four children, at once.
+  void slabs(const Node& node, std::array<float, kWidth>& t0, std::array<float, kWidth>& t1) {
+    Float4 n0, n1;
+    slabs(node, n0, n1);
+    std::memcpy(t0.data(), &n0, sizeof n0);
+    std::memcpy(t1.data(), &n1, sizeof n1);
+  }
+  void slabs(const Node& node, Float4& n0, Float4& n1) {
+    node_tests += kWidth;
+    n0 = Float4{t_min_f, t_min_f, t_min_f, t_min_f};
+    n1 = Float4{best_f, best_f, best_f, best_f};
+    for (int a = 0; a < 3; ++a) {
+      Float4 lo, hi;
+      std::memcpy(&lo, node.bounds[near_plane[a]], sizeof lo);
+      std::memcpy(&hi, node.bounds[far_plane[a]], sizeof hi);
+      const Float4 ta = (lo - origin_near[a]) * inverse_f[a];
+      const Float4 tb = (hi - origin_far[a]) * inverse_f[a] * kGrow;
+      n0 = ta > n0 ? ta : n0;
+      n1 = tb < n1 ? tb : n1;
+    }
+    n1 += kTiny;
+  }
+
   // A leaf's triangles: its distinct corners relative to the origin and
   // sheared, then its triangles from them. True when an any-hit query is
   // answered.
-  auto test_leaf = [&](const Child& leaf) {
+  template <bool kAnyHit>
+  bool test_leaf(const Child& leaf) {
     const std::uint32_t count = leaf.count & 0xff, corners = leaf.count >> 8;
-    const double* record = leaves_.data() + leaf.first;
+    const double* record = bvh.leaves_.data() + leaf.first;
     const auto* corner = reinterpret_cast<const unsigned char*>(record + index_words(count));
     const double* p = record + index_words(count) + corner_words(count);
     double qx[3 * kLeafSize], qy[3 * kLeafSize], qz[3 * kLeafSize];
     for (std::uint32_t j = 0; j < corners; ++j, p += 3) {
-      const double a[3] = {p[0] - ray.origin.x, p[1] - ray.origin.y, p[2] - ray.origin.z};
+      const double a[3] = {p[0] - origin.x, p[1] - origin.y, p[2] - origin.z};
       qx[j] = a[kx] - sx * a[kz];
       qy[j] = a[ky] - sy * a[kz];
       qz[j] = a[kz];
     }
-    stats.triangles += count;
+    triangle_tests += count;
     for (std::uint32_t k = 0; k < count; ++k, corner += 3) {
       const unsigned ia = corner[0], ib = corner[1], ic = corner[2];
       const double ax = qx[ia], ay = qy[ia], bx = qx[ib], by = qy[ib], cx = qx[ic], cy = qy[ic];
@@ -614,7 +663,7 @@ std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
       const double det = u + v + w;
       if (det == 0.0) continue;
       const double t = (u * sz * qz[ia] + v * sz * qz[ib] + w * sz * qz[ic]) / det;
-      if (!(t >= ray.t_min && t <= best.t)) continue;
+      if (!(t >= t_min && t <= best.t)) continue;
       std::uint32_t index;
       std::memcpy(&index, reinterpret_cast<const char*>(record) + 4 * k, 4);
       if (t == best.t && found && index >= best_index) continue;
@@ -625,7 +674,34 @@ std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
       if constexpr (kAnyHit) return true;
     }
     return false;
-  };
+  }
+
+  std::optional<RayHit> result(RayStats& stats) const {
+    stats.nodes += node_tests;
+    stats.triangles += triangle_tests;
+    if (!found) return std::nullopt;
+    return best;
+  }
+};
+
+// What a child leads to, asked for as soon as the child is entered, since
+// the walk down is a chain of cache misses.
+void Bvh::prefetch(const Child& child) const {
+  if (child.count > 0) {
+    const char* p = reinterpret_cast<const char*>(leaves_.data() + child.first);
+    const std::size_t bytes = 8 * record_words(child.count & 0xff, child.count >> 8);
+    for (std::size_t line = 0; line < bytes; line += 64) __builtin_prefetch(p + line);
+    __builtin_prefetch(p + bytes - 1);
+  } else {
+    const char* p = reinterpret_cast<const char*>(&nodes_[child.first]);
+    for (std::size_t line = 0; line < sizeof(Node); line += 64) __builtin_prefetch(p + line);
+  }
+}
+
+template <bool kAnyHit>
+std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
+  Walk walk(*this);
+  if (!walk.start(ray)) return walk.result(stats);
   // The pushed children and their entry distances (left uninitialized: a
   // ray that clears 4 KiB of stack pays for it on every pixel).
   Child stack_child[kStack];
@@ -634,42 +710,18 @@ std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
   Child current = root_;
   while (true) {
     if (current.count > 0) {
-      if (test_leaf(current)) return best;
+      if (walk.test_leaf<kAnyHit>(current)) return walk.result(stats);
     } else {
-      // 5. The four children's boxes at once.
       const Node& node = nodes_[current.first];
-      stats.nodes += kWidth;
-      Float4 n0 = {t_min_f, t_min_f, t_min_f, t_min_f}, n1 = {best_f, best_f, best_f, best_f};
-      for (int a = 0; a < 3; ++a) {
-        Float4 lo, hi;
-        std::memcpy(&lo, node.bounds[near_plane[a]], sizeof lo);
-        std::memcpy(&hi, node.bounds[far_plane[a]], sizeof hi);
-        const Float4 ta = (lo - origin_near[a]) * inverse_f[a];
-        const Float4 tb = (hi - origin_far[a]) * inverse_f[a] * kGrow;
-        n0 = ta > n0 ? ta : n0;
-        n1 = tb < n1 ? tb : n1;
-      }
-      n1 += kTiny;
       alignas(16) std::array<float, kWidth> t0, t1;
-      std::memcpy(t0.data(), &n0, sizeof n0);
-      std::memcpy(t1.data(), &n1, sizeof n1);
-      // The children entered, nearest first; what they lead to is asked for
-      // at once, since the walk down is a chain of cache misses.
+      walk.slabs(node, t0, t1);
+      // The children entered, nearest first.
       int entered = 0;
       std::array<int, kWidth> order;
       std::array<float, kWidth> t;
       for (int c = 0; c < kWidth; ++c) {
         if (!(t0[c] <= t1[c])) continue;
-        const Child& child = node.child[c];
-        if (child.count > 0) {
-          const char* p = reinterpret_cast<const char*>(leaves_.data() + child.first);
-          const std::size_t bytes = 8 * record_words(child.count & 0xff, child.count >> 8);
-          for (std::size_t line = 0; line < bytes; line += 64) __builtin_prefetch(p + line);
-          __builtin_prefetch(p + bytes - 1);
-        } else {
-          const char* p = reinterpret_cast<const char*>(&nodes_[child.first]);
-          for (std::size_t line = 0; line < sizeof(Node); line += 64) __builtin_prefetch(p + line);
-        }
+        prefetch(node.child[c]);
         int k = entered++;
         for (; !kAnyHit && k > 0 && t[k - 1] > t0[c]; --k) {
           t[k] = t[k - 1];
@@ -689,12 +741,92 @@ std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
       }
     }
     // The next pushed child that may still hold a nearer hit.
-    while (!kAnyHit && top > 0 && stack_t[top - 1] > best_f) --top;
+    while (!kAnyHit && top > 0 && stack_t[top - 1] > walk.best_f) --top;
     if (top == 0) break;
     current = stack_child[--top];
   }
-  if (!found) return std::nullopt;
-  return best;
+  return walk.result(stats);
+}
+
+void Bvh::intersect(std::span<const Ray> rays, std::span<std::optional<RayHit>> hits,
+                    RayStats& stats) const {
+  constexpr std::size_t kPacket = 64;
+  if (rays.size() != hits.size()) throw std::invalid_argument("Bvh::intersect: sizes differ");
+  for (std::size_t first = 0; first < rays.size(); first += kPacket) {
+    const std::size_t n = std::min(kPacket, rays.size() - first);
+    // The walks of the rays that meet the root's box, a bit each in the
+    // masks below.
+    std::array<std::optional<Walk>, kPacket> walk;
+    std::uint64_t live = 0;
+    for (std::size_t r = 0; r < n; ++r) {
+      walk[r].emplace(*this);
+      if (walk[r]->start(rays[first + r])) live |= std::uint64_t{1} << r;
+    }
+    // The pushed children with the rays that entered each and the least of
+    // their entry distances.
+    struct Entry {
+      Child child;
+      std::uint64_t rays;
+      float t;
+    };
+    Entry stack[kStack];
+    int top = 0;
+    Entry current{root_, live, 0.0f};
+    while (current.rays != 0) {
+      if (current.child.count > 0) {
+        for (std::uint64_t m = current.rays; m != 0; m &= m - 1)
+          walk[std::countr_zero(m)]->test_leaf<false>(current.child);
+      } else {
+        // Each ray's slab tests, and per child the rays that enter it.
+        const Node& node = nodes_[current.child.first];
+        std::array<std::uint64_t, kWidth> entered{};
+        constexpr float kInf = std::numeric_limits<float>::infinity();
+        Float4 least = {kInf, kInf, kInf, kInf};
+        for (std::uint64_t m = current.rays; m != 0; m &= m - 1) {
+          const int r = std::countr_zero(m);
+          Float4 t0, t1;
+          walk[r]->slabs(node, t0, t1);
+          const Int4 in = t0 <= t1;  // all ones where the ray enters
+          least = in ? (t0 < least ? t0 : least) : least;
+          for (int c = 0; c < kWidth; ++c) entered[c] |= std::uint64_t(in[c] & 1) << r;
+        }
+        alignas(16) std::array<float, kWidth> nearest;
+        std::memcpy(nearest.data(), &least, sizeof least);
+        // The children entered, nearest first.
+        int count = 0;
+        std::array<int, kWidth> order;
+        for (int c = 0; c < kWidth; ++c) {
+          if (entered[c] == 0) continue;
+          prefetch(node.child[c]);
+          int k = count++;
+          for (; k > 0 && nearest[order[k - 1]] > nearest[c]; --k) order[k] = order[k - 1];
+          order[k] = c;
+        }
+        if (count > 0) {
+          for (int k = count - 1; k > 0; --k) {
+            assert(top < kStack);
+            const int c = order[k];
+            stack[top++] = {node.child[c], entered[c], nearest[c]};
+          }
+          current = {node.child[order[0]], entered[order[0]], nearest[order[0]]};
+          continue;
+        }
+      }
+      // The next pushed child, with the rays that may still find a nearer
+      // hit there (no ray's entry is before the least).
+      current.rays = 0;
+      while (top > 0 && current.rays == 0) {
+        current = stack[--top];
+        std::uint64_t keep = 0;
+        for (std::uint64_t m = current.rays; m != 0; m &= m - 1) {
+          const int r = std::countr_zero(m);
+          keep |= std::uint64_t(!(current.t > walk[r]->best_f)) << r;
+        }
+        current.rays = keep;
+      }
+    }
+    for (std::size_t r = 0; r < n; ++r) hits[first + r] = walk[r]->result(stats);
+  }
 }
 
 }  // namespace sightline::visibility

@@ -56,6 +56,14 @@ class Bvh {
   // index. Either side of a triangle counts.
   std::optional<RayHit> intersect(const Ray& ray, RayStats& stats) const;
 
+  // The nearest hits of many rays, each as intersect(ray) gives it, by
+  // walks shared by up to 64 rays at a time (Wald, Slusallek, Benthin and
+  // Wagner, "Interactive Rendering with Coherent Ray Tracing", 2001): each
+  // node is fetched once for the rays that enter it, and each ray's tests
+  // are its own. For coherent rays, such as a block of pixels.
+  void intersect(std::span<const Ray> rays, std::span<std::optional<RayHit>> hits,
+                 RayStats& stats) const;
+
   // Whether the ray meets any triangle within [t_min, t_max] (the same test;
   // the walk stops at the first hit): a shadow ray's question.
   bool occluded(const Ray& ray, RayStats& stats) const;
@@ -112,6 +120,8 @@ class Bvh {
   };
   static_assert(sizeof(Node) == 128);
   struct Builder;
+  struct Walk;
+  void prefetch(const Child& child) const;
   // Step 4 of the build: the leaves' records, and the leaves pointed at them.
   void write_leaves(Builder& builder, std::span<const std::array<glm::dvec3, 3>> triangles);
   // The walk of intersect and occluded: the nearest hit, or any first one.

@@ -200,10 +200,14 @@ std::vector<Polyline> chain_layer(std::span<const LinePiece> pieces_in, const Ch
     const int n = static_cast<int>(polylines.size());
     const int side = std::max(1, static_cast<int>(std::sqrt(double(n))));
     const glm::dvec2 extent = glm::max(hi - lo, glm::dvec2(1e-9));
+    // Clamped as doubles: a point beyond the end points' box (the pen's
+    // start) gives a ratio beyond int.
+    auto cell_along = [&](double ratio) {
+      const double c = ratio * side;
+      return c >= side - 1 ? side - 1 : c > 0.0 ? static_cast<int>(c) : 0;  // NaN: 0
+    };
     auto cell_of = [&](const glm::dvec2& q) {
-      const int cx = std::clamp(static_cast<int>((q.x - lo.x) / extent.x * side), 0, side - 1);
-      const int cy = std::clamp(static_cast<int>((q.y - lo.y) / extent.y * side), 0, side - 1);
-      return glm::ivec2(cx, cy);
+      return glm::ivec2(cell_along((q.x - lo.x) / extent.x), cell_along((q.y - lo.y) / extent.y));
     };
     std::vector<std::vector<int>> cells(static_cast<std::size_t>(side) * side);
     for (int i = 0; i < n; ++i)

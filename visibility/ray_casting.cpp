@@ -6,6 +6,7 @@
 #include "visibility/ray_casting.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 
@@ -26,6 +27,7 @@ Ray pixel_ray(const View& view, double px, double py) {
 }
 
 VisibilityBuffer cast_rays(const Bvh& bvh, const View& view, SolverStats& stats) {
+  constexpr int kBlock = 8;  // pixels a side of the blocks whose rays walk together
   VisibilityBuffer buffer(view.camera.width, view.camera.height);
   std::atomic<std::uint64_t> hits{0}, nodes{0}, tests{0};
   const PixelTiles tiles(buffer.width, buffer.height);
@@ -33,18 +35,30 @@ VisibilityBuffer cast_rays(const Bvh& bvh, const View& view, SolverStats& stats)
   tbb::parallel_for(tbb::blocked_range<int>(0, tiles.count(), 8), [&](const auto& range) {
     RayStats work;
     std::uint64_t found = 0;
+    std::array<Ray, kBlock * kBlock> rays;
+    std::array<std::optional<RayHit>, kBlock * kBlock> nearest;
     for (int t = range.begin(); t < range.end(); ++t) {
       const PixelTiles::Tile tile = tiles[t];
-      for (int y = tile.y0; y < tile.y1; ++y)
-        for (int x = tile.x0; x < tile.x1; ++x) {
-          // 2. The pixel's ray; 3. its nearest hit.
-          const Ray ray = pixel_ray(view, x + 0.5, y + 0.5);
-          const auto hit = bvh.intersect(ray, work);
-          if (!hit) continue;
-          ++found;
-          const std::size_t i = buffer.index(x, y);
-          buffer.triangle[i] = static_cast<std::int32_t>(hit->triangle);
-          buffer.depth[i] = view.to_image(view.to_view(ray.origin + hit->t * ray.direction)).z;
+      for (int by = tile.y0; by < tile.y1; by += kBlock)
+        for (int bx = tile.x0; bx < tile.x1; bx += kBlock) {
+          // 2. The rays of a block of pixels; 3. their nearest hits, found
+          // together.
+          const int w = std::min(kBlock, tile.x1 - bx), h = std::min(kBlock, tile.y1 - by);
+          for (int j = 0; j < h; ++j)
+            for (int i = 0; i < w; ++i)
+              rays[std::size_t(j * w + i)] = pixel_ray(view, bx + i + 0.5, by + j + 0.5);
+          const std::size_t n = std::size_t(w) * std::size_t(h);
+          bvh.intersect(std::span(rays.data(), n), std::span(nearest.data(), n), work);
+          for (int j = 0; j < h; ++j)
+            for (int i = 0; i < w; ++i) {
+              const std::size_t k = std::size_t(j * w + i);
+              if (!nearest[k]) continue;
+              ++found;
+              const std::size_t at = buffer.index(bx + i, by + j);
+              buffer.triangle[at] = static_cast<std::int32_t>(nearest[k]->triangle);
+              buffer.depth[at] =
+                  view.to_image(view.to_view(rays[k].origin + nearest[k]->t * rays[k].direction)).z;
+            }
         }
     }
     progress.advance(range.size());

@@ -303,6 +303,68 @@ TEST(Bvh, FindsTheNearestTriangleAsBruteForceDoes) {
   EXPECT_LT(stats.triangles, 2000u * triangles.size() / 20);
 }
 
+// Given the random triangles above, and bundles of rays of every kind:
+// coherent ones through a small patch from one eye (a block of pixels),
+// scattered ones, rays with zero direction components, rays that miss the
+// root's box, and bundles of 1 to 150 rays,
+// Then the walks shared by up to 64 rays find, for each ray, what its own
+// walk finds, bit for bit.
+TEST(Bvh, RaysWalkedTogetherFindWhatEachFindsAlone) {
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<std::array<glm::dvec3, 3>> triangles;
+  for (int i = 0; i < 3000; ++i) {
+    const glm::dvec3 c(3.0 * u(rng), 3.0 * u(rng), 3.0 * u(rng));
+    triangles.push_back({c + 0.3 * glm::dvec3(u(rng), u(rng), u(rng)),
+                         c + 0.3 * glm::dvec3(u(rng), u(rng), u(rng)),
+                         c + 0.3 * glm::dvec3(u(rng), u(rng), u(rng))});
+  }
+  const Bvh bvh(triangles);
+  int compared = 0, hits = 0;
+  for (int bundle = 0; bundle < 60; ++bundle) {
+    const std::size_t n = bundle == 0 ? 1 : bundle == 1 ? 150 : 1 + bundle % 64;
+    std::vector<Ray> rays(n);
+    const glm::dvec3 eye(6.0 * u(rng), 6.0 * u(rng), 6.0 * u(rng));
+    const glm::dvec3 aim(u(rng), u(rng), u(rng));
+    for (std::size_t r = 0; r < n; ++r) {
+      Ray& ray = rays[r];
+      switch (bundle % 4) {
+        case 0:  // coherent: one eye, a small patch
+          ray.origin = eye;
+          ray.direction = aim - eye + 0.05 * glm::dvec3(u(rng), u(rng), u(rng));
+          break;
+        case 1:  // scattered
+          ray.origin = {4.0 * u(rng), 4.0 * u(rng), 4.0 * u(rng)};
+          ray.direction = glm::dvec3(u(rng), u(rng), u(rng)) - 0.2 * ray.origin;
+          break;
+        case 2:  // along the axes, from inside
+          ray.origin = {2.0 * u(rng), 2.0 * u(rng), 2.0 * u(rng)};
+          ray.direction = glm::dvec3(0.0);
+          ray.direction[r % 3] = u(rng) < 0 ? -1.0 : 1.0;
+          break;
+        default:  // half of them far beside the scene
+          ray.origin = eye + (r % 2 ? glm::dvec3(100.0, 0, 0) : glm::dvec3(0.0));
+          ray.direction = aim - eye + 0.2 * glm::dvec3(u(rng), u(rng), u(rng));
+          ray.t_max = 5.0 + 10.0 * (u(rng) + 1.0);
+      }
+    }
+    std::vector<std::optional<RayHit>> together(n);
+    RayStats stats;
+    bvh.intersect(rays, together, stats);
+    for (std::size_t r = 0; r < n; ++r) {
+      const auto alone = bvh.intersect(rays[r], stats);
+      ASSERT_EQ(together[r].has_value(), alone.has_value()) << bundle << " " << r;
+      ++compared;
+      if (!alone) continue;
+      ++hits;
+      EXPECT_EQ(together[r]->triangle, alone->triangle);
+      EXPECT_EQ(together[r]->t, alone->t);
+    }
+  }
+  EXPECT_GT(hits, compared / 4);
+  EXPECT_LT(hits, compared);
+}
+
 // Given a grid of 8 x 8 unit squares, two triangles each, in the plane
 // z = 0 (every box flat along z, and boxes meeting along the grid lines),
 // Then every ray aimed at an inner grid point, edge midpoint or cell centre
