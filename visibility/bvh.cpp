@@ -779,6 +779,10 @@ void Bvh::intersect(std::span<const Ray> rays, std::span<std::optional<RayHit>> 
       } else {
         // Each ray's slab tests, and per child the rays that enter it.
         const Node& node = nodes_[current.child.first];
+        // What every child leads to is asked for before the rays' tests, so
+        // that those tests hide the fetches.
+        for (int c = 0; c < kWidth; ++c)
+          if (node.bounds[0][c] <= node.bounds[3][c]) prefetch(node.child[c]);
         std::array<std::uint64_t, kWidth> entered{};
         constexpr float kInf = std::numeric_limits<float>::infinity();
         Float4 least = {kInf, kInf, kInf, kInf};
@@ -797,7 +801,6 @@ void Bvh::intersect(std::span<const Ray> rays, std::span<std::optional<RayHit>> 
         std::array<int, kWidth> order;
         for (int c = 0; c < kWidth; ++c) {
           if (entered[c] == 0) continue;
-          prefetch(node.child[c]);
           int k = count++;
           for (; k > 0 && nearest[order[k - 1]] > nearest[c]; --k) order[k] = order[k - 1];
           order[k] = c;
