@@ -750,8 +750,21 @@ std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
 
 void Bvh::intersect(std::span<const Ray> rays, std::span<std::optional<RayHit>> hits,
                     RayStats& stats) const {
-  constexpr std::size_t kPacket = 64;
   if (rays.size() != hits.size()) throw std::invalid_argument("Bvh::intersect: sizes differ");
+  traverse_packets<false>(rays, stats,
+                          [&](std::size_t r, const std::optional<RayHit>& hit) { hits[r] = hit; });
+}
+
+void Bvh::occluded(std::span<const Ray> rays, std::span<char> blocked, RayStats& stats) const {
+  if (rays.size() != blocked.size()) throw std::invalid_argument("Bvh::occluded: sizes differ");
+  traverse_packets<true>(rays, stats, [&](std::size_t r, const std::optional<RayHit>& hit) {
+    blocked[r] = hit.has_value();
+  });
+}
+
+template <bool kAnyHit, class Report>
+void Bvh::traverse_packets(std::span<const Ray> rays, RayStats& stats, Report&& report) const {
+  constexpr std::size_t kPacket = 64;
   for (std::size_t first = 0; first < rays.size(); first += kPacket) {
     const std::size_t n = std::min(kPacket, rays.size() - first);
     // The walks of the rays that meet the root's box, a bit each in the
@@ -772,10 +785,13 @@ void Bvh::intersect(std::span<const Ray> rays, std::span<std::optional<RayHit>> 
     Entry stack[kStack];
     int top = 0;
     Entry current{root_, live, 0.0f};
+    std::uint64_t done = 0;  // any-hit queries answered
     while (current.rays != 0) {
       if (current.child.count > 0) {
-        for (std::uint64_t m = current.rays; m != 0; m &= m - 1)
-          walk[std::countr_zero(m)]->test_leaf<false>(current.child);
+        for (std::uint64_t m = current.rays; m != 0; m &= m - 1) {
+          const int r = std::countr_zero(m);
+          if (walk[r]->template test_leaf<kAnyHit>(current.child)) done |= std::uint64_t{1} << r;
+        }
       } else {
         // Each ray's slab tests, and per child the rays that enter it.
         const Node& node = nodes_[current.child.first];
@@ -821,14 +837,14 @@ void Bvh::intersect(std::span<const Ray> rays, std::span<std::optional<RayHit>> 
       while (top > 0 && current.rays == 0) {
         current = stack[--top];
         std::uint64_t keep = 0;
-        for (std::uint64_t m = current.rays; m != 0; m &= m - 1) {
+        for (std::uint64_t m = current.rays & ~done; m != 0; m &= m - 1) {
           const int r = std::countr_zero(m);
           keep |= std::uint64_t(!(current.t > walk[r]->best_f)) << r;
         }
         current.rays = keep;
       }
     }
-    for (std::size_t r = 0; r < n; ++r) hits[first + r] = walk[r]->result(stats);
+    for (std::size_t r = 0; r < n; ++r) report(first + r, walk[r]->result(stats));
   }
 }
 

@@ -67,6 +67,10 @@ class Bvh {
   // Whether the ray meets any triangle within [t_min, t_max] (the same test;
   // the walk stops at the first hit): a shadow ray's question.
   bool occluded(const Ray& ray, RayStats& stats) const;
+  // The same for many rays (blocked[i] for rays[i]), by walks shared as
+  // intersect's are: for coherent shadow rays, such as those of a block of
+  // pixels toward one light.
+  void occluded(std::span<const Ray> rays, std::span<char> blocked, RayStats& stats) const;
 
   // The nodes of the tree, leaves not counted.
   std::size_t node_count() const { return node_count_; }
@@ -127,6 +131,9 @@ class Bvh {
   // The walk of intersect and occluded: the nearest hit, or any first one.
   template <bool kAnyHit>
   std::optional<RayHit> traverse(const Ray& ray, RayStats& stats) const;
+  // The walks shared by up to 64 rays at a time: report(i, hit) for each.
+  template <bool kAnyHit, class Report>
+  void traverse_packets(std::span<const Ray> rays, RayStats& stats, Report&& report) const;
   struct Free {
     void operator()(Node* p) const { std::free(p); }
   };

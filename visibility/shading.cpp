@@ -118,8 +118,10 @@ class Shader {
   //    itself when there are none) on the triangle from which it is seen, at
   //    the centroid of those points (exact for light that is linear across
   //    them).
+  //    With `lit` (one point, q), whether each light reaches it, as
+  //    sees_light decided beforehand for many points at once.
   glm::dvec3 surface(std::int32_t k, const glm::dvec2& q, std::span<const glm::dvec2> shadow_points,
-                     std::uint64_t& rays) const {
+                     std::uint64_t& rays, const char* lit_by = nullptr) const {
     const ProjectedTriangle& t = scene_.triangles[k];
     const std::int32_t slot = face_slot_[t.face];
     const Material& m = *face_material_[slot];
@@ -136,7 +138,7 @@ class Shader {
         int lit = 0;
         glm::dvec2 centroid(0.0);
         for (const glm::dvec2& s : points)
-          if (sees_light(t, slot, s, options_.lights[g], rays)) {
+          if (lit_by ? lit_by[g] != 0 : sees_light(t, slot, s, options_.lights[g], rays)) {
             ++lit;
             centroid += s;
           }
@@ -157,6 +159,17 @@ class Shader {
       result = glm::mix(result, horizon_, 1.0 - std::exp(-distance / options_.haze));
     }
     return result;
+  }
+
+  // The number of light groups, and the shadow hierarchy (null without
+  // shadows).
+  int groups() const { return groups_; }
+  const Bvh* shadow_hierarchy() const { return bvh_; }
+  // The shadow ray toward light g of the point of triangle k at image point
+  // q, or none where it is turned away from the light.
+  std::optional<Ray> shadow_ray(std::int32_t k, const glm::dvec2& q, int g) const {
+    const ProjectedTriangle& t = scene_.triangles[k];
+    return shadow_ray(t, face_slot_[t.face], q, options_.lights[g]);
   }
 
   // The background at image point q: the flat colour or the sky's.
@@ -251,6 +264,16 @@ class Shader {
   // ShadingOptions::shadows).
   bool sees_light(const ProjectedTriangle& t, std::int32_t slot, const glm::dvec2& q,
                   const Light& light, std::uint64_t& rays) const {
+    const std::optional<Ray> ray = shadow_ray(t, slot, q, light);
+    if (!ray) return false;
+    ++rays;
+    RayStats work;
+    return !bvh_->occluded(*ray, work);
+  }
+  // The shadow ray of that rule, or none where the point is turned away from
+  // the light (in its own shadow).
+  std::optional<Ray> shadow_ray(const ProjectedTriangle& t, std::int32_t slot, const glm::dvec2& q,
+                                const Light& light) const {
     glm::dvec3 p = world_point(t, q);
     glm::dvec3 n = face_normals_[slot];
     if (!flat_) {
@@ -275,7 +298,7 @@ class Shader {
       n = smooth;
     }
     const glm::dvec3 toward = light.directional ? light.direction : light.position - p;
-    if (!(glm::dot(n, toward) > 0.0)) return false;  // turned away: in its own shadow
+    if (!(glm::dot(n, toward) > 0.0)) return std::nullopt;  // turned away: in its own shadow
     // Off the face's plane on the side of the light, so that the face never
     // meets the ray.
     const glm::dvec3& plane = face_normals_[slot];
@@ -284,9 +307,7 @@ class Shader {
     ray.origin = p + away * kShadowOffset * glm::length(p - view_.camera.eye) * plane;
     ray.direction = light.directional ? light.direction : light.position - ray.origin;
     ray.t_max = light.directional ? std::numeric_limits<double>::infinity() : 1.0;
-    ++rays;
-    RayStats work;
-    return !bvh_->occluded(ray, work);
+    return ray;
   }
 
   // 1. The faces and (Gouraud) vertices of the triangles seen, numbered
@@ -446,15 +467,45 @@ meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& sce
   meshing::Raster image(buffer.width, buffer.height, 3);
   std::atomic<std::uint64_t> rays{0};
   const PixelTiles tiles(buffer.width, buffer.height);  // for the shadow rays
+  const Bvh* hierarchy = shader.shadow_hierarchy();
+  const int groups = shader.groups();
   tbb::parallel_for(0, tiles.count(), [&](int i) {
     std::uint64_t tile_rays = 0;
     const PixelTiles::Tile tile = tiles[i];
+    const int w = tile.x1 - tile.x0;
+    // With shadows, the tile's shadow rays first, light by light, tested
+    // together (neighbouring pixels' rays toward one light walk alike):
+    // lit[p * groups + g] for pixel p of the tile.
+    std::vector<char> lit;
+    if (hierarchy) {
+      lit.assign(std::size_t(w) * std::size_t(tile.y1 - tile.y0) * std::size_t(groups), 0);
+      std::vector<Ray> shadow;
+      std::vector<std::size_t> place;
+      for (int g = 0; g < groups; ++g)
+        for (int y = tile.y0; y < tile.y1; ++y)
+          for (int x = tile.x0; x < tile.x1; ++x) {
+            const std::int32_t k = buffer.triangle[buffer.index(x, y)];
+            if (k < 0) continue;
+            if (const auto ray = shader.shadow_ray(k, {x + 0.5, y + 0.5}, g)) {
+              shadow.push_back(*ray);
+              place.push_back(std::size_t((y - tile.y0) * w + (x - tile.x0)) * groups + g);
+            }
+          }
+      std::vector<char> blocked(shadow.size());
+      RayStats work;
+      hierarchy->occluded(shadow, blocked, work);
+      for (std::size_t r = 0; r < shadow.size(); ++r) lit[place[r]] = !blocked[r];
+      tile_rays += shadow.size();
+    }
     for (int y = tile.y0; y < tile.y1; ++y)
       for (int x = tile.x0; x < tile.x1; ++x) {
         const std::int32_t k = buffer.triangle[buffer.index(x, y)];
         const glm::dvec2 q(x + 0.5, y + 0.5);
+        const char* lit_by =
+            hierarchy ? lit.data() + std::size_t((y - tile.y0) * w + (x - tile.x0)) * groups
+                      : nullptr;
         const glm::dvec3 colour =
-            k < 0 ? shader.background(q) : shader.surface(k, q, {}, tile_rays);
+            k < 0 ? shader.background(q) : shader.surface(k, q, {}, tile_rays, lit_by);
         for (int ch = 0; ch < 3; ++ch) image.at(x, y, ch) = static_cast<float>(colour[ch]);
       }
     rays += tile_rays;

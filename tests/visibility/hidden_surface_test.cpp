@@ -308,7 +308,7 @@ TEST(Bvh, FindsTheNearestTriangleAsBruteForceDoes) {
 // scattered ones, rays with zero direction components, rays that miss the
 // root's box, and bundles of 1 to 150 rays,
 // Then the walks shared by up to 64 rays find, for each ray, what its own
-// walk finds, bit for bit.
+// walk finds, bit for bit, and whether it is blocked.
 TEST(Bvh, RaysWalkedTogetherFindWhatEachFindsAlone) {
   std::mt19937 rng(29);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -349,11 +349,14 @@ TEST(Bvh, RaysWalkedTogetherFindWhatEachFindsAlone) {
       }
     }
     std::vector<std::optional<RayHit>> together(n);
+    std::vector<char> blocked(n);
     RayStats stats;
     bvh.intersect(rays, together, stats);
+    bvh.occluded(rays, blocked, stats);
     for (std::size_t r = 0; r < n; ++r) {
       const auto alone = bvh.intersect(rays[r], stats);
       ASSERT_EQ(together[r].has_value(), alone.has_value()) << bundle << " " << r;
+      EXPECT_EQ(bool(blocked[r]), bvh.occluded(rays[r], stats)) << bundle << " " << r;
       ++compared;
       if (!alone) continue;
       ++hits;
