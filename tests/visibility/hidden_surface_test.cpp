@@ -248,17 +248,24 @@ TEST(RayCasting, OneHierarchyServesEveryView) {
   }
 }
 
-TEST(Bvh, FindsTheNearestTriangleAsBruteForceDoes) {
-  // Given random triangles and random rays,
-  std::mt19937 rng(23);
+// 3000 triangles with corners within `size` of centres in [-3, 3]^3.
+std::vector<std::array<glm::dvec3, 3>> random_triangles(std::mt19937& rng, double size) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<std::array<glm::dvec3, 3>> triangles;
   for (int i = 0; i < 3000; ++i) {
     const glm::dvec3 c(3.0 * u(rng), 3.0 * u(rng), 3.0 * u(rng));
-    triangles.push_back({c + 0.2 * glm::dvec3(u(rng), u(rng), u(rng)),
-                         c + 0.2 * glm::dvec3(u(rng), u(rng), u(rng)),
-                         c + 0.2 * glm::dvec3(u(rng), u(rng), u(rng))});
+    triangles.push_back({c + size * glm::dvec3(u(rng), u(rng), u(rng)),
+                         c + size * glm::dvec3(u(rng), u(rng), u(rng)),
+                         c + size * glm::dvec3(u(rng), u(rng), u(rng))});
   }
+  return triangles;
+}
+
+TEST(Bvh, FindsTheNearestTriangleAsBruteForceDoes) {
+  // Given random triangles and random rays,
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const auto triangles = random_triangles(rng, 0.2);
   const Bvh bvh(triangles);
   EXPECT_LE(bvh.depth(), 40);
   // Then each ray's hit is the nearest of a Moller-Trumbore test of every
@@ -303,7 +310,7 @@ TEST(Bvh, FindsTheNearestTriangleAsBruteForceDoes) {
   EXPECT_LT(stats.triangles, 2000u * triangles.size() / 20);
 }
 
-// Given the random triangles above, and bundles of rays of every kind:
+// Given random triangles, and bundles of rays of every kind:
 // coherent ones through a small patch from one eye (a block of pixels),
 // scattered ones, rays with zero direction components, rays that miss the
 // root's box, and bundles of 1 to 150 rays,
@@ -312,14 +319,7 @@ TEST(Bvh, FindsTheNearestTriangleAsBruteForceDoes) {
 TEST(Bvh, RaysWalkedTogetherFindWhatEachFindsAlone) {
   std::mt19937 rng(29);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<std::array<glm::dvec3, 3>> triangles;
-  for (int i = 0; i < 3000; ++i) {
-    const glm::dvec3 c(3.0 * u(rng), 3.0 * u(rng), 3.0 * u(rng));
-    triangles.push_back({c + 0.3 * glm::dvec3(u(rng), u(rng), u(rng)),
-                         c + 0.3 * glm::dvec3(u(rng), u(rng), u(rng)),
-                         c + 0.3 * glm::dvec3(u(rng), u(rng), u(rng))});
-  }
-  const Bvh bvh(triangles);
+  const Bvh bvh(random_triangles(rng, 0.3));
   int compared = 0, hits = 0;
   for (int bundle = 0; bundle < 60; ++bundle) {
     const std::size_t n = bundle == 0 ? 1 : bundle == 1 ? 150 : 1 + bundle % 64;
