@@ -412,8 +412,11 @@ void Bvh::write_leaves(Builder& builder, std::span<const std::array<glm::dvec3, 
   // reads prefetched a few triangles ahead), its corners numbered in the
   // order met, equal bit for bit being one.
   constexpr std::size_t kSlot = 11;  // words per triangle: record_words(k, 3 k) <= 11 k
-  static_assert(record_words(1, 3) <= kSlot && record_words(2, 6) <= 2 * kSlot &&
-                record_words(kLeafSize, 3 * kLeafSize) <= kSlot * kLeafSize);
+  static_assert([] {
+    for (std::uint32_t k = 1; k <= kLeafSize; ++k)
+      if (record_words(k, 3 * k) > kSlot * k) return false;
+    return true;
+  }());
   core::BigBuffer<double> staged(n * kSlot);
   core::BigBuffer<std::uint32_t> words(n);    // per first reference of a leaf: its record's words
   core::BigBuffer<std::uint8_t> distinct(n);  // ... and its distinct corners
@@ -493,7 +496,7 @@ Bvh::SahCost Bvh::sah_cost() const {
     const Item item = todo.back();
     todo.pop_back();
     if (item.child.count > 0) {
-      cost.triangles += item.weight * (item.child.count & 0xff);
+      cost.triangles += item.weight * item.child.triangles();
       continue;
     }
     cost.nodes += item.weight;
@@ -551,7 +554,6 @@ struct Bvh::Walk {
   RayHit best;
   float best_f;
   bool found = false;
-  std::uint32_t best_index = std::numeric_limits<std::uint32_t>::max();
   std::uint64_t node_tests = 1, triangle_tests = 0;  // the root's box counted
 
   static float grown(double t) { return above(t) * kGrow + kTiny; }
@@ -643,7 +645,7 @@ struct Bvh::Walk {
   // answered.
   template <bool kAnyHit>
   bool test_leaf(const Child& leaf) {
-    const std::uint32_t count = leaf.count & 0xff, corners = leaf.count >> 8;
+    const std::uint32_t count = leaf.triangles(), corners = leaf.corners();
     const double* record = bvh.leaves_.data() + leaf.first;
     const auto* corner = reinterpret_cast<const unsigned char*>(record + index_words(count));
     const double* p = record + index_words(count) + corner_words(count);
@@ -666,10 +668,9 @@ struct Bvh::Walk {
       if (!(t >= t_min && t <= best.t)) continue;
       std::uint32_t index;
       std::memcpy(&index, reinterpret_cast<const char*>(record) + 4 * k, 4);
-      if (t == best.t && found && index >= best_index) continue;
+      if (t == best.t && found && index >= best.triangle) continue;
       best = {index, t};
       best_f = grown(t);
-      best_index = index;
       found = true;
       if constexpr (kAnyHit) return true;
     }
@@ -689,7 +690,7 @@ struct Bvh::Walk {
 void Bvh::prefetch(const Child& child) const {
   if (child.count > 0) {
     const char* p = reinterpret_cast<const char*>(leaves_.data() + child.first);
-    const std::size_t bytes = 8 * record_words(child.count & 0xff, child.count >> 8);
+    const std::size_t bytes = 8 * record_words(child.triangles(), child.corners());
     for (std::size_t line = 0; line < bytes; line += 64) __builtin_prefetch(p + line);
     __builtin_prefetch(p + bytes - 1);
   } else {
@@ -762,6 +763,16 @@ void Bvh::occluded(std::span<const Ray> rays, std::span<char> blocked, RayStats&
   });
 }
 
+namespace {
+
+// visit(r) for each ray r of a packet's mask, lowest first.
+template <class Visit>
+void for_each_ray(std::uint64_t rays, Visit&& visit) {
+  for (; rays != 0; rays &= rays - 1) visit(std::countr_zero(rays));
+}
+
+}  // namespace
+
 template <bool kAnyHit, class Report>
 void Bvh::traverse_packets(std::span<const Ray> rays, RayStats& stats, Report&& report) const {
   constexpr std::size_t kPacket = 64;
@@ -788,10 +799,9 @@ void Bvh::traverse_packets(std::span<const Ray> rays, RayStats& stats, Report&& 
     std::uint64_t done = 0;  // any-hit queries answered
     while (current.rays != 0) {
       if (current.child.count > 0) {
-        for (std::uint64_t m = current.rays; m != 0; m &= m - 1) {
-          const int r = std::countr_zero(m);
+        for_each_ray(current.rays, [&](int r) {
           if (walk[r]->template test_leaf<kAnyHit>(current.child)) done |= std::uint64_t{1} << r;
-        }
+        });
       } else {
         // Each ray's slab tests, and per child the rays that enter it.
         const Node& node = nodes_[current.child.first];
@@ -802,14 +812,13 @@ void Bvh::traverse_packets(std::span<const Ray> rays, RayStats& stats, Report&& 
         std::array<std::uint64_t, kWidth> entered{};
         constexpr float kInf = std::numeric_limits<float>::infinity();
         Float4 least = {kInf, kInf, kInf, kInf};
-        for (std::uint64_t m = current.rays; m != 0; m &= m - 1) {
-          const int r = std::countr_zero(m);
+        for_each_ray(current.rays, [&](int r) {
           Float4 t0, t1;
           walk[r]->slabs(node, t0, t1);
           const Int4 in = t0 <= t1;  // all ones where the ray enters
           least = in ? (t0 < least ? t0 : least) : least;
           for (int c = 0; c < kWidth; ++c) entered[c] |= std::uint64_t(in[c] & 1) << r;
-        }
+        });
         alignas(16) std::array<float, kWidth> nearest;
         std::memcpy(nearest.data(), &least, sizeof least);
         // The children entered, nearest first.
@@ -837,10 +846,8 @@ void Bvh::traverse_packets(std::span<const Ray> rays, RayStats& stats, Report&& 
       while (top > 0 && current.rays == 0) {
         current = stack[--top];
         std::uint64_t keep = 0;
-        for (std::uint64_t m = current.rays & ~done; m != 0; m &= m - 1) {
-          const int r = std::countr_zero(m);
-          keep |= std::uint64_t(!(current.t > walk[r]->best_f)) << r;
-        }
+        for_each_ray(current.rays & ~done,
+                     [&](int r) { keep |= std::uint64_t(!(current.t > walk[r]->best_f)) << r; });
         current.rays = keep;
       }
     }

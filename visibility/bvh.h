@@ -96,11 +96,13 @@ class Bvh {
  private:
   static constexpr int kWidth = 4;
   // What a child slot refers to: the node nodes_[first] when count is 0;
-  // else a leaf, whose record starts at leaves_[first], of `count & 0xff`
-  // triangles with `count >> 8` distinct corners.
+  // else a leaf, whose record starts at leaves_[first], of triangles()
+  // triangles (the low byte of count) with corners() distinct corners.
   struct Child {  // no initializers: the traversal stack is left uninitialized
     std::uint32_t first;
     std::uint32_t count;
+    std::uint32_t triangles() const { return count & 0xff; }
+    std::uint32_t corners() const { return count >> 8; }
   };
   // A leaf's record, in 8-byte words: the input indices of its triangles
   // (uint32 each), then their corners (three bytes each, numbering the

@@ -118,8 +118,8 @@ class Shader {
   //    itself when there are none) on the triangle from which it is seen, at
   //    the centroid of those points (exact for light that is linear across
   //    them).
-  //    With `lit` (one point, q), whether each light reaches it, as
-  //    sees_light decided beforehand for many points at once.
+  //    With `lit_by` (for q alone), whether each light reaches q, as
+  //    tile_lights decided it beforehand for many points at once.
   glm::dvec3 surface(std::int32_t k, const glm::dvec2& q, std::span<const glm::dvec2> shadow_points,
                      std::uint64_t& rays, const char* lit_by = nullptr) const {
     const ProjectedTriangle& t = scene_.triangles[k];
@@ -161,15 +161,38 @@ class Shader {
     return result;
   }
 
-  // The number of light groups, and the shadow hierarchy (null without
-  // shadows).
   int groups() const { return groups_; }
-  const Bvh* shadow_hierarchy() const { return bvh_; }
-  // The shadow ray toward light g of the point of triangle k at image point
-  // q, or none where it is turned away from the light.
-  std::optional<Ray> shadow_ray(std::int32_t k, const glm::dvec2& q, int g) const {
-    const ProjectedTriangle& t = scene_.triangles[k];
-    return shadow_ray(t, face_slot_[t.face], q, options_.lights[g]);
+
+  // With shadows, whether each light reaches the point seen at each pixel
+  // centre of the tile: lit[p * groups + g] for the tile's pixel p (row by
+  // row) and light g, by sees_light's rule, with the tile's shadow rays
+  // made first, light by light, and tested together (neighbouring pixels'
+  // rays toward one light walk the hierarchy alike). Empty without shadows.
+  std::vector<char> tile_lights(const VisibilityBuffer& buffer, const PixelTiles::Tile& tile,
+                                std::uint64_t& rays) const {
+    if (!bvh_) return {};
+    const int w = tile.x1 - tile.x0;
+    std::vector<char> lit(std::size_t(w) * std::size_t(tile.y1 - tile.y0) * groups_, 0);
+    std::vector<Ray> shadow;
+    std::vector<std::size_t> place;
+    for (int g = 0; g < groups_; ++g)
+      for (int y = tile.y0; y < tile.y1; ++y)
+        for (int x = tile.x0; x < tile.x1; ++x) {
+          const std::int32_t k = buffer.triangle[buffer.index(x, y)];
+          if (k < 0) continue;
+          const ProjectedTriangle& t = scene_.triangles[k];
+          const auto ray =
+              shadow_ray(t, face_slot_[t.face], {x + 0.5, y + 0.5}, options_.lights[g]);
+          if (!ray) continue;
+          shadow.push_back(*ray);
+          place.push_back(std::size_t((y - tile.y0) * w + (x - tile.x0)) * groups_ + g);
+        }
+    std::vector<char> blocked(shadow.size());
+    RayStats work;
+    bvh_->occluded(shadow, blocked, work);
+    for (std::size_t r = 0; r < shadow.size(); ++r) lit[place[r]] = !blocked[r];
+    rays += shadow.size();
+    return lit;
   }
 
   // The background at image point q: the flat colour or the sky's.
@@ -467,43 +490,16 @@ meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& sce
   meshing::Raster image(buffer.width, buffer.height, 3);
   std::atomic<std::uint64_t> rays{0};
   const PixelTiles tiles(buffer.width, buffer.height);  // for the shadow rays
-  const Bvh* hierarchy = shader.shadow_hierarchy();
-  const int groups = shader.groups();
   tbb::parallel_for(0, tiles.count(), [&](int i) {
     std::uint64_t tile_rays = 0;
     const PixelTiles::Tile tile = tiles[i];
-    const int w = tile.x1 - tile.x0;
-    // With shadows, the tile's shadow rays first, light by light, tested
-    // together (neighbouring pixels' rays toward one light walk alike):
-    // lit[p * groups + g] for pixel p of the tile.
-    std::vector<char> lit;
-    if (hierarchy) {
-      lit.assign(std::size_t(w) * std::size_t(tile.y1 - tile.y0) * std::size_t(groups), 0);
-      std::vector<Ray> shadow;
-      std::vector<std::size_t> place;
-      for (int g = 0; g < groups; ++g)
-        for (int y = tile.y0; y < tile.y1; ++y)
-          for (int x = tile.x0; x < tile.x1; ++x) {
-            const std::int32_t k = buffer.triangle[buffer.index(x, y)];
-            if (k < 0) continue;
-            if (const auto ray = shader.shadow_ray(k, {x + 0.5, y + 0.5}, g)) {
-              shadow.push_back(*ray);
-              place.push_back(std::size_t((y - tile.y0) * w + (x - tile.x0)) * groups + g);
-            }
-          }
-      std::vector<char> blocked(shadow.size());
-      RayStats work;
-      hierarchy->occluded(shadow, blocked, work);
-      for (std::size_t r = 0; r < shadow.size(); ++r) lit[place[r]] = !blocked[r];
-      tile_rays += shadow.size();
-    }
+    const std::vector<char> lit = shader.tile_lights(buffer, tile, tile_rays);
+    std::size_t p = 0;  // the tile's pixel, row by row, as tile_lights numbers them
     for (int y = tile.y0; y < tile.y1; ++y)
-      for (int x = tile.x0; x < tile.x1; ++x) {
+      for (int x = tile.x0; x < tile.x1; ++x, ++p) {
         const std::int32_t k = buffer.triangle[buffer.index(x, y)];
         const glm::dvec2 q(x + 0.5, y + 0.5);
-        const char* lit_by =
-            hierarchy ? lit.data() + std::size_t((y - tile.y0) * w + (x - tile.x0)) * groups
-                      : nullptr;
+        const char* lit_by = lit.empty() ? nullptr : lit.data() + p * shader.groups();
         const glm::dvec3 colour =
             k < 0 ? shader.background(q) : shader.surface(k, q, {}, tile_rays, lit_by);
         for (int ch = 0; ch < 3; ++ch) image.at(x, y, ch) = static_cast<float>(colour[ch]);
