@@ -172,11 +172,22 @@ std::string_view edge_kind_name(EdgeKind kind) {
 }
 
 Facing facing_of(const glm::dvec3& normal, const glm::dvec3& centroid, const View& view) {
+  // The cosine f / (|normal| |eye - centroid|) against 1e-12, compared
+  // squared (no roots, no divisions: this runs for every face of every frame)
+  // wherever the squares neither overflow nor underflow.
+  const double f = view.facing(centroid, normal);
+  const bool perspective = view.camera.projection == Projection::perspective;
+  const glm::dvec3 to_eye = view.camera.eye - centroid;
+  const double scale = glm::dot(normal, normal) * (perspective ? glm::dot(to_eye, to_eye) : 1.0);
+  if (scale > 1e-280 && scale < 1e280) {  // |f| <= sqrt(scale): f * f stays finite
+    if (!(f * f > 1e-24 * scale)) return Facing::edge_on;
+    return f > 0.0 ? Facing::front : Facing::back;
+  }
   const double length = glm::length(normal);
   if (!(length > 0.0)) return Facing::edge_on;
-  double cosine = view.facing(centroid, normal) / length;
-  if (view.camera.projection == Projection::perspective) {
-    const double d = glm::length(view.camera.eye - centroid);
+  double cosine = f / length;
+  if (perspective) {
+    const double d = glm::length(to_eye);
     cosine = d > 0.0 ? cosine / d : 0.0;
   }
   if (cosine > 1e-12) return Facing::front;

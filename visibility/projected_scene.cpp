@@ -75,10 +75,14 @@ std::vector<char> cullable_faces(const Polyhedron& mesh, const FaceTable& faces,
   if (!options.face_components) made = meshing::face_components(mesh, &count);
   const std::vector<int>& component = options.face_components ? *options.face_components : made;
   std::vector<char> ok(count, 1);
-  for (std::size_t f = 0; f < n; ++f)
-    if (spoils[f]) ok[component[f]] = 0;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& r) {
+    for (std::size_t f = r.begin(); f < r.end(); ++f)
+      if (spoils[f]) std::atomic_ref<char>(ok[component[f]]).store(0, std::memory_order_relaxed);
+  });
   std::vector<char> out(n);
-  for (std::size_t f = 0; f < n; ++f) out[f] = ok[component[f]];
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& r) {
+    for (std::size_t f = r.begin(); f < r.end(); ++f) out[f] = ok[component[f]];
+  });
   return out;
 }
 

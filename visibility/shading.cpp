@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <iterator>
+#include <numeric>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -40,11 +41,13 @@ glm::dvec3 unit_or_zero(const glm::dvec3& v) {
   return length > 0.0 && std::isfinite(length) ? v / length : glm::dvec3(0.0);
 }
 
-}  // namespace
-
-glm::dvec3 diffuse_light(const glm::dvec3& point, const glm::dvec3& normal,
-                         std::span<const Light> lights) {
-  glm::dvec3 sum(0.0);
+// The diffuse light at a surface point on the side of its unit normal
+// (front) and on the other side (back): diffuse_light(point, normal, lights)
+// and diffuse_light(point, -normal, lights), each light's direction and
+// attenuation found once for both.
+void diffuse_light_both_sides(const glm::dvec3& point, const glm::dvec3& normal,
+                              std::span<const Light> lights, glm::dvec3& front, glm::dvec3& back) {
+  front = back = glm::dvec3(0.0);
   for (const Light& light : lights) {
     glm::dvec3 to_light;
     double attenuation = 1.0;
@@ -58,9 +61,18 @@ glm::dvec3 diffuse_light(const glm::dvec3& point, const glm::dvec3& normal,
       attenuation = std::min(1.0, 1.0 / (c.x + c.y * d + c.z * d * d));
     }
     const double cosine = glm::dot(normal, to_light);
-    if (cosine > 0.0) sum += attenuation * cosine * light.intensity;
+    if (cosine > 0.0) front += attenuation * cosine * light.intensity;
+    if (-cosine > 0.0) back += attenuation * -cosine * light.intensity;
   }
-  return sum;
+}
+
+}  // namespace
+
+glm::dvec3 diffuse_light(const glm::dvec3& point, const glm::dvec3& normal,
+                         std::span<const Light> lights) {
+  glm::dvec3 front, back;
+  diffuse_light_both_sides(point, normal, lights, front, back);
+  return front;
 }
 
 glm::dvec3 shading_normal(const meshing::Polyhedron& mesh, meshing::Polyhedron::VertexHandle v) {
@@ -105,12 +117,11 @@ class Shader {
         horizon_(options.sky ? options.sky->horizon : options.background),
         faces_table_(scene.faces ? scene.faces
                                  : std::make_shared<const FaceTable>(face_table(mesh))) {
-    find_seen(materials, seen);
+    find_seen(seen);
     ramp_ranges(materials);
-    light_faces();
-    if (!flat_) light_vertices();
-    if (options.shadows && !options.lights.empty() && !faces_.empty())
-      find_shadow_hierarchy(report);
+    light_faces(materials);
+    if (!flat_) light_vertices(materials);
+    if (options.shadows && !options.lights.empty() && any_seen_) find_shadow_hierarchy(report);
   }
 
   // 3. The colour of triangle k at image point q, hazed; with shadows, each
@@ -123,10 +134,10 @@ class Shader {
   glm::dvec3 surface(std::int32_t k, const glm::dvec2& q, std::span<const glm::dvec2> shadow_points,
                      std::uint64_t& rays, const char* lit_by = nullptr) const {
     const ProjectedTriangle& t = scene_.triangles[k];
-    const std::int32_t slot = face_slot_[t.face];
-    const Material& m = *face_material_[slot];
+    const FaceShade& face = faces_[t.face];
+    const Material& m = *face.material;
     GroupLight light(groups_);
-    const glm::dvec3 colour = interpolate(t, slot, q, light.data());
+    const glm::dvec3 colour = interpolate(t, face, q, light.data());
     glm::dvec3 sum(0.0);
     if (!bvh_) {
       for (int g = 0; g < groups_; ++g) sum += light[g];
@@ -138,7 +149,7 @@ class Shader {
         int lit = 0;
         glm::dvec2 centroid(0.0);
         for (const glm::dvec2& s : points)
-          if (lit_by ? lit_by[g] != 0 : sees_light(t, slot, s, options_.lights[g], rays)) {
+          if (lit_by ? lit_by[g] != 0 : sees_light(t, face, s, options_.lights[g], rays)) {
             ++lit;
             centroid += s;
           }
@@ -147,7 +158,7 @@ class Shader {
           sum += light[g];
           continue;
         }
-        interpolate(t, slot, centroid / double(lit), other.data());
+        interpolate(t, face, centroid / double(lit), other.data());
         sum += double(lit) / double(points.size()) * other[g];
       }
     }
@@ -162,6 +173,29 @@ class Shader {
   }
 
   int groups() const { return groups_; }
+
+  // How many pixels ahead the per-pixel loops fetch what surface() reads:
+  // the pixel's triangle, then (half as far ahead, once it has arrived) its
+  // face's and corners' records. Each pixel's reads miss the caches, and a
+  // pixel's work is more than the processor looks ahead.
+  static constexpr int kAhead = 8;
+  void prefetch_triangle(std::int32_t k) const {
+    if (k < 0) return;
+    const char* t = reinterpret_cast<const char*>(&scene_.triangles[std::size_t(k)]);
+    for (std::size_t b = 0; b < sizeof(ProjectedTriangle); b += 64) __builtin_prefetch(t + b);
+    __builtin_prefetch(t + sizeof(ProjectedTriangle) - 1);
+  }
+  void prefetch_records(std::int32_t k) const {
+    if (k < 0) return;
+    const ProjectedTriangle& t = scene_.triangles[std::size_t(k)];
+    __builtin_prefetch(&faces_[std::size_t(t.face)]);
+    if (flat_) return;
+    for (int v : t.vertex)
+      if (v >= 0) {
+        __builtin_prefetch(vertex_record(v));
+        __builtin_prefetch(vertex_record(v) + vertex_normal() - 1);
+      }
+  }
 
   // With shadows, whether each light reaches the point seen at each pixel
   // centre of the tile: lit[p * groups + g] for the tile's pixel p (row by
@@ -181,8 +215,7 @@ class Shader {
           const std::int32_t k = buffer.triangle[buffer.index(x, y)];
           if (k < 0) continue;
           const ProjectedTriangle& t = scene_.triangles[k];
-          const auto ray =
-              shadow_ray(t, face_slot_[t.face], {x + 0.5, y + 0.5}, options_.lights[g]);
+          const auto ray = shadow_ray(t, faces_[t.face], {x + 0.5, y + 0.5}, options_.lights[g]);
           if (!ray) continue;
           shadow.push_back(*ray);
           place.push_back(std::size_t((y - tile.y0) * w + (x - tile.x0)) * groups_ + g);
@@ -203,6 +236,22 @@ class Shader {
   }
 
  private:
+  // What lighting a face seen needs.
+  struct FaceShade {
+    glm::dvec3 normal;  // unit, turned to the side the eye sees
+    glm::dvec3 colour;  // its ramp's at the centroid (white without one)
+    const Material* material;
+    bool behind;  // seen from behind: its corners lit on their normals' far side
+  };
+  // A vertex seen is vertex_stride_ entries: its colour, its light per group
+  // on the side its normal points to, then on the other side, and with
+  // shadows its unit normal and its point.
+  static constexpr int kVertexColour = 0, kVertexLight = 1;
+  int vertex_normal() const { return kVertexLight + 2 * groups_; }
+  int vertex_point() const { return kVertexLight + 2 * groups_ + 1; }
+  const glm::dvec3* vertex_record(int v) const {
+    return &vertices_[std::size_t(v) * vertex_stride_];
+  }
   // The light of each group at one point: on the stack for up to 8 groups.
   class GroupLight {
    public:
@@ -217,9 +266,6 @@ class Shader {
     std::vector<glm::dvec3> heap_;
   };
 
-  bool seen_from_behind(int f) const {
-    return options_.two_sided && scene_.facing[f] == Facing::back;
-  }
   // The lights of group g: each light its own group with shadows, else one
   // group of all.
   std::span<const Light> group_lights(int g) const {
@@ -239,55 +285,52 @@ class Shader {
     }
     return m.ramp->at(value);
   }
-  // The light of each group at image point q of triangle t (face slot
-  // `slot`) into `light`; returns the ramp's colour there.
-  glm::dvec3 interpolate(const ProjectedTriangle& t, std::int32_t slot, const glm::dvec2& q,
+  // The light of each group at image point q of triangle t (of face
+  // `face`) into `light`; returns the ramp's colour there.
+  glm::dvec3 interpolate(const ProjectedTriangle& t, const FaceShade& face, const glm::dvec2& q,
                          glm::dvec3* light) const {
     if (flat_) {
-      for (int g = 0; g < groups_; ++g) light[g] = face_light_[std::size_t(slot) * groups_ + g];
-      return face_colour_[slot];
+      for (int g = 0; g < groups_; ++g) light[g] = face_light_[std::size_t(t.face) * groups_ + g];
+      return face.colour;
     }
-    const Material& m = *face_material_[slot];
     const glm::dvec3 w = barycentric(t, q);
-    const int side = seen_from_behind(t.face) ? 1 : 0;
+    const int lit_side = kVertexLight + (face.behind ? groups_ : 0);
     for (int g = 0; g < groups_; ++g) light[g] = glm::dvec3(0.0);
     glm::dvec3 colour(0.0);
     for (int i = 0; i < 3; ++i) {
       if (t.vertex[i] >= 0) {
-        const std::size_t v = std::size_t(vertex_slot_[t.vertex[i]]);
-        for (int g = 0; g < groups_; ++g)
-          light[g] += w[i] * vertex_light_[(v * 2 + side) * groups_ + g];
-        colour += w[i] * vertex_colour_[v];
+        const glm::dvec3* vertex = vertex_record(t.vertex[i]);
+        for (int g = 0; g < groups_; ++g) light[g] += w[i] * vertex[lit_side + g];
+        colour += w[i] * vertex[kVertexColour];
       } else {  // a point made on the near plane: lit with the face's normal
         const glm::dvec3 p = view_.to_world(view_.from_image(t.p[i]));
         for (int g = 0; g < groups_; ++g)
-          light[g] += w[i] * diffuse_light(p, face_normals_[slot], group_lights(g));
-        colour += w[i] * ramp_colour(m, p.z, face_normals_[slot]);
+          light[g] += w[i] * diffuse_light(p, face.normal, group_lights(g));
+        colour += w[i] * ramp_colour(*face.material, p.z, face.normal);
       }
     }
     return colour;
   }
   // Barycentric weights of image point q in t, made perspective-correct: in
   // perspective the depth -scale / w is proportional to 1 / w, the weight of a
-  // corner at distance w.
+  // corner at distance w. (The areas of the three triangles that q makes with
+  // the edges, normalized once: the triangle's own area cancels.)
   glm::dvec3 barycentric(const ProjectedTriangle& t, const glm::dvec2& q) const {
     const glm::dvec2 a(t.p[0]), b(t.p[1]), c(t.p[2]);
-    const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
     glm::dvec3 w((b.x - q.x) * (c.y - q.y) - (b.y - q.y) * (c.x - q.x),
                  (c.x - q.x) * (a.y - q.y) - (c.y - q.y) * (a.x - q.x),
                  (a.x - q.x) * (b.y - q.y) - (a.y - q.y) * (b.x - q.x));
-    w /= area;
     if (perspective_) w *= glm::dvec3(t.p[0].z, t.p[1].z, t.p[2].z);
-    return w / (w.x + w.y + w.z);
+    return w * (1.0 / (w.x + w.y + w.z));
   }
   glm::dvec3 world_point(const ProjectedTriangle& t, const glm::dvec2& q) const {
     return view_.to_world(view_.from_image({q.x, q.y, t.depth_at(q)}));
   }
   // Whether the light reaches the point of t at image point q (the rule of
   // ShadingOptions::shadows).
-  bool sees_light(const ProjectedTriangle& t, std::int32_t slot, const glm::dvec2& q,
+  bool sees_light(const ProjectedTriangle& t, const FaceShade& face, const glm::dvec2& q,
                   const Light& light, std::uint64_t& rays) const {
-    const std::optional<Ray> ray = shadow_ray(t, slot, q, light);
+    const std::optional<Ray> ray = shadow_ray(t, face, q, light);
     if (!ray) return false;
     ++rays;
     RayStats work;
@@ -295,26 +338,26 @@ class Shader {
   }
   // The shadow ray of that rule, or none where the point is turned away from
   // the light (in its own shadow).
-  std::optional<Ray> shadow_ray(const ProjectedTriangle& t, std::int32_t slot, const glm::dvec2& q,
-                                const Light& light) const {
+  std::optional<Ray> shadow_ray(const ProjectedTriangle& t, const FaceShade& face,
+                                const glm::dvec2& q, const Light& light) const {
     glm::dvec3 p = world_point(t, q);
-    glm::dvec3 n = face_normals_[slot];
+    glm::dvec3 n = face.normal;
     if (!flat_) {
       // Gouraud: the point raised onto the smooth surface the vertex normals
       // describe (Hanika, "Hacking the shadow terminator", 2021): toward each
       // corner's tangent plane where it lies below it, weighted as the
       // corner. The side is the interpolated normal's.
       const glm::dvec3 w = barycentric(t, q);
-      const double side = seen_from_behind(t.face) ? -1.0 : 1.0;
+      const double side = face.behind ? -1.0 : 1.0;
       glm::dvec3 raise(0.0), smooth(0.0);
       for (int i = 0; i < 3; ++i) {
         if (t.vertex[i] < 0) {
           smooth += w[i] * n;
           continue;
         }
-        const std::size_t v = std::size_t(vertex_slot_[t.vertex[i]]);
-        const glm::dvec3 ni = side * vertex_normal_[v];
-        raise += w[i] * std::max(0.0, glm::dot(vertex_point_[v] - p, ni)) * ni;
+        const glm::dvec3* vertex = vertex_record(t.vertex[i]);
+        const glm::dvec3 ni = side * vertex[vertex_normal()];
+        raise += w[i] * std::max(0.0, glm::dot(vertex[vertex_point()] - p, ni)) * ni;
         smooth += w[i] * ni;
       }
       p += raise;
@@ -324,7 +367,7 @@ class Shader {
     if (!(glm::dot(n, toward) > 0.0)) return std::nullopt;  // turned away: in its own shadow
     // Off the face's plane on the side of the light, so that the face never
     // meets the ray.
-    const glm::dvec3& plane = face_normals_[slot];
+    const glm::dvec3& plane = face.normal;
     const double away = glm::dot(plane, toward) > 0.0 ? 1.0 : -1.0;
     Ray ray;
     ray.origin = p + away * kShadowOffset * glm::length(p - view_.camera.eye) * plane;
@@ -333,45 +376,40 @@ class Shader {
     return ray;
   }
 
-  // 1. The faces and (Gouraud) vertices of the triangles seen, numbered
-  //    densely in mesh order: only these are lit, so the cost follows the
-  //    image. Marked in parallel (a vertex with the face that saw it: any
-  //    one, as a vertex belongs to the faces of one object), then numbered.
-  void find_seen(std::span<const MaterialRange> materials, std::span<const std::int32_t> seen) {
-    face_slot_.assign(mesh_.n_faces(), -1);
-    if (!flat_) vertex_slot_.assign(mesh_.n_vertices(), -1);
+  // 1. The faces and (Gouraud) vertices of the triangles seen, marked in
+  //    parallel (a vertex with the face that saw it: any one, as a vertex
+  //    belongs to the faces of one object): only these are lit, so the cost
+  //    of lighting follows the image. Each pixel's triangle is fetched a few
+  //    pixels ahead.
+  void find_seen(std::span<const std::int32_t> seen) {
+    fill_parallel(face_seen_, mesh_.n_faces(), std::uint8_t{0});
+    if (!flat_) fill_parallel(vertex_seen_, mesh_.n_vertices(), std::int32_t{-1});
+    std::atomic<bool> any{false};
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, seen.size(), 1 << 14), [&](const auto& r) {
+      bool found = false;
       for (std::size_t i = r.begin(); i < r.end(); ++i) {
+        if (i + kAhead < r.end()) prefetch_triangle(seen[i + kAhead]);
         const std::int32_t k = seen[i];
         if (k < 0) continue;
+        found = true;
         const ProjectedTriangle& t = scene_.triangles[k];
-        std::atomic_ref<std::int32_t>(face_slot_[t.face]).store(0, std::memory_order_relaxed);
+        std::atomic_ref<std::uint8_t>(face_seen_[t.face]).store(1, std::memory_order_relaxed);
         if (flat_) continue;
         for (int v : t.vertex)
           if (v >= 0)
-            std::atomic_ref<std::int32_t>(vertex_slot_[v]).store(t.face, std::memory_order_relaxed);
+            std::atomic_ref<std::int32_t>(vertex_seen_[v]).store(t.face, std::memory_order_relaxed);
       }
+      if (found) any.store(true, std::memory_order_relaxed);
     });
-    for (std::size_t f = 0; f < face_slot_.size(); ++f)
-      if (face_slot_[f] >= 0) {
-        face_slot_[f] = static_cast<std::int32_t>(faces_.size());
-        faces_.push_back(static_cast<int>(f));
-      }
-    face_material_.resize(faces_.size());
-    tbb::parallel_for(std::size_t{0}, faces_.size(), [&](std::size_t i) {
-      face_material_[i] = &material_of_face(materials, faces_[i], options_.material);
-    });
-    if (flat_) return;
-    core::BigVector<int> vertex_face;
-    for (std::size_t v = 0; v < vertex_slot_.size(); ++v)
-      if (vertex_slot_[v] >= 0) {
-        vertex_face.push_back(vertex_slot_[v]);
-        vertex_slot_[v] = static_cast<std::int32_t>(vertices_.size());
-        vertices_.push_back(static_cast<int>(v));
-      }
-    vertex_material_.resize(vertices_.size());
-    tbb::parallel_for(std::size_t{0}, vertices_.size(), [&](std::size_t i) {
-      vertex_material_[i] = face_material_[face_slot_[vertex_face[i]]];
+    any_seen_ = any;
+  }
+  // `array` made n entries of `value`, in parallel.
+  template <class T>
+  static void fill_parallel(core::BigBuffer<T>& array, std::size_t n, T value) {
+    array.resize(n);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 16), [&](const auto& r) {
+      std::fill(array.begin() + std::ptrdiff_t(r.begin()), array.begin() + std::ptrdiff_t(r.end()),
+                value);
     });
   }
   // The height range of the faces of each material with a relative ramp.
@@ -393,42 +431,53 @@ class Shader {
     }
   }
   // Unit normals of the faces seen, turned to the side the eye sees; their
-  // colours and (flat) their light at the centroids.
-  void light_faces() {
-    face_normals_.resize(faces_.size());
-    face_colour_.resize(faces_.size());
-    if (flat_) face_light_.resize(faces_.size() * std::size_t(groups_));
+  // materials, colours and (flat) their light at the centroids.
+  void light_faces(std::span<const MaterialRange> materials) {
+    faces_.resize(mesh_.n_faces());  // written for the faces seen only
+    if (flat_) face_light_.resize(mesh_.n_faces() * std::size_t(groups_));
     const FaceTable& table = *faces_table_;
-    tbb::parallel_for(std::size_t{0}, faces_.size(), [&](std::size_t i) {
-      const glm::dvec3& centroid = table.centroid[faces_[i]];
-      const glm::dvec3 n = unit_or_zero(table.normal[faces_[i]]);
-      face_normals_[i] = seen_from_behind(faces_[i]) ? -n : n;
-      face_colour_[i] = ramp_colour(*face_material_[i], centroid.z, n);
-      if (flat_)
-        for (int g = 0; g < groups_; ++g)
-          face_light_[i * groups_ + g] = diffuse_light(centroid, face_normals_[i], group_lights(g));
-    });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh_.n_faces(), 4096),
+                      [&](const auto& r) {
+                        for (std::size_t f = r.begin(); f < r.end(); ++f) {
+                          if (!face_seen_[f]) continue;
+                          FaceShade& face = faces_[f];
+                          const glm::dvec3& centroid = table.centroid[f];
+                          const glm::dvec3 n = unit_or_zero(table.normal[f]);
+                          face.behind = options_.two_sided && scene_.facing[f] == Facing::back;
+                          face.normal = face.behind ? -n : n;
+                          face.material = &material_of_face(materials, int(f), options_.material);
+                          face.colour = ramp_colour(*face.material, centroid.z, n);
+                          if (flat_)
+                            for (int g = 0; g < groups_; ++g)
+                              face_light_[f * groups_ + g] =
+                                  diffuse_light(centroid, face.normal, group_lights(g));
+                        }
+                      });
   }
-  // 2. The diffuse light on both sides of each vertex seen (for the faces seen
-  //    from the front and from behind), and its colour; k_a and k_d are the
-  //    face's, applied per pixel.
-  void light_vertices() {
-    vertex_light_.resize(vertices_.size() * 2 * std::size_t(groups_));
-    vertex_colour_.resize(vertices_.size());
-    vertex_normal_.resize(vertices_.size());
-    vertex_point_.resize(vertices_.size());
-    tbb::parallel_for(std::size_t{0}, vertices_.size(), [&](std::size_t i) {
-      const auto v = mesh_.vertex_handle(vertices_[i]);
-      const glm::dvec3 n = shading_normal(mesh_, v);
-      const glm::dvec3 p = meshing::to_glm(mesh_.point(v));
-      for (int g = 0; g < groups_; ++g) {
-        vertex_light_[(i * 2) * groups_ + g] = diffuse_light(p, n, group_lights(g));
-        vertex_light_[(i * 2 + 1) * groups_ + g] = diffuse_light(p, -n, group_lights(g));
-      }
-      vertex_colour_[i] = ramp_colour(*vertex_material_[i], p.z, n);
-      vertex_normal_[i] = n;
-      vertex_point_[i] = p;
-    });
+  // 2. Per vertex seen, its colour, normal and point, and the diffuse light
+  //    on both sides of it (for the faces seen from the front and from
+  //    behind); k_a and k_d are the face's, applied per pixel.
+  void light_vertices(std::span<const MaterialRange> materials) {
+    vertex_stride_ = std::size_t(vertex_normal()) + (options_.shadows ? 2 : 0);
+    vertices_.resize(mesh_.n_vertices() * vertex_stride_);  // written for the vertices seen only
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, mesh_.n_vertices(), 4096), [&](const auto& r) {
+          for (std::size_t i = r.begin(); i < r.end(); ++i) {
+            if (vertex_seen_[i] < 0) continue;
+            const auto v = mesh_.vertex_handle(int(i));
+            const glm::dvec3 n = shading_normal(mesh_, v);
+            const glm::dvec3 p = meshing::to_glm(mesh_.point(v));
+            glm::dvec3* vertex = &vertices_[i * vertex_stride_];
+            for (int g = 0; g < groups_; ++g)
+              diffuse_light_both_sides(p, n, group_lights(g), vertex[kVertexLight + g],
+                                       vertex[kVertexLight + groups_ + g]);
+            const Material& m = material_of_face(materials, vertex_seen_[i], options_.material);
+            vertex[kVertexColour] = ramp_colour(m, p.z, n);
+            if (!options_.shadows) continue;
+            vertex[vertex_normal()] = n;
+            vertex[vertex_point()] = p;
+          }
+        });
   }
   // The hierarchy of the shadow rays: the options' when given, else built
   // once for the image.
@@ -449,14 +498,16 @@ class Shader {
   int groups_;
   glm::dvec3 horizon_;
   std::shared_ptr<const FaceTable> faces_table_;  // the scene's, or one made for a scene without
-  // Per mesh face and vertex, and per face and vertex seen: large arrays,
-  // on huge pages.
-  core::BigVector<std::int32_t> face_slot_, vertex_slot_;
-  core::BigVector<int> faces_, vertices_;
-  core::BigVector<const Material*> face_material_, vertex_material_;
+  // Per mesh face and vertex, written where seen only: large arrays, on
+  // huge pages.
+  core::BigBuffer<std::uint8_t> face_seen_;
+  core::BigBuffer<std::int32_t> vertex_seen_;  // a face that saw the vertex, or -1
+  bool any_seen_ = false;
+  core::BigBuffer<FaceShade> faces_;
+  core::BigBuffer<glm::dvec3> face_light_;  // flat: per face and group
+  core::BigBuffer<glm::dvec3> vertices_;    // vertex_stride_ entries a vertex
+  std::size_t vertex_stride_ = 0;
   std::vector<std::pair<const Material*, glm::dvec2>> ranges_;
-  core::BigBuffer<glm::dvec3> face_normals_, face_colour_, face_light_, vertex_light_,
-      vertex_colour_, vertex_normal_, vertex_point_;
   const Bvh* bvh_ = nullptr;
   std::optional<Bvh> own_bvh_;
 };
@@ -498,6 +549,11 @@ meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& sce
     for (int y = tile.y0; y < tile.y1; ++y)
       for (int x = tile.x0; x < tile.x1; ++x, ++p) {
         const std::int32_t k = buffer.triangle[buffer.index(x, y)];
+        constexpr int ahead = Shader::kAhead;
+        if (x + ahead < tile.x1)
+          shader.prefetch_triangle(buffer.triangle[buffer.index(x + ahead, y)]);
+        if (x + ahead / 2 < tile.x1)
+          shader.prefetch_records(buffer.triangle[buffer.index(x + ahead / 2, y)]);
         const glm::dvec2 q(x + 0.5, y + 0.5);
         const char* lit_by = lit.empty() ? nullptr : lit.data() + p * shader.groups();
         const glm::dvec3 colour =
