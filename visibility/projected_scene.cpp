@@ -130,15 +130,25 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   scene.faces = options.faces ? options.faces : std::make_shared<const FaceTable>(face_table(mesh));
   const FaceTable& faces = *scene.faces;
   scene.facing = face_facing(faces, view);
-  core::BigBuffer<glm::dvec3> view_points(mesh.n_vertices());  // filled below
-  tbb::parallel_for(std::size_t{0}, mesh.n_vertices(), [&](std::size_t v) {
-    view_points[v] = view.to_view(meshing::to_glm(mesh.point(mesh.vertex_handle(int(v)))));
-  });
+  const bool lean = !options.line_queries;
+  // Each vertex in view coordinates, and without line queries its image
+  // where it lies beyond the near plane: a triangle wholly beyond it then
+  // needs no triangulation, clipping or edge tags, as its corners' images
+  // are what the general path below would make of it.
+  core::BigBuffer<glm::dvec3> view_points(mesh.n_vertices());              // filled below
+  core::BigBuffer<glm::dvec3> vertex_image(lean ? mesh.n_vertices() : 0);  // where used
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, mesh.n_vertices(), 4096), [&](const auto& r) {
+        for (std::size_t v = r.begin(); v < r.end(); ++v) {
+          view_points[v] = view.to_view(meshing::to_glm(mesh.point(mesh.vertex_handle(int(v)))));
+          if (lean && -view_points[v].z >= view.near)
+            vertex_image[v] = view.to_image(view_points[v]);
+        }
+      });
   std::vector<char> cullable;
   if (options.cull_back_faces)
     cullable = cullable_faces(mesh, faces, view_points, view.near, options);
 
-  const bool lean = !options.line_queries;
   // Pass 1: triangulate every face (ear clipping where it is concave), clip
   // each triangle at the near plane and fan what is left; remember which side
   // of each polygon edge its triangle lies on (orient2d of the edge and the
@@ -159,14 +169,6 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
     int edge, orientation;
   };
   std::vector<Diagonal> diagonals;
-  // Without line queries, a triangle wholly beyond the near plane needs no
-  // triangulation, clipping or edge tags: its corners' images, each vertex
-  // projected once, are what the general path below would make of it.
-  core::BigBuffer<glm::dvec3> vertex_image(lean ? mesh.n_vertices() : 0);  // where used
-  if (lean)
-    tbb::parallel_for(std::size_t{0}, vertex_image.size(), [&](std::size_t v) {
-      if (-view_points[v].z >= view.near) vertex_image[v] = view.to_image(view_points[v]);
-    });
   auto culled = [&](Polyhedron::FaceHandle f) {
     return !cullable.empty() && cullable[f.idx()] && scene.facing[f.idx()] == Facing::back;
   };
@@ -196,44 +198,57 @@ ProjectedScene project_scene(const Polyhedron& mesh, const View& view,
   };
   // When every face is culled or such a triangle (a triangle mesh before the
   // near plane, the common case of a large scene), the faces are projected
-  // in parallel: each makes one triangle or none, placed by a prefix sum.
+  // in parallel, each into the place of its own index: each makes one
+  // triangle or none. Only when some make none are the triangles then
+  // gathered into their places by a prefix sum. A face that needs the
+  // general path stops the projection, which then starts again below.
   struct Count {
     bool fast = true;  // every face so far culled or a triangle beyond the near plane
     int culled = 0;
+    std::size_t made = 0;
   };
-  const Count count = !lean ? Count{false, 0}
-                            : tbb::parallel_reduce(
-                                  tbb::blocked_range<std::size_t>(0, mesh.n_faces(), 4096), Count{},
-                                  [&](const tbb::blocked_range<std::size_t>& r, Count c) {
-                                    ProjectedTriangle t;
-                                    for (std::size_t i = r.begin(); c.fast && i < r.end(); ++i) {
-                                      const auto f = mesh.face_handle(int(i));
-                                      const bool out = culled(f);
-                                      const Fast kind = out ? Fast::no : fast_triangle(f, t);
-                                      c.fast = out || kind != Fast::no;
-                                      c.culled += out;
-                                      scene.face_triangles[i + 1] = kind == Fast::yes;
-                                    }
-                                    return c;
-                                  },
-                                  [](Count x, const Count& y) {
-                                    return Count{x.fast && y.fast, x.culled + y.culled};
-                                  });
+  std::atomic<bool> slow{!lean};
+  if (lean) scene.triangles.resize(mesh.n_faces());
+  const Count count =
+      !lean ? Count{false, 0, 0}
+            : tbb::parallel_reduce(
+                  tbb::blocked_range<std::size_t>(0, mesh.n_faces(), 4096), Count{},
+                  [&](const tbb::blocked_range<std::size_t>& r, Count c) {
+                    c.fast = c.fast && !slow.load(std::memory_order_relaxed);
+                    for (std::size_t i = r.begin(); c.fast && i < r.end(); ++i) {
+                      const auto f = mesh.face_handle(int(i));
+                      ProjectedTriangle& t = scene.triangles[i];
+                      const bool out = culled(f);
+                      const Fast kind = out ? Fast::no : fast_triangle(f, t);
+                      c.fast = out || kind != Fast::no;
+                      c.culled += out;
+                      c.made += kind == Fast::yes;
+                      scene.face_triangles[i + 1] = kind == Fast::yes;
+                      if (kind == Fast::yes) set_plane(t);
+                    }
+                    if (!c.fast) slow.store(true, std::memory_order_relaxed);
+                    return c;
+                  },
+                  [](Count x, const Count& y) {
+                    return Count{x.fast && y.fast, x.culled + y.culled, x.made + y.made};
+                  });
   if (count.fast) {
     scene.culled_faces = count.culled;
     for (std::size_t f = 1; f <= mesh.n_faces(); ++f)
       scene.face_triangles[f] += scene.face_triangles[f - 1];
-    scene.triangles.resize(scene.face_triangles.back());
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.n_faces(), 4096), [&](const auto& r) {
-      for (std::size_t i = r.begin(); i < r.end(); ++i)
-        if (scene.face_triangles[i + 1] > scene.face_triangles[i]) {
-          ProjectedTriangle& t = scene.triangles[scene.face_triangles[i]];
-          fast_triangle(mesh.face_handle(int(i)), t);
-          set_plane(t);
-        }
-    });
+    if (count.made < mesh.n_faces()) {
+      core::BigBuffer<ProjectedTriangle> gathered(count.made);
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.n_faces(), 4096),
+                        [&](const auto& r) {
+                          for (std::size_t i = r.begin(); i < r.end(); ++i)
+                            if (scene.face_triangles[i + 1] > scene.face_triangles[i])
+                              gathered[scene.face_triangles[i]] = scene.triangles[i];
+                        });
+      scene.triangles.swap(gathered);
+    }
     return scene;
   }
+  scene.triangles.clear();
   // A triangle cut by the near plane becomes at most two.
   const std::size_t most_triangles = tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, mesh.n_faces(), 4096), std::size_t{0},

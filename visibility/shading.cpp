@@ -178,7 +178,7 @@ class Shader {
   // the pixel's triangle, then (half as far ahead, once it has arrived) its
   // face's and corners' records. Each pixel's reads miss the caches, and a
   // pixel's work is more than the processor looks ahead.
-  static constexpr int kAhead = 8;
+  static constexpr int kAhead = 6;
   void prefetch_triangle(std::int32_t k) const {
     if (k < 0) return;
     const char* t = reinterpret_cast<const char*>(&scene_.triangles[std::size_t(k)]);
