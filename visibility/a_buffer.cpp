@@ -284,8 +284,8 @@ struct TileLists {
   core::BigBuffer<std::uint32_t> triangles;
 };
 
-// 1. The tiles each triangle's box reaches (found in parallel), then the
-//    triangles counted and laid out tile by tile.
+// 1. The tiles each triangle's box reaches, then the triangles counted and
+//    laid out tile by tile (all in parallel).
 TileLists bin_triangles(const ProjectedScene& fine, int samples, int width, int height, int tiles_x,
                         int tiles_y) {
   struct TileBox {
@@ -308,15 +308,40 @@ TileLists bin_triangles(const ProjectedScene& fine, int samples, int width, int 
         f(std::size_t(ty) * std::size_t(tiles_x) + std::size_t(tx));
   };
   const std::size_t tiles = std::size_t(tiles_x) * std::size_t(tiles_y);
+  // Blocks of triangles (of 64K or more, a few per thread) counted per tile
+  // in parallel; a block's triangles of a tile then go after those of the
+  // blocks before it, in order. Per block and tile: its count, then its place.
+  const std::size_t n = fine.triangles.size();
+  const std::size_t most = 4 * std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
+  const std::size_t blocks = std::clamp<std::size_t>((n + 65535) / 65536, 1, most);
+  const std::size_t block = (n + blocks - 1) / blocks;
+  std::vector<std::uint32_t> at(blocks * tiles, 0);
+  auto block_range = [&](std::size_t b) {
+    return std::pair(std::min(n, b * block), std::min(n, (b + 1) * block));
+  };
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    std::uint32_t* count = at.data() + b * tiles;
+    const auto [begin, end] = block_range(b);
+    for (std::size_t k = begin; k < end; ++k) for_each_tile(k, [&](std::size_t t) { ++count[t]; });
+  });
   TileLists lists;
   lists.start.assign(tiles + 1, 0);
-  for (std::size_t k = 0; k < fine.triangles.size(); ++k)
-    for_each_tile(k, [&](std::size_t tile) { ++lists.start[tile + 1]; });
-  for (std::size_t t = 0; t < tiles; ++t) lists.start[t + 1] += lists.start[t];
+  for (std::size_t t = 0; t < tiles; ++t) {
+    std::uint32_t next = lists.start[t];
+    for (std::size_t b = 0; b < blocks; ++b) {
+      const std::uint32_t count = at[b * tiles + t];
+      at[b * tiles + t] = next;
+      next += count;
+    }
+    lists.start[t + 1] = next;
+  }
   lists.triangles.resize(lists.start[tiles]);
-  std::vector<std::uint32_t> at(lists.start.begin(), lists.start.end() - 1);
-  for (std::size_t k = 0; k < fine.triangles.size(); ++k)
-    for_each_tile(k, [&](std::size_t tile) { lists.triangles[at[tile]++] = std::uint32_t(k); });
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    std::uint32_t* place = at.data() + b * tiles;
+    const auto [begin, end] = block_range(b);
+    for (std::size_t k = begin; k < end; ++k)
+      for_each_tile(k, [&](std::size_t t) { lists.triangles[place[t]++] = std::uint32_t(k); });
+  });
   return lists;
 }
 

@@ -193,7 +193,7 @@ class Shader {
     for (int v : t.vertex)
       if (v >= 0) {
         __builtin_prefetch(vertex_record(v));
-        __builtin_prefetch(vertex_record(v) + vertex_normal() - 1);
+        __builtin_prefetch(vertex_record(v) + vertex_stride_ - 1);
       }
   }
 
@@ -212,6 +212,9 @@ class Shader {
     for (int g = 0; g < groups_; ++g)
       for (int y = tile.y0; y < tile.y1; ++y)
         for (int x = tile.x0; x < tile.x1; ++x) {
+          if (x + kAhead < tile.x1) prefetch_triangle(buffer.triangle[buffer.index(x + kAhead, y)]);
+          if (x + kAhead / 2 < tile.x1)
+            prefetch_records(buffer.triangle[buffer.index(x + kAhead / 2, y)]);
           const std::int32_t k = buffer.triangle[buffer.index(x, y)];
           if (k < 0) continue;
           const ProjectedTriangle& t = scene_.triangles[k];
@@ -614,12 +617,17 @@ meshing::Raster shade_fragments(const meshing::Polyhedron& mesh, const Projected
       return sum / double(count);
     };
     const PixelTiles::Tile tile = tiles[i];
-    for (int y = tile.y0; y < tile.y1; ++y)
+    for (int y = tile.y0; y < tile.y1; ++y) {
+      // The fragments of the tile's row, one after another.
+      const std::uint32_t row_end = fragments.first[fragments.index(tile.x1 - 1, y) + 1];
       for (int x = tile.x0; x < tile.x1; ++x) {
         const std::size_t p = fragments.index(x, y);
         glm::dvec3 sum(0.0);
         std::uint64_t covered = 0;
         for (std::uint32_t f = fragments.first[p]; f < fragments.first[p + 1]; ++f) {
+          constexpr int ahead = Shader::kAhead;
+          if (f + ahead < row_end) shader.prefetch_triangle(fragments.triangle[f + ahead]);
+          if (f + ahead / 2 < row_end) shader.prefetch_records(fragments.triangle[f + ahead / 2]);
           const std::uint64_t mask = fragments.mask[f];
           covered |= mask;
           const glm::dvec2 q = centres(x, y, mask);
@@ -632,6 +640,7 @@ meshing::Raster shade_fragments(const meshing::Polyhedron& mesh, const Projected
         const glm::dvec3 colour = sum / double(s * s);
         for (int ch = 0; ch < 3; ++ch) image.at(x, y, ch) = static_cast<float>(colour[ch]);
       }
+    }
     rays += tile_rays;
   });
   if (report) report->shadow_rays += rays;
