@@ -41,48 +41,71 @@ float nearest_float_below(double z) {
 }
 
 // Per face: whether its component is closed (no boundary edge) and lies
-// wholly beyond the near plane. The faces that spoil their component are found
-// in parallel; the components are made only when some face does and some do
-// not (a closed scene before the eye needs none, an open one none either when
-// every face spoils).
+// wholly beyond the near plane; empty when no face's is. With the components
+// known, those with a boundary edge are ruled out first (whatever the eye),
+// and only the faces of the others are tested against the near plane.
+// Otherwise the faces that spoil their component are found first, and the
+// components are made only when some face does and some do not (a closed
+// scene before the eye needs none, an open one none either when every face
+// spoils). All in parallel.
 std::vector<char> cullable_faces(const Polyhedron& mesh, const FaceTable& faces,
                                  std::span<const glm::dvec3> view_points, double near,
                                  const SceneOptions& options) {
   const std::size_t n = mesh.n_faces();
-  std::vector<char> spoils(n, 0);
-  std::atomic<std::size_t> spoiling{0};
-  auto before_near = [&](int v) { return -view_points[v].z < near; };
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& r) {
-    std::size_t found = 0;
-    for (std::size_t i = r.begin(); i < r.end(); ++i) {
-      const std::array<int, 3>& c = faces.triangle[i];
-      bool spoiled = faces.on_boundary[i] != 0;
-      if (!spoiled && c[0] >= 0) {
-        spoiled = before_near(c[0]) || before_near(c[1]) || before_near(c[2]);
-      } else if (!spoiled) {
-        for (auto v : mesh.fv_range(mesh.face_handle(int(i))))
-          spoiled = spoiled || before_near(v.idx());
-      }
-      spoils[i] = spoiled;
-      found += spoiled;
-    }
-    spoiling += found;
-  });
-  if (spoiling == 0) return std::vector<char>(n, 1);
-  if (spoiling == n) return std::vector<char>(n, 0);
+  auto for_faces = [&](auto&& visit) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& r) {
+      for (std::size_t i = r.begin(); i < r.end(); ++i) visit(i);
+    });
+  };
+  auto before_near = [&](std::size_t i) {
+    auto cut = [&](int v) { return -view_points[v].z < near; };
+    const std::array<int, 3>& c = faces.triangle[i];
+    if (c[0] >= 0) return cut(c[0]) || cut(c[1]) || cut(c[2]);
+    for (auto v : mesh.fv_range(mesh.face_handle(int(i))))
+      if (cut(v.idx())) return true;
+    return false;
+  };
   int count = options.component_count;
   std::vector<int> made;
-  if (!options.face_components) made = meshing::face_components(mesh, &count);
-  const std::vector<int>& component = options.face_components ? *options.face_components : made;
-  std::vector<char> ok(count, 1);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& r) {
-    for (std::size_t f = r.begin(); f < r.end(); ++f)
-      if (spoils[f]) std::atomic_ref<char>(ok[component[f]]).store(0, std::memory_order_relaxed);
-  });
+  const std::vector<int>* component = options.face_components;
+  std::vector<char> ok;  // per component: not spoiled
+  auto spoil = [&](std::size_t i) {
+    std::atomic_ref<char>(ok[(*component)[i]]).store(0, std::memory_order_relaxed);
+  };
+  if (component) {
+    ok.assign(std::size_t(count), 1);
+    for_faces([&](std::size_t i) {
+      if (faces.on_boundary[i]) spoil(i);
+    });
+    for_faces([&](std::size_t i) {
+      if (std::atomic_ref<char>(ok[(*component)[i]]).load(std::memory_order_relaxed) &&
+          before_near(i))
+        spoil(i);
+    });
+  } else {
+    std::vector<char> spoils(n, 0);
+    const std::size_t spoiling = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, n, 4096), std::size_t{0},
+        [&](const auto& r, std::size_t sum) {
+          for (std::size_t i = r.begin(); i < r.end(); ++i) {
+            spoils[i] = faces.on_boundary[i] != 0 || before_near(i);
+            sum += spoils[i];
+          }
+          return sum;
+        },
+        std::plus<>());
+    if (spoiling == 0) return std::vector<char>(n, 1);
+    if (spoiling == n) return {};
+    made = meshing::face_components(mesh, &count);
+    component = &made;
+    ok.assign(std::size_t(count), 1);
+    for_faces([&](std::size_t i) {
+      if (spoils[i]) spoil(i);
+    });
+  }
+  if (std::none_of(ok.begin(), ok.end(), [](char c) { return c != 0; })) return {};
   std::vector<char> out(n);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& r) {
-    for (std::size_t f = r.begin(); f < r.end(); ++f) out[f] = ok[component[f]];
-  });
+  for_faces([&](std::size_t i) { out[i] = ok[(*component)[i]]; });
   return out;
 }
 

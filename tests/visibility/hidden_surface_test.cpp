@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "meshing/mesh_stats.h"
 #include "tests/support/render_scenes.h"
 #include "visibility/bsp_tree.h"
 #include "visibility/bvh.h"
@@ -213,6 +214,55 @@ TEST(ProjectedScene, LeanProjectionEqualsTheGeneralOne) {
     }
   }
   EXPECT_GT(parallel, 0) << "some scene takes the parallel path";
+}
+
+// Given a closed tetrahedron before the eye, a closed one around the eye (cut
+// by the near plane) and an open ceiling before the eye, seen from behind,
+// all triangles,
+// Then culling by the components the world knows culls what culling by the
+// components it finds culls, on both projections: the back faces of the
+// first tetrahedron only, gathered out of the lean projection's places.
+TEST(ProjectedScene, CullingByKnownComponentsEqualsCullingByFoundOnes) {
+  meshing::Polyhedron mesh;
+  test::add_tetrahedron(mesh, {{{2, 2, 0}, {3, 2, 0}, {2, 3, 0}, {2.3, 2.3, 1}}});
+  test::add_tetrahedron(mesh, {{{-3, -3, -1}, {3, -3, -1}, {0, 3, -1}, {0, 0, 4}}});
+  // The open surface: a ceiling before the eye, seen from below (from behind).
+  test::add_polygon(mesh, {{1, 1, 2}, {6, 1, 2}, {6, 6, 2}});
+  test::add_polygon(mesh, {{1, 1, 2}, {6, 6, 2}, {1, 6, 2}});
+  Camera c;
+  c.eye = {0.0, 0.0, 0.5};
+  c.target = {2.5, 2.5, 0.3};
+  c.up = {0.0, 0.0, 1.0};
+  c.width = 64;
+  c.height = 48;
+  const View view = make_view(c);
+  int count = 0;
+  const std::vector<int> components = meshing::face_components(mesh, &count);
+  ASSERT_EQ(count, 4);
+  int back = 0;  // of the first tetrahedron
+  const std::vector<Facing> facing = face_facing(mesh, view);
+  for (int f = 0; f < 4; ++f) back += facing[f] == Facing::back;
+  ASSERT_GT(back, 0);
+  EXPECT_EQ(facing[8], Facing::back);
+  EXPECT_EQ(facing[9], Facing::back);
+  for (const bool lean : {false, true}) {
+    SCOPED_TRACE(lean ? "lean" : "line queries");
+    SceneOptions found;
+    found.line_queries = !lean;
+    SceneOptions known = found;
+    known.face_components = &components;
+    known.component_count = count;
+    const ProjectedScene a = project_scene(mesh, view, found);
+    const ProjectedScene b = project_scene(mesh, view, known);
+    EXPECT_EQ(a.culled_faces, back);
+    EXPECT_EQ(b.culled_faces, back);
+    EXPECT_GT(a.clipped_faces, 0);  // the tetrahedron around the eye
+    ASSERT_EQ(a.triangles.size(), b.triangles.size());
+    for (std::size_t k = 0; k < a.triangles.size(); ++k) {
+      EXPECT_EQ(a.triangles[k].face, b.triangles[k].face);
+      EXPECT_EQ(a.triangles[k].p, b.triangles[k].p);
+    }
+  }
 }
 
 TEST(BspTree, IsBuiltOnceAndDrawnFromAnyEye) {
