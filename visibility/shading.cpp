@@ -185,6 +185,13 @@ class Shader {
     for (std::size_t b = 0; b < sizeof(ProjectedTriangle); b += 64) __builtin_prefetch(t + b);
     __builtin_prefetch(t + sizeof(ProjectedTriangle) - 1);
   }
+  // For the i-th of a run of triangle ids (a row's pixels or fragments, in
+  // order, up to `end`): the triangle kAhead further on, and the records of
+  // the one kAhead / 2 further on.
+  void prefetch_ahead(const std::int32_t* ids, std::size_t i, std::size_t end) const {
+    if (i + kAhead < end) prefetch_triangle(ids[i + kAhead]);
+    if (i + kAhead / 2 < end) prefetch_records(ids[i + kAhead / 2]);
+  }
   void prefetch_records(std::int32_t k) const {
     if (k < 0) return;
     const ProjectedTriangle& t = scene_.triangles[std::size_t(k)];
@@ -212,9 +219,8 @@ class Shader {
     for (int g = 0; g < groups_; ++g)
       for (int y = tile.y0; y < tile.y1; ++y)
         for (int x = tile.x0; x < tile.x1; ++x) {
-          if (x + kAhead < tile.x1) prefetch_triangle(buffer.triangle[buffer.index(x + kAhead, y)]);
-          if (x + kAhead / 2 < tile.x1)
-            prefetch_records(buffer.triangle[buffer.index(x + kAhead / 2, y)]);
+          prefetch_ahead(&buffer.triangle[buffer.index(0, y)], std::size_t(x),
+                         std::size_t(tile.x1));
           const std::int32_t k = buffer.triangle[buffer.index(x, y)];
           if (k < 0) continue;
           const ProjectedTriangle& t = scene_.triangles[k];
@@ -552,11 +558,8 @@ meshing::Raster shade(const meshing::Polyhedron& mesh, const ProjectedScene& sce
     for (int y = tile.y0; y < tile.y1; ++y)
       for (int x = tile.x0; x < tile.x1; ++x, ++p) {
         const std::int32_t k = buffer.triangle[buffer.index(x, y)];
-        constexpr int ahead = Shader::kAhead;
-        if (x + ahead < tile.x1)
-          shader.prefetch_triangle(buffer.triangle[buffer.index(x + ahead, y)]);
-        if (x + ahead / 2 < tile.x1)
-          shader.prefetch_records(buffer.triangle[buffer.index(x + ahead / 2, y)]);
+        shader.prefetch_ahead(&buffer.triangle[buffer.index(0, y)], std::size_t(x),
+                              std::size_t(tile.x1));
         const glm::dvec2 q(x + 0.5, y + 0.5);
         const char* lit_by = lit.empty() ? nullptr : lit.data() + p * shader.groups();
         const glm::dvec3 colour =
@@ -625,9 +628,7 @@ meshing::Raster shade_fragments(const meshing::Polyhedron& mesh, const Projected
         glm::dvec3 sum(0.0);
         std::uint64_t covered = 0;
         for (std::uint32_t f = fragments.first[p]; f < fragments.first[p + 1]; ++f) {
-          constexpr int ahead = Shader::kAhead;
-          if (f + ahead < row_end) shader.prefetch_triangle(fragments.triangle[f + ahead]);
-          if (f + ahead / 2 < row_end) shader.prefetch_records(fragments.triangle[f + ahead / 2]);
+          shader.prefetch_ahead(fragments.triangle.data(), f, row_end);
           const std::uint64_t mask = fragments.mask[f];
           covered |= mask;
           const glm::dvec2 q = centres(x, y, mask);
