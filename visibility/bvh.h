@@ -43,7 +43,11 @@ struct RayStats {
 // triangles.
 class Bvh {
  public:
-  static constexpr int kLeafSize = 4;
+  // Eight rather than four: a tree of 57% of the nodes over leaves of about
+  // ten corners each, 48 bytes a triangle instead of 65; traces of trees too
+  // large for the caches are shorter by a tenth, those in cache longer by as
+  // much, and the build is a tenth faster.
+  static constexpr int kLeafSize = 8;
 
   Bvh() = default;
   // Builds over the triangles (in parallel); degenerate triangles are kept
@@ -107,8 +111,8 @@ class Bvh {
   // A leaf's record, in 8-byte words: the input indices of its triangles
   // (uint32 each), then their corners (three bytes each, numbering the
   // leaf's distinct corners), then those corners (three doubles each). The
-  // triangles of a mesh share corners, so that a leaf of four holds about
-  // six, and a ray transforms each once.
+  // triangles of a mesh share corners, so that a leaf of eight holds about
+  // ten, and a ray transforms each once.
   static constexpr std::size_t index_words(std::uint32_t triangles) { return (triangles + 1) / 2; }
   static constexpr std::size_t corner_words(std::uint32_t triangles) {
     return (3 * triangles + 7) / 8;

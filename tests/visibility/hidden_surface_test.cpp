@@ -543,10 +543,11 @@ TEST(Bvh, CoincidentAndNonFiniteTrianglesBuildAndAreMetAsTheyShouldBe) {
 }
 
 // Given no triangles, three (one leaf), and two far-apart flat clusters of
-// four that each fill a unit square (a root over two leaves),
+// a leaf's most triangles that each fill a unit square (a root over two
+// leaves),
 // Then the surface area heuristic's costs are 0, 3 triangles, and one node
-// plus each leaf's four triangles weighted by the square's area over the
-// root box's (101 x 1).
+// plus each leaf's triangles weighted by the square's area over the root
+// box's (101 x 1).
 TEST(Bvh, SahCostWeighsLeavesByTheirAreaOverTheRoots) {
   EXPECT_EQ(Bvh().sah_cost().nodes, 0.0);
   EXPECT_EQ(Bvh().sah_cost().triangles, 0.0);
@@ -557,13 +558,13 @@ TEST(Bvh, SahCostWeighsLeavesByTheirAreaOverTheRoots) {
   EXPECT_EQ(Bvh(three).sah_cost().triangles, 3.0);
   std::vector<Triangle> clusters;
   for (const double x : {0.0, 100.0})
-    for (int k = 0; k < 2; ++k) {
+    for (int k = 0; k < Bvh::kLeafSize / 2; ++k) {
       clusters.push_back({glm::dvec3(x, 0, 0), glm::dvec3(x + 1, 0, 0), glm::dvec3(x + 1, 1, 0)});
       clusters.push_back({glm::dvec3(x, 0, 0), glm::dvec3(x + 1, 1, 0), glm::dvec3(x, 1, 0)});
     }
   const Bvh::SahCost cost = Bvh(clusters).sah_cost();
   EXPECT_DOUBLE_EQ(cost.nodes, 1.0);
-  EXPECT_DOUBLE_EQ(cost.triangles, 8.0 / 101.0);
+  EXPECT_DOUBLE_EQ(cost.triangles, 2.0 * Bvh::kLeafSize / 101.0);
 }
 
 TEST(EverySolver, GivesIdenticalPixelsWhereEdgesPassThroughPixelCentres) {
