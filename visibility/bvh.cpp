@@ -16,14 +16,18 @@
 //      that are not leaves become nodes in turn, in parallel when large.
 //   4. Per leaf, a record of its triangles in the order of the references:
 //      their input indices, and their corners as numbers into the leaf's
-//      distinct corners, which follow (equal bit for bit being one).
+//      distinct corners, which follow (equal bit for bit being one). Per
+//      node whose children are all leaves, where their records lie.
 // Query:
 //   5. Front to back: the four boxes of a node are tested at once; the
 //      nearest child entered is visited first, the others are pushed with
 //      their entry distances, nearest on top, and skipped when a hit nearer
 //      than that has been found. A query for any hit (occluded) takes the
 //      children in their order: most shadow rays meet nothing and so walk
-//      every box they enter whatever the order. In a leaf, each distinct
+//      every box they enter whatever the order. A child entered is asked
+//      for at once, and, when it is a node of leaves, so are its leaves'
+//      records: the walk need not wait for the node to ask for them, the
+//      last step of the chain of misses down. In a leaf, each distinct
 //      corner is taken into the ray's frame once, and each triangle's test
 //      reads its three from there.
 #include "visibility/bvh.h"
@@ -417,6 +421,7 @@ void Bvh::write_leaves(Builder& builder, std::span<const std::array<glm::dvec3, 
       if (record_words(k, 3 * k) > kSlot * k) return false;
     return true;
   }());
+  static_assert(kWidth * kSlot * kLeafSize < (1 << 16));  // a node's records' words, in 16 bits
   core::BigBuffer<double> staged(n * kSlot);
   core::BigBuffer<std::uint32_t> words(n);    // per first reference of a leaf: its record's words
   core::BigBuffer<std::uint8_t> distinct(n);  // ... and its distinct corners
@@ -471,10 +476,28 @@ void Bvh::write_leaves(Builder& builder, std::span<const std::array<glm::dvec3, 
     leaf = {words[begin], leaf.count | std::uint32_t(distinct[begin]) << 8};
   };
   if (root_.count > 0) point(root_);
+  records_below_.resize(node_count_);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, node_count_, 1024), [&](const auto& r) {
-    for (std::size_t i = r.begin(); i < r.end(); ++i)
-      for (Child& c : nodes_[i].child)
-        if (c.count > 0) point(c);
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      Node& node = nodes_[i];
+      // d. Where the node's leaves' records lie when all its children are
+      // leaves (a node's leaves are a run of the references, so their
+      // records are one run of words).
+      std::uint64_t begin = std::numeric_limits<std::uint64_t>::max(), end = 0;
+      bool all_leaves = true;
+      for (int c = 0; c < kWidth; ++c) {
+        Child& child = node.child[c];
+        if (child.count == 0) {  // a node, or a missing child (an empty box)
+          all_leaves = all_leaves && !(node.bounds[0][c] <= node.bounds[3][c]);
+          continue;
+        }
+        point(child);
+        begin = std::min<std::uint64_t>(begin, child.first);
+        end = std::max<std::uint64_t>(
+            end, child.first + record_words(child.triangles(), child.corners()));
+      }
+      records_below_[i] = all_leaves ? begin << 16 | (end - begin) : 0;
+    }
   });
 }
 
@@ -685,18 +708,36 @@ struct Bvh::Walk {
   }
 };
 
-// What a child leads to, asked for as soon as the child is entered, since
-// the walk down is a chain of cache misses.
-void Bvh::prefetch(const Child& child) const {
-  if (child.count > 0) {
-    const char* p = reinterpret_cast<const char*>(leaves_.data() + child.first);
-    const std::size_t bytes = 8 * record_words(child.triangles(), child.corners());
-    for (std::size_t line = 0; line < bytes; line += 64) __builtin_prefetch(p + line);
-    __builtin_prefetch(p + bytes - 1);
-  } else {
-    const char* p = reinterpret_cast<const char*>(&nodes_[child.first]);
-    for (std::size_t line = 0; line < sizeof(Node); line += 64) __builtin_prefetch(p + line);
-  }
+namespace {
+
+// Asks for every line of bytes [p, p + size), size > 0.
+[[gnu::always_inline]] inline void prefetch_bytes(const void* p, std::size_t size) {
+  const char* q = static_cast<const char*>(p);
+  for (std::size_t line = 0; line < size; line += 64) __builtin_prefetch(q + line);
+  __builtin_prefetch(q + size - 1);
+}
+
+}  // namespace
+
+// What a child leads to, asked for as soon as the child is met, since the
+// walk down is a chain of cache misses. (These are inlined by force: GCC
+// left them as calls, across which the walk's loop must keep its vector
+// registers in memory; as calls they cost the 8.4M-triangle trace 14%.)
+[[gnu::always_inline]] inline void Bvh::prefetch(const Child& child) const {
+  if (child.count > 0)
+    prefetch_bytes(leaves_.data() + child.first,
+                   8 * record_words(child.triangles(), child.corners()));
+  else
+    for (std::size_t line = 0; line < sizeof(Node); line += 64)
+      __builtin_prefetch(reinterpret_cast<const char*>(&nodes_[child.first]) + line);
+}
+
+// For a child entered that is a node of leaves: their records, asked for
+// beside the node's lines (what the node would ask for once it arrives).
+[[gnu::always_inline]] inline void Bvh::prefetch_records_below(const Child& child) const {
+  if (child.count > 0) return;
+  if (const std::uint64_t below = records_below_[child.first])
+    prefetch_bytes(leaves_.data() + (below >> 16), 8 * (below & 0xffff));
 }
 
 template <bool kAnyHit>
@@ -723,6 +764,7 @@ std::optional<RayHit> Bvh::traverse(const Ray& ray, RayStats& stats) const {
       for (int c = 0; c < kWidth; ++c) {
         if (!(t0[c] <= t1[c])) continue;
         prefetch(node.child[c]);
+        prefetch_records_below(node.child[c]);
         int k = entered++;
         for (; !kAnyHit && k > 0 && t[k - 1] > t0[c]; --k) {
           t[k] = t[k - 1];
@@ -819,6 +861,11 @@ void Bvh::traverse_packets(std::span<const Ray> rays, RayStats& stats, Report&& 
           least = in ? (t0 < least ? t0 : least) : least;
           for (int c = 0; c < kWidth; ++c) entered[c] |= std::uint64_t(in[c] & 1) << r;
         });
+        // Of the children entered, the leaves below those that are nodes of
+        // leaves (only those entered: asking for every child's would fetch
+        // four times the lines a block's rays use).
+        for (int c = 0; c < kWidth; ++c)
+          if (entered[c] != 0) prefetch_records_below(node.child[c]);
         alignas(16) std::array<float, kWidth> nearest;
         std::memcpy(nearest.data(), &least, sizeof least);
         // The children entered, nearest first.

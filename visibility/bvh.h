@@ -43,11 +43,10 @@ struct RayStats {
 // triangles.
 class Bvh {
  public:
-  // Eight rather than four: a tree of 57% of the nodes over leaves of about
-  // ten corners each, 48 bytes a triangle instead of 65; traces of trees too
-  // large for the caches are shorter by a tenth, those in cache longer by as
-  // much, and the build is a tenth faster.
-  static constexpr int kLeafSize = 8;
+  // Six: against four, fewer nodes and a build a tenth faster (its limit of
+  // 1.5 times Embree's is met with a margin), for a little more work in
+  // cache; eight would cost a tenth more in cache.
+  static constexpr int kLeafSize = 6;
 
   Bvh() = default;
   // Builds over the triangles (in parallel); degenerate triangles are kept
@@ -79,9 +78,11 @@ class Bvh {
   // The nodes of the tree, leaves not counted.
   std::size_t node_count() const { return node_count_; }
   std::size_t triangle_count() const { return triangle_count_; }
-  // The bytes the tree holds: its nodes and its leaves' records.
+  // The bytes the tree holds: its nodes, its leaves' records and where the
+  // records below each node start.
   std::size_t memory_bytes() const {
-    return node_count_ * sizeof(Node) + leaves_.size() * sizeof(leaves_[0]);
+    return node_count_ * sizeof(Node) + leaves_.size() * sizeof(leaves_[0]) +
+           records_below_.size() * sizeof(records_below_[0]);
   }
   // The levels of the tree, leaves counted (1 for a tree that is one leaf).
   int depth() const { return depth_; }
@@ -111,8 +112,8 @@ class Bvh {
   // A leaf's record, in 8-byte words: the input indices of its triangles
   // (uint32 each), then their corners (three bytes each, numbering the
   // leaf's distinct corners), then those corners (three doubles each). The
-  // triangles of a mesh share corners, so that a leaf of eight holds about
-  // ten, and a ray transforms each once.
+  // triangles of a mesh share corners, so that a leaf of four holds about
+  // six, and a ray transforms each once.
   static constexpr std::size_t index_words(std::uint32_t triangles) { return (triangles + 1) / 2; }
   static constexpr std::size_t corner_words(std::uint32_t triangles) {
     return (3 * triangles + 7) / 8;
@@ -131,7 +132,12 @@ class Bvh {
   static_assert(sizeof(Node) == 128);
   struct Builder;
   struct Walk;
+  // Asks for the lines of what a child leads to: a leaf's record, or a
+  // node; and, for a node whose children are all leaves, their records too,
+  // so that a walk entering a node does not wait for the node before
+  // asking for its leaves.
   void prefetch(const Child& child) const;
+  void prefetch_records_below(const Child& child) const;
   // Step 4 of the build: the leaves' records, and the leaves pointed at them.
   void write_leaves(Builder& builder, std::span<const std::array<glm::dvec3, 3>> triangles);
   // The walk of intersect and occluded: the nearest hit, or any first one.
@@ -152,6 +158,10 @@ class Bvh {
   std::array<float, 6> root_bounds_{};  // low x, y, z, then high x, y, z
   Child root_{0, 0};
   core::BigBuffer<double> leaves_;  // the leaves' records, in the order of the build's references
+  // Per node whose children are all leaves: the word where their records
+  // start (which lie together), shifted up 16 bits, and how many words they
+  // take; 0 for a node with a child that is a node.
+  core::BigBuffer<std::uint64_t> records_below_;
   std::size_t triangle_count_ = 0;
   int depth_ = 0;
 };
