@@ -862,8 +862,8 @@ void Bvh::traverse_packets(std::span<const Ray> rays, RayStats& stats, Report&& 
           for (int c = 0; c < kWidth; ++c) entered[c] |= std::uint64_t(in[c] & 1) << r;
         });
         // Of the children entered, the leaves below those that are nodes of
-        // leaves (only those entered: asking for every child's would fetch
-        // four times the lines a block's rays use).
+        // leaves (asking for every child's took the same time for more lines
+        // fetched).
         for (int c = 0; c < kWidth; ++c)
           if (entered[c] != 0) prefetch_records_below(node.child[c]);
         alignas(16) std::array<float, kWidth> nearest;

@@ -138,7 +138,8 @@ class Bvh {
   // asking for its leaves.
   void prefetch(const Child& child) const;
   void prefetch_records_below(const Child& child) const;
-  // Step 4 of the build: the leaves' records, and the leaves pointed at them.
+  // Step 4 of the build: the leaves' records, the leaves pointed at them,
+  // and where the records below each node of leaves lie.
   void write_leaves(Builder& builder, std::span<const std::array<glm::dvec3, 3>> triangles);
   // The walk of intersect and occluded: the nearest hit, or any first one.
   template <bool kAnyHit>
